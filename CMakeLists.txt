@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(satlayout VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SATLAYOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SATLAYOUT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SATLAYOUT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Every target of the project gets the same warnings and sanitizer flags.
+add_library(satlayout_flags INTERFACE)
+target_compile_options(satlayout_flags INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string at -O2 (GCC bug
+# 105651), a false positive in code that only concatenates strings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(satlayout_flags INTERFACE -Wno-restrict)
+endif()
+if(SATLAYOUT_SANITIZE)
+  target_compile_options(satlayout_flags INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(satlayout_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Pagmo REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+if(TARGET NLopt::nlopt)
+  set(SATLAYOUT_NLOPT_TARGET NLopt::nlopt)
+else()
+  set(SATLAYOUT_NLOPT_TARGET NLopt::nlopt_cxx)
+endif()
+
+add_subdirectory(src/satlayout)
+add_subdirectory(apps/satlayout)
+
+if(SATLAYOUT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  include(cmake/SatlayoutTest.cmake)
+  add_subdirectory(tests)
+endif()
+
+if(SATLAYOUT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

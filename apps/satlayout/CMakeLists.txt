@@ -1,0 +1,7 @@
+# CLI11 headers are slow to compile: only main.cpp includes them.
+add_executable(satlayout_cli
+  main.cpp
+  massprops_command.cpp
+)
+set_target_properties(satlayout_cli PROPERTIES OUTPUT_NAME satlayout)
+target_link_libraries(satlayout_cli PRIVATE satlayout satlayout_flags CLI11::CLI11)

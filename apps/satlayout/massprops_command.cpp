@@ -1,0 +1,26 @@
+#include "massprops_command.hpp"
+
+#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/mass_json.hpp"
+#include "satlayout/io/parts_reader.hpp"
+#include "satlayout/mass/mass_properties.hpp"
+
+namespace satlayout::cli {
+
+int run_massprops(const MasspropsOptions& options) {
+  const auto parts = read_parts_file(options.parts_file);
+  const MassProperties mp = compute_mass_properties(parts);
+  std::string text;
+  if (options.format == "table") {
+    text = mass_properties_table(mp);
+  } else {
+    nlohmann::json j = to_json(mp);
+    j["source"] = options.parts_file;
+    j["part_count"] = parts.size();
+    text = j.dump(2) + "\n";
+  }
+  write_output(options.out, text);
+  return 0;
+}
+
+}  // namespace satlayout::cli

@@ -1,0 +1,5 @@
+target_sources(satlayout PRIVATE
+  error.cpp
+  units.cpp
+  progress.cpp
+)

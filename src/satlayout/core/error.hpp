@@ -1,0 +1,45 @@
+#pragma once
+// Errors that reach the user. InputError names where the bad value is (file,
+// line, column, key path), the value and the rule it broke; the CLI turns it
+// into exit status 2. Anything else that escapes is a failure (exit 1).
+
+#include <stdexcept>
+#include <string>
+
+namespace satlayout {
+
+// Where a value sits in an input file. line and column are 1-based; 0 means
+// unknown (for example a value given on the command line).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string key;  // key path such as "parts[2].mass"
+};
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, std::string value, std::string rule);
+
+  const SourceLocation& where() const { return where_; }
+  const std::string& value() const { return value_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  SourceLocation where_;
+  std::string value_;
+  std::string rule_;
+};
+
+// A bad command-line value (not from a file): also exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Formats "file:line:column: key = value: rule" leaving out the parts that
+// are unknown.
+std::string format_input_error(const SourceLocation& where, const std::string& value,
+                               const std::string& rule);
+
+}  // namespace satlayout

@@ -1,0 +1,179 @@
+#include "satlayout/core/units.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+namespace satlayout {
+namespace {
+
+struct NamedUnit {
+  std::string_view name;
+  double factor;
+  Dimension dimension;
+  bool takes_prefix;
+};
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Base and derived units. Units that take SI prefixes are marked; the
+// prefixed form is tried only when the exact name is not found, so "min",
+// "mm" and "ms" resolve unambiguously.
+constexpr std::array kUnits{
+    NamedUnit{"m", 1.0, dim::length, true},
+    NamedUnit{"g", 1e-3, dim::mass, true},
+    NamedUnit{"t", 1e3, dim::mass, false},
+    NamedUnit{"s", 1.0, dim::time, true},
+    NamedUnit{"min", 60.0, dim::time, false},
+    NamedUnit{"h", 3600.0, dim::time, false},
+    NamedUnit{"day", 86400.0, dim::time, false},
+    NamedUnit{"rad", 1.0, dim::angle, true},
+    NamedUnit{"deg", kDeg, dim::angle, false},
+    NamedUnit{"arcmin", kDeg / 60.0, dim::angle, false},
+    NamedUnit{"arcsec", kDeg / 3600.0, dim::angle, false},
+    NamedUnit{"rev", 2.0 * std::numbers::pi, dim::angle, false},
+    NamedUnit{"N", 1.0, dim::force, true},
+    NamedUnit{"J", 1.0, dim::torque, true},
+    NamedUnit{"W", 1.0, Dimension{2, 1, -3, 0}, true},
+    NamedUnit{"Pa", 1.0, dim::pressure, true},
+    NamedUnit{"bar", 1e5, dim::pressure, false},
+    NamedUnit{"Hz", 1.0, dim::frequency, true},
+    NamedUnit{"L", 1e-3, dim::volume, true},
+    NamedUnit{"l", 1e-3, dim::volume, true},
+};
+
+struct Prefix {
+  std::string_view symbol;
+  double factor;
+};
+constexpr std::array kPrefixes{
+    Prefix{"G", 1e9}, Prefix{"M", 1e6}, Prefix{"k", 1e3}, Prefix{"h", 1e2},
+    Prefix{"d", 1e-1}, Prefix{"c", 1e-2}, Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
+    Prefix{"\xc2\xb5", 1e-6}, Prefix{"n", 1e-9},
+};
+
+std::optional<UnitValue> lookup(std::string_view name) {
+  for (const auto& u : kUnits)
+    if (u.name == name) return UnitValue{u.factor, u.dimension};
+  for (const auto& p : kPrefixes) {
+    if (name.size() <= p.symbol.size() || name.substr(0, p.symbol.size()) != p.symbol) continue;
+    const auto rest = name.substr(p.symbol.size());
+    for (const auto& u : kUnits)
+      if (u.takes_prefix && u.name == rest) return UnitValue{p.factor * u.factor, u.dimension};
+  }
+  return std::nullopt;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+std::string to_string(const Dimension& d) {
+  std::string out;
+  auto add = [&out](std::string_view sym, int e) {
+    if (e == 0) return;
+    if (!out.empty()) out += "*";
+    out += sym;
+    if (e != 1) out += fmt::format("^{}", e);
+  };
+  add("m", d.length);
+  add("kg", d.mass);
+  add("s", d.time);
+  add("rad", d.angle);
+  return out.empty() ? "1" : out;
+}
+
+std::string si_unit_name(const Dimension& d) {
+  struct Named {
+    Dimension d;
+    std::string_view name;
+  };
+  static const std::array kNames{
+      Named{dim::none, "(no unit)"},     Named{dim::length, "m"},
+      Named{dim::mass, "kg"},            Named{dim::time, "s"},
+      Named{dim::angle, "rad"},          Named{dim::area, "m^2"},
+      Named{dim::volume, "m^3"},         Named{dim::force, "N"},
+      Named{dim::torque, "N*m"},         Named{dim::impulse, "N*s"},
+      Named{dim::mass_flow, "kg/s"},     Named{dim::specific_impulse, "N*s/kg"},
+      Named{dim::inertia, "kg*m^2"},     Named{dim::angular_rate, "rad/s"},
+      Named{dim::frequency, "Hz"},       Named{dim::density, "kg/m^3"},
+      Named{dim::pressure, "Pa"},        Named{dim::torque_per_angle, "N*m/rad"},
+      Named{dim::torque_per_rate, "N*m*s/rad"},
+  };
+  for (const auto& n : kNames)
+    if (n.d == d) return std::string(n.name);
+  return to_string(d);
+}
+
+UnitValue parse_unit(std::string_view text) {
+  text = trim(text);
+  if (text.empty()) return {};
+  UnitValue total;
+  int sign = +1;  // +1 after '*' (or at start), -1 after '/'
+  while (!text.empty()) {
+    const auto end = text.find_first_of("*/");
+    std::string_view term = trim(text.substr(0, end));
+    if (term.empty()) throw std::invalid_argument(fmt::format("malformed unit expression near '{}'", text));
+    int power = 1;
+    if (const auto caret = term.find('^'); caret != std::string_view::npos) {
+      const auto exp_text = trim(term.substr(caret + 1));
+      const auto* first = exp_text.data();
+      const auto* last = exp_text.data() + exp_text.size();
+      if (!exp_text.empty() && *first == '+') ++first;
+      auto [ptr, ec] = std::from_chars(first, last, power);
+      if (ec != std::errc{} || ptr != last)
+        throw std::invalid_argument(fmt::format("bad power '{}' in unit '{}'", exp_text, term));
+      term = trim(term.substr(0, caret));
+    }
+    const auto unit = lookup(term);
+    if (!unit) throw std::invalid_argument(fmt::format("unknown unit '{}'", term));
+    total.factor *= std::pow(unit->factor, sign * power);
+    total.dimension = total.dimension * unit->dimension.pow(sign * power);
+    if (end == std::string_view::npos) break;
+    sign = text[end] == '/' ? -1 : +1;
+    text = text.substr(end + 1);
+    if (trim(text).empty()) throw std::invalid_argument("unit expression ends with an operator");
+  }
+  return total;
+}
+
+double parse_quantity(std::string_view text, const Dimension& expected) {
+  const std::string_view s = trim(text);
+  // The number is the longest prefix that parses as a double.
+  const std::string owned(s);
+  const char* begin = owned.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double number = std::strtod(begin, &end);
+  if (end == begin)
+    throw std::invalid_argument(fmt::format("'{}' is not a number with an optional unit (expected {})",
+                                            s, si_unit_name(expected)));
+  if (!std::isfinite(number)) throw std::invalid_argument(fmt::format("'{}' is not finite", s));
+  const std::string_view unit_text(end);
+  if (trim(unit_text).empty()) return number;
+  UnitValue unit;
+  try {
+    unit = parse_unit(unit_text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{} (expected a unit of {})", e.what(), si_unit_name(expected)));
+  }
+  if (!(unit.dimension == expected))
+    throw std::invalid_argument(fmt::format("unit '{}' has dimension {}, expected {} ({})", trim(unit_text),
+                                            to_string(unit.dimension), si_unit_name(expected),
+                                            to_string(expected)));
+  return number * unit.factor;
+}
+
+}  // namespace satlayout

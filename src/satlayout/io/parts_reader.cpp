@@ -1,0 +1,144 @@
+#include "satlayout/io/parts_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+namespace satlayout {
+namespace {
+
+Eigen::Vector3d positive_size(const SpecNode& node, bool thickness_may_be_zero) {
+  const auto size_node = node.at("size");
+  const Eigen::Vector3d s = size_node.vec3(dim::length);
+  for (int k = 0; k < 3; ++k) {
+    const bool ok = (k == 2 && thickness_may_be_zero) ? s[k] >= 0 : s[k] > 0;
+    if (!ok) size_node.fail(thickness_may_be_zero ? "a and b must be positive and h not negative (m)"
+                                                  : "every side must be positive (m)");
+  }
+  return s;
+}
+
+Eigen::Matrix3d read_given_inertia(const SpecNode& node) {
+  const auto n = node.at("inertia");
+  Eigen::Matrix3d I;
+  if (n.is_map()) {
+    n.allow_keys({"xx", "yy", "zz", "xy", "yz", "xz"});
+    const double xy = n.quantity_or("xy", dim::inertia, 0);
+    const double yz = n.quantity_or("yz", dim::inertia, 0);
+    const double xz = n.quantity_or("xz", dim::inertia, 0);
+    I << n.quantity("xx", dim::inertia), -xy, -xz,  //
+        -xy, n.quantity("yy", dim::inertia), -yz,   //
+        -xz, -yz, n.quantity("zz", dim::inertia);
+  } else {
+    I = n.mat3(dim::inertia);
+  }
+  const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+    n.fail("the inertia tensor must be symmetric");
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  const double tol = 1e-9 * scale;
+  if (ev.minCoeff() < -tol) n.fail("the inertia tensor must be positive semi-definite");
+  if (ev[2] > ev[0] + ev[1] + tol)
+    n.fail("principal moments must satisfy the triangle inequality (I3 <= I1 + I2) of a real body");
+  return I;
+}
+
+}  // namespace
+
+Eigen::Matrix3d read_rotation(const SpecNode& map) {
+  const auto deg = map.find("rotation_deg");
+  const auto rot = map.find("rotation");
+  if (deg && rot) rot->fail("give either rotation_deg or rotation, not both");
+  if (deg) {
+    // A bare number is in degrees, as the key says; a string carries its unit.
+    double v = 0;
+    const std::string t = deg->text();
+    try {
+      std::size_t used = 0;
+      v = std::stod(t, &used);
+      if (used != t.size()) throw std::invalid_argument("unit");
+      v *= std::numbers::pi / 180.0;
+    } catch (const std::exception&) {
+      v = deg->quantity(dim::angle);
+    }
+    if (!std::isfinite(v)) deg->fail("must be finite");
+    return rotation_about_z(v);
+  }
+  if (!rot) return Eigen::Matrix3d::Identity();
+  rot->allow_keys({"axis", "angle", "matrix"});
+  if (rot->has("matrix")) {
+    if (rot->has("axis") || rot->has("angle")) rot->fail("give either matrix or axis and angle");
+    const auto mnode = rot->at("matrix");
+    const Eigen::Matrix3d R = mnode.mat3(dim::none);
+    if ((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || R.determinant() < 0)
+      mnode.fail("must be a proper rotation matrix (orthonormal, determinant +1, to 1e-9)");
+    return R;
+  }
+  const auto axis_node = rot->at("axis");
+  const Eigen::Vector3d axis = axis_node.vec3(dim::none);
+  if (!(axis.norm() > 1e-12)) axis_node.fail("the rotation axis must not be zero");
+  return Eigen::AngleAxisd(rot->quantity("angle", dim::angle), axis.normalized()).toRotationMatrix();
+}
+
+Part read_part(const SpecNode& node) {
+  if (!node.is_map()) node.fail("each part must be a map");
+  Part part;
+  part.name = node.at("name").string();
+  const std::string shape = node.at("shape").choice({"box", "cylinder", "panel", "hollow_cylinder", "point", "given"});
+  if (shape == "box" || shape == "panel")
+    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "size", "note"});
+  else if (shape == "cylinder")
+    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "height", "note"});
+  else if (shape == "hollow_cylinder")
+    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "inner_radius",
+                     "height", "note"});
+  else if (shape == "point")
+    node.allow_keys({"name", "shape", "mass", "position", "note"});
+  else
+    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "inertia", "note"});
+
+  part.mass = node.positive("mass", dim::mass);
+  part.position_B = node.at("position").vec3(dim::length);
+  part.dcm_BP = read_rotation(node);
+
+  if (shape == "box") {
+    part.shape = SolidBox{positive_size(node, false)};
+  } else if (shape == "panel") {
+    part.shape = ThinPanel{positive_size(node, true)};
+  } else if (shape == "cylinder") {
+    part.shape = SolidCylinder{node.positive("radius", dim::length), node.positive("height", dim::length)};
+  } else if (shape == "hollow_cylinder") {
+    HollowCylinder h{node.positive("radius", dim::length), node.non_negative("inner_radius", dim::length),
+                     node.positive("height", dim::length)};
+    if (!(h.inner_radius < h.outer_radius))
+      node.at("inner_radius").fail(fmt::format("must be smaller than radius ({} m)", h.outer_radius));
+    part.shape = h;
+  } else if (shape == "point") {
+    part.shape = PointMass{};
+  } else {
+    part.shape = GivenInertia{read_given_inertia(node)};
+  }
+  return part;
+}
+
+std::vector<Part> read_parts(const SpecNode& list) {
+  std::vector<Part> parts;
+  std::set<std::string> names;
+  for (const auto& item : list.items()) {
+    parts.push_back(read_part(item));
+    if (!names.insert(parts.back().name).second)
+      item.at("name").fail("duplicate part name (names must be unique)");
+  }
+  if (parts.empty()) list.fail("must list at least one part");
+  return parts;
+}
+
+std::vector<Part> read_parts_file(const std::string& path) {
+  const SpecNode root = load_spec_file(path);
+  root.allow_keys({"parts", "description"});
+  return read_parts(root.at("parts"));
+}
+
+}  // namespace satlayout

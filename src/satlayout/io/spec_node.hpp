@@ -1,0 +1,91 @@
+#pragma once
+// Validated reading of YAML input files. A SpecNode is a YAML node that knows
+// its file, its position and its key path, so every error it raises names
+// "file:line:column: key.path = value: rule". Maps must declare the keys they
+// accept (allow_keys); anything else is an error, as are duplicate keys.
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/core/units.hpp"
+
+#include <Eigen/Dense>
+
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace YAML {
+class Node;
+}
+
+namespace satlayout {
+
+class SpecNode {
+ public:
+  SpecNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path);
+  ~SpecNode();
+  SpecNode(const SpecNode&);
+  SpecNode& operator=(const SpecNode&);
+
+  const std::string& key_path() const { return key_path_; }
+  const std::string& file() const { return *file_; }
+  SourceLocation location() const;
+
+  bool is_map() const;
+  bool is_sequence() const;
+  bool is_scalar() const;
+  bool is_null() const;
+
+  // Map access. at() requires the key; find() returns nullopt when absent or null.
+  bool has(std::string_view key) const;
+  SpecNode at(std::string_view key) const;
+  std::optional<SpecNode> find(std::string_view key) const;
+  // Errors on keys outside `allowed` (naming them and the allowed set) and on
+  // duplicate keys. Requires a map.
+  void allow_keys(std::initializer_list<std::string_view> allowed) const;
+  std::vector<std::string> keys() const;
+
+  // Sequence access.
+  std::vector<SpecNode> items() const;
+  std::size_t size() const;
+
+  // Scalars.
+  std::string text() const;  // the scalar as written
+  std::string string() const;
+  double number() const;  // a plain finite number, no unit
+  long long integer() const;
+  bool boolean() const;
+  double quantity(const Dimension& expected) const;  // bare number = SI
+  // One of `choices`; the error lists them.
+  std::string choice(std::initializer_list<std::string_view> choices) const;
+  Eigen::Vector3d vec3(const Dimension& expected) const;
+  Eigen::Matrix3d mat3(const Dimension& expected) const;
+  std::vector<double> quantities(const Dimension& expected) const;
+
+  // Shorthands for map members.
+  double quantity(std::string_view key, const Dimension& expected) const { return at(key).quantity(expected); }
+  double quantity_or(std::string_view key, const Dimension& expected, double fallback) const;
+  double positive(std::string_view key, const Dimension& expected) const;
+  double non_negative(std::string_view key, const Dimension& expected) const;
+  std::string string_or(std::string_view key, std::string fallback) const;
+  bool boolean_or(std::string_view key, bool fallback) const;
+
+  // Throws InputError at this node with its value and the rule.
+  [[noreturn]] void fail(const std::string& rule) const;
+
+ private:
+  std::string value_for_message() const;
+  std::unique_ptr<YAML::Node> node_;
+  std::shared_ptr<const std::string> file_;
+  std::string key_path_;
+};
+
+// Loads and parses a YAML file; a syntax error or a missing file is an
+// InputError naming the file (and line for syntax errors).
+SpecNode load_spec_file(const std::string& path);
+// Parses YAML text; `file` is the name used in messages.
+SpecNode load_spec_text(const std::string& text, const std::string& file);
+
+}  // namespace satlayout

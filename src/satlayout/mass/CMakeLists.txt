@@ -1,0 +1,4 @@
+target_sources(satlayout PRIVATE
+  part.cpp
+  mass_properties.cpp
+)

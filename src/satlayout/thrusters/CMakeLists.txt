@@ -1,0 +1,3 @@
+target_sources(satlayout PRIVATE
+  thruster_config.cpp
+)

@@ -1,0 +1,52 @@
+#pragma once
+// The thruster-configuration model (SPEC §2.1): thrusters on a box body,
+// the CoM (or CoMs) about which torques are taken, appendages the plumes must
+// miss, and the control loop's period and gain.
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace satlayout::thrusters {
+
+struct Thruster {
+  std::string name;
+  Eigen::Vector3d position_B = Eigen::Vector3d::Zero();   //!< [m] body frame
+  Eigen::Vector3d direction_B = Eigen::Vector3d::UnitX(); //!< unit; the force on the body (exhaust leaves along -d)
+  double max_thrust = 0;    //!< [N]
+  double isp = 0;           //!< [N*s/kg]
+  double min_on_time = 0;   //!< [s]
+
+  double mass_flow() const { return max_thrust / isp; }  //!< [kg/s] at full thrust
+};
+
+// A flat appendage (solar array wing, antenna reflector) as a rectangle:
+// centre plus two half-edge vectors in the body frame.
+struct Appendage {
+  std::string name;
+  Eigen::Vector3d center_B = Eigen::Vector3d::Zero();  //!< [m]
+  Eigen::Vector3d half_edge_u_B = Eigen::Vector3d::UnitX();  //!< [m]
+  Eigen::Vector3d half_edge_v_B = Eigen::Vector3d::UnitZ();  //!< [m]
+};
+
+struct ThrusterConfig {
+  std::string name;
+  Eigen::Vector3d body_size = Eigen::Vector3d::Constant(2.0);     //!< [m] box edges along x, y, z
+  Eigen::Vector3d body_center_B = Eigen::Vector3d::Zero();        //!< [m] geometric centre of the box
+  std::vector<Eigen::Vector3d> com_B{Eigen::Vector3d::Zero()};     //!< [m] CoMs to analyse (first is nominal)
+  std::vector<Thruster> thrusters;
+  std::vector<Appendage> appendages;
+  double plume_half_angle = 0;  //!< [rad] exhaust cone half-angle psi
+  double control_period = 0.2;  //!< [s] t_s
+  double gain = 600;            //!< [N*m/rad] controller proportional gain K
+};
+
+// A = [(r_i - c) x d_i], 3 x n, N*m per N.
+Eigen::Matrix3Xd torque_matrix(const ThrusterConfig& config, const Eigen::Vector3d& com_B);
+// D = [d_1 ... d_n], 3 x n.
+Eigen::Matrix3Xd force_matrix(const ThrusterConfig& config);
+// F_max per thruster, n.
+Eigen::VectorXd max_thrusts(const ThrusterConfig& config);
+
+}  // namespace satlayout::thrusters

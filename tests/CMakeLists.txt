@@ -1,0 +1,6 @@
+add_subdirectory(core)
+add_subdirectory(mass)
+add_subdirectory(io)
+add_subdirectory(thrusters)
+add_subdirectory(layout)
+add_subdirectory(cli)

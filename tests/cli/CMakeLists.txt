@@ -1,0 +1,2 @@
+satlayout_add_test(massprops_cli_test massprops_cli_test.cpp)
+add_dependencies(massprops_cli_test satlayout_cli)

@@ -1,0 +1,67 @@
+#include "satlayout/core/units.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <stdexcept>
+
+using namespace satlayout;
+
+TEST(Units, BareNumberIsSi) { EXPECT_DOUBLE_EQ(parse_quantity("2.5", dim::length), 2.5); }
+
+TEST(Units, SpecExamplesConvertToSi) {
+  EXPECT_DOUBLE_EQ(parse_quantity("1700 mm", dim::length), 1.7);
+  EXPECT_DOUBLE_EQ(parse_quantity("10 N", dim::force), 10.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("3 ms", dim::time), 0.003);
+  EXPECT_DOUBLE_EQ(parse_quantity("90 deg", dim::angle), std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(parse_quantity("3.5 g/s", dim::mass_flow), 0.0035);
+  EXPECT_DOUBLE_EQ(parse_quantity("749 L", dim::volume), 0.749);
+  EXPECT_DOUBLE_EQ(parse_quantity("2845 N*s/kg", dim::specific_impulse), 2845.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("11 m^2", dim::area), 11.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("600 N*m/rad", dim::torque_per_angle), 600.0);
+}
+
+TEST(Units, PowersPrefixesAndCompoundUnits) {
+  EXPECT_DOUBLE_EQ(parse_quantity("1 kg*m^2", dim::inertia), 1.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("1e6 g*mm^2", dim::inertia), 1e-3);
+  EXPECT_DOUBLE_EQ(parse_quantity("2 min", dim::time), 120.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("1 km", dim::length), 1000.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("5 cm", dim::length), 0.05);
+  EXPECT_DOUBLE_EQ(parse_quantity("9.81 m/s^2", Dimension{1, 0, -2, 0}), 9.81);
+  EXPECT_DOUBLE_EQ(parse_quantity("1 m*s^-2", Dimension{1, 0, -2, 0}), 1.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("-3 mm", dim::length), -0.003);
+  EXPECT_DOUBLE_EQ(parse_quantity("1.5e3mm", dim::length), 1.5);
+  EXPECT_NEAR(parse_quantity("1 deg/s", dim::angular_rate), std::numbers::pi / 180, 1e-15);
+  EXPECT_DOUBLE_EQ(parse_quantity("1 N*m*s/rad", dim::torque_per_rate), 1.0);
+}
+
+TEST(Units, WrongDimensionNamesExpected) {
+  try {
+    parse_quantity("90 deg", dim::length);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected m"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_quantity("10 N", dim::mass), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("3 s", dim::length), std::invalid_argument);
+}
+
+TEST(Units, UnknownUnitAndMalformedText) {
+  try {
+    parse_quantity("3 furlong", dim::length);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown unit 'furlong'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_quantity("abc", dim::length), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("3 m*", dim::area), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("3 m^x", dim::area), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("nan m", dim::length), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("inf", dim::length), std::invalid_argument);
+}
+
+TEST(Units, SiNames) {
+  EXPECT_EQ(si_unit_name(dim::torque_per_angle), "N*m/rad");
+  EXPECT_EQ(si_unit_name(dim::inertia), "kg*m^2");
+  EXPECT_EQ(to_string(Dimension{1, 0, -2, 0}), "m*s^-2");
+}

@@ -1,0 +1,2 @@
+satlayout_add_test(part_test part_test.cpp)
+satlayout_add_test(mass_properties_test mass_properties_test.cpp)

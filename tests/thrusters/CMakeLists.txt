@@ -1,0 +1,1 @@
+satlayout_add_test(thruster_config_test thruster_config_test.cpp)
