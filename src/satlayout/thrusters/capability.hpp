@@ -1,0 +1,31 @@
+#pragma once
+// Capability of a thruster set (SPEC §2.4), from its torque matrix A (3 x n,
+// N*m per N) and thrust bounds 0 <= F_i <= f_max_i. A thruster with
+// f_max_i = 0 is failed and contributes nothing. The attainable moment set
+// (AMS) is the zonotope {A F : 0 <= F <= f_max}.
+
+#include <Eigen/Dense>
+
+namespace satlayout::thrusters {
+
+// True iff the usable columns positively span R^3 (the origin strictly inside
+// their convex cone's ... i.e. every torque direction is reachable).
+bool positively_spans(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
+
+// AMS volume by the zonotope formula sum_{i<j<k} |det(f_i a_i, f_j a_j, f_k a_k)|. [(N*m)^3]
+double ams_volume(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
+
+// The same volume by an independent route: the convex hull of the AMS
+// vertices (Qhull). For tests and cross-checks, not for hot loops.
+double ams_volume_by_hull(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
+
+// Largest t >= 0 such that t * u / |u| is in the AMS: the maximum pure torque
+// along direction u. [N*m]
+double max_torque_along(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max, const Eigen::Vector3d& u);
+
+// Control-capability radius (Wang & Xie 2010): distance from the origin to
+// the AMS boundary, the largest torque magnitude attainable in every
+// direction; 0 when the origin is not inside the AMS. [N*m]
+double capability_radius(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
+
+}  // namespace satlayout::thrusters
