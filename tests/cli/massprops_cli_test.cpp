@@ -4,12 +4,15 @@
 
 #include <filesystem>
 
+#include "../support/reference_mass_properties.hpp"
 #include "../support/run_command.hpp"
+#include "satlayout/io/mass_json.hpp"
 #include "satlayout/io/parts_reader.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 using namespace satlayout;
 using namespace satlayout::testing;
+using satlayout::testing::random_parts;
 
 TEST(MasspropsCli, HelpAndVersion) {
   const auto help = run_satlayout("--help");
@@ -91,4 +94,29 @@ TEST(MasspropsCli, UsageErrorsExitTwo) {
   const auto missing = run_satlayout("massprops /nonexistent.yaml");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("/nonexistent.yaml: cannot open"), std::string::npos);
+}
+
+TEST(MasspropsCli, AgreesWithIndependentComputationOnRandomPartsFiles) {
+  // JSON is YAML: write random parts in the input form, run the program,
+  // compare with the independent computation to 1e-9 relative.
+  Rng rng(2024);
+  for (int trial = 0; trial < 20; ++trial) {
+    auto parts = random_parts(rng, 1 + static_cast<int>(uniform_index(rng, 30)));
+    nlohmann::json file;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      parts[i].name = "p" + std::to_string(i);
+      file["parts"].push_back(to_json(parts[i]));
+    }
+    const auto path = write_temp_file("random.yaml", file.dump(1));
+    const auto r = run_satlayout("massprops '" + path.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    Eigen::Vector3d com_ref;
+    const Eigen::Matrix3d I_ref = reference_inertia_about_com(parts, &com_ref);
+    const double scale = I_ref.cwiseAbs().maxCoeff();
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(j["com"][a].get<double>(), com_ref[a], 1e-9 * (1 + com_ref.norm()));
+      for (int b = 0; b < 3; ++b) EXPECT_NEAR(j["inertia"][a][b].get<double>(), I_ref(a, b), 1e-9 * scale);
+    }
+  }
 }

@@ -5,76 +5,16 @@
 #include <algorithm>
 #include <numbers>
 
+#include "../support/reference_mass_properties.hpp"
 #include "satlayout/core/rng.hpp"
 
 using namespace satlayout;
+using satlayout::testing::make_part;
+using satlayout::testing::random_parts;
+using satlayout::testing::reference_inertia_about_com;
 
 namespace {
 
-Part make(Shape shape, double mass, Eigen::Vector3d pos, Eigen::Matrix3d R = Eigen::Matrix3d::Identity()) {
-  Part p;
-  p.name = "p";
-  p.shape = shape;
-  p.mass = mass;
-  p.position_B = pos;
-  p.dcm_BP = R;
-  return p;
-}
-
-Eigen::Matrix3d random_rotation(Rng& rng) {
-  const Eigen::Vector3d axis(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-  return Eigen::AngleAxisd(uniform(rng, -3, 3), axis.normalized()).toRotationMatrix();
-}
-
-std::vector<Part> random_parts(Rng& rng, int n) {
-  std::vector<Part> parts;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d pos(uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, 0, 3));
-    const double m = uniform(rng, 0.1, 50);
-    const Eigen::Matrix3d R = random_rotation(rng);
-    switch (i % 6) {
-      case 0: parts.push_back(make(SolidBox{{uniform(rng, .1, 1), uniform(rng, .1, 1), uniform(rng, .1, 1)}}, m, pos, R)); break;
-      case 1: parts.push_back(make(SolidCylinder{uniform(rng, .1, .5), uniform(rng, .1, 1)}, m, pos, R)); break;
-      case 2: parts.push_back(make(ThinPanel{{uniform(rng, 1, 3), uniform(rng, 1, 3), 0.02}}, m, pos, R)); break;
-      case 3: parts.push_back(make(HollowCylinder{0.5, uniform(rng, 0, .45), uniform(rng, .1, 1)}, m, pos, R)); break;
-      case 4: parts.push_back(make(PointMass{}, m, pos)); break;
-      default: {
-        Eigen::Matrix3d G;
-        G << 3, -0.2, 0.1, -0.2, 4, -0.3, 0.1, -0.3, 5;
-        parts.push_back(make(GivenInertia{G}, m, pos, R));
-      }
-    }
-  }
-  return parts;
-}
-
-// Independent path: inertia about the body origin term by term, with each
-// shape's tensor built from its principal moments by explicit index sums,
-// then moved to the CoM with the parallel-axis theorem.
-Eigen::Matrix3d reference_inertia_about_com(const std::vector<Part>& parts, Eigen::Vector3d* com_out) {
-  double m = 0;
-  double first[3] = {0, 0, 0};
-  double I_O[3][3] = {{0}};
-  for (const auto& p : parts) {
-    const Eigen::Matrix3d J = own_inertia_P(p);
-    m += p.mass;
-    for (int a = 0; a < 3; ++a) first[a] += p.mass * p.position_B[a];
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        double rot = 0;
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) rot += p.dcm_BP(a, k) * J(k, l) * p.dcm_BP(b, l);
-        const double r2 = p.position_B.squaredNorm();
-        I_O[a][b] += rot + p.mass * ((a == b ? r2 : 0.0) - p.position_B[a] * p.position_B[b]);
-      }
-  }
-  Eigen::Vector3d c(first[0] / m, first[1] / m, first[2] / m);
-  *com_out = c;
-  Eigen::Matrix3d I;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) I(a, b) = I_O[a][b] - m * ((a == b ? c.squaredNorm() : 0.0) - c[a] * c[b]);
-  return I;
-}
 
 double rel_diff(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
@@ -96,7 +36,7 @@ TEST(MassProperties, AgreesWithIndependentComputationOnRandomLists) {
 
 TEST(MassProperties, ParallelAxisTheorem) {
   // One part alone: the system inertia about the CoM is its own inertia.
-  const Part box = make(SolidBox{{0.4, 0.7, 1.1}}, 9, {1.5, -2, 3});
+  const Part box = make_part(SolidBox{{0.4, 0.7, 1.1}}, 9, {1.5, -2, 3});
   const MassProperties alone = compute_mass_properties(std::vector<Part>{box});
   EXPECT_LE(rel_diff(alone.inertia_C, own_inertia_B(box)), 1e-14);
   // Two equal parts at ±d: I_C = 2 J + 2 m (|d|² E − d dᵀ).
@@ -126,7 +66,7 @@ TEST(MassProperties, InvariantUnderReorderingAndTranslation) {
 
 TEST(MassProperties, ProductsFollowPositiveSumConvention) {
   // Two 1 kg points at (1, 1, 0) and (−1, −1, 0): Ixy = Σ m x y = 2.
-  const std::vector<Part> parts{make(PointMass{}, 1, {1, 1, 0}), make(PointMass{}, 1, {-1, -1, 0})};
+  const std::vector<Part> parts{make_part(PointMass{}, 1, {1, 1, 0}), make_part(PointMass{}, 1, {-1, -1, 0})};
   const MassProperties mp = compute_mass_properties(parts);
   EXPECT_DOUBLE_EQ(mp.products.xy, 2.0);
   EXPECT_DOUBLE_EQ(mp.inertia_C(0, 1), -2.0);
@@ -138,8 +78,8 @@ TEST(MassProperties, RotatedBoxHasKnownPrincipalAxesAndInertiaAngles) {
   // A box rotated by θ about Z: principal axes are its own axes, so the
   // inertia angles are (θ, θ, 0) and the principal moments its own.
   const double theta = 0.3;
-  const Part box = make(SolidBox{{2.0, 1.0, 0.5}}, 6, {0.2, 0.1, 1.0}, rotation_about_z(theta));
-  const Part point = make(PointMass{}, 0.0001, {0.2, 0.1, 1.0});  // at the same CoM: no effect on axes
+  const Part box = make_part(SolidBox{{2.0, 1.0, 0.5}}, 6, {0.2, 0.1, 1.0}, rotation_about_z(theta));
+  const Part point = make_part(PointMass{}, 0.0001, {0.2, 0.1, 1.0});  // at the same CoM: no effect on axes
   const MassProperties mp = compute_mass_properties(std::vector<Part>{box, point});
   EXPECT_NEAR(mp.inertia_angles_rad[0], theta, 1e-12);
   EXPECT_NEAR(mp.inertia_angles_rad[1], theta, 1e-12);
@@ -158,7 +98,7 @@ TEST(MassProperties, RotatedBoxHasKnownPrincipalAxesAndInertiaAngles) {
 TEST(MassProperties, CompositeWithGeneralRotation) {
   Rng rng(5);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  const Part cyl = make(SolidCylinder{0.3, 2.0}, 10, {0, 0, 0}, R);
+  const Part cyl = make_part(SolidCylinder{0.3, 2.0}, 10, {0, 0, 0}, R);
   const MassProperties mp = compute_mass_properties(std::vector<Part>{cyl});
   // The cylinder axis is the principal axis of the smallest moment.
   EXPECT_NEAR(std::abs(mp.principal_axes.col(0).dot(R.col(2))), 1.0, 1e-12);
