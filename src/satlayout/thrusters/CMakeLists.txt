@@ -1,3 +1,4 @@
 target_sources(satlayout PRIVATE
   thruster_config.cpp
+  capability.cpp
 )
