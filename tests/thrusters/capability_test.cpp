@@ -103,6 +103,17 @@ TEST(Capability, AxisGeneratorsGiveABox) {
   EXPECT_NEAR(capability_radius(A, f), 1.0, 1e-14);
 }
 
+TEST(Capability, HullOfAxisGeneratorsIsTheBox) {
+  Eigen::Matrix3Xd A(3, 6);
+  A << 1, 0, 0, -1, 0, 0,  //
+      0, 1, 0, 0, -1, 0,   //
+      0, 0, 1, 0, 0, -1;
+  Eigen::VectorXd f(6);
+  f << 1, 2, 3, 4, 5, 6;
+  EXPECT_NEAR(ams_volume_by_hull(A, f), 315.0, 1e-9);
+  EXPECT_NEAR(capability_radius_by_hull(A, f), 1.0, 1e-12);
+}
+
 TEST(Capability, PositiveOctantDoesNotSpan) {
   const Eigen::Matrix3Xd A = Eigen::Matrix3d::Identity();
   const Eigen::Vector3d f(2, 3, 5);
@@ -140,6 +151,16 @@ TEST(Capability, ReferenceConfigurationSpansWithHandDerivedTorques) {
   // Nearest faces: the Y faces at 10 (the diamond's edges are at 20/sqrt(2)).
   EXPECT_NEAR(capability_radius(A, f), 10, 1e-12);
   for (const auto& u : kAxes) EXPECT_NEAR(max_torque_along(A, f, u), lp_max_torque_along(A, f, u), 1e-6);
+}
+
+TEST(Capability, ReferenceConfigurationHull) {
+  const Eigen::Matrix3Xd A = reference_A();
+  Eigen::VectorXd f = Eigen::VectorXd::Constant(6, 10.0);
+  EXPECT_NEAR(ams_volume_by_hull(A, f), 16000, 1e-8);
+  EXPECT_NEAR(capability_radius_by_hull(A, f), 10, 1e-10);
+  f[0] = 0;  // T1 failed: the origin is on the boundary
+  EXPECT_NEAR(capability_radius_by_hull(A, f), 0, 1e-10);
+  EXPECT_NEAR(ams_volume_by_hull(A, f), ams_volume(A, f), 1e-9 * ams_volume(A, f));
 }
 
 TEST(Capability, ReferenceConfigurationIsNotSingleFailureTolerant) {
@@ -216,6 +237,33 @@ TEST(Capability, PositiveSpanningMatchesLpReachabilityOfTheAxes) {
   EXPECT_LT(spanning, total - 5);
 }
 
+TEST(Capability, VolumeFormulaMatchesQhullOnRandomConfigurations) {
+  Rng rng(99);
+  for (int n = 4; n <= 12; ++n)
+    for (int rep = 0; rep < 3; ++rep) {
+      const Eigen::Matrix3Xd A = random_matrix(rng, n);
+      Eigen::VectorXd f = random_bounds(rng, n);
+      if (rep == 2) f[0] = 0;  // a failed thruster
+      const double v = ams_volume(A, f);
+      EXPECT_NEAR(ams_volume_by_hull(A, f), v, 1e-9 * v) << "n = " << n;
+      EXPECT_NEAR(capability_radius_by_hull(A, f), capability_radius(A, f), 1e-9 * (1 + capability_radius(A, f)))
+          << "n = " << n;
+    }
+  // Degenerate generators: parallel pairs and a coplanar triple.
+  Eigen::Matrix3Xd A = random_matrix(rng, 8);
+  A.col(3) = -0.5 * A.col(0);
+  A.col(4) = 2.0 * A.col(1);
+  A.col(5) = A.col(1) - 0.3 * A.col(2);
+  const Eigen::VectorXd f = random_bounds(rng, 8);
+  EXPECT_NEAR(ams_volume_by_hull(A, f), ams_volume(A, f), 1e-9 * ams_volume(A, f));
+  EXPECT_NEAR(capability_radius_by_hull(A, f), capability_radius(A, f), 1e-9 * (1 + capability_radius(A, f)));
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Vector3d u = random_direction(rng);
+    const double t_lp = lp_max_torque_along(A, f, u);
+    EXPECT_NEAR(max_torque_along(A, f, u), t_lp, 1e-6 * (1 + t_lp));
+  }
+}
+
 TEST(Capability, RadiusIsTheMinimumOverDirectionsOfMaxTorque) {
   Rng rng(7);
   for (int n : {6, 8, 12}) {
@@ -288,6 +336,8 @@ TEST(Capability, FlatAmsIsHandledInItsPlane) {
   EXPECT_FALSE(positively_spans(A, f));
   EXPECT_EQ(capability_radius(A, f), 0.0);
   EXPECT_LE(ams_volume(A, f), 1e-12);
+  EXPECT_EQ(ams_volume_by_hull(A, f), 0.0);
+  EXPECT_EQ(capability_radius_by_hull(A, f), 0.0);
   const Eigen::Vector3d normal = p.cross(q);
   EXPECT_EQ(max_torque_along(A, f, normal), 0.0);
   EXPECT_EQ(max_torque_along(A, f, p + 0.01 * normal), 0.0);
@@ -308,6 +358,7 @@ TEST(Capability, FlatAmsIsHandledInItsPlane) {
   EXPECT_NEAR(max_torque_along(L, fl, -p), 4.0, 1e-14);
   EXPECT_EQ(max_torque_along(L, fl, q), 0.0);
   EXPECT_EQ(ams_volume(L, fl), 0.0);
+  EXPECT_EQ(ams_volume_by_hull(L, fl), 0.0);
 }
 
 TEST(Capability, NoUsableThrusterAndBadInput) {

@@ -2,3 +2,12 @@ target_sources(satlayout PRIVATE
   thruster_config.cpp
   capability.cpp
 )
+
+# Qhull (Debian libqhull-dev, reentrant C API) gives the independent convex
+# hull of the attainable moment set in capability.cpp. A plain library path
+# (not Debian's Qhull:: imported targets, which find_package would make local
+# to this folder) is what the static satlayout passes on to its consumers.
+find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
+find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
+target_include_directories(satlayout SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
+target_link_libraries(satlayout PRIVATE ${QHULL_R_LIBRARY})
