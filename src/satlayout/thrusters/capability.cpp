@@ -198,15 +198,12 @@ std::optional<Hull> ams_hull(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f
   return hull;
 }
 
-}  // namespace
-
-bool positively_spans(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
-  const Generators gen = usable_generators(A, f_max);
+// The columns fail to span iff some plane through the origin has them all on
+// one closed side; with rank 3 such a plane can be turned until it holds two
+// independent columns, so only the pair planes need checking (Farkas).
+bool spans(const Generators& gen, const std::vector<Eigen::Vector3d>& normals) {
   if (gen.rank < 3) return false;
-  // The columns fail to span iff some plane through the origin has them all
-  // on one closed side; with rank 3 such a plane can be turned until it holds
-  // two independent columns, so only the pair planes need checking (Farkas).
-  for (const auto& n : facet_normals(gen)) {
+  for (const auto& n : normals) {
     double above = -1, below = -1;
     for (const auto& u : gen.unit) {
       above = std::max(above, n.dot(u));
@@ -215,6 +212,13 @@ bool positively_spans(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
     if (above <= kSpanTol || below <= kSpanTol) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool positively_spans(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
+  const Generators gen = usable_generators(A, f_max);
+  return gen.rank == 3 && spans(gen, facet_normals(gen));
 }
 
 double ams_volume(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
@@ -267,10 +271,12 @@ double max_torque_along(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max,
 }
 
 double capability_radius(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
-  if (!positively_spans(A, f_max)) return 0.0;
   const Generators gen = usable_generators(A, f_max);
+  if (gen.rank < 3) return 0.0;
+  const auto normals = facet_normals(gen);
+  if (!spans(gen, normals)) return 0.0;
   double r = std::numeric_limits<double>::infinity();
-  for (const auto& n : facet_normals(gen)) {
+  for (const auto& n : normals) {
     const auto [h_plus, h_minus] = support_pair(gen, n);
     r = std::min({r, h_plus, h_minus});
   }
