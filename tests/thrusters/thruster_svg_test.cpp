@@ -192,6 +192,9 @@ TEST(ThrusterSvg, DegenerateInputsStillDrawAPicture) {
   svg = thruster_config_svg(c, {0.01, 0, 0});
   EXPECT_FALSE(group(svg, "side-thruster-0").empty());
   EXPECT_NE(group(svg, "top-plume-0").find("<polyline"), std::string::npos);  // psi = 0: a line
+  c.thrusters.push_back({"B", {0, 0.1, 0}, {0, 0, 0}, 1, 2000, 0.01});  // no direction: marker only
+  svg = thruster_config_svg(c, {0.01, 0, 0});
+  EXPECT_FALSE(group(svg, "front-thruster-1").empty());
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg.find("inf"), std::string::npos);
 }

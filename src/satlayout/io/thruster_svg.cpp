@@ -91,6 +91,7 @@ std::vector<P2> convex_hull(std::vector<P2> pts) {
 // Points of the exhaust cone: apex, then its base circle (axis w, axial length L).
 std::vector<Eigen::Vector3d> cone_points(const Eigen::Vector3d& apex, const Eigen::Vector3d& w, double length,
                                          double half_angle) {
+  if (w.squaredNorm() == 0) return {apex};  // no direction: nothing to draw
   const Eigen::Vector3d e1 = w.unitOrthogonal(), e2 = w.cross(e1);
   const double radius = length * std::tan(std::clamp(half_angle, 0.0, 80.0 * std::numbers::pi / 180));
   std::vector<Eigen::Vector3d> pts{apex};
@@ -268,7 +269,9 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
       const Eigen::Vector3d d = t.direction_B.normalized();
       const P2 a = view.map(t.position_B), b = view.map(t.position_B + arrow_len * d);
       svg.begin_group(fmt::format("{}-arrow-{}", view.id, i));
-      if (std::hypot(d[view.h], d[view.v]) > 0.2)
+      if (d.squaredNorm() == 0) {
+        // No direction given: no arrow.
+      } else if (std::hypot(d[view.h], d[view.v]) > 0.2)
         svg.arrow(a.first, a.second, b.first, b.second, head, style(kArrowColor, 2));
       else
         view_axis_symbol(svg, a.first, a.second, 8, view.depth_sign * d[view.depth] > 0, kArrowColor);
