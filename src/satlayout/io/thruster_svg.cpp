@@ -174,17 +174,40 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
   // Legend: heading + 8 rows, table heading + one row per thruster.
   const std::size_t table_rows = std::min<std::size_t>(config.thrusters.size(), 24);
   const double legend_height = 34 + 8 * 22 + 44 + 16.0 * static_cast<double>(table_rows + 1) + 40 + 5 * 17 + 20;
-  auto fit_scale = [&](double width_budget) {
-    const double sw = (width_budget - 2 * kMargin - kGap) / (range.x() + range.y());
-    const double sh = (kSheetHeight - kTitleBand - kMargin - 2 * kGap) / (range.y() + range.z());
-    return std::min({sw, sh, kMaxScale});
+  // Two arrangements: the legend in the top-right quadrant (the top row made
+  // as tall as the legend needs), or in a column right of the side view. Each
+  // gets the largest scale that fits the sheet; the quadrant wins unless the
+  // column allows a clearly (> 10 %) larger drawing.
+  const double row1 = kTitleBand + 20;
+  auto sheet = [&](double s, bool quadrant) {
+    const double col2 = kMargin + range.x() * s + kGap;
+    const double top_row = quadrant ? std::max(range.y() * s, legend_height) : range.y() * s;
+    const double right = quadrant ? col2 + std::max(range.y() * s, kLegendWidth)
+                                  : col2 + range.y() * s + kGap + kLegendWidth;
+    const double bottom = row1 + top_row + kGap + range.z() * s + 58;
+    return std::pair{std::max(right + kMargin, 760.0), quadrant ? bottom : std::max(bottom, row1 + legend_height + kMargin)};
   };
-  double scale = fit_scale(kSheetWidth);
-  bool legend_in_quadrant = range.y() * scale >= kLegendWidth && range.y() * scale >= legend_height;
-  if (!legend_in_quadrant) scale = fit_scale(kSheetWidth - kLegendWidth);
+  auto best_scale = [&](bool quadrant) {
+    auto fits = [&](double s) {
+      const auto [w, h] = sheet(s, quadrant);
+      return w <= kSheetWidth && h <= kSheetHeight;
+    };
+    double lo_s = 1, hi_s = kMaxScale;
+    if (fits(hi_s)) return hi_s;
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo_s + hi_s);
+      (fits(mid) ? lo_s : hi_s) = mid;
+    }
+    return lo_s;
+  };
+  const double scale_quadrant = best_scale(true), scale_column = best_scale(false);
+  const bool legend_in_quadrant = scale_quadrant >= scale_column / 1.1;
+  const double scale = legend_in_quadrant ? scale_quadrant : scale_column;
+  const auto [width, height] = sheet(scale, legend_in_quadrant);
 
   const double col1 = kMargin, col2 = col1 + range.x() * scale + kGap;
-  const double row1 = kTitleBand + 20, row2 = row1 + range.y() * scale + kGap;
+  const double top_row = legend_in_quadrant ? std::max(range.y() * scale, legend_height) : range.y() * scale;
+  const double row2 = row1 + top_row + kGap;
   std::array<View, 3> views{View{"top", "Top view (from +Z)", 0, 1, 2, +1.0},
                             View{"front", "Front view (from \u2212Y)", 0, 2, 1, -1.0},
                             View{"side", "Side view (from +X)", 1, 2, 0, +1.0}};
@@ -198,9 +221,6 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
   }
   const double legend_x = legend_in_quadrant ? col2 : col2 + range.y() * scale + kGap;
   const double legend_y = row1;
-  double width = (legend_in_quadrant ? col2 + range.y() * scale : legend_x + kLegendWidth) + kMargin;
-  double height = std::max(row2 + range.z() * scale + 58, legend_y + legend_height + kMargin);
-  width = std::max(width, 760.0);  // room for the title
 
   SvgDocument svg(width, height);
   const std::string title = config.name.empty() ? "Thruster configuration" : "Thruster configuration: " + config.name;
