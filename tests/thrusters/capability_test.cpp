@@ -275,11 +275,29 @@ TEST(Capability, RadiusIsTheMinimumOverDirectionsOfMaxTorque) {
     } while (!positively_spans(A, f));
     const double r = capability_radius(A, f);
     ASSERT_GT(r, 0);
-    double sampled_min = INFINITY;
-    for (int k = 0; k < 20000; ++k) sampled_min = std::min(sampled_min, max_torque_along(A, f, random_direction(rng)));
-    // Every direction reaches at least r, and the closest samples approach it.
-    EXPECT_GE(sampled_min, r * (1 - 1e-12));
-    EXPECT_LE(sampled_min, r * 1.01);
+    // Brute force: sample directions, then walk downhill on the sphere from
+    // the best sample (halving the step) to the minimum of max_torque_along.
+    double best = INFINITY;
+    Eigen::Vector3d u_best;
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::Vector3d u = random_direction(rng);
+      const double t = max_torque_along(A, f, u);
+      EXPECT_GE(t, r * (1 - 1e-12));  // every direction reaches at least r
+      if (t < best) best = t, u_best = u;
+    }
+    EXPECT_LE(best, r * 1.05);
+    const Eigen::Vector3d e1 = u_best.unitOrthogonal(), e2 = u_best.cross(e1);
+    for (double step = 0.05; step > 1e-8; step /= 2)
+      for (bool improved = true; improved;) {
+        improved = false;
+        for (const Eigen::Vector3d& du : {e1, Eigen::Vector3d(-e1), e2, Eigen::Vector3d(-e2)}) {
+          const Eigen::Vector3d u = (u_best + step * du).normalized();
+          const double t = max_torque_along(A, f, u);
+          if (t < best) best = t, u_best = u, improved = true;
+        }
+      }
+    EXPECT_GE(best, r * (1 - 1e-12));
+    EXPECT_NEAR(best, r, 1e-6 * r);
     // And by the LP: every direction reaches at least r.
     for (int k = 0; k < 20; ++k) {
       const Eigen::Vector3d u = random_direction(rng);
