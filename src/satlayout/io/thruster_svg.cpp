@@ -102,6 +102,14 @@ std::vector<Eigen::Vector3d> cone_points(const Eigen::Vector3d& apex, const Eige
   return pts;
 }
 
+// A label with a white halo, legible over plumes and panels.
+void halo_text(SvgDocument& svg, double x, double y, const std::string& t, double size, const std::string& anchor,
+               const std::string& color) {
+  svg.raw(fmt::format(
+      R"(<text x="{:.2f}" y="{:.2f}" font-family="sans-serif" font-size="{:.3g}" text-anchor="{}" fill="{}" stroke="white" stroke-width="3" stroke-linejoin="round" paint-order="stroke">{}</text>)",
+      x, y, size, anchor, color, svg_escape(t)));
+}
+
 // Round length for a scale bar: 1, 2 or 5 times a power of ten, <= max_m.
 double nice_length(double max_m) {
   const double p = std::pow(10.0, std::floor(std::log10(max_m)));
@@ -124,8 +132,9 @@ void com_symbol(SvgDocument& svg, double x, double y, double r) {
 }
 
 // Direction along the view axis: a dot (toward the viewer) or a cross (away).
-void view_axis_symbol(SvgDocument& svg, double x, double y, double r, bool toward, const std::string& color) {
-  svg.circle(x, y, r, style(color, 1.4, "white"));
+void view_axis_symbol(SvgDocument& svg, double x, double y, double r, bool toward, const std::string& color,
+                      bool dashed = false) {
+  svg.circle(x, y, r, style(color, 1.4, "white", 1.0, dashed ? "2 1.5" : ""));
   if (toward) {
     svg.circle(x, y, 0.3 * r, style(color, 1, color));
   } else {
@@ -261,8 +270,10 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
       const Eigen::Vector3d rel = a.center_B - config.body_center_B;
       const bool over_body = std::abs(rel[view.h]) <= 0.5 * config.body_size[view.h] &&
                              std::abs(rel[view.v]) <= 0.5 * config.body_size[view.v];
-      if (!over_body)
-        svg.text(c.first + (edge_on ? 8 : 0), c.second + 4, a.name, 10.5, edge_on ? "start" : "middle", kArrayStroke);
+      if (!over_body && edge_on)
+        halo_text(svg, c.first + 8, c.second + 4, a.name, 10.5, "start", kArrayStroke);
+      else if (!over_body)
+        svg.text(c.first, c.second + 4, a.name, 10.5, "middle", "#0b3d91");
       svg.end_group();
     }
     const double bw = config.body_size[view.h] * scale, bh = config.body_size[view.v] * scale;
@@ -283,18 +294,24 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
       svg.end_group();
     }
 
-    // Thrust arrows (or the view-axis symbol when d_i is nearly along it).
+    // Thrust arrows; a d_i nearly along the line of sight gets a dot/cross
+    // symbol instead, drawn over the marker (below) so that it stays legible.
+    auto along_sight = [&](const Eigen::Vector3d& d) { return std::hypot(d[view.h], d[view.v]) <= 0.2; };
+    auto hidden = [&](const thrusters::Thruster& t) {
+      const double depth = view.depth_sign * t.position_B[view.depth];
+      const double near_face = view.depth_sign * config.body_center_B[view.depth] + 0.5 * config.body_size[view.depth];
+      const Eigen::Vector3d rel = t.position_B - config.body_center_B;
+      const bool inside = std::abs(rel[view.h]) < 0.5 * config.body_size[view.h] - 1e-3 &&
+                          std::abs(rel[view.v]) < 0.5 * config.body_size[view.v] - 1e-3;
+      return inside && depth < near_face - 1e-3;
+    };
     for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
       const auto& t = config.thrusters[i];
       const Eigen::Vector3d d = t.direction_B.normalized();
-      const P2 a = view.map(t.position_B), b = view.map(t.position_B + arrow_len * d);
+      if (d.squaredNorm() > 0 && along_sight(d)) continue;
       svg.begin_group(fmt::format("{}-arrow-{}", view.id, i));
-      if (d.squaredNorm() == 0) {
-        // No direction given: no arrow.
-      } else if (std::hypot(d[view.h], d[view.v]) > 0.2)
-        svg.arrow(a.first, a.second, b.first, b.second, head, style(kArrowColor, 2));
-      else
-        view_axis_symbol(svg, a.first, a.second, 8, view.depth_sign * d[view.depth] > 0, kArrowColor);
+      const P2 a = view.map(t.position_B), b = view.map(t.position_B + arrow_len * d);
+      if (d.squaredNorm() > 0) svg.arrow(a.first, a.second, b.first, b.second, head, style(kArrowColor, 2));
       svg.end_group();
     }
 
@@ -303,14 +320,8 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
     for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
       const auto& t = config.thrusters[i];
       const P2 p = view.map(t.position_B);
-      const double depth = view.depth_sign * t.position_B[view.depth];
-      const double near_face = view.depth_sign * config.body_center_B[view.depth] + 0.5 * config.body_size[view.depth];
-      const Eigen::Vector3d rel = t.position_B - config.body_center_B;
-      const bool inside = std::abs(rel[view.h]) < 0.5 * config.body_size[view.h] - 1e-3 &&
-                          std::abs(rel[view.v]) < 0.5 * config.body_size[view.v] - 1e-3;
-      const bool hidden = inside && depth < near_face - 1e-3;
       svg.begin_group(fmt::format("{}-thruster-{}", view.id, i));
-      if (hidden)
+      if (hidden(t))
         svg.circle(p.first, p.second, dot_r, style(kThrusterColor, 1.3, "white", 1.0, "2 1.5"));
       else
         svg.circle(p.first, p.second, dot_r, style("white", 1, kThrusterColor));
@@ -329,8 +340,17 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
         if (len < 1) ox = 1, oy = -1;
         const double n = std::hypot(ox, oy);
         const double lx = p.first + 11 * ox / n, ly = p.second + 11 * oy / n + 4;
-        svg.text(lx, ly, label, 11.5, ox >= 0 ? "start" : "end", "#000000");
+        halo_text(svg, lx, ly, label, 11.5, ox >= 0 ? "start" : "end", "#000000");
       }
+      svg.end_group();
+    }
+    for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
+      const auto& t = config.thrusters[i];
+      const Eigen::Vector3d d = t.direction_B.normalized();
+      if (d.squaredNorm() == 0 || !along_sight(d)) continue;
+      svg.begin_group(fmt::format("{}-arrow-{}", view.id, i));
+      const P2 a = view.map(t.position_B);
+      view_axis_symbol(svg, a.first, a.second, 7, view.depth_sign * d[view.depth] > 0, kArrowColor, hidden(t));
       svg.end_group();
     }
 
