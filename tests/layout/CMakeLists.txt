@@ -1,1 +1,1 @@
-
+satlayout_add_test(exact_geometry_test exact_geometry_test.cpp)

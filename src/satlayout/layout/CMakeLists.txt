@@ -1,2 +1,3 @@
 target_sources(satlayout PRIVATE
+  exact_geometry.cpp
 )
