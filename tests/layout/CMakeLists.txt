@@ -1,1 +1,2 @@
 satlayout_add_test(exact_geometry_test exact_geometry_test.cpp)
+satlayout_add_test(layout_svg_test layout_svg_test.cpp)

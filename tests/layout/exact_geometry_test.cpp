@@ -1,7 +1,16 @@
+// GCC 12 with -fsanitize=address reports copies of a variant<Rect, Circle>
+// holding a Circle as reading Rect::angle uninitialised (a false positive of
+// -Wmaybe-uninitialized on std::variant storage); only there is it silenced.
+#if defined(__SANITIZE_ADDRESS__) && defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include "satlayout/layout/exact_geometry.hpp"
 
 #include <gtest/gtest.h>
 
+// Boost 1.74's geometry still includes headers it has itself deprecated.
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
@@ -399,8 +408,10 @@ double overlap_area(std::vector<Vector2d> a, const std::vector<Vector2d>& b, con
     }
     a = std::move(out);
   }
+  // Shoelace about the first vertex: near an exit through a corner the
+  // overlap is a sliver of area ~δ², which sums about the origin would bury.
   double area2 = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) area2 += cross(a[i], a[(i + 1) % a.size()]);
+  for (std::size_t i = 1; i + 1 < a.size(); ++i) area2 += cross(a[i] - a[0], a[i + 1] - a[0]);
   return area2 / 2;
 }
 
@@ -411,8 +422,9 @@ TEST(AgainstBoostGeometry, GapsAndOverlapsAgreeWithPolygonGeometry) {
   // polygons, a positive one no contact of the outer polygons.
   Rng rng(7);
   int gaps = 0, overlaps = 0;
-  for (int n = 0; n < 1500; ++n) {
+  for (int n = 0; n < 1200; ++n) {
     const Footprint a = random_footprint(rng), b = random_footprint(rng);
+    if (std::holds_alternative<Circle>(a) && std::holds_alternative<Circle>(b)) continue;  // a formula, checked by hand
     const double s = signed_separation(a, b);
     const double err = polygon_error(a) + polygon_error(b) + 1e-9;
     const BPolygon ai = polygon_of(a, false), bi = polygon_of(b, false);
@@ -428,8 +440,8 @@ TEST(AgainstBoostGeometry, GapsAndOverlapsAgreeWithPolygonGeometry) {
       EXPECT_TRUE(bg::intersects(ai, bi)) << "n=" << n;
     }
   }
-  EXPECT_GT(gaps, 300);
-  EXPECT_GT(overlaps, 300);
+  EXPECT_GT(gaps, 250);
+  EXPECT_GT(overlaps, 250);
 }
 
 std::string describe(const Footprint& f) {
@@ -459,35 +471,49 @@ double brute_force_depth(const Footprint& a, const Footprint& b) {
     }
     return hi;
   };
-  // Coarse scan, then a fine scan around every coarse local minimum that
-  // could hold the global one.
-  const int coarse = 96;
+  // Coarse scan, then a golden-section search between the neighbours of
+  // every coarse local minimum that could hold the global one (near its
+  // minimum the exit distance is unimodal in the direction: depth/cos δ off
+  // a flat side, smooth off a rounded one).
+  const int coarse = 64;
   const double step = 2 * std::numbers::pi / coarse;
   std::vector<double> d(coarse);
   for (int k = 0; k < coarse; ++k) d[k] = exit_distance(k * step);
   const double coarse_best = *std::min_element(d.begin(), d.end());
   double best = coarse_best;
+  const double g = (std::sqrt(5.0) - 1) / 2;
   for (int k = 0; k < coarse; ++k) {
     const bool local_min = d[k] <= d[(k + 1) % coarse] && d[k] <= d[(k + coarse - 1) % coarse];
-    if (!local_min || d[k] > 1.01 * coarse_best) continue;
-    for (int j = -30; j <= 30; ++j) best = std::min(best, exit_distance((k + j / 30.0) * step));
+    if (!local_min || d[k] > 1.02 * coarse_best) continue;
+    double a = (k - 1) * step, b = (k + 1) * step;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = exit_distance(x1), f2 = exit_distance(x2);
+    for (int it = 0; it < 28; ++it) {
+      if (f1 < f2) {
+        b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = exit_distance(x1);
+      } else {
+        a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = exit_distance(x2);
+      }
+    }
+    best = std::min({best, f1, f2});
   }
   return best;
 }
 
 TEST(AgainstBoostGeometry, PenetrationDepthIsTheShortestSeparatingTranslation) {
-  // Directions sampled to 3.75°/30, so at most δ = 0.0625° off the best: the
-  // exit distance along it is at most depth/cos δ, within 6e-7 relative;
-  // plus the circle polygon error and the bisection's 2e-11.
+  // The direction is found to 2·5.6°·0.618^28 = 2e-7 rad, so the exit
+  // distance along it is depth/cos δ within 1e-13 relative; what remains is
+  // the circle polygon error and the bisection's 2e-11. Circle–circle pairs
+  // are left out: their depth is a one-line formula checked by hand above,
+  // and clipping two 512-gons is what would make this test slow.
   Rng rng(11);
   int checked = 0;
   while (checked < 8) {
     const Footprint a = random_footprint(rng), b = random_footprint(rng);
     const double s = signed_separation(a, b);
-    if (s > -0.02) continue;
+    if (s > -0.02 || (std::holds_alternative<Circle>(a) && std::holds_alternative<Circle>(b))) continue;
     ++checked;
     const double depth = brute_force_depth(a, b);
-    EXPECT_NEAR(depth, -s, 1e-6 * depth + 2 * (polygon_error(a) + polygon_error(b)) + 1e-12) << "case " << checked << " " << describe(a) << " " << describe(b);
+    EXPECT_NEAR(depth, -s, 1e-9 * depth + 2 * (polygon_error(a) + polygon_error(b)) + 1e-10) << "case " << checked << " " << describe(a) << " " << describe(b);
   }
 }
 

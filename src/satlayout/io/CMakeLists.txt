@@ -5,4 +5,5 @@ target_sources(satlayout PRIVATE
   atomic_file.cpp
   text_table.cpp
   svg_document.cpp
+  layout_svg.cpp
 )
