@@ -25,6 +25,11 @@ if(SATLAYOUT_SANITIZE)
   target_compile_options(satlayout_flags INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(satlayout_flags INTERFACE -fsanitize=address,undefined)
+  # GCC 12 with -fsanitize=address reports copies of a std::variant as reading
+  # the inactive alternative's members uninitialised (false positive).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(satlayout_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

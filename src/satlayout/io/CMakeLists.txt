@@ -6,4 +6,5 @@ target_sources(satlayout PRIVATE
   text_table.cpp
   svg_document.cpp
   thruster_svg.cpp
+  layout_svg.cpp
 )

@@ -2,9 +2,20 @@
 // Plan view of one layout face: the domain outline and keep-outs, each part
 // with its label (fixed parts and violated ones styled apart), optionally the
 // finite circles that cover each part, and the system CoM.
+//
+// Always seen from +Z (looking down -Z), +X right and +Y up, for the top and
+// the bottom face alike, so the faces of one floor register with each other;
+// mm tick labels, a scale bar and a legend. Each part is one group
+// <g id="part-i"> (i = index into items) holding its shape, its label (fitted
+// inside, along the longer side of a rectangle, or outside with a leader
+// line when too small) and a <title> tooltip; the circles, when shown, are
+// in <g id="finite-circles">, the CoM marker in <g id="com">. `violated` is
+// the caller's verdict (mark_violations sets it from the exact check); the
+// picture does not test geometry itself. See docs/layout-geometry.md.
 
 #include "satlayout/layout/shapes2d.hpp"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +37,13 @@ struct FacePlan {
   std::optional<Eigen::Vector2d> com_xy;  //!< [m] system CoM projected on the face
 };
 
+// The whole SVG document. show_circles: draw each item's finite circles.
 std::string layout_plan_svg(const FacePlan& plan, bool show_circles);
+
+// Sets each item's `violated` from the exact check (layout::check_layout):
+// true when the part leaves the domain, enters a keep-out, or overlaps
+// another part by more than `tolerance` [m]; false otherwise. Returns the
+// number of violated items.
+std::size_t mark_violations(FacePlan& plan, double tolerance);
 
 }  // namespace satlayout
