@@ -1,2 +1,8 @@
 target_sources(satlayout PRIVATE
+  layout_spec.cpp
+  layout_spec_reader.cpp
+  circle_cover.cpp
+  layout_problem.cpp
+  layout_verifier.cpp
+  layout_optimizer.cpp
 )

@@ -1,0 +1,121 @@
+#include "satlayout/layout/layout_optimizer.hpp"
+
+#include "satlayout/optimize/annealing.hpp"
+#include "satlayout/optimize/lbfgs.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace satlayout::layout {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& settings = problem.spec().settings;
+  LayoutRun run;
+  run.seed = seed;
+  Rng rng(seed);
+
+  // Local search at weight r: L-BFGS over the continuous variables.
+  auto local = [&](Pose& q, double r, int evaluations, double margin) {
+    std::vector<double> x;
+    problem.to_variables(q, x);
+    const Pose base = q;
+    optimize::LbfgsOptions opt;
+    opt.max_evaluations = evaluations;
+    const auto res = optimize::lbfgs_minimize(
+        [&](const std::vector<double>& xv, std::vector<double>& g) { return problem.merit(xv, base, r, &g, margin); },
+        x, problem.lower_bounds(), problem.upper_bounds(), opt);
+    run.local_evaluations += res.evaluations;
+    problem.from_variables(x, q);
+    return res.value;
+  };
+
+  // Global phase. The weight grows (eq. 21) each epoch while the best
+  // layout still violates by more than 1e-3 (normalised).
+  double r = settings.penalty_start;
+  const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * 1e4);
+  optimize::AnnealingHooks hooks;
+  hooks.move = [&](std::vector<double>& q, Rng& g) { problem.random_move(q, g); };
+  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
+  hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
+  hooks.rescale = [&](const std::vector<double>& best) {
+    Evaluation e;
+    problem.evaluate(best, r, nullptr, &e);
+    if (e.max_violation <= 1e-3 || r * settings.penalty_growth > r_anneal_max) return false;
+    r *= settings.penalty_growth;
+    return true;
+  };
+  if (progress) hooks.progress = progress;
+  optimize::AnnealingOptions aopt;
+  aopt.iterations = problem.has_moves() ? settings.iterations : 0;
+  aopt.patience = settings.patience;
+  const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
+  run.annealing_steps = result.steps;
+
+  // Polish: grow r until the circles overlap by at most half the tolerance
+  // and the other constraints hold with a small margin.
+  Pose q = result.best;
+  const double L = problem.length_scale();
+  const double margin = 0.1 * settings.tolerance / L;
+  Evaluation e;
+  for (int round = 0; round < 60; ++round) {
+    local(q, r, 20 * settings.local_evaluations, margin);
+    problem.evaluate(q, r, nullptr, &e, margin);
+    if (e.max_overlap <= 0.5 * settings.tolerance && e.max_other <= 0) break;
+    if (r * settings.penalty_growth > settings.penalty_max) break;
+    r *= settings.penalty_growth;
+  }
+  run.circles = e;
+  run.final_penalty = r;
+  run.pose = q;
+  run.report = verify_layout(problem.spec(), q);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+RunStatistics run_statistics(const std::vector<LayoutRun>& runs) {
+  RunStatistics s;
+  s.runs = static_cast<int>(runs.size());
+  std::vector<double> objectives, seconds;
+  for (const auto& r : runs) {
+    seconds.push_back(r.seconds);
+    if (r.report.feasible) {
+      ++s.feasible;
+      objectives.push_back(r.report.objective);
+    }
+  }
+  if (runs.empty()) return s;
+  s.success_rate = static_cast<double>(s.feasible) / s.runs;
+  s.best_objective = objectives.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                        : *std::min_element(objectives.begin(), objectives.end());
+  s.median_objective = median(objectives);
+  s.median_seconds = median(seconds);
+  s.mean_seconds = 0;
+  for (double t : seconds) s.mean_seconds += t / seconds.size();
+  s.min_seconds = *std::min_element(seconds.begin(), seconds.end());
+  s.max_seconds = *std::max_element(seconds.begin(), seconds.end());
+  // Best: feasible before infeasible, then the lowest objective; among
+  // infeasible runs the smallest penalised violation.
+  auto better = [](const LayoutRun& a, const LayoutRun& b) {
+    if (a.report.feasible != b.report.feasible) return a.report.feasible;
+    if (a.report.feasible) return a.report.objective < b.report.objective;
+    return a.circles.penalty_sum < b.circles.penalty_sum;
+  };
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    if (better(runs[k], runs[s.best_run])) s.best_run = k;
+  return s;
+}
+
+}  // namespace satlayout::layout

@@ -1,0 +1,49 @@
+#pragma once
+// The detail-layout driver: one run is simulated annealing over local minima
+// (optimize/annealing) whose local search is L-BFGS (optimize/lbfgs) on the
+// penalised function of LayoutProblem, then a polish that grows the penalty
+// weight (eq. 21, r <- c r while violated) until the circles overlap by less
+// than half the geometric tolerance, then the exact verification. Runs are
+// independent and reproducible: run k uses seed + k.
+
+#include "satlayout/layout/layout_problem.hpp"
+#include "satlayout/layout/layout_verifier.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace satlayout::layout {
+
+struct LayoutRun {
+  std::uint64_t seed = 0;
+  Pose pose;
+  VerificationReport report;  // exact
+  Evaluation circles;         // the penalised circle model at the end
+  double seconds = 0;         //!< [s] wall time of the run
+  int annealing_steps = 0;
+  int local_evaluations = 0;  // function evaluations of all L-BFGS calls
+  double final_penalty = 0;   // r at the end
+};
+
+// step, best merit -> false to stop the annealing early.
+using RunProgress = std::function<bool(int step, double best_merit)>;
+
+LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress = {});
+
+struct RunStatistics {
+  int runs = 0;
+  int feasible = 0;
+  double success_rate = 0;
+  double best_objective = 0;     //!< [kg*m^2] over the feasible runs (NaN if none)
+  double median_objective = 0;   //!< [kg*m^2] over the feasible runs (NaN if none)
+  double median_seconds = 0;
+  double mean_seconds = 0;
+  double min_seconds = 0;
+  double max_seconds = 0;
+  std::size_t best_run = 0;      // feasible first, then the lowest objective
+};
+
+RunStatistics run_statistics(const std::vector<LayoutRun>& runs);
+
+}  // namespace satlayout::layout

@@ -1,0 +1,91 @@
+#pragma once
+// The detail-layout problem as a smooth penalised function (SPEC §3.3,
+// eq. 21): φ(q) = f(q)/I_ref + r Σ max(0, g_j(q))², with analytic gradients
+// in every component's x, y and rotation. Overlaps are measured with the
+// finite circle method (circle_cover.hpp); every constraint is normalised
+// (lengths by L_ref, inertias by I_ref, stability terms are dimensionless)
+// so that one penalty weight r fits all. Knows nothing of the algorithms
+// that minimise it (optimize/), nor of exact geometry (layout_verifier).
+
+#include "satlayout/core/rng.hpp"
+#include "satlayout/layout/circle_cover.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+
+#include <vector>
+
+namespace satlayout::layout {
+
+struct Evaluation {
+  double merit = 0;          // φ
+  double objective = 0;      //!< [kg*m^2] f with exact absolute values
+  double penalty_sum = 0;    // Σ max(0, g)² (normalised constraints)
+  double max_violation = 0;  // max g (normalised), 0 when all hold
+  double max_overlap = 0;    //!< [m] deepest circle penetration / domain excess (geometric g)
+  double max_other = 0;      // max of the other normalised g (with the margin), 0 when all hold
+};
+
+class LayoutProblem {
+ public:
+  explicit LayoutProblem(LayoutSpec spec);
+
+  const LayoutSpec& spec() const { return spec_; }
+  double length_scale() const { return length_ref_; }   //!< [m] L_ref
+  double inertia_scale() const { return inertia_ref_; } //!< [kg*m^2] I_ref
+
+  // The continuous variables: x, y of every component not fixed in place,
+  // the angle of every component with free rotation.
+  std::size_t dimension() const { return var_index_.size(); }
+  void to_variables(const Pose& q, std::vector<double>& x) const;
+  void from_variables(const std::vector<double>& x, Pose& q) const;
+  const std::vector<double>& lower_bounds() const { return lower_; }
+  const std::vector<double>& upper_bounds() const { return upper_; }
+
+  // φ and, when grad_q is given, ∂φ/∂q for every pose entry. `margin`
+  // (normalised) tightens the non-geometric constraints (g + margin <= 0):
+  // the exact check has no tolerance on them, and a penalty minimum sits
+  // just outside an active constraint.
+  double evaluate(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
+                  double margin = 0) const;
+  // φ over the continuous variables, the rest of the pose taken from `base`.
+  double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
+               double margin = 0) const;
+
+  // Circles of component i in the face plane at pose q.
+  std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;
+  const std::vector<LocalCircle>& local_circles(std::size_t i) const { return circles_[i]; }
+
+  // A start pose: given positions kept, the others drawn inside their domains.
+  Pose random_pose(Rng& rng) const;
+  // An annealing move: relocate one movable component, swap two on a face,
+  // or jitter one (positions and, where allowed, rotations).
+  void random_move(Pose& q, Rng& rng) const;
+  bool has_moves() const { return !movable_.empty(); }
+
+  // Number of part pairs the broad phase passed on to the circle test at q.
+  std::size_t candidate_pairs(const Pose& q) const;
+
+ private:
+  void random_place(std::size_t i, Pose& q, Rng& rng) const;
+  template <class Visit>
+  void for_each_candidate_pair(const Pose& q, Visit&& visit) const;
+
+  LayoutSpec spec_;
+  double length_ref_ = 1;
+  double inertia_ref_ = 1;
+  std::vector<std::vector<LocalCircle>> circles_;
+  std::vector<double> bound_radius_;              // of each component's circles about its centre
+  std::vector<std::vector<std::size_t>> by_face_;  // component indices of each domain
+  std::vector<std::size_t> var_index_;             // pose index of each variable
+  std::vector<double> lower_, upper_;
+  std::vector<std::size_t> movable_;
+  // Fixed masses: total, first moment and inertia about the origin (body axes).
+  double fixed_mass_ = 0;
+  Eigen::Vector3d fixed_first_moment_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d fixed_inertia_O_ = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Vector3d> own_inertia_P_;  // diagonal of each component's own inertia
+  std::vector<double> z_;                       // each component's CoM height
+  double total_mass_ = 0;
+  double moment_resolution_ = 0;  //!< [kg*m^2] 2 m L tol: moments closer than this are equal
+};
+
+}  // namespace satlayout::layout

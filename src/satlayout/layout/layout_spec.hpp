@@ -1,0 +1,135 @@
+#pragma once
+// The detail-layout problem as data (SPEC §3.3): design domains (faces of the
+// floors), components to place, fixed masses, constraints, objective and
+// optimiser settings. Plain structs, filled by layout_spec_reader and read by
+// the problem (layout_problem), the optimiser and the verifier.
+
+#include "satlayout/layout/shapes2d.hpp"
+#include "satlayout/mass/part.hpp"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace satlayout::layout {
+
+enum class ComponentShape { box, cylinder };
+enum class RotationMode {
+  fixed,   // keeps angle_rad
+  free,    // any angle about Z (a continuous variable)
+  steps90  // multiples of 90 deg from angle_rad (a discrete variable)
+};
+
+struct Component {
+  std::string name;
+  ComponentShape shape = ComponentShape::box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  //!< [m] box a (x), b (y), h (z) in part axes
+  double radius = 0;                               //!< [m] cylinder
+  double height = 0;                               //!< [m] cylinder (a box's is size.z)
+  double mass = 0;                                 //!< [kg]
+  std::size_t domain = 0;                          // index into LayoutSpec::domains
+  bool position_fixed = false;
+  bool has_position = false;                       // xy given (start point, or the fixed pose)
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();    //!< [m] CoM in the face plane (body X, Y)
+  RotationMode rotation = RotationMode::fixed;
+  double angle_rad = 0;                            //!< [rad] about Z: fixed, start, or step origin
+
+  double part_height() const { return shape == ComponentShape::box ? size.z() : height; }
+};
+
+// Centre distance rule between two components (SPEC eq. 13, 14, 18).
+struct PairRule {
+  std::size_t a = 0, b = 0;
+  double distance = 0;  //!< [m] near: ΔL <= distance; far: ΔL >= distance
+};
+
+// Walls of a face's outline: the four sides of a rectangle (in the
+// rectangle's own axes) or the circle itself.
+enum class Wall { plus_x, minus_x, plus_y, minus_y, outline };
+
+// Distance from a component's centre to a wall <= distance.
+struct WallRule {
+  std::size_t component = 0;
+  Wall wall = Wall::outline;
+  double distance = 0;  //!< [m]
+};
+
+struct ComBox {
+  bool enabled = false;
+  Eigen::Vector2d expected = Eigen::Vector2d::Zero();   //!< [m] x_e, y_e
+  Eigen::Vector2d tolerance = Eigen::Vector2d::Zero();  //!< [m] δx, δy
+};
+
+struct InertiaAngleRule {
+  bool enabled = false;
+  double max_rad = 0;  //!< [rad] for every body axis
+};
+
+// Passive-stability inequalities (SPEC §3.3, study L eq. 15-17). Region A
+// uses g7 with eq. 16's g8-g10, region B g7 with eq. 17's g8-g11.
+enum class StabilityRegion { none, a, b };
+struct StabilityRule {
+  StabilityRegion region = StabilityRegion::none;
+  std::array<bool, 5> include{true, true, true, true, true};  // g7 .. g11
+};
+
+// f = w_products (|Ixy| + |Iyz| + |Izx|) + w_moments (Ix + Iy + Iz).
+struct Objective {
+  double w_products = 1;
+  double w_moments = 0;
+};
+
+struct OptimizerSettings {
+  std::uint64_t seed = 1;
+  int runs = 1;
+  double circle_accuracy = 0.005;  //!< [m] largest distance the circles bulge beyond a box
+  double tolerance = 1e-6;         //!< [m] overlap depth / containment excess accepted by the exact check
+  double penalty_start = 10;       // r_0 of eq. 21 (constraints normalised, see docs/layout.md)
+  double penalty_growth = 10;      // c of eq. 21
+  double penalty_max = 1e12;
+  int iterations = 3000;           // annealing steps (each a move + a local solve)
+  int patience = 300;              // stop after this many steps without a better layout
+  int local_evaluations = 400;     // L-BFGS evaluations per annealing step
+};
+
+struct LayoutSpec {
+  std::string source;  // file it was read from
+  std::string description;
+  std::vector<Domain> domains;
+  std::vector<Component> components;
+  std::vector<Part> fixed_parts;
+  std::vector<PairRule> near;
+  std::vector<PairRule> far;
+  std::vector<WallRule> near_wall;
+  ComBox com;
+  InertiaAngleRule inertia_angle;
+  StabilityRule stability;
+  Objective objective;
+  OptimizerSettings settings;
+};
+
+// A pose for every component: q[3i] = x, q[3i+1] = y [m], q[3i+2] = angle [rad].
+using Pose = std::vector<double>;
+
+// The poses written in the spec (components without a position at 0, 0).
+Pose spec_pose(const LayoutSpec& spec);
+
+// Height of a component's CoM: on its face, standing on or hanging below it.
+double component_z(const LayoutSpec& spec, std::size_t i);
+
+// The component as a rigid part at pose (x, y, angle).
+Part component_part(const LayoutSpec& spec, std::size_t i, double x, double y, double angle);
+
+// Its exact footprint on the face.
+Footprint component_footprint(const Component& c, double x, double y, double angle);
+
+// Every component (at `pose`) and every fixed part.
+std::vector<Part> all_parts(const LayoutSpec& spec, const Pose& pose);
+
+const char* wall_name(Wall wall);
+const char* rotation_name(RotationMode mode);
+
+}  // namespace satlayout::layout

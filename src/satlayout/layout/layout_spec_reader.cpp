@@ -1,0 +1,329 @@
+#include "satlayout/layout/layout_spec_reader.hpp"
+
+#include "satlayout/io/parts_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+
+namespace satlayout::layout {
+namespace {
+
+Eigen::Vector2d vec2(const SpecNode& n, const Dimension& d) {
+  if (!n.is_sequence() || n.size() != 2) n.fail("must be a list of 2 values [x, y]");
+  const auto v = n.quantities(d);
+  return {v[0], v[1]};
+}
+
+// rotation_deg: a bare number is in degrees (as the key says), a string carries its unit.
+double read_angle_deg(const SpecNode& n) {
+  const std::string t = n.text();
+  double v = 0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(t, &used);
+    if (used != t.size()) throw std::invalid_argument("unit");
+    v *= std::numbers::pi / 180.0;
+  } catch (const std::exception&) {
+    v = n.quantity(dim::angle);
+  }
+  if (!std::isfinite(v)) n.fail("must be finite");
+  return v;
+}
+
+Footprint read_footprint(const SpecNode& n) {
+  if (!n.is_map()) n.fail("must be a map {shape: circle|rectangle, ...}");
+  const std::string shape = n.at("shape").choice({"circle", "rectangle"});
+  if (shape == "circle") {
+    n.allow_keys({"shape", "radius", "center", "note"});
+    Circle c;
+    c.radius = n.positive("radius", dim::length);
+    if (const auto cn = n.find("center")) c.center = vec2(*cn, dim::length);
+    return c;
+  }
+  n.allow_keys({"shape", "size", "center", "rotation_deg", "note"});
+  Rect r;
+  const auto sn = n.at("size");
+  const Eigen::Vector2d size = vec2(sn, dim::length);
+  if (!(size.x() > 0 && size.y() > 0)) sn.fail("both sides must be positive (m)");
+  r.half_size = 0.5 * size;
+  if (const auto cn = n.find("center")) r.center = vec2(*cn, dim::length);
+  if (const auto an = n.find("rotation_deg")) r.angle = read_angle_deg(*an);
+  return r;
+}
+
+Domain read_domain(const SpecNode& n) {
+  if (!n.is_map()) n.fail("each domain must be a map");
+  n.allow_keys({"face", "z", "side", "outline", "keep_outs", "note"});
+  Domain d;
+  d.face = n.at("face").string();
+  if (d.face.empty() || d.face.find_first_of("/\\ ") != std::string::npos)
+    n.at("face").fail("must be a non-empty name without spaces or slashes (it names the SVG file)");
+  d.z_B = n.quantity("z", dim::length);
+  d.normal_sign = n.at("side").choice({"above", "below"}) == "above" ? +1 : -1;
+  d.outline = read_footprint(n.at("outline"));
+  if (const auto k = n.find("keep_outs")) {
+    if (!k->is_sequence()) k->fail("must be a list of circles or rectangles");
+    for (const auto& item : k->items()) d.keep_outs.push_back(read_footprint(item));
+  }
+  return d;
+}
+
+Component read_component(const SpecNode& n, const std::map<std::string, std::size_t>& faces,
+                         const std::vector<Domain>& domains) {
+  if (!n.is_map()) n.fail("each component must be a map");
+  Component c;
+  c.name = n.at("name").string();
+  const std::string shape = n.at("shape").choice({"box", "cylinder"});
+  if (shape == "box") {
+    n.allow_keys({"name", "shape", "size", "mass", "face", "position", "fixed", "rotation", "rotation_deg", "note"});
+    c.shape = ComponentShape::box;
+    const auto sn = n.at("size");
+    c.size = sn.vec3(dim::length);
+    if (!(c.size.minCoeff() > 0)) sn.fail("every side must be positive (m)");
+  } else {
+    n.allow_keys({"name", "shape", "radius", "height", "mass", "face", "position", "fixed", "rotation",
+                  "rotation_deg", "note"});
+    c.shape = ComponentShape::cylinder;
+    c.radius = n.positive("radius", dim::length);
+    c.height = n.positive("height", dim::length);
+  }
+  c.mass = n.positive("mass", dim::mass);
+  const auto fn = n.at("face");
+  const auto it = faces.find(fn.string());
+  if (it == faces.end()) fn.fail("no domain has this face name");
+  c.domain = it->second;
+  c.position_fixed = n.boolean_or("fixed", false);
+  if (const auto pn = n.find("position")) {
+    c.has_position = true;
+    if (pn->is_sequence() && pn->size() == 3) {
+      // The result form: the CoM in 3-D; z must be where the face puts it.
+      const Eigen::Vector3d p = pn->vec3(dim::length);
+      const Domain& d = domains[c.domain];
+      const double z = d.z_B + d.normal_sign * 0.5 * c.part_height();
+      if (std::abs(p.z() - z) > 1e-9 * std::max(1.0, std::abs(z)))
+        pn->fail(fmt::format("z must be {} m (the face height {} m {} half the part height)", z, d.z_B,
+                             d.normal_sign > 0 ? "plus" : "minus"));
+      c.xy = p.head<2>();
+    } else {
+      c.xy = vec2(*pn, dim::length);
+    }
+  } else if (c.position_fixed) {
+    n.fail("a fixed component needs a position");
+  }
+  c.rotation = RotationMode::fixed;
+  if (const auto rn = n.find("rotation")) {
+    const std::string mode = rn->choice({"fixed", "free", "steps90"});
+    c.rotation = mode == "free" ? RotationMode::free : mode == "steps90" ? RotationMode::steps90 : RotationMode::fixed;
+  }
+  if (const auto an = n.find("rotation_deg")) c.angle_rad = read_angle_deg(*an);
+  // A cylinder looks the same at every angle: its rotation is no variable.
+  if (c.shape == ComponentShape::cylinder) c.rotation = RotationMode::fixed;
+  return c;
+}
+
+std::size_t component_index(const SpecNode& n, const std::map<std::string, std::size_t>& names) {
+  const auto it = names.find(n.string());
+  if (it == names.end()) n.fail("no component has this name");
+  return it->second;
+}
+
+std::vector<PairRule> read_pairs(const SpecNode& list, const std::map<std::string, std::size_t>& names) {
+  if (!list.is_sequence()) list.fail("must be a list of {a, b, distance}");
+  std::vector<PairRule> out;
+  for (const auto& item : list.items()) {
+    if (!item.is_map()) item.fail("must be a map {a, b, distance}");
+    item.allow_keys({"a", "b", "distance", "note"});
+    PairRule r;
+    r.a = component_index(item.at("a"), names);
+    r.b = component_index(item.at("b"), names);
+    if (r.a == r.b) item.at("b").fail("a pair needs two different components");
+    r.distance = item.positive("distance", dim::length);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::string, std::size_t>& names,
+                                 const LayoutSpec& spec) {
+  if (!list.is_sequence()) list.fail("must be a list of {part, wall, distance}");
+  std::vector<WallRule> out;
+  for (const auto& item : list.items()) {
+    if (!item.is_map()) item.fail("must be a map {part, wall, distance}");
+    item.allow_keys({"part", "wall", "distance", "note"});
+    WallRule r;
+    r.component = component_index(item.at("part"), names);
+    const auto wn = item.at("wall");
+    const std::string w = wn.choice({"+x", "-x", "+y", "-y", "outline"});
+    r.wall = w == "+x" ? Wall::plus_x : w == "-x" ? Wall::minus_x : w == "+y" ? Wall::plus_y
+             : w == "-y" ? Wall::minus_y : Wall::outline;
+    const bool circle = std::holds_alternative<Circle>(spec.domains[spec.components[r.component].domain].outline);
+    if (circle != (r.wall == Wall::outline))
+      wn.fail(circle ? "the part's face is a circle: its only wall is 'outline'"
+                     : "the part's face is a rectangle: its walls are +x, -x, +y, -y (its own axes)");
+    r.distance = item.non_negative("distance", dim::length);
+    out.push_back(r);
+  }
+  return out;
+}
+
+void read_constraints(const SpecNode& n, LayoutSpec& spec, const std::map<std::string, std::size_t>& names) {
+  if (!n.is_map()) n.fail("must be a map");
+  n.allow_keys({"com", "near", "far", "near_wall", "inertia_angle", "stability", "note"});
+  if (const auto c = n.find("com")) {
+    c->allow_keys({"expected", "tolerance", "note"});
+    spec.com.enabled = true;
+    if (const auto e = c->find("expected")) spec.com.expected = vec2(*e, dim::length);
+    const auto tn = c->at("tolerance");
+    spec.com.tolerance = vec2(tn, dim::length);
+    if (!(spec.com.tolerance.minCoeff() >= 0)) tn.fail("tolerances must not be negative (m)");
+  }
+  if (const auto p = n.find("near")) spec.near = read_pairs(*p, names);
+  if (const auto p = n.find("far")) spec.far = read_pairs(*p, names);
+  if (const auto p = n.find("near_wall")) spec.near_wall = read_walls(*p, names, spec);
+  if (const auto a = n.find("inertia_angle")) {
+    a->allow_keys({"max", "note"});
+    spec.inertia_angle.enabled = true;
+    const auto mn = a->at("max");
+    spec.inertia_angle.max_rad = mn.quantity(dim::angle);
+    if (!(spec.inertia_angle.max_rad > 0 && spec.inertia_angle.max_rad < std::numbers::pi / 4))
+      mn.fail("must lie between 0 and 45 deg (exclusive)");
+  }
+  if (const auto s = n.find("stability")) {
+    s->allow_keys({"region", "include", "note"});
+    const std::string region = s->at("region").choice({"none", "A", "B"});
+    spec.stability.region = region == "A" ? StabilityRegion::a : region == "B" ? StabilityRegion::b
+                                                                               : StabilityRegion::none;
+    spec.stability.include = {true, true, true, true, spec.stability.region == StabilityRegion::b};
+    if (const auto inc = s->find("include")) {
+      if (!inc->is_sequence()) inc->fail("must be a list of g7, g8, g9, g10, g11");
+      spec.stability.include = {false, false, false, false, false};
+      for (const auto& g : inc->items()) {
+        const std::string name = g.choice({"g7", "g8", "g9", "g10", "g11"});
+        const int k = std::stoi(name.substr(1)) - 7;
+        if (k == 4 && spec.stability.region != StabilityRegion::b) g.fail("g11 belongs to region B (eq. 17)");
+        spec.stability.include[static_cast<std::size_t>(k)] = true;
+      }
+    }
+  }
+}
+
+Objective read_objective(const SpecNode& n) {
+  Objective o;
+  if (n.is_scalar()) {
+    const std::string kind = n.choice({"products", "moments"});
+    o.w_products = kind == "products" ? 1 : 0;
+    o.w_moments = kind == "moments" ? 1 : 0;
+    return o;
+  }
+  if (!n.is_map()) n.fail("must be products, moments or a map {products: weight, moments: weight}");
+  n.allow_keys({"products", "moments"});
+  o.w_products = n.has("products") ? n.at("products").number() : 0;
+  o.w_moments = n.has("moments") ? n.at("moments").number() : 0;
+  if (!(o.w_products >= 0 && o.w_moments >= 0)) n.fail("weights must not be negative");
+  if (!(o.w_products + o.w_moments > 0)) n.fail("at least one weight must be positive");
+  return o;
+}
+
+int read_count(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi) {
+  const auto v = n.find(key);
+  if (!v) return fallback;
+  const long long k = v->integer();
+  if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}]", lo, hi));
+  return static_cast<int>(k);
+}
+
+double read_positive_number(const SpecNode& n, std::string_view key, double fallback, double lo) {
+  const auto v = n.find(key);
+  if (!v) return fallback;
+  const double x = v->number();
+  if (!(x > lo)) v->fail(fmt::format("must be greater than {}", lo));
+  return x;
+}
+
+OptimizerSettings read_settings(const SpecNode& n) {
+  if (!n.is_map()) n.fail("must be a map");
+  n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
+                "iterations", "patience", "local_evaluations", "note"});
+  OptimizerSettings s;
+  if (const auto v = n.find("seed")) {
+    const long long k = v->integer();
+    if (k < 0) v->fail("must not be negative");
+    s.seed = static_cast<std::uint64_t>(k);
+  }
+  s.runs = read_count(n, "runs", s.runs, 1, 10000);
+  if (const auto v = n.find("circle_accuracy")) {
+    s.circle_accuracy = v->quantity(dim::length);
+    if (!(s.circle_accuracy > 0)) v->fail("must be positive (m)");
+  }
+  if (const auto v = n.find("tolerance")) {
+    s.tolerance = v->quantity(dim::length);
+    if (!(s.tolerance >= 0)) v->fail("must not be negative (m)");
+  }
+  s.penalty_start = read_positive_number(n, "penalty_start", s.penalty_start, 0);
+  s.penalty_growth = read_positive_number(n, "penalty_growth", s.penalty_growth, 1);
+  s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
+  if (s.penalty_max < s.penalty_start) n.at("penalty_max").fail("must not be below penalty_start");
+  s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
+  s.patience = read_count(n, "patience", s.patience, 1, 100000000);
+  s.local_evaluations = read_count(n, "local_evaluations", s.local_evaluations, 10, 100000000);
+  return s;
+}
+
+}  // namespace
+
+LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
+  if (!root.is_map()) root.fail("a layout file must be a map");
+  if (form == SpecForm::input)
+    root.allow_keys({"description", "domains", "components", "fixed_parts", "constraints", "objective", "optimizer"});
+  else
+    root.allow_keys({"format", "source", "description", "domains", "components", "fixed_parts", "requirements",
+                     "objective_terms", "optimizer", "objective", "feasible", "constraints", "mass_properties",
+                     "runs", "statistics", "units"});
+  LayoutSpec spec;
+  spec.source = root.file();
+  spec.description = root.string_or("description", "");
+
+  const auto dn = root.at("domains");
+  if (!dn.is_sequence() || dn.size() == 0) dn.fail("must list at least one domain");
+  std::map<std::string, std::size_t> faces;
+  for (const auto& item : dn.items()) {
+    spec.domains.push_back(read_domain(item));
+    if (!faces.emplace(spec.domains.back().face, spec.domains.size() - 1).second)
+      item.at("face").fail("duplicate face name");
+  }
+
+  const auto cn = root.at("components");
+  if (!cn.is_sequence() || cn.size() == 0) cn.fail("must list at least one component");
+  std::map<std::string, std::size_t> names;
+  for (const auto& item : cn.items()) {
+    spec.components.push_back(read_component(item, faces, spec.domains));
+    if (!names.emplace(spec.components.back().name, spec.components.size() - 1).second)
+      item.at("name").fail("duplicate component name");
+  }
+  if (const auto fp = root.find("fixed_parts")) {
+    spec.fixed_parts = read_parts(*fp);
+    for (const auto& p : spec.fixed_parts)
+      if (names.count(p.name)) fp->fail(fmt::format("fixed part '{}' has the name of a component", p.name));
+  }
+
+  const auto constraints = root.find(form == SpecForm::input ? "constraints" : "requirements");
+  if (constraints) read_constraints(*constraints, spec, names);
+  if (const auto o = root.find(form == SpecForm::input ? "objective" : "objective_terms"))
+    spec.objective = read_objective(*o);
+  else
+    root.fail(form == SpecForm::input ? "missing key 'objective' (products, moments or weights)"
+                                      : "missing key 'objective_terms'");
+  if (const auto s = root.find("optimizer")) spec.settings = read_settings(*s);
+  return spec;
+}
+
+LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form) {
+  return read_layout_spec(load_spec_file(path), form);
+}
+
+}  // namespace satlayout::layout

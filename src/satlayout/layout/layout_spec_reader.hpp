@@ -1,0 +1,20 @@
+#pragma once
+// Reading a layout input file (docs/layout.md describes the format) into a
+// LayoutSpec. The result JSON written by `satlayout layout optimize` is read
+// by the same code (JSON is YAML), so `layout check` rebuilds the problem
+// from the result alone: there the constraint definitions sit under
+// `requirements` and the objective weights under `objective_terms`.
+
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+
+#include <string>
+
+namespace satlayout::layout {
+
+enum class SpecForm { input, result };
+
+LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form = SpecForm::input);
+LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form = SpecForm::input);
+
+}  // namespace satlayout::layout

@@ -1,0 +1,75 @@
+#include "satlayout/optimize/annealing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace satlayout::optimize {
+
+AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,
+                       Rng& rng) {
+  if (!hooks.move || !hooks.settle || !hooks.score) throw std::invalid_argument("anneal: move, settle and score are required");
+  if (options.iterations < 0 || options.patience < 1 || options.epoch < 1 ||
+      !(options.final_temperature_ratio > 0 && options.final_temperature_ratio <= 1))
+    throw std::invalid_argument("anneal: iterations >= 0, patience >= 1, epoch >= 1, 0 < final ratio <= 1");
+
+  AnnealingResult out;
+  std::vector<double> current = std::move(start);
+  double current_merit = hooks.settle(current);
+  out.best = current;
+  out.best_merit = current_merit;
+
+  double temperature = options.initial_temperature;
+  std::vector<double> uphill;  // merit rises of the first moves, to set the temperature
+  const int calibration = 10;
+  int since_best = 0;
+  for (int step = 0; step < options.iterations; ++step) {
+    std::vector<double> candidate = current;
+    hooks.move(candidate, rng);
+    const double merit = hooks.settle(candidate);
+    const double delta = merit - current_merit;
+    bool accept = delta <= 0;
+    if (!accept) {
+      if (temperature <= 0) {
+        uphill.push_back(delta);
+        if (static_cast<int>(uphill.size()) >= calibration) {
+          // Accept a median uphill step with probability ½ at the start.
+          std::nth_element(uphill.begin(), uphill.begin() + uphill.size() / 2, uphill.end());
+          temperature = uphill[uphill.size() / 2] / std::log(2.0);
+        }
+      } else {
+        const double progress = static_cast<double>(step) / std::max(1, options.iterations);
+        const double t = temperature * std::pow(options.final_temperature_ratio, progress);
+        accept = uniform01(rng) < std::exp(-delta / t);
+      }
+    }
+    if (accept) {
+      current = std::move(candidate);
+      current_merit = merit;
+      ++out.accepted;
+    }
+    if (current_merit < out.best_merit - options.improvement * std::abs(out.best_merit)) {
+      out.best = current;
+      out.best_merit = current_merit;
+      ++out.improvements;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    out.steps = step + 1;
+    if ((step + 1) % options.epoch == 0 && hooks.rescale && hooks.rescale(out.best)) {
+      out.best_merit = hooks.score(out.best);
+      current_merit = hooks.score(current);
+      if (current_merit < out.best_merit) {
+        out.best = current;
+        out.best_merit = current_merit;
+      }
+      since_best = 0;
+    }
+    if (hooks.progress && !hooks.progress(out.steps, out.best_merit)) break;
+    if (since_best >= options.patience) break;
+  }
+  return out;
+}
+
+}  // namespace satlayout::optimize

@@ -1,0 +1,56 @@
+#pragma once
+// Simulated annealing over local minima (a basin-hopping form of SA): each
+// step perturbs the current point with a problem-supplied move, settles it
+// with a problem-supplied local search, and accepts it by the Metropolis rule
+// at a temperature that falls geometrically. The merit may change during the
+// run (a penalty weight growing, eq. 21): every `epoch` steps the caller may
+// rescale it and the current and best points are scored again.
+//
+// Plain SA over the raw coordinates (pagmo's Corana-style
+// simulated_annealing, scipy's dual_annealing) moves every coordinate by
+// small random steps and has no local solve; on layouts whose feasible set is
+// thin (Teng's benchmark has a single packing) it stops centimetres short of
+// feasibility, which is why this form is used. See docs/layout.md.
+
+#include "satlayout/core/rng.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace satlayout::optimize {
+
+struct AnnealingOptions {
+  int iterations = 1000;          // steps (move + settle)
+  int patience = 200;             // stop after this many steps without a new best
+  double initial_temperature = 0; // <= 0: from the spread of the first moves
+  double final_temperature_ratio = 1e-3;
+  int epoch = 50;                 // steps between calls of `rescale`
+  double improvement = 1e-9;      // relative decrease that counts as a new best
+};
+
+struct AnnealingHooks {
+  // Replaces x by a neighbour.
+  std::function<void(std::vector<double>& x, Rng& rng)> move;
+  // Local search from x (may change x); returns the merit at the result.
+  std::function<double(std::vector<double>& x)> settle;
+  // Merit of x without changing it.
+  std::function<double(const std::vector<double>& x)> score;
+  // Called every epoch with the best point; returns true if the merit
+  // changed (e.g. a grown penalty weight) so that points must be rescored.
+  std::function<bool(const std::vector<double>& best)> rescale;
+  // Called after every step; returns false to stop.
+  std::function<bool(int step, double best_merit)> progress;
+};
+
+struct AnnealingResult {
+  std::vector<double> best;
+  double best_merit = 0;
+  int steps = 0;
+  int accepted = 0;
+  int improvements = 0;
+};
+
+AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,
+                       Rng& rng);
+
+}  // namespace satlayout::optimize
