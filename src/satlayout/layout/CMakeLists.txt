@@ -5,4 +5,5 @@ target_sources(satlayout PRIVATE
   layout_problem.cpp
   layout_verifier.cpp
   layout_optimizer.cpp
+  layout_result_json.cpp
 )

@@ -97,9 +97,10 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
     box[i] = bounding_box(fp[i]);
   }
   double deepest = 0;
-  auto geometric = [&](std::string name, double separation) {
+  auto geometric = [&](std::string name, double separation, std::vector<std::size_t> which) {
     deepest = std::max(deepest, -separation);
     rep.constraints.push_back(make(std::move(name), separation, -tol, false, "m"));
+    rep.constraints.back().components = std::move(which);
   };
 
   for (std::size_t d = 0; d < spec.domains.size(); ++d) {
@@ -121,7 +122,7 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
           continue;
         }
         geometric(fmt::format("separation {}: {} | {}", dom.face, spec.components[i].name, spec.components[j].name),
-                  signed_separation(fp[i], fp[j]));
+                  signed_separation(fp[i], fp[j]), {i, j});
       }
     if (apart > 0)
       rep.constraints.push_back(make(fmt::format("separation {}: {} other pairs (bounding boxes apart, the value "
@@ -129,10 +130,10 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
                                      apart_gap, -tol, false, "m"));
     for (std::size_t i : on) {
       geometric(fmt::format("inside {}: {}", dom.face, spec.components[i].name),
-                containment_margin(fp[i], dom.outline));
+                containment_margin(fp[i], dom.outline), {i});
       for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
         geometric(fmt::format("keep-out {}[{}]: {}", dom.face, k, spec.components[i].name),
-                  signed_separation(fp[i], dom.keep_outs[k]));
+                  signed_separation(fp[i], dom.keep_outs[k]), {i});
     }
   }
   rep.deepest_overlap = deepest;

@@ -21,6 +21,7 @@ struct ConstraintCheck {
   bool at_most = true;  // value <= limit; false: value >= limit
   std::string unit;     // "m", "rad", "" (dimensionless)
   bool satisfied = false;
+  std::vector<std::size_t> components;  // the components it concerns (geometric checks)
   // How far inside the limit (> 0) or outside it (< 0), in the unit.
   double margin() const { return at_most ? limit - value : value - limit; }
 };

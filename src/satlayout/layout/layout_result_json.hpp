@@ -1,0 +1,37 @@
+#pragma once
+// The result of `satlayout layout optimize` as JSON. It holds the whole
+// problem in the input form (domains, components with their poses, fixed
+// parts, `requirements` = the constraint definitions, `objective_terms`,
+// `optimizer`) so that read_layout_spec(..., SpecForm::result) rebuilds it
+// and `layout check` re-verifies it from the file alone; and the outcome:
+// `objective` [kg*m^2], `feasible`, `constraints` [{name, value, limit,
+// sense, unit, margin, satisfied}], `mass_properties`, runs and statistics.
+
+#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+#include "satlayout/layout/layout_verifier.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace satlayout::layout {
+
+inline constexpr const char* kLayoutResultFormat = "satlayout-layout-result-1";
+
+nlohmann::json footprint_json(const Footprint& f);
+nlohmann::json constraint_json(const ConstraintCheck& c);
+
+// The problem with every component at `pose`, in the input form.
+nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& pose);
+
+// layout_spec_json + the verification; runs/statistics when given.
+nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, const VerificationReport& report,
+                                  const std::vector<LayoutRun>* runs = nullptr,
+                                  const RunStatistics* statistics = nullptr);
+
+// The spec with `pose` written into the components (positions and angles),
+// as layout_spec_json describes them.
+LayoutSpec with_pose(LayoutSpec spec, const Pose& pose);
+
+}  // namespace satlayout::layout
