@@ -1,4 +1,5 @@
 target_sources(satlayout PRIVATE
+  exact_geometry.cpp
   layout_spec.cpp
   layout_spec_reader.cpp
   circle_cover.cpp
