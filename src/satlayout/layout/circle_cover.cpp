@@ -40,14 +40,27 @@ CircleGrid choose_circle_grid(double a, double b, double accuracy) {
 }
 
 std::vector<LocalCircle> cover_box(double a, double b, double accuracy) {
+  // Fine circles only in the ring of boundary cells: they set the accuracy.
+  // The interior (inset by one cell) gets a coarse grid whose bulge is at
+  // most one cell, so it stays inside the box: fewer circles, same cover.
   const CircleGrid g = choose_circle_grid(a, b, accuracy);
   const double sa = a / g.na, sb = b / g.nb;
   const double r = 0.5 * std::hypot(sa, sb);
   std::vector<LocalCircle> out;
-  out.reserve(static_cast<std::size_t>(g.na) * g.nb);
   for (int i = 0; i < g.na; ++i)
-    for (int j = 0; j < g.nb; ++j)
-      out.push_back({Eigen::Vector2d(-0.5 * a + (i + 0.5) * sa, -0.5 * b + (j + 0.5) * sb), r});
+    for (int j = 0; j < g.nb; ++j) {
+      const bool ring = i == 0 || j == 0 || i == g.na - 1 || j == g.nb - 1;
+      if (ring) out.push_back({Eigen::Vector2d(-0.5 * a + (i + 0.5) * sa, -0.5 * b + (j + 0.5) * sb), r});
+    }
+  if (g.na >= 3 && g.nb >= 3) {
+    const double ia = a - 2 * sa, ib = b - 2 * sb;
+    const CircleGrid c = choose_circle_grid(ia, ib, std::min(sa, sb));
+    const double ca = ia / c.na, cb = ib / c.nb;
+    const double cr = 0.5 * std::hypot(ca, cb);
+    for (int i = 0; i < c.na; ++i)
+      for (int j = 0; j < c.nb; ++j)
+        out.push_back({Eigen::Vector2d(-0.5 * ia + (i + 0.5) * ca, -0.5 * ib + (j + 0.5) * cb), cr});
+  }
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The finite circle method (study L, SPEC §3.3): a box footprint is covered
-// by a grid of equal circles, each circumscribing one cell of an na x nb
-// division of the rectangle. The union of the circles contains the box, so
+// by circles, each circumscribing one cell of an na x nb division of the
+// rectangle (the interior, which sets no accuracy, by a coarser division). The union of the circles contains the box, so
 // circles that do not overlap (or stay inside a domain) prove that the boxes
 // do not either; the price is the bulge, how far the circles reach beyond the
 // box's edges. The count is the smallest grid whose bulge is within the
@@ -27,7 +27,8 @@ struct CircleGrid {
 // bulge is <= accuracy; accuracy > 0.
 CircleGrid choose_circle_grid(double a, double b, double accuracy);
 
-// The circles of that grid, centred on the box centre.
+// Circles covering the box (centred on its centre): that grid's ring of
+// boundary cells, and a coarser grid over the interior.
 std::vector<LocalCircle> cover_box(double a, double b, double accuracy);
 
 }  // namespace satlayout::layout

@@ -212,7 +212,11 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
 
   // g1: circle pairs of parts on the same face, penetration depth / L.
   for_each_candidate_pair(q, [&](std::size_t i, std::size_t j) {
-    for (std::size_t a = first[i]; a < first[i + 1]; ++a)
+    const Eigen::Vector2d pj(q[3 * j], q[3 * j + 1]);
+    for (std::size_t a = first[i]; a < first[i + 1]; ++a) {
+      // Skip circles of i that cannot reach j's bounding circle.
+      const double reach_j = wc[a].radius + bound_radius_[j];
+      if ((wc[a].w - pj).squaredNorm() >= reach_j * reach_j) continue;
       for (std::size_t b = first[j]; b < first[j + 1]; ++b) {
         Eigen::Vector2d d = wc[a].w - wc[b].w;
         const double reach = wc[a].radius + wc[b].radius;
@@ -233,6 +237,7 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
         push_circle(i, wc[a], dw);
         push_circle(j, wc[b], -dw);
       }
+    }
   });
 
   // Containment in the outline and exclusion from keep-outs, per circle.

@@ -37,7 +37,7 @@ nlohmann::json constraint_json(const ConstraintCheck& c) {
 
 nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
   nlohmann::json j;
-  j["description"] = spec.description;
+  if (!spec.description.empty()) j["description"] = spec.description;
   auto domains = nlohmann::json::array();
   for (const auto& d : spec.domains) {
     auto keep = nlohmann::json::array();

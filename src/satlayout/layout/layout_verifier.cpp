@@ -11,7 +11,12 @@ namespace satlayout::layout {
 namespace {
 
 ConstraintCheck make(std::string name, double value, double limit, bool at_most, std::string unit) {
-  ConstraintCheck c{std::move(name), value, limit, at_most, std::move(unit), false};
+  ConstraintCheck c;
+  c.name = std::move(name);
+  c.value = value;
+  c.limit = limit;
+  c.at_most = at_most;
+  c.unit = std::move(unit);
   c.satisfied = at_most ? value <= limit : value >= limit;
   return c;
 }

@@ -1,0 +1,118 @@
+// The algorithms (L-BFGS, annealing) on known problems, and the layout
+// driver on small layouts with known optima and on one Teng run.
+#include <gtest/gtest.h>
+
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/layout/layout_spec_reader.hpp"
+#include "satlayout/optimize/annealing.hpp"
+#include "satlayout/optimize/lbfgs.hpp"
+
+#include <cmath>
+
+using namespace satlayout;
+using namespace satlayout::layout;
+
+TEST(Lbfgs, FindsTheMinimumOfABoundedRosenbrock) {
+  const optimize::GradientFunction f = [](const std::vector<double>& x, std::vector<double>& g) {
+    const double a = 1 - x[0], b = x[1] - x[0] * x[0];
+    g = {-2 * a - 400 * x[0] * b, 200 * b};
+    return a * a + 100 * b * b;
+  };
+  std::vector<double> x = {-1.2, 1.0};
+  auto r = optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2});
+  EXPECT_NEAR(x[0], 1, 1e-6);
+  EXPECT_NEAR(x[1], 1, 1e-6);
+  EXPECT_LT(r.value, 1e-12);
+  // An active bound: x0 <= 0.5 gives x = (0.5, 0.25).
+  x = {-1.2, 1.0};
+  optimize::lbfgs_minimize(f, x, {-2, -2}, {0.5, 2});
+  EXPECT_NEAR(x[0], 0.5, 1e-7);
+  EXPECT_NEAR(x[1], 0.25, 1e-6);
+  EXPECT_THROW(optimize::lbfgs_minimize(f, x, {0}, {1}), std::invalid_argument);
+}
+
+TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
+  // A 1-D function with many local minima (global at x = 0) settled by a
+  // crude local search: annealing over the minima must find the global one.
+  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
+  optimize::AnnealingHooks hooks;
+  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
+  hooks.settle = [&](std::vector<double>& x) {
+    x[0] = std::round(x[0]);  // the local minima sit near the integers
+    return fx(x[0]);
+  };
+  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  optimize::AnnealingOptions opt;
+  opt.iterations = 400;
+  opt.patience = 400;
+  Rng a(5), b(5);
+  const auto ra = optimize::anneal({17.0}, hooks, opt, a);
+  const auto rb = optimize::anneal({17.0}, hooks, opt, b);
+  EXPECT_EQ(ra.best[0], 0.0);
+  EXPECT_EQ(ra.best, rb.best);
+  EXPECT_EQ(ra.accepted, rb.accepted);
+  opt.patience = 0;
+  EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), std::invalid_argument);
+}
+
+TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
+  // Two equal boxes on a face above a heavy mass below the face: the
+  // products vanish only when their CoM is on the axis (Ixz = Iyz = 0) and
+  // they lie on a line through it along X or Y (Ixy = 0); the far rule keeps
+  // them apart.
+  const auto spec = read_layout_spec(load_spec_text(R"(
+domains: [{face: deck, z: 0, side: above, outline: {shape: rectangle, size: [1.2, 0.8]}}]
+components:
+  - {name: A, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
+  - {name: B, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
+fixed_parts:
+  - {name: tank, shape: point, mass: 50, position: [0, 0, -0.5]}
+constraints:
+  far: [{a: A, b: B, distance: 0.5}]
+objective: products
+optimizer: {iterations: 60, patience: 30}
+)", "two.yaml"));
+  const LayoutProblem problem(spec);
+  const LayoutRun run = optimize_layout_run(problem, 11);
+  ASSERT_TRUE(run.report.feasible);
+  const Pose& q = run.pose;
+  EXPECT_NEAR(q[0] + q[3], 0, 1e-4);  // mirror images through the axis
+  EXPECT_NEAR(q[1] + q[4], 0, 1e-4);
+  EXPECT_NEAR(q[0] * q[1], 0, 1e-4);  // on the X or the Y axis
+  EXPECT_GE(std::hypot(q[0] - q[3], q[1] - q[4]), 0.5);
+  EXPECT_LT(run.report.objective, 1e-4);
+}
+
+TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
+  const auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  const LayoutProblem problem(spec);
+  const LayoutRun run = optimize_layout_run(problem, 1);
+  EXPECT_TRUE(run.report.feasible);
+  EXPECT_NEAR(run.report.objective, 111.70, 0.01);
+  EXPECT_LE(run.report.deepest_overlap, 1e-6);
+}
+
+TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
+  const auto spec = read_layout_spec(load_spec_text(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.4}, keep_outs: [{shape: circle, radius: 0.1}]}]
+components:
+  - {name: A, shape: box, size: [0.3, 0.1, 0.1], mass: 2, face: f, rotation: free}
+  - {name: B, shape: box, size: [0.2, 0.15, 0.1], mass: 3, face: f, rotation: steps90}
+  - {name: C, shape: cylinder, radius: 0.08, height: 0.2, mass: 1, face: f}
+constraints:
+  com: {tolerance: [0.02, 0.02]}
+objective: moments
+optimizer: {iterations: 40, patience: 20, circle_accuracy: 0.01}
+)", "three.yaml"));
+  const LayoutProblem problem(spec);
+  const LayoutRun a = optimize_layout_run(problem, 3);
+  const LayoutRun b = optimize_layout_run(problem, 3);
+  EXPECT_EQ(a.pose, b.pose);
+  EXPECT_EQ(a.report.objective, b.report.objective);
+  EXPECT_TRUE(a.report.feasible);
+  const auto stats = run_statistics({a, b});
+  EXPECT_EQ(stats.feasible, 2);
+  EXPECT_EQ(stats.success_rate, 1.0);
+  EXPECT_EQ(stats.best_objective, a.report.objective);
+}

@@ -1,0 +1,117 @@
+// Reading layout input files: the example, defaults, and the errors
+// (file:line:col, key, value, rule) for unknown keys and bad values.
+#include <gtest/gtest.h>
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_result_json.hpp"
+#include "satlayout/layout/layout_spec_reader.hpp"
+
+#include <cmath>
+
+using namespace satlayout;
+using namespace satlayout::layout;
+
+namespace {
+
+const char* kBase = R"(
+domains:
+  - {face: deck, z: 0.9, side: above, outline: {shape: rectangle, size: [1.7 m, 1400 mm]},
+     keep_outs: [{shape: circle, radius: 300 mm}]}
+components:
+  - {name: A, shape: box, size: [200 mm, 100 mm, 50 mm], mass: 3 kg, face: deck, rotation: steps90, rotation_deg: 90}
+  - {name: B, shape: cylinder, radius: 0.1, height: 0.2, mass: 2, face: deck, fixed: true, position: [0.5, 0.3]}
+constraints:
+  com: {expected: [0, 0], tolerance: [3 mm, 3 mm]}
+  near: [{a: A, b: B, distance: 400 mm}]
+  near_wall: [{part: A, wall: +y, distance: 150 mm}]
+  stability: {region: B, include: [g7, g11]}
+objective: {products: 1, moments: 0.01}
+)";
+
+std::string error_of(const std::string& yaml) {
+  try {
+    read_layout_spec(load_spec_text(yaml, "bad.yaml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
+  const LayoutSpec s = read_layout_spec(load_spec_text(kBase, "base.yaml"));
+  ASSERT_EQ(s.domains.size(), 1u);
+  EXPECT_DOUBLE_EQ(std::get<Rect>(s.domains[0].outline).half_size.y(), 0.7);
+  EXPECT_EQ(s.domains[0].keep_outs.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.components[0].size.x(), 0.2);
+  EXPECT_EQ(s.components[0].rotation, RotationMode::steps90);
+  EXPECT_NEAR(s.components[0].angle_rad, M_PI / 2, 1e-15);
+  EXPECT_TRUE(s.components[1].position_fixed);
+  EXPECT_NEAR(component_z(s, 1), 1.0, 1e-15);  // stands on the deck at 0.9 m, h/2 = 0.1 m
+  EXPECT_DOUBLE_EQ(s.com.tolerance.x(), 0.003);
+  EXPECT_DOUBLE_EQ(s.near[0].distance, 0.4);
+  EXPECT_EQ(s.near_wall[0].wall, Wall::plus_y);
+  EXPECT_EQ(s.stability.region, StabilityRegion::b);
+  EXPECT_TRUE(s.stability.include[0]);
+  EXPECT_FALSE(s.stability.include[1]);
+  EXPECT_TRUE(s.stability.include[4]);
+  EXPECT_DOUBLE_EQ(s.objective.w_moments, 0.01);
+  EXPECT_EQ(s.settings.runs, 1);
+  EXPECT_DOUBLE_EQ(s.settings.tolerance, 1e-6);
+}
+
+TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
+  const std::string base = kBase;
+  struct Case {
+    std::string from, to, expect;
+  } cases[] = {
+      {"objective: {products: 1, moments: 0.01}", "objective: {products: 1, moment: 0.01}", "moment"},
+      {"side: above", "side: up", "must be one of: above, below"},
+      {"mass: 3 kg", "mass: -3 kg", "must be positive"},
+      {"mass: 3 kg", "mass: 3 m", "components[0].mass"},
+      {"face: deck, rotation", "face: roof, rotation", "no domain has this face name"},
+      {"{a: A, b: B, distance: 400 mm}", "{a: A, b: Z, distance: 400 mm}", "no component has this name"},
+      {"wall: +y", "wall: outline", "its walls are +x, -x, +y, -y"},
+      {"include: [g7, g11]", "include: [g7, g12]", "g12"},
+      {"fixed: true, position: [0.5, 0.3]", "fixed: true", "a fixed component needs a position"},
+      {"size: [200 mm, 100 mm, 50 mm]", "size: [200 mm, 0, 50 mm]", "every side must be positive"},
+      {"rotation: steps90", "rotation: sometimes", "must be one of: fixed, free, steps90"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = error_of(replaced(base, c.from, c.to));
+    EXPECT_NE(msg.find("bad.yaml:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << c.to << " -> " << msg;
+  }
+  EXPECT_NE(error_of(base + "optimizer: {runs: 0}\n").find("optimizer.runs"), std::string::npos);
+  EXPECT_NE(error_of(base + "optimizer: {penalty_growth: 1}\n").find("greater than 1"), std::string::npos);
+  EXPECT_NE(error_of(base + "extra: 1\n").find("extra"), std::string::npos);
+}
+
+TEST(LayoutSpecReader, ResultJsonReadsBackToTheSameProblem) {
+  const LayoutSpec s = read_layout_spec(load_spec_text(kBase, "base.yaml"));
+  Pose q = spec_pose(s);
+  q[0] = -0.4;
+  q[1] = 0.55;
+  const auto j = layout_spec_json(s, q);
+  const LayoutSpec back = read_layout_spec(load_spec_text(j.dump(2), "result.json"), SpecForm::result);
+  const Pose qb = spec_pose(back);
+  ASSERT_EQ(qb.size(), q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) EXPECT_NEAR(qb[k], q[k], 1e-15) << k;
+  EXPECT_EQ(back.components[0].rotation, RotationMode::steps90);
+  EXPECT_EQ(back.near_wall[0].wall, Wall::plus_y);
+  EXPECT_EQ(back.stability.include, s.stability.include);
+  EXPECT_DOUBLE_EQ(back.com.tolerance.y(), 0.003);
+  EXPECT_DOUBLE_EQ(back.objective.w_moments, 0.01);
+  // A component whose z disagrees with its face is refused.
+  auto bad = j;
+  bad["components"][0]["position"][2] = 5.0;
+  EXPECT_THROW(read_layout_spec(load_spec_text(bad.dump(), "result.json"), SpecForm::result), InputError);
+}
