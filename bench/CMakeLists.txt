@@ -6,3 +6,4 @@ function(satlayout_add_bench name source)
 endfunction()
 
 satlayout_add_bench(bench_mass_properties bench_mass_properties.cpp)
+satlayout_add_bench(bench_layout bench_layout.cpp)

@@ -1,0 +1,88 @@
+// Component layout: cost of one penalised evaluation (value + gradient) and
+// time to an exactly feasible layout, for n random parts on one face
+// (boxes and cylinders, 35 % of the face covered, CoM box 5 mm, products
+// objective). Counters: feasible (1/0), deepest overlap [m], f [kg m^2].
+#include <benchmark/benchmark.h>
+
+#include "satlayout/core/rng.hpp"
+#include "satlayout/layout/layout_optimizer.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+using namespace satlayout;
+using namespace satlayout::layout;
+
+LayoutSpec random_layout(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  LayoutSpec s;
+  double area = 0;
+  for (int i = 0; i < n; ++i) {
+    Component c;
+    c.name = "P" + std::to_string(i);
+    if (i % 2 == 0) {
+      c.shape = ComponentShape::box;
+      c.size = {uniform(rng, 0.08, 0.3), uniform(rng, 0.08, 0.3), uniform(rng, 0.05, 0.3)};
+      c.rotation = RotationMode::free;
+      area += c.size.x() * c.size.y();
+    } else {
+      c.shape = ComponentShape::cylinder;
+      c.radius = uniform(rng, 0.04, 0.12);
+      c.height = uniform(rng, 0.05, 0.3);
+      area += M_PI * c.radius * c.radius;
+    }
+    c.mass = uniform(rng, 0.5, 20);
+    s.components.push_back(c);
+  }
+  const double side = std::sqrt(area / 0.35);
+  Domain d;
+  d.face = "deck";
+  d.outline = Rect{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.6 * side, 0.5 * side / 1.2), 0};  // 1.2 : 1
+  d.z_B = 0.5;
+  s.domains.push_back(d);
+  Part tank;
+  tank.name = "tank";
+  tank.mass = 200;
+  tank.position_B = {0, 0, -0.5};
+  s.fixed_parts.push_back(tank);
+  s.com.enabled = true;
+  s.com.tolerance = {0.005, 0.005};
+  s.objective = {1, 0};
+  s.settings.circle_accuracy = 0.01;
+  return s;
+}
+
+void BM_LayoutEvaluation(benchmark::State& state) {
+  const LayoutProblem p(random_layout(static_cast<int>(state.range(0)), 1));
+  Rng rng(2);
+  const Pose q = p.random_pose(rng);
+  Pose g;
+  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(q, 100.0, &g));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
+}
+BENCHMARK(BM_LayoutEvaluation)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// range(1) = annealing steps: 0 = one local solve + the penalty polish.
+void BM_LayoutTimeToFeasible(benchmark::State& state) {
+  LayoutSpec spec = random_layout(static_cast<int>(state.range(0)), 1);
+  spec.settings.iterations = static_cast<int>(state.range(1));
+  spec.settings.patience = 50;
+  const LayoutProblem p(spec);
+  LayoutRun run;
+  for (auto _ : state) run = optimize_layout_run(p, 1);
+  state.counters["feasible"] = run.report.feasible;
+  state.counters["deepest_overlap_m"] = run.report.deepest_overlap;
+  state.counters["f"] = run.report.objective;
+  state.counters["steps"] = run.annealing_steps;
+}
+BENCHMARK(BM_LayoutTimeToFeasible)
+    ->ArgsProduct({{20, 50, 100, 200}, {0, 100}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
