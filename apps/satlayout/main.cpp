@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 
+#include "layout_command.hpp"
 #include "massprops_command.hpp"
 #include "satlayout/core/error.hpp"
 
@@ -35,6 +37,25 @@ int main(int argc, char** argv) {
   massprops_cmd->add_option("--format", massprops.format, "Output format")
       ->check(CLI::IsMember({"json", "table"}));
 
+  // --- layout (component detail layout, SPEC §3.3) ---
+  cli::LayoutOptimizeOptions layout_opt;
+  cli::LayoutCheckOptions layout_check;
+  std::uint64_t layout_seed = 0;
+  int layout_runs = 0;
+  auto* layout_cmd = app.add_subcommand("layout", "Component detail layout on the floors (finite circles, SA + L-BFGS)");
+  layout_cmd->require_subcommand(1);
+  auto* layout_opt_cmd = layout_cmd->add_subcommand("optimize", "Optimise a layout; writes DIR/result.json and DIR/<face>.svg");
+  layout_opt_cmd->add_option("SPEC", layout_opt.spec_file, "Layout input file (YAML)")->required();
+  auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)");
+  auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs, "Independent runs; the best is written")
+                              ->check(CLI::Range(1, 10000));
+  layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
+  layout_opt_cmd->add_flag("--circles", layout_opt.circles, "Draw the finite circles in the SVG plans");
+  layout_opt_cmd->add_flag("--quiet", layout_opt.quiet, "No progress and no summary table");
+  auto* layout_check_cmd = layout_cmd->add_subcommand("check", "Re-verify a layout result exactly (exit 3 if violated)");
+  layout_check_cmd->add_option("RESULT", layout_check.result_file, "result.json of layout optimize")->required();
+  layout_check_cmd->add_flag("--quiet", layout_check.quiet, "Only the verdict line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +65,13 @@ int main(int argc, char** argv) {
 
   try {
     if (*massprops_cmd) return cli::run_massprops(massprops);
+    if (*layout_opt_cmd) {
+      if (*layout_seed_opt) layout_opt.seed = layout_seed;
+      if (*layout_runs_opt) layout_opt.runs = layout_runs;
+      layout_opt.quiet = layout_opt.quiet || quiet;
+      return cli::run_layout_optimize(layout_opt);
+    }
+    if (*layout_check_cmd) return cli::run_layout_check(layout_check);
     return kExitBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());

@@ -1,2 +1,5 @@
 satlayout_add_test(massprops_cli_test massprops_cli_test.cpp)
 add_dependencies(massprops_cli_test satlayout_cli)
+
+satlayout_add_test(layout_cli_test layout_cli_test.cpp)
+add_dependencies(layout_cli_test satlayout_cli)

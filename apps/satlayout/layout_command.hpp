@@ -1,0 +1,28 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace satlayout::cli {
+
+struct LayoutOptimizeOptions {
+  std::string spec_file;
+  std::optional<std::uint64_t> seed;  // overrides optimizer.seed
+  std::optional<int> runs;            // overrides optimizer.runs
+  std::string out_dir = ".";
+  bool circles = false;               // draw the finite circles in the SVG plans
+  bool quiet = false;
+};
+
+struct LayoutCheckOptions {
+  std::string result_file;
+  bool quiet = false;  // only the verdict line
+};
+
+// Exit status: 0 the (best) layout is exactly feasible, 3 it is not.
+inline constexpr int kExitInfeasible = 3;
+
+int run_layout_optimize(const LayoutOptimizeOptions& options);
+int run_layout_check(const LayoutCheckOptions& options);
+
+}  // namespace satlayout::cli

@@ -1,0 +1,100 @@
+// End-to-end: satlayout layout optimize / check on files, exit codes, outputs.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../support/run_command.hpp"
+
+using namespace satlayout::testing;
+
+namespace {
+
+const std::string kExample = source_path("examples/layout/small-deck.yaml");
+
+}  // namespace
+
+TEST(LayoutCli, OptimizeWritesResultAndPlansAndCheckPasses) {
+  const auto dir = temp_dir("layout-opt");
+  std::filesystem::remove_all(dir / "out");
+  const auto out = dir / "out";
+  const auto r = run_satlayout("layout optimize '" + kExample + "' --seed 2 --runs 2 --circles --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("success rate 2/2"), std::string::npos) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(out / "result.json"));
+  ASSERT_TRUE(std::filesystem::exists(out / "deck.svg"));
+  EXPECT_NE(read_text(out / "deck.svg").find("<svg"), std::string::npos);
+
+  const auto j = nlohmann::json::parse(read_text(out / "result.json"));
+  for (const char* key : {"components", "fixed_parts", "domains", "mass_properties", "objective", "feasible",
+                          "constraints", "runs", "statistics"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["statistics"]["feasible_runs"].get<int>(), 2);
+  ASSERT_EQ(j["components"].size(), 6u);
+  const auto& c0 = j["components"][0];
+  EXPECT_EQ(c0["shape"], "box");
+  EXPECT_EQ(c0["size"].size(), 3u);
+  EXPECT_EQ(c0["position"].size(), 3u);
+  EXPECT_NEAR(c0["position"][2].get<double>(), 0.9 + 0.469 / 2, 1e-12);
+  EXPECT_TRUE(c0.contains("rotation_deg"));
+  for (const auto& c : j["constraints"]) {
+    EXPECT_TRUE(c.contains("name") && c.contains("value") && c.contains("limit") && c.contains("satisfied"));
+    EXPECT_TRUE(c["satisfied"].get<bool>()) << c["name"];
+  }
+  EXPECT_TRUE(j["mass_properties"].contains("inertia"));
+
+  const auto check = run_satlayout("layout check '" + (out / "result.json").string() + "'");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("feasible ("), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("margin"), std::string::npos);
+
+  // Same seed, same result.
+  const auto out2 = dir / "out2";
+  const auto r2 = run_satlayout("layout optimize '" + kExample + "' --seed 2 --runs 2 --circles --quiet --out '" +
+                                out2.string() + "'");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const auto j2 = nlohmann::json::parse(read_text(out2 / "result.json"));
+  EXPECT_EQ(j2["components"], j["components"]);
+  EXPECT_TRUE(r2.out.empty());
+}
+
+TEST(LayoutCli, CheckFailsOnATamperedResult) {
+  const auto dir = temp_dir("layout-tamper");
+  const auto out = dir / "out";
+  ASSERT_EQ(run_satlayout("layout optimize '" + kExample + "' --quiet --out '" + out.string() + "'").exit_code, 0);
+  auto j = nlohmann::json::parse(read_text(out / "result.json"));
+  // Move BAT2 onto BAT1.
+  j["components"][1]["position"][0] = j["components"][0]["position"][0];
+  j["components"][1]["position"][1] = j["components"][0]["position"][1];
+  const auto tampered = dir / "tampered.json";
+  std::ofstream(tampered) << j.dump(2);
+  const auto r = run_satlayout("layout check '" + tampered.string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_NE(r.out.find("NOT feasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("separation deck: BAT1 | BAT2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the file says feasible = true"), std::string::npos) << r.out;
+
+  // Only the objective changed: the verdict holds but the file disagrees.
+  j = nlohmann::json::parse(read_text(out / "result.json"));
+  j["objective"] = j["objective"].get<double>() * 0.5 + 1;
+  std::ofstream(tampered) << j.dump(2);
+  EXPECT_EQ(run_satlayout("layout check '" + tampered.string() + "'").exit_code, 3);
+}
+
+TEST(LayoutCli, BadInputExitsTwoAndNamesTheKey) {
+  const auto bad = write_temp_file("bad-layout.yaml",
+                                   "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 1}}]\n"
+                                   "components: [{name: A, shape: box, size: [1, 1, 1], mass: 1, face: f, colour: red}]\n"
+                                   "objective: moments\n");
+  const auto r = run_satlayout("layout optimize '" + bad.string() + "' --out '" + temp_dir("layout-bad").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad-layout.yaml:2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("colour"), std::string::npos) << r.err;
+  EXPECT_EQ(run_satlayout("layout optimize '" + kExample + "' --runs 0").exit_code, 2);
+  EXPECT_EQ(run_satlayout("layout check /nonexistent/result.json").exit_code, 2);
+  const auto notjson = write_temp_file("notjson.json", "{\"components\": 3}");
+  EXPECT_EQ(run_satlayout("layout check '" + notjson.string() + "'").exit_code, 2);
+}
