@@ -185,3 +185,27 @@ objective: moments
     EXPECT_NEAR(steps, std::round(steps), 1e-12);
   }
 }
+
+TEST(LayoutProblem, GradientOfInertiaAngleNearEqualMoments) {
+  // Ixx = Iyy (positions mirror in x <-> y) with a product: the angle of the
+  // axes is undefined, the constraint measures the moment gap instead.
+  const LayoutProblem p(spec_from(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 1}}]
+components:
+  - {name: A, shape: cylinder, radius: 0.05, height: 0.1, mass: 2, face: f}
+  - {name: B, shape: cylinder, radius: 0.05, height: 0.1, mass: 2, face: f}
+constraints:
+  inertia_angle: {max: 0.01 rad}
+objective: moments
+optimizer: {tolerance: 1 mm}
+)"));
+  const Pose q = {0.1, 0.3, 0, 0.3, 0.1, 0};
+  Evaluation e;
+  p.evaluate(q, 1.0, nullptr, &e);
+  EXPECT_GT(e.max_other, 0);
+  expect_gradient_matches(p, q, 1.0);
+  // Closer than the resolution (2 m L tol = 4e-3 kg m^2): satisfied.
+  const Pose close = {0.1, 0.1005, 0, 0.1005, 0.1, 0};
+  p.evaluate(close, 1.0, nullptr, &e);
+  EXPECT_EQ(e.max_other, 0);
+}

@@ -375,21 +375,36 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
 
   // Inertia angle in each body plane: the principal axes turn by
   // θ = ½ atan2(2 P_ab, I_aa − I_bb), so θ <= θmax is 2|P_ab| <= tan 2θmax |I_aa − I_bb|,
-  // which stays meaningful when I_aa = I_bb and the axes are undefined.
+  // which stays meaningful when I_aa = I_bb. Moments closer than the
+  // resolution (gap √(Δ² + 4P²) <= ε) leave the axes undefined and count as
+  // satisfied, as in the exact check: g = min(angle form, gap − ε).
   if (spec_.inertia_angle.enabled) {
     const double t = std::tan(2 * spec_.inertia_angle.max_rad);
     for (const auto& pl : plane) {
       const int a = pl[0], b = pl[1];
       const double P = -IC(a, b), D = IC(a, a) - IC(b, b);
-      // Moments equal within the resolution leave the axes undefined: no violation.
-      const double mu = penalise_other((2 * smooth_abs(P, eta) - t * smooth_abs(D, eta) - moment_resolution_) / Iref);
+      const double g_angle = (2 * smooth_abs(P, eta) - t * smooth_abs(D, eta)) / Iref;
+      const double gap = std::sqrt(D * D + 4 * P * P);
+      const double g_gap = (gap - moment_resolution_) / Iref;
+      double dP = 0, dD = 0;  // ∂g/∂P, ∂g/∂D
+      double g = 0;
+      if (g_gap < g_angle) {
+        g = g_gap;
+        if (gap > 0) {
+          dP = 4 * P / gap / Iref;
+          dD = D / gap / Iref;
+        }
+      } else {
+        g = g_angle;
+        dP = 2 * smooth_abs_slope(P, eta) / Iref;
+        dD = -t * smooth_abs_slope(D, eta) / Iref;
+      }
+      const double mu = penalise_other(g);
       if (mu == 0) continue;
-      const double dP = mu * 2 * smooth_abs_slope(P, eta) / Iref;
-      G(a, b) -= 0.5 * dP;
-      G(b, a) -= 0.5 * dP;
-      const double dD = -mu * t * smooth_abs_slope(D, eta) / Iref;
-      G(a, a) += dD;
-      G(b, b) -= dD;
+      G(a, b) -= 0.5 * mu * dP;
+      G(b, a) -= 0.5 * mu * dP;
+      G(a, a) += mu * dD;
+      G(b, b) -= mu * dD;
     }
   }
 
