@@ -40,13 +40,14 @@ int main(int argc, char** argv) {
   // --- layout (component detail layout, SPEC §3.3) ---
   cli::LayoutOptimizeOptions layout_opt;
   cli::LayoutCheckOptions layout_check;
-  std::uint64_t layout_seed = 0;
+  long long layout_seed = 0;
   int layout_runs = 0;
   auto* layout_cmd = app.add_subcommand("layout", "Component detail layout on the floors (finite circles, SA + L-BFGS)");
   layout_cmd->require_subcommand(1);
   auto* layout_opt_cmd = layout_cmd->add_subcommand("optimize", "Optimise a layout; writes DIR/result.json and DIR/<face>.svg");
   layout_opt_cmd->add_option("SPEC", layout_opt.spec_file, "Layout input file (YAML)")->required();
-  auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)");
+  auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)")
+                              ->check(CLI::Range(0LL, 9000000000000000LL));
   auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs, "Independent runs; the best is written")
                               ->check(CLI::Range(1, 10000));
   layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   try {
     if (*massprops_cmd) return cli::run_massprops(massprops);
     if (*layout_opt_cmd) {
-      if (*layout_seed_opt) layout_opt.seed = layout_seed;
+      if (*layout_seed_opt) layout_opt.seed = static_cast<std::uint64_t>(layout_seed);
       if (*layout_runs_opt) layout_opt.runs = layout_runs;
       layout_opt.quiet = layout_opt.quiet || quiet;
       return cli::run_layout_optimize(layout_opt);

@@ -85,7 +85,8 @@ optimizer: {iterations: 60, patience: 30}
 }
 
 TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
-  const auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  spec.settings.patience = 150;  // shorter than the default; bench/layout_teng.sh runs the full benchmark
   const LayoutProblem problem(spec);
   const LayoutRun run = optimize_layout_run(problem, 1);
   EXPECT_TRUE(run.report.feasible);
