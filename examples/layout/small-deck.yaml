@@ -26,6 +26,6 @@ constraints:
 objective: products
 optimizer:
   seed: 1
-  iterations: 300
-  patience: 60
-  circle_accuracy: 5 mm
+  iterations: 200
+  patience: 40
+  circle_accuracy: 10 mm
