@@ -33,10 +33,8 @@ void write_plans(const LayoutProblem& problem, const Pose& pose, const Verificat
   for (std::size_t d = 0; d < spec.domains.size(); ++d) {
     FacePlan plan;
     plan.domain = spec.domains[d];
-    plan.title = fmt::format("{}: {} (z = {} m, parts {} it), f = {:.6g} kg*m^2, {}", spec.description.empty()
-                                 ? std::filesystem::path(spec.source).filename().string() : spec.description,
-                             plan.domain.face, plan.domain.z_B, plan.domain.normal_sign > 0 ? "above" : "below",
-                             report.objective, report.feasible ? "feasible" : "NOT feasible");
+    plan.title = fmt::format("{}: f = {:.6g} kg*m^2, {}", plan.domain.face, report.objective,
+                             report.feasible ? "exactly feasible" : "NOT feasible");
     for (std::size_t i = 0; i < spec.components.size(); ++i) {
       const auto& c = spec.components[i];
       if (c.domain != d) continue;
