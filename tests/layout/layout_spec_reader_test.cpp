@@ -115,3 +115,16 @@ TEST(LayoutSpecReader, ResultJsonReadsBackToTheSameProblem) {
   bad["components"][0]["position"][2] = 5.0;
   EXPECT_THROW(read_layout_spec(load_spec_text(bad.dump(), "result.json"), SpecForm::result), InputError);
 }
+
+TEST(LayoutSpecReader, EveryExampleReads) {
+  for (const char* name : {"teng-2010", "teng-2010-r600", "small-deck", "study-l-floors"}) {
+    const LayoutSpec s =
+        read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/" + name + ".yaml");
+    EXPECT_FALSE(s.components.empty()) << name;
+  }
+  const LayoutSpec teng = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  ASSERT_EQ(teng.components.size(), 18u);
+  EXPECT_NEAR(teng.components[0].radius, (std::sqrt(2.0) - 1) * 0.5, 1e-15);
+  EXPECT_NEAR(teng.components[4].mass, std::pow((3 - 2 * std::sqrt(2.0)) * 500, 2) / 1000, 1e-12);
+  EXPECT_EQ(teng.domains[1].normal_sign, -1);
+}
