@@ -98,18 +98,20 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
   write_plans(problem, best.pose, best.report, dir, options.circles);
 
   if (!options.quiet) {
-    TextTable t({"run", "seed", "feasible", "objective [kg*m^2]", "time [s]", "steps", "deepest overlap [m]"});
+    TextTable t({"run", "seed", "feasible", "objective [kg*m^2]", "time [s]", "cpu [s]", "steps",
+                 "deepest overlap [m]"});
     for (std::size_t k = 0; k < results.size(); ++k) {
       const auto& r = results[k];
       t.add_row({std::to_string(k + 1), std::to_string(r.seed), r.report.feasible ? "yes" : "no",
-                 number(r.report.objective), fmt::format("{:.3f}", r.seconds), std::to_string(r.annealing_steps),
+                 number(r.report.objective), fmt::format("{:.3f}", r.seconds), fmt::format("{:.3f}", r.cpu_seconds),
+                 std::to_string(r.annealing_steps),
                  number(r.report.deepest_overlap)});
     }
     std::fputs(t.render().c_str(), stdout);
     fmt::print("success rate {}/{} ({:.0f} %), best f {} kg*m^2, median f {} kg*m^2 (feasible runs), "
-               "median time {:.3f} s\n",
+               "median time {:.3f} s (cpu {:.3f} s)\n",
                stats.feasible, stats.runs, 100 * stats.success_rate, number(stats.best_objective),
-               number(stats.median_objective), stats.median_seconds);
+               number(stats.median_objective), stats.median_seconds, stats.median_cpu_seconds);
     fmt::print("wrote {} and one SVG plan per face (best run, seed {})\n", (dir / "result.json").string(), best.seed);
   }
   return best.report.feasible ? 0 : kExitInfeasible;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,7 @@ double median(std::vector<double> v) {
 
 LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   const auto& settings = problem.spec().settings;
   LayoutRun run;
   run.seed = seed;
@@ -82,15 +84,17 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.pose = q;
   run.report = verify_layout(problem.spec(), q);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   return run;
 }
 
 RunStatistics run_statistics(const std::vector<LayoutRun>& runs) {
   RunStatistics s;
   s.runs = static_cast<int>(runs.size());
-  std::vector<double> objectives, seconds;
+  std::vector<double> objectives, seconds, cpu;
   for (const auto& r : runs) {
     seconds.push_back(r.seconds);
+    cpu.push_back(r.cpu_seconds);
     if (r.report.feasible) {
       ++s.feasible;
       objectives.push_back(r.report.objective);
@@ -102,6 +106,7 @@ RunStatistics run_statistics(const std::vector<LayoutRun>& runs) {
                                         : *std::min_element(objectives.begin(), objectives.end());
   s.median_objective = median(objectives);
   s.median_seconds = median(seconds);
+  s.median_cpu_seconds = median(cpu);
   s.mean_seconds = 0;
   for (double t : seconds) s.mean_seconds += t / seconds.size();
   s.min_seconds = *std::min_element(seconds.begin(), seconds.end());

@@ -21,6 +21,7 @@ struct LayoutRun {
   VerificationReport report;  // exact
   Evaluation circles;         // the penalised circle model at the end
   double seconds = 0;         //!< [s] wall time of the run
+  double cpu_seconds = 0;     //!< [s] processor time of the run (one thread)
   int annealing_steps = 0;
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
@@ -38,6 +39,7 @@ struct RunStatistics {
   double best_objective = 0;     //!< [kg*m^2] over the feasible runs (NaN if none)
   double median_objective = 0;   //!< [kg*m^2] over the feasible runs (NaN if none)
   double median_seconds = 0;
+  double median_cpu_seconds = 0;
   double mean_seconds = 0;
   double min_seconds = 0;
   double max_seconds = 0;
