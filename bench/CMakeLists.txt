@@ -7,3 +7,4 @@ endfunction()
 
 satlayout_add_bench(bench_mass_properties bench_mass_properties.cpp)
 satlayout_add_bench(bench_capability bench_capability.cpp)
+satlayout_add_bench(bench_layout bench_layout.cpp)
