@@ -1,1 +1,3 @@
 satlayout_add_test(thruster_config_test thruster_config_test.cpp)
+satlayout_add_test(redistributed_allocator_test redistributed_allocator_test.cpp)
+satlayout_add_test(lp_allocator_test lp_allocator_test.cpp)

@@ -30,8 +30,20 @@ struct Appendage {
   Eigen::Vector3d half_edge_v_B = Eigen::Vector3d::UnitZ();  //!< [m]
 };
 
+// Where the body frame's origin sits (SPEC §0); every input file states it.
+enum class FrameOrigin {
+  body_centre,       //!< geometric centre of the body box (study T)
+  interface_centre,  //!< centre of the launcher-interface cross-section, box spans z in [0, size_z] (study L)
+};
+
+// Largest thruster count the allocation kernels handle (fixed-size storage,
+// no heap allocation in the allocation loop).
+inline constexpr int kMaxThrusters = 32;
+
 struct ThrusterConfig {
   std::string name;
+  std::string source;  //!< where the configuration comes from (free text)
+  FrameOrigin frame_origin = FrameOrigin::body_centre;
   Eigen::Vector3d body_size = Eigen::Vector3d::Constant(2.0);     //!< [m] box edges along x, y, z
   Eigen::Vector3d body_center_B = Eigen::Vector3d::Zero();        //!< [m] geometric centre of the box
   std::vector<Eigen::Vector3d> com_B{Eigen::Vector3d::Zero()};     //!< [m] CoMs to analyse (first is nominal)

@@ -1,0 +1,78 @@
+#include "satlayout/thrusters/allocation.hpp"
+
+#include "satlayout/thrusters/lp_allocator.hpp"
+#include "satlayout/thrusters/pinv_allocator.hpp"
+#include "satlayout/thrusters/redistributed_allocator.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace satlayout::thrusters {
+
+std::string_view to_string(AllocationMethod m) {
+  switch (m) {
+    case AllocationMethod::pinv: return "pinv";
+    case AllocationMethod::redistributed: return "redistributed";
+    case AllocationMethod::lp: return "lp";
+  }
+  return "?";
+}
+
+std::string_view to_string(AllocationStatus s) {
+  switch (s) {
+    case AllocationStatus::exact: return "exact";
+    case AllocationStatus::approximate: return "approximate";
+    case AllocationStatus::unattainable: return "unattainable";
+  }
+  return "?";
+}
+
+AllocationMethod parse_allocation_method(std::string_view text) {
+  if (text == "pinv") return AllocationMethod::pinv;
+  if (text == "redistributed") return AllocationMethod::redistributed;
+  if (text == "lp") return AllocationMethod::lp;
+  throw std::invalid_argument(fmt::format("unknown allocation method '{}' (pinv, redistributed, lp)", text));
+}
+
+Allocator::Allocator(AllocationMethod method, const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max)
+    : method_(method) {
+  if (A.cols() != f_max.size()) throw std::invalid_argument("allocator: A and f_max sizes differ");
+  if (A.cols() < 1 || A.cols() > kMaxThrusters)
+    throw std::invalid_argument(fmt::format("allocator: 1 to {} thrusters supported, got {}", kMaxThrusters, A.cols()));
+  if (!A.allFinite() || !f_max.allFinite() || (f_max.array() < 0).any())
+    throw std::invalid_argument("allocator: A must be finite and 0 <= f_max < inf");
+  A_ = A;
+  f_max_ = f_max;
+  double scale = 0;
+  for (Eigen::Index i = 0; i < A.cols(); ++i) scale = std::max(scale, f_max[i] * A.col(i).norm());
+  tol_ = 1e-10 * std::max(scale, 1e-300);
+}
+
+void Allocator::allocate(const Eigen::Vector3d& demand, AllocationResult& out) {
+  out.status = AllocationStatus::exact;
+  out.thrust.resize(f_max_.size());
+  if (!demand.allFinite()) throw std::invalid_argument("allocator: the torque demand must be finite");
+  do_allocate(demand, out);
+  // Every method promises 0 <= F <= F_max; clamping here only removes round-off.
+  out.thrust = out.thrust.cwiseMax(0.0).cwiseMin(f_max_);
+  out.achieved = A_ * out.thrust;
+  out.error = (out.achieved - demand).norm();
+  if (out.error <= tol_)
+    out.status = AllocationStatus::exact;
+  else if (out.status == AllocationStatus::exact)
+    out.status = AllocationStatus::approximate;
+}
+
+std::unique_ptr<Allocator> make_allocator(AllocationMethod method, const Eigen::Matrix3Xd& A,
+                                          const Eigen::VectorXd& f_max, const AllocatorOptions& options) {
+  switch (method) {
+    case AllocationMethod::pinv: return std::make_unique<PinvAllocator>(A, f_max);
+    case AllocationMethod::redistributed: return std::make_unique<RedistributedAllocator>(A, f_max);
+    case AllocationMethod::lp: return std::make_unique<LpAllocator>(A, f_max, options);
+  }
+  throw std::invalid_argument("unknown allocation method");
+}
+
+}  // namespace satlayout::thrusters

@@ -1,0 +1,25 @@
+#pragma once
+// Reads a thruster-configuration file (YAML, format in docs/thrusters.md)
+// into a ThrusterConfig. Every rule broken (unknown key, zero-length
+// direction, non-positive thrust, duplicate name, a thruster outside the body
+// box, ...) is an InputError naming file, line, key, value and rule.
+
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/thrusters/thruster_config.hpp"
+
+#include <string>
+
+namespace satlayout::thrusters {
+
+// How far a thruster may sit outside the body box before it is an error:
+// mounting brackets and nozzle throats stand a little proud of the panels. [m]
+inline constexpr double kBoxTolerance = 0.01;
+
+ThrusterConfig read_thruster_config(const SpecNode& root);
+ThrusterConfig read_thruster_config_file(const std::string& path);
+
+// Study T's angles: d = (cos a cos b, sin a, cos a sin b); b in the XZ plane
+// from +X, a out of it toward +Y. [rad]
+Eigen::Vector3d direction_from_angles(double alpha, double beta);
+
+}  // namespace satlayout::thrusters
