@@ -6,3 +6,5 @@ function(satlayout_add_bench name source)
 endfunction()
 
 satlayout_add_bench(bench_mass_properties bench_mass_properties.cpp)
+satlayout_add_bench(bench_allocation bench_allocation.cpp)
+target_compile_definitions(bench_allocation PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

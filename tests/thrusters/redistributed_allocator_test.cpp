@@ -111,6 +111,9 @@ TEST(RedistributedAllocator, Random12ThrusterCubeLayouts) {
     all.attainable += t.attainable;
     all.unattainable += t.unattainable;
     all.greedy_missed += t.greedy_missed;
+    all.fuel_redistributed += t.fuel_redistributed;
+    all.fuel_lp += t.fuel_lp;
+    all.worst_ratio = std::max(all.worst_ratio, t.worst_ratio);
   }
   report("random 12", all);
   EXPECT_GT(all.attainable, 1000);

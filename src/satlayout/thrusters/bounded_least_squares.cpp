@@ -10,14 +10,43 @@ enum class Bound : unsigned char { lower, upper, free };
 using FreeMatrix = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
 using FreeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
 
+// argmin |Af z - rhs| for k <= 3 independent columns: normal equations by
+// Cholesky (fast), QR with column pivoting when they are nearly dependent.
+FreeVector free_least_squares(const FreeMatrix& Af, const Eigen::Vector3d& rhs) {
+  const int k = static_cast<int>(Af.cols());
+  // The k x k normal equations padded to a fixed 3 x 3 with a scaled identity.
+  Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  double trace = 0;
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) gram(i, j) = Af.col(i).dot(Af.col(j));
+    atb[i] = Af.col(i).dot(rhs);
+    trace += gram(i, i);
+  }
+  for (int i = k; i < 3; ++i) gram(i, i) = trace / k;
+  const Eigen::LLT<Eigen::Matrix3d> llt(gram);
+  if (llt.info() == Eigen::Success) {
+    const Eigen::Vector3d d = llt.matrixLLT().diagonal();
+    if (d.minCoeff() > 1e-6 * d.maxCoeff()) return llt.solve(atb).head(k);
+  }
+  return Eigen::ColPivHouseholderQR<FreeMatrix>(Af).solve(rhs);
+}
+
 }  // namespace
 
-int bounded_least_squares(const TorqueMatrix& A, const ThrustVector& u, const Eigen::Vector3d& b, ThrustVector& F) {
+int bounded_least_squares(const TorqueMatrix& A, const ThrustVector& u, const Eigen::Vector3d& b, ThrustVector& F,
+                          const bool* start_at_upper) {
   const int n = static_cast<int>(A.cols());
   F.setZero(n);
   std::array<Bound, kMaxThrusters> state;
   std::array<bool, kMaxThrusters> excluded{};
   state.fill(Bound::lower);
+  if (start_at_upper)
+    for (int j = 0; j < n; ++j)
+      if (start_at_upper[j] && u[j] > 0) {
+        state[j] = Bound::upper;
+        F[j] = u[j];
+      }
   std::array<int, 3> free_idx{};
   int nfree = 0;
 
@@ -66,7 +95,7 @@ int bounded_least_squares(const TorqueMatrix& A, const ThrustVector& u, const Ei
         if (state[j] != Bound::free && F[j] != 0) rhs -= F[j] * A.col(j);
       FreeMatrix Af(3, nfree);
       for (int k = 0; k < nfree; ++k) Af.col(k) = A.col(free_idx[k]);
-      const FreeVector z = Eigen::ColPivHouseholderQR<FreeMatrix>(Af).solve(rhs);
+      const FreeVector z = free_least_squares(Af, rhs);
       if (first) {
         first = false;
         // Round-off can make a freed variable want to leave the box at once:

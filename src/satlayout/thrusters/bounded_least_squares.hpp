@@ -13,7 +13,10 @@
 
 namespace satlayout::thrusters {
 
-// Returns the number of outer iterations; F receives the solution.
-int bounded_least_squares(const TorqueMatrix& A, const ThrustVector& u, const Eigen::Vector3d& b, ThrustVector& F);
+// Returns the number of outer iterations; F receives the solution. With
+// `start_at_upper`, thrusters flagged true start at their upper bound instead
+// of 0 (a warm start, e.g. from the ones study T's greedy pass pinned).
+int bounded_least_squares(const TorqueMatrix& A, const ThrustVector& u, const Eigen::Vector3d& b, ThrustVector& F,
+                          const bool* start_at_upper = nullptr);
 
 }  // namespace satlayout::thrusters

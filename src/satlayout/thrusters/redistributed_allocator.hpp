@@ -9,10 +9,11 @@
 //     random 12-thruster layouts), bounded least squares (BVLS) decides
 //     attainability and gives the least-squares answer.
 //  3. If the demand is attainable, the minimum-norm solution among all exact
-//     ones, min |F|_2 s.t. A F = M, 0 <= F <= F_max, by a semismooth Newton
-//     method on its 3-variable dual (F = clamp(A^T y, 0, F_max)), started from
-//     the greedy multiplier; kept when it converges to zero error, otherwise
-//     the BVLS answer is kept.
+//     ones, min |F|_2 s.t. A F = M, 0 <= F <= F_max: a primal active-set QP
+//     started from the BVLS point (feasible, exact), adding the bound that
+//     blocks each step and releasing the bound whose multiplier has the wrong
+//     sign; every iterate stays exact. Kept if it ends with zero error (it
+//     does unless round-off piles up), otherwise the BVLS answer is kept.
 // Always 0 <= F <= F_max. Fixed-size storage, no heap.
 
 #include "satlayout/thrusters/allocation.hpp"
@@ -29,10 +30,12 @@ class RedistributedAllocator final : public Allocator {
 
  private:
   void do_allocate(const Eigen::Vector3d& demand, AllocationResult& out) override;
-  // Stage 1; returns the multiplier y of the last active-set solve.
-  Eigen::Vector3d greedy(const Eigen::Vector3d& demand, ThrustVector& F) const;
-  // Stage 3; true when it reached |A F - M| <= tolerance.
-  bool min_norm_exact(const Eigen::Vector3d& demand, Eigen::Vector3d y, ThrustVector& F) const;
+  // Stage 1; flags the thrusters it pinned at F_max.
+  void greedy(const Eigen::Vector3d& demand, ThrustVector& F, bool* pinned) const;
+  // Stage 3 from the exact, feasible F; true when it ends exact.
+  bool min_norm_exact(const Eigen::Vector3d& demand, ThrustVector& F) const;
+
+  Eigen::Matrix3d gram_all_;  //!< sum of a_i a_i^T over the usable thrusters
 
   Stage last_stage_ = Stage::greedy;
 };
