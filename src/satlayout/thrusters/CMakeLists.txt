@@ -2,6 +2,7 @@ target_sources(satlayout PRIVATE
   allocation.cpp
   allocation_simplex.cpp
   bounded_least_squares.cpp
+  firing.cpp
   clp_allocation_lp.cpp
   lp_allocator.cpp
   pinv_allocator.cpp
