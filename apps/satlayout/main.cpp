@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "massprops_command.hpp"
+#include "thrusters_command.hpp"
 #include "satlayout/core/error.hpp"
 
 namespace {
@@ -35,6 +36,30 @@ int main(int argc, char** argv) {
   massprops_cmd->add_option("--format", massprops.format, "Output format")
       ->check(CLI::IsMember({"json", "table"}));
 
+  // thrusters analyze | allocate
+  cli::ThrustersAnalyzeOptions thr_analyze;
+  cli::ThrustersAllocateOptions thr_allocate;
+  auto* thrusters_cmd = app.add_subcommand("thrusters", "Thruster configuration: analysis and control allocation");
+  thrusters_cmd->require_subcommand(1);
+  auto* thr_analyze_cmd = thrusters_cmd->add_subcommand(
+      "analyze", "Torque matrix, e_min, impulse bits, positive spanning, AMS, max torques, capability radius, "
+                 "parasitic force, single failures, per CoM");
+  thr_analyze_cmd->add_option("CONFIG", thr_analyze.config_file, "Thruster configuration (YAML)")->required();
+  thr_analyze_cmd->add_option("-o,--out", thr_analyze.out, "Output file (default: stdout), written atomically");
+  thr_analyze_cmd->add_option("--format", thr_analyze.format, "Output format")->check(CLI::IsMember({"json", "table"}));
+  thr_analyze_cmd->add_option("--svg", thr_analyze.svg, "Also write the configuration picture (SVG) here");
+  auto* thr_allocate_cmd = thrusters_cmd->add_subcommand("allocate", "Allocate one torque demand and fire it");
+  thr_allocate_cmd->add_option("CONFIG", thr_allocate.config_file, "Thruster configuration (YAML)")->required();
+  thr_allocate_cmd->add_option("--torque", thr_allocate.torque, "Demand TX,TY,TZ [N*m], body axes")->required();
+  thr_allocate_cmd->add_option("--method", thr_allocate.method, "Allocation method")
+      ->check(CLI::IsMember({"pinv", "redistributed", "lp"}));
+  thr_allocate_cmd->add_option("--lp-solver", thr_allocate.lp_solver, "Solver for --method lp")
+      ->check(CLI::IsMember({"fast", "clp"}));
+  thr_allocate_cmd->add_option("--min-on-time", thr_allocate.policy, "Minimum-on-time policy")
+      ->check(CLI::IsMember({"drop", "round_up", "carry"}));
+  thr_allocate_cmd->add_option("--com", thr_allocate.com_index, "Index of the CoM in the file (0 = nominal)");
+  thr_allocate_cmd->add_option("-o,--out", thr_allocate.out, "Output file (default: stdout), written atomically");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +69,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*massprops_cmd) return cli::run_massprops(massprops);
+    if (*thr_analyze_cmd) return cli::run_thrusters_analyze(thr_analyze);
+    if (*thr_allocate_cmd) return cli::run_thrusters_allocate(thr_allocate);
     return kExitBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());

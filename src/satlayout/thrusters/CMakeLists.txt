@@ -9,7 +9,9 @@ target_sources(satlayout PRIVATE
   redistributed_allocator.cpp
   small_linear_algebra.cpp
   thruster_config.cpp
+  thruster_analysis.cpp
   thruster_reader.cpp
+  thruster_report.cpp
   capability.cpp
 )
 

@@ -1,0 +1,83 @@
+#include "thrusters_command.hpp"
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/thruster_svg.hpp"
+#include "satlayout/thrusters/allocation.hpp"
+#include "satlayout/thrusters/firing.hpp"
+#include "satlayout/thrusters/thruster_analysis.hpp"
+#include "satlayout/thrusters/thruster_reader.hpp"
+#include "satlayout/thrusters/thruster_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace satlayout::cli {
+namespace {
+
+// "TX,TY,TZ" in N*m: three finite plain numbers.
+Eigen::Vector3d parse_torque(const std::string& text) {
+  Eigen::Vector3d v;
+  std::stringstream s(text);
+  std::string item;
+  int k = 0;
+  while (std::getline(s, item, ',')) {
+    if (k == 3) break;
+    char* end = nullptr;
+    const char* begin = item.c_str();
+    v[k] = std::strtod(begin, &end);
+    while (end && *end == ' ') ++end;
+    if (end == begin || *end != '\0' || !std::isfinite(v[k]))
+      throw UsageError(fmt::format("--torque '{}': '{}' is not a finite number (N*m)", text, item));
+    ++k;
+  }
+  if (k != 3 || !s.eof() || text.empty() || text.back() == ',')
+    throw UsageError(fmt::format("--torque '{}': give three numbers TX,TY,TZ in N*m", text));
+  return v;
+}
+
+}  // namespace
+
+int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
+  const auto config = thrusters::read_thruster_config_file(options.config_file);
+  const auto analyses = thrusters::analyze(config);
+  std::string text;
+  if (options.format == "table") {
+    text = thrusters::analysis_table(config, analyses);
+  } else {
+    auto j = thrusters::analysis_to_json(config, analyses);
+    j["config_file"] = options.config_file;
+    text = j.dump(2) + "\n";
+  }
+  // The picture first: if it cannot be written, no report claims success.
+  if (!options.svg.empty()) write_file_atomically(options.svg, thruster_config_svg(config, config.com_B.front()));
+  write_output(options.out, text);
+  return 0;
+}
+
+int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
+  const Eigen::Vector3d demand = parse_torque(options.torque);
+  const auto method = thrusters::parse_allocation_method(options.method);
+  const auto policy = thrusters::parse_min_on_time_policy(options.policy);
+  const auto config = thrusters::read_thruster_config_file(options.config_file);
+  if (options.com_index < 0 || options.com_index >= static_cast<int>(config.com_B.size()))
+    throw UsageError(fmt::format("--com {}: the file gives {} CoM(s), indices 0..{}", options.com_index,
+                                 config.com_B.size(), config.com_B.size() - 1));
+  const Eigen::Vector3d com = config.com_B[static_cast<std::size_t>(options.com_index)];
+  thrusters::AllocatorOptions ao;
+  ao.lp_solver = options.lp_solver == "clp" ? thrusters::LpSolver::clp : thrusters::LpSolver::fast;
+  const auto allocator =
+      thrusters::make_allocator(method, thrusters::torque_matrix(config, com), thrusters::max_thrusts(config), ao);
+  const auto result = allocator->allocate(demand);
+  thrusters::Firing firing(config, com, policy);
+  const auto fired = firing.fire(result.thrust);
+  auto j = thrusters::allocation_to_json(config, method, com, demand, result, policy, fired);
+  j["config_file"] = options.config_file;
+  write_output(options.out, j.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace satlayout::cli
