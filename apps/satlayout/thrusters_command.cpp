@@ -13,29 +13,31 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
+#include <vector>
 
 namespace satlayout::cli {
 namespace {
 
-// "TX,TY,TZ" in N*m: three finite plain numbers.
+// "TX,TY,TZ" in N*m: exactly three finite plain numbers.
 Eigen::Vector3d parse_torque(const std::string& text) {
-  Eigen::Vector3d v;
-  std::stringstream s(text);
-  std::string item;
-  int k = 0;
-  while (std::getline(s, item, ',')) {
-    if (k == 3) break;
-    char* end = nullptr;
-    const char* begin = item.c_str();
-    v[k] = std::strtod(begin, &end);
-    while (end && *end == ' ') ++end;
-    if (end == begin || *end != '\0' || !std::isfinite(v[k]))
-      throw UsageError(fmt::format("--torque '{}': '{}' is not a finite number (N*m)", text, item));
-    ++k;
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (k != 3 || !s.eof() || text.empty() || text.back() == ',')
-    throw UsageError(fmt::format("--torque '{}': give three numbers TX,TY,TZ in N*m", text));
+  if (items.size() != 3) throw UsageError(fmt::format("--torque '{}': give three numbers TX,TY,TZ in N*m", text));
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    const std::string& item = items[static_cast<std::size_t>(k)];
+    char* end = nullptr;
+    v[k] = std::strtod(item.c_str(), &end);
+    while (*end == ' ') ++end;
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(v[k]))
+      throw UsageError(fmt::format("--torque '{}': '{}' is not a finite number (N*m)", text, item));
+  }
   return v;
 }
 

@@ -1,2 +1,4 @@
 satlayout_add_test(massprops_cli_test massprops_cli_test.cpp)
 add_dependencies(massprops_cli_test satlayout_cli)
+satlayout_add_test(thrusters_cli_test thrusters_cli_test.cpp)
+add_dependencies(thrusters_cli_test satlayout_cli)
