@@ -1,5 +1,6 @@
 satlayout_add_test(thruster_config_test thruster_config_test.cpp)
 satlayout_add_test(thruster_reader_test thruster_reader_test.cpp)
+satlayout_add_test(pinv_allocator_test pinv_allocator_test.cpp)
 satlayout_add_test(redistributed_allocator_test redistributed_allocator_test.cpp)
 satlayout_add_test(lp_allocator_test lp_allocator_test.cpp)
 # Clp is the independent LP reference for the maximum torque along a direction.
