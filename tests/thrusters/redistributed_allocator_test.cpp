@@ -105,9 +105,13 @@ TEST(RedistributedAllocator, RandomConfigurationsAgainstLp) {
 TEST(RedistributedAllocator, Random12ThrusterCubeLayouts) {
   Rng rng(14);
   Tally all;
+  double miss_min = 1, miss_max = 0;
   for (int cfg = 0; cfg < 20; ++cfg) {
     const auto c = random_case(rng, 12);
     const Tally t = check_against_lp(c, rng, 150, 0.8);
+    const double miss = static_cast<double>(t.greedy_missed) / std::max(t.attainable, 1);
+    miss_min = std::min(miss_min, miss);
+    miss_max = std::max(miss_max, miss);
     all.attainable += t.attainable;
     all.unattainable += t.unattainable;
     all.greedy_missed += t.greedy_missed;
@@ -116,6 +120,8 @@ TEST(RedistributedAllocator, Random12ThrusterCubeLayouts) {
     all.worst_ratio = std::max(all.worst_ratio, t.worst_ratio);
   }
   report("random 12", all);
+  std::printf("[redistributed] greedy miss rate per random 12-thruster layout: %.1f %% to %.1f %%\n",
+              100 * miss_min, 100 * miss_max);
   EXPECT_GT(all.attainable, 1000);
 }
 
