@@ -155,3 +155,36 @@ TEST(RedistributedAllocator, FailedThrusterIsNeverFired) {
   RedistributedAllocator alloc(c.A, c.f_max);
   for (int k = 0; k < 500; ++k) EXPECT_EQ(alloc.allocate(random_demand(rng, c)).thrust[3], 0.0);
 }
+
+TEST(RedistributedAllocator, DegenerateLayoutsAgainstLp) {
+  Rng rng(16);
+  // Rank 2: every torque in the XY plane (thrust along Z from the -Z face),
+  // with demands in that plane; and a set with repeated columns.
+  AllocationCase planar{"planar-8", Eigen::Matrix3Xd(3, 8), Eigen::VectorXd::Constant(8, 10.0)};
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d r(uniform(rng, -1, 1), uniform(rng, -1, 1), -1);
+    planar.A.col(i) = r.cross(Eigen::Vector3d::UnitZ());
+  }
+  RedistributedAllocator alloc(planar.A, planar.f_max);
+  ClpAllocationLp clp(alloc.torque_matrix(), alloc.max_thrust());
+  ThrustVector F;
+  int attainable = 0;
+  for (int k = 0; k < 500; ++k) {
+    Eigen::Vector3d M = random_demand(rng, planar, 0.8);
+    M.z() = 0;
+    const auto r = alloc.allocate(M);
+    EXPECT_TRUE((r.thrust.array() >= 0).all() && (r.thrust.array() <= 10).all());
+    clp.solve(M, F);
+    if (clp.last_l1_error() <= 1e-9 * torque_scale(planar)) {
+      ++attainable;
+      EXPECT_LE(r.error, 1e-9 * torque_scale(planar)) << M.transpose();
+    }
+  }
+  EXPECT_GT(attainable, 100);
+  auto repeated = example_case("reference-6.yaml");
+  Eigen::Matrix3Xd A2(3, 12);
+  A2 << repeated.A, repeated.A;
+  const Tally t = check_against_lp({"reference-6 twice", A2, Eigen::VectorXd::Constant(12, 5.0)}, rng, 500, 1.0);
+  EXPECT_GT(t.attainable, 100);
+  EXPECT_LE(t.fuel_redistributed, t.fuel_lp * (1 + 1e-9));  // as on the single set: minimum norm = least fuel
+}
