@@ -5,9 +5,9 @@
 //     negative are dropped (F = 0), those above F_max pinned at F_max and
 //     their torque taken out of the demand; repeat until no bound is broken.
 //     Exact for most demands on good layouts, and then returned as is.
-//  2. When 1 leaves an error (it misses 3-58 % of attainable demands on
-//     random 12-thruster layouts), bounded least squares (BVLS) decides
-//     attainability and gives the least-squares answer.
+//  2. When 1 leaves an error (on random 12-thruster cube layouts it misses
+//     3.5-23 % of the attainable demands, docs/thrusters.md), bounded least
+//     squares (BVLS) decides attainability and gives the least-squares answer.
 //  3. If the demand is attainable, the minimum-norm solution among all exact
 //     ones, min |F|_2 s.t. A F = M, 0 <= F <= F_max: a primal active-set QP
 //     started from the BVLS point (feasible, exact), adding the bound that
