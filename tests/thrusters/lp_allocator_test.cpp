@@ -145,6 +145,23 @@ TEST(LpAllocator, WarmAndColdStartsAgree) {
     EXPECT_NEAR(ra.thrust.sum(), rb.thrust.sum(), 1e-9 * std::max(rb.thrust.sum(), 1e-3));
     EXPECT_NEAR(ra.error, rb.error, 1e-9);
   }
+  // The kernel itself: on a slowly moving demand most solves start warm and
+  // need fewer pivots than from the slack basis.
+  AllocationSimplex warm(a.torque_matrix(), a.max_thrust()), cold_kernel(a.torque_matrix(), a.max_thrust());
+  ThrustVector Fw, Fc;
+  int warm_starts = 0, warm_pivots = 0, cold_pivots = 0;
+  M = Eigen::Vector3d(1, 1, 1);
+  for (int k = 0; k < 1000; ++k) {
+    M += 0.05 * random_unit(rng);
+    ASSERT_TRUE(warm.solve(M, Fw, true));
+    ASSERT_TRUE(cold_kernel.solve(M, Fc, false));
+    warm_starts += warm.last_was_warm();
+    warm_pivots += warm.last_pivots();
+    cold_pivots += cold_kernel.last_pivots();
+    EXPECT_NEAR(Fw.sum(), Fc.sum(), 1e-9 * std::max(Fc.sum(), 1e-3));
+  }
+  EXPECT_GT(warm_starts, 500);
+  EXPECT_LT(warm_pivots, cold_pivots);
 }
 
 TEST(LpAllocator, ClpOptionGivesTheSameAnswer) {

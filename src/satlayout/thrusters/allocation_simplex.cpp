@@ -64,6 +64,7 @@ bool AllocationSimplex::solve(const Eigen::Vector3d& demand, ThrustVector& F, bo
     factor(demand);  // +-identity: never singular
   }
   have_basis_ = true;
+  warm_ = warm;
   bool optimal = false;
   for (pivots_ = 0; pivots_ < kMaxPivots; ++pivots_) {
     // Duals of both objectives: y = B^-T c_B.

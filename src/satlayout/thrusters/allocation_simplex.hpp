@@ -24,6 +24,7 @@ class AllocationSimplex {
   // the last feasible point, within bounds but maybe not optimal).
   bool solve(const Eigen::Vector3d& demand, ThrustVector& F, bool warm_start);
   int last_pivots() const { return pivots_; }
+  bool last_was_warm() const { return warm_; }  //!< the last solve started from the previous basis
   double last_l1_error() const { return l1_error_; }  //!< [N*m]
 
  private:
@@ -42,6 +43,7 @@ class AllocationSimplex {
   Eigen::Matrix3d binv_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d xb_ = Eigen::Vector3d::Zero();
   bool have_basis_ = false;
+  bool warm_ = false;
   int pivots_ = 0;
   double l1_error_ = 0;
   double feas_tol_ = 0;
