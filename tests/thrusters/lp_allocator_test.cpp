@@ -125,6 +125,7 @@ TEST(LpAllocator, FastPathMatchesClpOnExamplesAndRandomLayouts) {
     const int n = 4 + static_cast<int>(uniform_index(rng, 13));
     compare_with_clp(random_case(rng, n), rng, 60, 0.8, cfg % 2 == 0, att, unatt);
   }
+  compare_with_clp(random_case(rng, kMaxThrusters), rng, 100, 0.8, true, att, unatt);  // the largest size
   std::printf("[lp] fast path vs Clp: %d attainable, %d unattainable demands\n", att, unatt);
   EXPECT_GT(att, 1000);
   EXPECT_GT(unatt, 500);

@@ -99,6 +99,8 @@ TEST(RedistributedAllocator, RandomConfigurationsAgainstLp) {
     all.worst_ratio = std::max(all.worst_ratio, t.worst_ratio);
   }
   report("random 4..16", all);
+  const Tally big = check_against_lp(random_case(rng, kMaxThrusters), rng, 100, 0.8);  // the largest size
+  EXPECT_GT(big.attainable, 10);
   EXPECT_GT(all.greedy_missed, 0);  // the completion stages were exercised
 }
 
