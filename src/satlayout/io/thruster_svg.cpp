@@ -102,6 +102,14 @@ std::vector<Eigen::Vector3d> cone_points(const Eigen::Vector3d& apex, const Eige
   return pts;
 }
 
+// A label with a white halo, legible over plumes and panels.
+void halo_text(SvgDocument& svg, double x, double y, const std::string& t, double size, const std::string& anchor,
+               const std::string& color) {
+  svg.raw(fmt::format(
+      R"(<text x="{:.2f}" y="{:.2f}" font-family="sans-serif" font-size="{:.3g}" text-anchor="{}" fill="{}" stroke="white" stroke-width="3" stroke-linejoin="round" paint-order="stroke">{}</text>)",
+      x, y, size, anchor, color, svg_escape(t)));
+}
+
 // Round length for a scale bar: 1, 2 or 5 times a power of ten, <= max_m.
 double nice_length(double max_m) {
   const double p = std::pow(10.0, std::floor(std::log10(max_m)));
@@ -124,8 +132,9 @@ void com_symbol(SvgDocument& svg, double x, double y, double r) {
 }
 
 // Direction along the view axis: a dot (toward the viewer) or a cross (away).
-void view_axis_symbol(SvgDocument& svg, double x, double y, double r, bool toward, const std::string& color) {
-  svg.circle(x, y, r, style(color, 1.4, "white"));
+void view_axis_symbol(SvgDocument& svg, double x, double y, double r, bool toward, const std::string& color,
+                      bool dashed = false) {
+  svg.circle(x, y, r, style(color, 1.4, "white", 1.0, dashed ? "2 1.5" : ""));
   if (toward) {
     svg.circle(x, y, 0.3 * r, style(color, 1, color));
   } else {
@@ -174,17 +183,40 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
   // Legend: heading + 8 rows, table heading + one row per thruster.
   const std::size_t table_rows = std::min<std::size_t>(config.thrusters.size(), 24);
   const double legend_height = 34 + 8 * 22 + 44 + 16.0 * static_cast<double>(table_rows + 1) + 40 + 5 * 17 + 20;
-  auto fit_scale = [&](double width_budget) {
-    const double sw = (width_budget - 2 * kMargin - kGap) / (range.x() + range.y());
-    const double sh = (kSheetHeight - kTitleBand - kMargin - 2 * kGap) / (range.y() + range.z());
-    return std::min({sw, sh, kMaxScale});
+  // Two arrangements: the legend in the top-right quadrant (the top row made
+  // as tall as the legend needs), or in a column right of the side view. Each
+  // gets the largest scale that fits the sheet; the quadrant wins unless the
+  // column allows a clearly (> 10 %) larger drawing.
+  const double row1 = kTitleBand + 20;
+  auto sheet = [&](double s, bool quadrant) {
+    const double col2 = kMargin + range.x() * s + kGap;
+    const double top_row = quadrant ? std::max(range.y() * s, legend_height) : range.y() * s;
+    const double right = quadrant ? col2 + std::max(range.y() * s, kLegendWidth)
+                                  : col2 + range.y() * s + kGap + kLegendWidth;
+    const double bottom = row1 + top_row + kGap + range.z() * s + 58;
+    return std::pair{std::max(right + kMargin, 760.0), quadrant ? bottom : std::max(bottom, row1 + legend_height + kMargin)};
   };
-  double scale = fit_scale(kSheetWidth);
-  bool legend_in_quadrant = range.y() * scale >= kLegendWidth && range.y() * scale >= legend_height;
-  if (!legend_in_quadrant) scale = fit_scale(kSheetWidth - kLegendWidth);
+  auto best_scale = [&](bool quadrant) {
+    auto fits = [&](double s) {
+      const auto [w, h] = sheet(s, quadrant);
+      return w <= kSheetWidth && h <= kSheetHeight;
+    };
+    double lo_s = 1, hi_s = kMaxScale;
+    if (fits(hi_s)) return hi_s;
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo_s + hi_s);
+      (fits(mid) ? lo_s : hi_s) = mid;
+    }
+    return lo_s;
+  };
+  const double scale_quadrant = best_scale(true), scale_column = best_scale(false);
+  const bool legend_in_quadrant = scale_quadrant >= scale_column / 1.1;
+  const double scale = legend_in_quadrant ? scale_quadrant : scale_column;
+  const auto [width, height] = sheet(scale, legend_in_quadrant);
 
   const double col1 = kMargin, col2 = col1 + range.x() * scale + kGap;
-  const double row1 = kTitleBand + 20, row2 = row1 + range.y() * scale + kGap;
+  const double top_row = legend_in_quadrant ? std::max(range.y() * scale, legend_height) : range.y() * scale;
+  const double row2 = row1 + top_row + kGap;
   std::array<View, 3> views{View{"top", "Top view (from +Z)", 0, 1, 2, +1.0},
                             View{"front", "Front view (from \u2212Y)", 0, 2, 1, -1.0},
                             View{"side", "Side view (from +X)", 1, 2, 0, +1.0}};
@@ -198,9 +230,6 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
   }
   const double legend_x = legend_in_quadrant ? col2 : col2 + range.y() * scale + kGap;
   const double legend_y = row1;
-  double width = (legend_in_quadrant ? col2 + range.y() * scale : legend_x + kLegendWidth) + kMargin;
-  double height = std::max(row2 + range.z() * scale + 58, legend_y + legend_height + kMargin);
-  width = std::max(width, 760.0);  // room for the title
 
   SvgDocument svg(width, height);
   const std::string title = config.name.empty() ? "Thruster configuration" : "Thruster configuration: " + config.name;
@@ -241,8 +270,10 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
       const Eigen::Vector3d rel = a.center_B - config.body_center_B;
       const bool over_body = std::abs(rel[view.h]) <= 0.5 * config.body_size[view.h] &&
                              std::abs(rel[view.v]) <= 0.5 * config.body_size[view.v];
-      if (!over_body)
-        svg.text(c.first + (edge_on ? 8 : 0), c.second + 4, a.name, 10.5, edge_on ? "start" : "middle", kArrayStroke);
+      if (!over_body && edge_on)
+        halo_text(svg, c.first + 8, c.second + 4, a.name, 10.5, "start", kArrayStroke);
+      else if (!over_body)
+        svg.text(c.first, c.second + 4, a.name, 10.5, "middle", "#0b3d91");
       svg.end_group();
     }
     const double bw = config.body_size[view.h] * scale, bh = config.body_size[view.v] * scale;
@@ -263,18 +294,24 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
       svg.end_group();
     }
 
-    // Thrust arrows (or the view-axis symbol when d_i is nearly along it).
+    // Thrust arrows; a d_i nearly along the line of sight gets a dot/cross
+    // symbol instead, drawn over the marker (below) so that it stays legible.
+    auto along_sight = [&](const Eigen::Vector3d& d) { return std::hypot(d[view.h], d[view.v]) <= 0.2; };
+    auto hidden = [&](const thrusters::Thruster& t) {
+      const double depth = view.depth_sign * t.position_B[view.depth];
+      const double near_face = view.depth_sign * config.body_center_B[view.depth] + 0.5 * config.body_size[view.depth];
+      const Eigen::Vector3d rel = t.position_B - config.body_center_B;
+      const bool inside = std::abs(rel[view.h]) < 0.5 * config.body_size[view.h] - 1e-3 &&
+                          std::abs(rel[view.v]) < 0.5 * config.body_size[view.v] - 1e-3;
+      return inside && depth < near_face - 1e-3;
+    };
     for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
       const auto& t = config.thrusters[i];
       const Eigen::Vector3d d = t.direction_B.normalized();
-      const P2 a = view.map(t.position_B), b = view.map(t.position_B + arrow_len * d);
+      if (d.squaredNorm() > 0 && along_sight(d)) continue;
       svg.begin_group(fmt::format("{}-arrow-{}", view.id, i));
-      if (d.squaredNorm() == 0) {
-        // No direction given: no arrow.
-      } else if (std::hypot(d[view.h], d[view.v]) > 0.2)
-        svg.arrow(a.first, a.second, b.first, b.second, head, style(kArrowColor, 2));
-      else
-        view_axis_symbol(svg, a.first, a.second, 8, view.depth_sign * d[view.depth] > 0, kArrowColor);
+      const P2 a = view.map(t.position_B), b = view.map(t.position_B + arrow_len * d);
+      if (d.squaredNorm() > 0) svg.arrow(a.first, a.second, b.first, b.second, head, style(kArrowColor, 2));
       svg.end_group();
     }
 
@@ -283,14 +320,8 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
     for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
       const auto& t = config.thrusters[i];
       const P2 p = view.map(t.position_B);
-      const double depth = view.depth_sign * t.position_B[view.depth];
-      const double near_face = view.depth_sign * config.body_center_B[view.depth] + 0.5 * config.body_size[view.depth];
-      const Eigen::Vector3d rel = t.position_B - config.body_center_B;
-      const bool inside = std::abs(rel[view.h]) < 0.5 * config.body_size[view.h] - 1e-3 &&
-                          std::abs(rel[view.v]) < 0.5 * config.body_size[view.v] - 1e-3;
-      const bool hidden = inside && depth < near_face - 1e-3;
       svg.begin_group(fmt::format("{}-thruster-{}", view.id, i));
-      if (hidden)
+      if (hidden(t))
         svg.circle(p.first, p.second, dot_r, style(kThrusterColor, 1.3, "white", 1.0, "2 1.5"));
       else
         svg.circle(p.first, p.second, dot_r, style("white", 1, kThrusterColor));
@@ -309,8 +340,17 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
         if (len < 1) ox = 1, oy = -1;
         const double n = std::hypot(ox, oy);
         const double lx = p.first + 11 * ox / n, ly = p.second + 11 * oy / n + 4;
-        svg.text(lx, ly, label, 11.5, ox >= 0 ? "start" : "end", "#000000");
+        halo_text(svg, lx, ly, label, 11.5, ox >= 0 ? "start" : "end", "#000000");
       }
+      svg.end_group();
+    }
+    for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
+      const auto& t = config.thrusters[i];
+      const Eigen::Vector3d d = t.direction_B.normalized();
+      if (d.squaredNorm() == 0 || !along_sight(d)) continue;
+      svg.begin_group(fmt::format("{}-arrow-{}", view.id, i));
+      const P2 a = view.map(t.position_B);
+      view_axis_symbol(svg, a.first, a.second, 7, view.depth_sign * d[view.depth] > 0, kArrowColor, hidden(t));
       svg.end_group();
     }
 
