@@ -1,5 +1,17 @@
 target_sources(satlayout PRIVATE
+  allocation.cpp
+  allocation_simplex.cpp
+  bounded_least_squares.cpp
+  firing.cpp
+  clp_allocation_lp.cpp
+  lp_allocator.cpp
+  pinv_allocator.cpp
+  redistributed_allocator.cpp
+  small_linear_algebra.cpp
   thruster_config.cpp
+  thruster_analysis.cpp
+  thruster_reader.cpp
+  thruster_report.cpp
   capability.cpp
 )
 
@@ -11,3 +23,4 @@ find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
 find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
 target_include_directories(satlayout SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
 target_link_libraries(satlayout PRIVATE ${QHULL_R_LIBRARY})
+target_link_libraries(satlayout PRIVATE PkgConfig::CLP)
