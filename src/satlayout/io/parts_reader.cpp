@@ -51,21 +51,7 @@ Eigen::Matrix3d read_rotation(const SpecNode& map) {
   const auto deg = map.find("rotation_deg");
   const auto rot = map.find("rotation");
   if (deg && rot) rot->fail("give either rotation_deg or rotation, not both");
-  if (deg) {
-    // A bare number is in degrees, as the key says; a string carries its unit.
-    double v = 0;
-    const std::string t = deg->text();
-    try {
-      std::size_t used = 0;
-      v = std::stod(t, &used);
-      if (used != t.size()) throw std::invalid_argument("unit");
-      v *= std::numbers::pi / 180.0;
-    } catch (const std::exception&) {
-      v = deg->quantity(dim::angle);
-    }
-    if (!std::isfinite(v)) deg->fail("must be finite");
-    return rotation_about_z(v);
-  }
+  if (deg) return rotation_about_z(deg->angle_deg());
   if (!rot) return Eigen::Matrix3d::Identity();
   rot->allow_keys({"axis", "angle", "matrix"});
   if (rot->has("matrix")) {

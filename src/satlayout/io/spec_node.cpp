@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -173,6 +174,14 @@ double SpecNode::quantity(const Dimension& expected) const {
   } catch (const std::invalid_argument& e) {
     fail(e.what());
   }
+}
+
+double SpecNode::angle_deg() const {
+  const std::string s = text();
+  double v = 0;
+  const double rad = parse_plain_number(s, v) ? v * std::numbers::pi / 180.0 : quantity(dim::angle);
+  if (!std::isfinite(rad)) fail("must be finite");
+  return rad;
 }
 
 std::string SpecNode::choice(std::initializer_list<std::string_view> choices) const {

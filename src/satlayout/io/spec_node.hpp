@@ -58,6 +58,9 @@ class SpecNode {
   long long integer() const;
   bool boolean() const;
   double quantity(const Dimension& expected) const;  // bare number = SI
+  // An angle for keys named *_deg: a bare number is in degrees, as the key
+  // says; a string carries its unit ("0.5 rad"). Returns radians.
+  double angle_deg() const;
   // One of `choices`; the error lists them.
   std::string choice(std::initializer_list<std::string_view> choices) const;
   Eigen::Vector3d vec3(const Dimension& expected) const;

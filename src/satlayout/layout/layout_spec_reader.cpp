@@ -19,22 +19,6 @@ Eigen::Vector2d vec2(const SpecNode& n, const Dimension& d) {
   return {v[0], v[1]};
 }
 
-// rotation_deg: a bare number is in degrees (as the key says), a string carries its unit.
-double read_angle_deg(const SpecNode& n) {
-  const std::string t = n.text();
-  double v = 0;
-  try {
-    std::size_t used = 0;
-    v = std::stod(t, &used);
-    if (used != t.size()) throw std::invalid_argument("unit");
-    v *= std::numbers::pi / 180.0;
-  } catch (const std::exception&) {
-    v = n.quantity(dim::angle);
-  }
-  if (!std::isfinite(v)) n.fail("must be finite");
-  return v;
-}
-
 Footprint read_footprint(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map {shape: circle|rectangle, ...}");
   const std::string shape = n.at("shape").choice({"circle", "rectangle"});
@@ -52,7 +36,7 @@ Footprint read_footprint(const SpecNode& n) {
   if (!(size.x() > 0 && size.y() > 0)) sn.fail("both sides must be positive (m)");
   r.half_size = 0.5 * size;
   if (const auto cn = n.find("center")) r.center = vec2(*cn, dim::length);
-  if (const auto an = n.find("rotation_deg")) r.angle = read_angle_deg(*an);
+  if (const auto an = n.find("rotation_deg")) r.angle = an->angle_deg();
   return r;
 }
 
@@ -120,7 +104,7 @@ Component read_component(const SpecNode& n, const std::map<std::string, std::siz
     const std::string mode = rn->choice({"fixed", "free", "steps90"});
     c.rotation = mode == "free" ? RotationMode::free : mode == "steps90" ? RotationMode::steps90 : RotationMode::fixed;
   }
-  if (const auto an = n.find("rotation_deg")) c.angle_rad = read_angle_deg(*an);
+  if (const auto an = n.find("rotation_deg")) c.angle_rad = an->angle_deg();
   // A cylinder looks the same at every angle: its rotation is no variable.
   if (c.shape == ComponentShape::cylinder) c.rotation = RotationMode::fixed;
   return c;
