@@ -62,27 +62,23 @@ void report(const std::string& name, const Tally& t) {
               t.fuel_redistributed / std::max(t.fuel_lp, 1e-300), t.worst_ratio);
 }
 
+// Thousands of demands on an example: zero error wherever the LP says
+// attainable, and a thrust sum within 10 % of the LP optimum.
+void expect_example_matches_lp(const std::string& file, std::uint64_t seed) {
+  Rng rng(seed);
+  const auto c = example_case(file + ".yaml");
+  const Tally t = check_against_lp(c, rng, 3000, 1.0);
+  report(file, t);
+  EXPECT_GT(t.attainable, 500);
+  EXPECT_GT(t.unattainable, 100);
+  EXPECT_LE(t.fuel_redistributed, 1.10 * t.fuel_lp);
+}
+
 }  // namespace
 
-TEST(RedistributedAllocator, ReferenceConfigurationAgainstLp) {
-  Rng rng(11);
-  const auto c = example_case("reference-6.yaml");
-  const Tally t = check_against_lp(c, rng, 3000, 1.0);
-  report("reference-6", t);
-  EXPECT_GT(t.attainable, 500);
-  EXPECT_GT(t.unattainable, 100);
-  EXPECT_LE(t.fuel_redistributed, 1.10 * t.fuel_lp);
-}
+TEST(RedistributedAllocator, ReferenceConfigurationAgainstLp) { expect_example_matches_lp("reference-6", 11); }
 
-TEST(RedistributedAllocator, Geo12ConfigurationAgainstLp) {
-  Rng rng(12);
-  const auto c = example_case("geo-12.yaml");
-  const Tally t = check_against_lp(c, rng, 3000, 1.0);
-  report("geo-12", t);
-  EXPECT_GT(t.attainable, 500);
-  EXPECT_GT(t.unattainable, 100);
-  EXPECT_LE(t.fuel_redistributed, 1.10 * t.fuel_lp);
-}
+TEST(RedistributedAllocator, Geo12ConfigurationAgainstLp) { expect_example_matches_lp("geo-12", 12); }
 
 TEST(RedistributedAllocator, RandomConfigurationsAgainstLp) {
   Rng rng(13);
