@@ -7,6 +7,7 @@
 //   inside: the same with a third of that reach (nearly all attainable)
 #include <benchmark/benchmark.h>
 
+#include "../tests/thrusters/allocation_test_support.hpp"
 #include "satlayout/core/rng.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
@@ -19,49 +20,24 @@ namespace {
 using namespace satlayout;
 using namespace satlayout::thrusters;
 
-struct Case {
-  Eigen::Matrix3Xd A;
-  Eigen::VectorXd f_max;
-};
-
-Eigen::Vector3d random_unit(Rng& rng) {
-  for (;;) {
-    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    if (v.norm() > 0.1 && v.norm() <= 1) return v.normalized();
-  }
-}
-
-Case make_case(int n) {
-  if (n == 6 || n == 12) {
-    const auto c = read_thruster_config_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/thrusters/" +
-                                             (n == 6 ? "reference-6.yaml" : "geo-12.yaml"));
-    return {torque_matrix(c, c.com_B.front()), max_thrusts(c)};
-  }
+// The examples at n = 6 and 12, a random cube layout otherwise: the same
+// generators the allocation tests use.
+testing::AllocationCase make_case(int n) {
+  if (n == 6) return testing::example_case("reference-6.yaml");
+  if (n == 12) return testing::example_case("geo-12.yaml");
   Rng rng(static_cast<std::uint64_t>(n));
-  Case c{Eigen::Matrix3Xd(3, n), Eigen::VectorXd::Constant(n, 10.0)};
-  for (int i = 0; i < n; ++i) {
-    const int axis = static_cast<int>(uniform_index(rng, 3));
-    const double side = uniform01(rng) < 0.5 ? -1.0 : 1.0;
-    Eigen::Vector3d r(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    r[axis] = side;
-    Eigen::Vector3d d = random_unit(rng);
-    if (d[axis] * side > 0) d[axis] = -d[axis];
-    c.A.col(i) = r.cross(d);
-  }
-  return c;
+  return testing::random_case(rng, n);
 }
 
-std::vector<Eigen::Vector3d> demands(const Case& c, double reach) {
+std::vector<Eigen::Vector3d> demands(const testing::AllocationCase& c, double reach) {
   Rng rng(99);
-  double s = 0;
-  for (Eigen::Index i = 0; i < c.A.cols(); ++i) s += c.f_max[i] * c.A.col(i).norm();
   std::vector<Eigen::Vector3d> out(4096);
-  for (auto& m : out) m = random_unit(rng) * uniform(rng, 0, reach * s / 3);
+  for (auto& m : out) m = testing::random_demand(rng, c, reach);
   return out;
 }
 
 void run(benchmark::State& state, AllocationMethod method, LpSolver solver, double reach) {
-  const Case c = make_case(static_cast<int>(state.range(0)));
+  const testing::AllocationCase c = make_case(static_cast<int>(state.range(0)));
   AllocatorOptions opt;
   opt.lp_solver = solver;
   const auto alloc = make_allocator(method, c.A, c.f_max, opt);

@@ -78,16 +78,22 @@ Eigen::Matrix3Xd reference_A() {
   return A;
 }
 
-}  // namespace
-
-TEST(Capability, AxisGeneratorsGiveABox) {
-  // Generators +-e_i: the AMS is the box [-f4, f1] x [-f5, f2] x [-f6, f3].
+// Generators +-e_i with bounds 1..6: the AMS is the box [-4, 1] x [-5, 2] x [-6, 3].
+std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> axis_generators() {
   Eigen::Matrix3Xd A(3, 6);
   A << 1, 0, 0, -1, 0, 0,  //
       0, 1, 0, 0, -1, 0,   //
       0, 0, 1, 0, 0, -1;
   Eigen::VectorXd f(6);
   f << 1, 2, 3, 4, 5, 6;
+  return {A, f};
+}
+
+}  // namespace
+
+TEST(Capability, AxisGeneratorsGiveABox) {
+  // Generators +-e_i: the AMS is the box [-f4, f1] x [-f5, f2] x [-f6, f3].
+  const auto [A, f] = axis_generators();
   EXPECT_TRUE(positively_spans(A, f));
   EXPECT_NEAR(ams_volume(A, f), 5.0 * 7.0 * 9.0, 1e-12);
   EXPECT_NEAR(max_torque_along(A, f, {1, 0, 0}), 1, 1e-14);
@@ -104,12 +110,7 @@ TEST(Capability, AxisGeneratorsGiveABox) {
 }
 
 TEST(Capability, HullOfAxisGeneratorsIsTheBox) {
-  Eigen::Matrix3Xd A(3, 6);
-  A << 1, 0, 0, -1, 0, 0,  //
-      0, 1, 0, 0, -1, 0,   //
-      0, 0, 1, 0, 0, -1;
-  Eigen::VectorXd f(6);
-  f << 1, 2, 3, 4, 5, 6;
+  const auto [A, f] = axis_generators();
   EXPECT_NEAR(ams_volume_by_hull(A, f), 315.0, 1e-9);
   EXPECT_NEAR(capability_radius_by_hull(A, f), 1.0, 1e-12);
 }

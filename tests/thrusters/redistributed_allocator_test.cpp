@@ -18,6 +18,16 @@ namespace {
 struct Tally {
   int attainable = 0, unattainable = 0, greedy_missed = 0;
   double fuel_redistributed = 0, fuel_lp = 0, worst_ratio = 1;
+
+  Tally& operator+=(const Tally& t) {
+    attainable += t.attainable;
+    unattainable += t.unattainable;
+    greedy_missed += t.greedy_missed;
+    fuel_redistributed += t.fuel_redistributed;
+    fuel_lp += t.fuel_lp;
+    worst_ratio = std::max(worst_ratio, t.worst_ratio);
+    return *this;
+  }
 };
 
 // Checks every demand against Clp's verdict; returns counts for the report.
@@ -87,12 +97,7 @@ TEST(RedistributedAllocator, RandomConfigurationsAgainstLp) {
     const int n = 4 + static_cast<int>(uniform_index(rng, 13));  // 4..16 thrusters
     const auto c = random_case(rng, n);
     const Tally t = check_against_lp(c, rng, 100, 0.8);
-    all.attainable += t.attainable;
-    all.unattainable += t.unattainable;
-    all.greedy_missed += t.greedy_missed;
-    all.fuel_redistributed += t.fuel_redistributed;
-    all.fuel_lp += t.fuel_lp;
-    all.worst_ratio = std::max(all.worst_ratio, t.worst_ratio);
+    all += t;
   }
   report("random 4..16", all);
   const Tally big = check_against_lp(random_case(rng, kMaxThrusters), rng, 100, 0.8);  // the largest size
@@ -110,12 +115,7 @@ TEST(RedistributedAllocator, Random12ThrusterCubeLayouts) {
     const double miss = static_cast<double>(t.greedy_missed) / std::max(t.attainable, 1);
     miss_min = std::min(miss_min, miss);
     miss_max = std::max(miss_max, miss);
-    all.attainable += t.attainable;
-    all.unattainable += t.unattainable;
-    all.greedy_missed += t.greedy_missed;
-    all.fuel_redistributed += t.fuel_redistributed;
-    all.fuel_lp += t.fuel_lp;
-    all.worst_ratio = std::max(all.worst_ratio, t.worst_ratio);
+    all += t;
   }
   report("random 12", all);
   std::printf("[redistributed] greedy miss rate per random 12-thruster layout: %.1f %% to %.1f %%\n",
