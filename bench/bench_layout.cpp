@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "satlayout/core/rng.hpp"
-#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
 
 #include <cmath>
 #include <string>

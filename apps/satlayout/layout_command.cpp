@@ -3,10 +3,10 @@
 #include "satlayout/core/error.hpp"
 #include "satlayout/core/progress.hpp"
 #include "satlayout/io/atomic_file.hpp"
-#include "satlayout/io/layout_svg.hpp"
+#include "satlayout/report/layout_svg.hpp"
 #include "satlayout/io/text_table.hpp"
-#include "satlayout/layout/layout_optimizer.hpp"
-#include "satlayout/layout/layout_result_json.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
+#include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
 #include <fmt/format.h>

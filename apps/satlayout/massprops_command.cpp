@@ -1,8 +1,8 @@
 #include "massprops_command.hpp"
 
 #include "satlayout/io/atomic_file.hpp"
-#include "satlayout/io/mass_json.hpp"
-#include "satlayout/io/parts_reader.hpp"
+#include "satlayout/report/mass_json.hpp"
+#include "satlayout/mass/parts_reader.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 namespace satlayout::cli {

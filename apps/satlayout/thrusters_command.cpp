@@ -2,12 +2,12 @@
 
 #include "satlayout/core/error.hpp"
 #include "satlayout/io/atomic_file.hpp"
-#include "satlayout/io/thruster_svg.hpp"
+#include "satlayout/report/thruster_svg.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
 #include "satlayout/thrusters/thruster_analysis.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
-#include "satlayout/thrusters/thruster_report.hpp"
+#include "satlayout/report/thruster_report.hpp"
 
 #include <fmt/format.h>
 

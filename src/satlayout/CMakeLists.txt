@@ -1,14 +1,22 @@
-# The library: every subsystem folder adds its own sources to this target.
-add_library(satlayout STATIC)
-target_include_directories(satlayout PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(satlayout
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE satlayout_flags yaml-cpp)
-target_compile_definitions(satlayout PUBLIC SATLAYOUT_VERSION="${PROJECT_VERSION}")
+# One static library per folder, linked as a DAG in the order below:
+#   core -> io -> mass -> {thrusters, layout} -> optimize -> report -> (apps)
+# A folder may link only the folders before it, so an #include that points
+# back up the chain fails to link; tests/architecture checks the include graph.
+function(satlayout_add_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(satlayout_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(satlayout_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(satlayout_${name} PUBLIC ${ARG_DEPS} PRIVATE satlayout_flags ${ARG_PRIVATE_DEPS})
+endfunction()
 
 add_subdirectory(core)
-add_subdirectory(mass)
 add_subdirectory(io)
+add_subdirectory(mass)
 add_subdirectory(thrusters)
 add_subdirectory(layout)
 add_subdirectory(optimize)
+add_subdirectory(report)
+
+# Everything, for the app, the tests and the benchmarks.
+add_library(satlayout INTERFACE)
+target_link_libraries(satlayout INTERFACE satlayout_report)

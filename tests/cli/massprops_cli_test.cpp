@@ -6,8 +6,8 @@
 
 #include "../support/reference_mass_properties.hpp"
 #include "../support/run_command.hpp"
-#include "satlayout/io/mass_json.hpp"
-#include "satlayout/io/parts_reader.hpp"
+#include "satlayout/report/mass_json.hpp"
+#include "satlayout/mass/parts_reader.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 using namespace satlayout;

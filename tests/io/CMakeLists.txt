@@ -1,3 +1,2 @@
 satlayout_add_test(spec_node_test spec_node_test.cpp)
-satlayout_add_test(parts_reader_test parts_reader_test.cpp)
 satlayout_add_test(atomic_file_test atomic_file_test.cpp)

@@ -1,7 +1,5 @@
 satlayout_add_test(exact_geometry_test exact_geometry_test.cpp)
-satlayout_add_test(layout_svg_test layout_svg_test.cpp)
 satlayout_add_test(layout_problem_test layout_problem_test.cpp)
 satlayout_add_test(circle_cover_test circle_cover_test.cpp)
 satlayout_add_test(layout_verifier_test layout_verifier_test.cpp)
-satlayout_add_test(layout_optimizer_test layout_optimizer_test.cpp)
 satlayout_add_test(layout_spec_reader_test layout_spec_reader_test.cpp)

@@ -4,7 +4,7 @@
 
 #include "satlayout/core/error.hpp"
 #include "satlayout/io/spec_node.hpp"
-#include "satlayout/layout/layout_result_json.hpp"
+#include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
 #include <cmath>

@@ -1,2 +1,3 @@
 satlayout_add_test(part_test part_test.cpp)
 satlayout_add_test(mass_properties_test mass_properties_test.cpp)
+satlayout_add_test(parts_reader_test parts_reader_test.cpp)

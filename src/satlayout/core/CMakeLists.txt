@@ -1,5 +1,4 @@
-target_sources(satlayout PRIVATE
-  error.cpp
-  units.cpp
-  progress.cpp
-)
+satlayout_add_layer(core
+  SOURCES error.cpp units.cpp progress.cpp
+  DEPS Eigen3::Eigen fmt::fmt)
+target_compile_definitions(satlayout_core PUBLIC SATLAYOUT_VERSION="${PROJECT_VERSION}")

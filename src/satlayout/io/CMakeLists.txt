@@ -1,10 +1,5 @@
-target_sources(satlayout PRIVATE
-  spec_node.cpp
-  parts_reader.cpp
-  mass_json.cpp
-  atomic_file.cpp
-  text_table.cpp
-  svg_document.cpp
-  thruster_svg.cpp
-  layout_svg.cpp
-)
+# Domain-free input and output: validated YAML, SVG, atomic files, text tables.
+satlayout_add_layer(io
+  SOURCES spec_node.cpp atomic_file.cpp text_table.cpp svg_document.cpp
+  DEPS satlayout_core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS yaml-cpp)

@@ -1,6 +1,6 @@
 #include "satlayout/layout/layout_spec_reader.hpp"
 
-#include "satlayout/io/parts_reader.hpp"
+#include "satlayout/mass/parts_reader.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,3 @@
-target_sources(satlayout PRIVATE
-  part.cpp
-  mass_properties.cpp
-)
+satlayout_add_layer(mass
+  SOURCES part.cpp mass_properties.cpp parts_reader.cpp
+  DEPS satlayout_io)

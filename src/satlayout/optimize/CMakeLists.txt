@@ -1,6 +1,6 @@
-target_sources(satlayout PRIVATE
-  lbfgs.cpp
-  annealing.cpp
-)
-# NLopt (and pagmo, if an algorithm here ever uses it) stay private to the library.
-target_link_libraries(satlayout PRIVATE ${SATLAYOUT_NLOPT_TARGET})
+# The one place that talks to the optimisation libraries (NLopt, pagmo): the
+# algorithms, and the drivers that apply them to the models' problems.
+satlayout_add_layer(optimize
+  SOURCES lbfgs.cpp annealing.cpp layout_optimizer.cpp
+  DEPS satlayout_layout satlayout_thrusters
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET})

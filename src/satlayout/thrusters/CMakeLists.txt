@@ -1,4 +1,5 @@
-target_sources(satlayout PRIVATE
+satlayout_add_layer(thrusters
+  SOURCES
   allocation.cpp
   allocation_simplex.cpp
   bounded_least_squares.cpp
@@ -11,9 +12,8 @@ target_sources(satlayout PRIVATE
   thruster_config.cpp
   thruster_analysis.cpp
   thruster_reader.cpp
-  thruster_report.cpp
   capability.cpp
-)
+  DEPS satlayout_mass)
 
 # Qhull (Debian libqhull-dev, reentrant C API) gives the independent convex
 # hull of the attainable moment set in capability.cpp. A plain library path
@@ -21,6 +21,6 @@ target_sources(satlayout PRIVATE
 # to this folder) is what the static satlayout passes on to its consumers.
 find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
 find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
-target_include_directories(satlayout SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
-target_link_libraries(satlayout PRIVATE ${QHULL_R_LIBRARY})
-target_link_libraries(satlayout PRIVATE PkgConfig::CLP)
+target_include_directories(satlayout_thrusters SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
+target_link_libraries(satlayout_thrusters PRIVATE ${QHULL_R_LIBRARY})
+target_link_libraries(satlayout_thrusters PRIVATE PkgConfig::CLP)

@@ -1,4 +1,4 @@
-#include "satlayout/io/layout_svg.hpp"
+#include "satlayout/report/layout_svg.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "satlayout/thrusters/thruster_report.hpp"
+#include "satlayout/report/thruster_report.hpp"
 
 #include "satlayout/io/text_table.hpp"
 

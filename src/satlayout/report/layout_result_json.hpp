@@ -7,7 +7,7 @@
 // `objective` [kg*m^2], `feasible`, `constraints` [{name, value, limit,
 // sense, unit, margin, satisfied}], `mass_properties`, runs and statistics.
 
-#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
 

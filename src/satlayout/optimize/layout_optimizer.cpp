@@ -1,4 +1,4 @@
-#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
 
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"

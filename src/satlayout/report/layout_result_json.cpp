@@ -1,6 +1,6 @@
-#include "satlayout/layout/layout_result_json.hpp"
+#include "satlayout/report/layout_result_json.hpp"
 
-#include "satlayout/io/mass_json.hpp"
+#include "satlayout/report/mass_json.hpp"
 
 #include <cmath>
 #include <numbers>

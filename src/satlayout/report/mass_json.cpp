@@ -1,4 +1,4 @@
-#include "satlayout/io/mass_json.hpp"
+#include "satlayout/report/mass_json.hpp"
 
 #include <fmt/format.h>
 

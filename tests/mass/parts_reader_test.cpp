@@ -1,4 +1,4 @@
-#include "satlayout/io/parts_reader.hpp"
+#include "satlayout/mass/parts_reader.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The configuration picture: well-formed, every thruster in every view with
 // its name, arrows and plumes pointing the right way in projection, the
 // appendages drawn with their true proportions.
-#include "satlayout/io/thruster_svg.hpp"
+#include "satlayout/report/thruster_svg.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "satlayout/io/thruster_svg.hpp"
+#include "satlayout/report/thruster_svg.hpp"
 
 #include "satlayout/io/svg_document.hpp"
 #include "satlayout/thrusters/capability.hpp"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "satlayout/io/spec_node.hpp"
-#include "satlayout/layout/layout_optimizer.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"

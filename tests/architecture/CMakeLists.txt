@@ -1,0 +1,1 @@
+satlayout_add_test(include_graph_test include_graph_test.cpp)

@@ -1,0 +1,1 @@
+satlayout_add_test(layout_optimizer_test layout_optimizer_test.cpp)

@@ -1,0 +1,2 @@
+satlayout_add_test(layout_svg_test layout_svg_test.cpp)
+satlayout_add_test(thruster_svg_test thruster_svg_test.cpp)
