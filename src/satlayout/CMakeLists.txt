@@ -1,5 +1,6 @@
 # One static library per folder, linked as a DAG in the order below:
-#   core -> io -> mass -> {thrusters, layout} -> optimize -> report -> (apps)
+#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus}
+#        -> optimize -> report -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
 function(satlayout_add_layer name)

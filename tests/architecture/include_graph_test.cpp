@@ -17,9 +17,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Lower number = lower layer. Folders of equal rank must not include each other.
+// Models of one rank (thrusters, layout; attitude, thruster_design, bus) are
+// independent of each other; the pipeline (design) sits above the writers.
 const std::map<std::string, int> kLayer = {
-    {"core", 0}, {"io", 1}, {"mass", 2}, {"thrusters", 3}, {"layout", 3},
-    {"optimize", 4}, {"report", 5},
+    {"core", 0},      {"io", 1},     {"mass", 2},
+    {"thrusters", 3}, {"layout", 3},
+    {"attitude", 4},  {"thruster_design", 4}, {"bus", 4},
+    {"optimize", 5},  {"report", 6}, {"design", 7},
 };
 
 struct Edge {
@@ -64,7 +68,7 @@ TEST(IncludeGraph, IncludesPointOnlyDown) {
     ASSERT_TRUE(kLayer.count(e.from) && kLayer.count(e.to)) << e.where;
     EXPECT_LT(kLayer.at(e.to), kLayer.at(e.from))
         << e.where << ": " << e.from << " includes " << e.to << " (layer order "
-        << "core < io < mass < thrusters, layout < optimize < report)";
+        << "see kLayer)";
   }
 }
 
