@@ -1,2 +1,3 @@
 satlayout_add_test(units_test units_test.cpp)
 satlayout_add_test(error_test error_test.cpp)
+satlayout_add_test(content_hash_test content_hash_test.cpp)

@@ -1,2 +1,3 @@
 satlayout_add_test(spec_node_test spec_node_test.cpp)
 satlayout_add_test(atomic_file_test atomic_file_test.cpp)
+satlayout_add_test(html_document_test html_document_test.cpp)
