@@ -3,10 +3,9 @@
 #include "satlayout/core/error.hpp"
 #include "satlayout/core/progress.hpp"
 #include "satlayout/io/atomic_file.hpp"
-#include "satlayout/report/layout_svg.hpp"
 #include "satlayout/io/text_table.hpp"
-#include "satlayout/optimize/layout_optimizer.hpp"
-#include "satlayout/report/layout_result_json.hpp"
+#include "satlayout/optimize/layout_runs.hpp"
+#include "satlayout/report/layout_run_files.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
 #include <fmt/format.h>
@@ -15,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <set>
 
 namespace satlayout::cli {
 namespace {
@@ -23,33 +21,6 @@ namespace {
 using namespace satlayout::layout;
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "-"; }
-
-void write_plans(const LayoutProblem& problem, const Pose& pose, const VerificationReport& report,
-                 const std::filesystem::path& dir, bool circles) {
-  const LayoutSpec& spec = problem.spec();
-  std::set<std::size_t> violated;
-  for (const auto& c : report.constraints)
-    if (!c.satisfied) violated.insert(c.components.begin(), c.components.end());
-  for (std::size_t d = 0; d < spec.domains.size(); ++d) {
-    FacePlan plan;
-    plan.domain = spec.domains[d];
-    plan.title = fmt::format("{}: f = {:.6g} kg*m^2, {}", plan.domain.face, report.objective,
-                             report.feasible ? "exactly feasible" : "NOT feasible");
-    for (std::size_t i = 0; i < spec.components.size(); ++i) {
-      const auto& c = spec.components[i];
-      if (c.domain != d) continue;
-      PlanItem item;
-      item.label = c.name;
-      item.footprint = component_footprint(c, pose[3 * i], pose[3 * i + 1], pose[3 * i + 2]);
-      if (circles) item.circles = problem.world_circles(i, pose);
-      item.fixed = c.position_fixed;
-      item.violated = violated.count(i) > 0;
-      plan.items.push_back(std::move(item));
-    }
-    plan.com_xy = report.mass_properties.com_B.head<2>();
-    write_file_atomically((dir / (plan.domain.face + ".svg")).string(), layout_plan_svg(plan, circles));
-  }
-}
 
 std::string constraints_table(const VerificationReport& report) {
   TextTable t({"constraint", "value", "sense", "limit", "margin", "unit", "ok"});
@@ -74,47 +45,25 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
   if (ec || !std::filesystem::is_directory(dir))
     throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
 
-  const LayoutProblem problem(spec);
   const int runs = spec.settings.runs;
-  std::vector<LayoutRun> results;
+  const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
   Progress progress(fmt::format("layout {}", std::filesystem::path(options.spec_file).filename().string()),
-                    static_cast<std::size_t>(runs) * std::max(1, spec.settings.iterations),
-                    progress_wanted(options.quiet));
-  for (int k = 0; k < runs; ++k) {
-    const std::uint64_t seed = spec.settings.seed + static_cast<std::uint64_t>(k);
-    const std::size_t done_before = static_cast<std::size_t>(k) * std::max(1, spec.settings.iterations);
-    results.push_back(optimize_layout_run(problem, seed, [&](int step, double merit) {
-      progress.update(done_before + static_cast<std::size_t>(step),
-                      fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
-      return true;
-    }));
-  }
-  const RunStatistics stats = run_statistics(results);
-  progress.finish(fmt::format("{}/{} feasible", stats.feasible, stats.runs));
-  const LayoutRun& best = results[stats.best_run];
+                    static_cast<std::size_t>(runs) * steps, progress_wanted(options.quiet));
+  LayoutRunOptions run_options;
+  run_options.progress = [&](int k, int step, double merit) {
+    progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
+                    fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
+  };
+  const LayoutRunSet set = run_layouts(spec, run_options);
+  progress.finish(fmt::format("{}/{} feasible", set.statistics.feasible, set.statistics.runs));
 
-  const auto json = layout_result_json(spec, best.pose, best.report, &results, &stats);
-  write_file_atomically((dir / "result.json").string(), json.dump(2) + "\n");
-  write_plans(problem, best.pose, best.report, dir, options.circles);
-
+  write_layout_run_files(set, dir, LayoutFileOptions{options.circles});
   if (!options.quiet) {
-    TextTable t({"run", "seed", "feasible", "objective [kg*m^2]", "time [s]", "cpu [s]", "steps",
-                 "deepest overlap [m]"});
-    for (std::size_t k = 0; k < results.size(); ++k) {
-      const auto& r = results[k];
-      t.add_row({std::to_string(k + 1), std::to_string(r.seed), r.report.feasible ? "yes" : "no",
-                 number(r.report.objective), fmt::format("{:.3f}", r.seconds), fmt::format("{:.3f}", r.cpu_seconds),
-                 std::to_string(r.annealing_steps),
-                 number(r.report.deepest_overlap)});
-    }
-    std::fputs(t.render().c_str(), stdout);
-    fmt::print("success rate {}/{} ({:.0f} %), best f {} kg*m^2, median f {} kg*m^2 (feasible runs), "
-               "median time {:.3f} s (cpu {:.3f} s)\n",
-               stats.feasible, stats.runs, 100 * stats.success_rate, number(stats.best_objective),
-               number(stats.median_objective), stats.median_seconds, stats.median_cpu_seconds);
-    fmt::print("wrote {} and one SVG plan per face (best run, seed {})\n", (dir / "result.json").string(), best.seed);
+    std::fputs(layout_run_summary(set).c_str(), stdout);
+    fmt::print("wrote {}, timing.json and one SVG plan per face (best run, seed {})\n",
+               (dir / "result.json").string(), set.best().seed);
   }
-  return best.report.feasible ? 0 : kExitInfeasible;
+  return set.best().report.feasible ? 0 : kExitInfeasible;
 }
 
 int run_layout_check(const LayoutCheckOptions& options) {

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 #include <fstream>
 
 #include "../support/run_command.hpp"
@@ -59,6 +61,32 @@ TEST(LayoutCli, OptimizeWritesResultAndPlansAndCheckPasses) {
   const auto j2 = nlohmann::json::parse(read_text(out2 / "result.json"));
   EXPECT_EQ(j2["components"], j["components"]);
   EXPECT_TRUE(r2.out.empty());
+}
+
+TEST(LayoutCli, SameSeedGivesByteIdenticalFilesExceptTiming) {
+  const auto dir = temp_dir("layout-determinism");
+  std::filesystem::remove_all(dir);
+  for (const char* name : {"a", "b"}) {
+    const auto r = run_satlayout("layout optimize '" + kExample + "' --seed 5 --runs 2 --quiet --out '" +
+                                 (dir / name).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "a")) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"deck.svg", "result.json", "timing.json"}));
+  for (const auto& f : files) {
+    ASSERT_TRUE(std::filesystem::exists(dir / "b" / f)) << f;
+    if (f != "timing.json") {
+      EXPECT_EQ(read_text(dir / "a" / f), read_text(dir / "b" / f)) << f;
+    }
+  }
+  const auto result = read_text(dir / "a" / "result.json");
+  EXPECT_EQ(result.find("seconds"), std::string::npos);
+  const auto timing = nlohmann::json::parse(read_text(dir / "a" / "timing.json"));
+  ASSERT_EQ(timing["runs"].size(), 2u);
+  EXPECT_GT(timing["runs"][0]["cpu_seconds"].get<double>(), 0);
+  EXPECT_FALSE(nlohmann::json::parse(result)["interrupted"].get<bool>());
 }
 
 TEST(LayoutCli, CheckFailsOnATamperedResult) {

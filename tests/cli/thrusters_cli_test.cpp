@@ -16,6 +16,21 @@ namespace {
 std::string example(const std::string& f) { return "'" + source_path("examples/thrusters/" + f) + "'"; }
 }  // namespace
 
+TEST(ThrustersCli, AnalyzeTwiceGivesByteIdenticalFiles) {
+  const auto dir = temp_dir("thrusters-determinism");
+  for (const char* name : {"a", "b"}) {
+    const auto r = run_satlayout("thrusters analyze " + example("geo-12.yaml") + " --out '" +
+                                 (dir / (std::string(name) + ".json")).string() + "' --svg '" +
+                                 (dir / (std::string(name) + ".svg")).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* ext : {".json", ".svg"}) {
+    const auto a = read_text(dir / (std::string("a") + ext));
+    EXPECT_FALSE(a.empty()) << ext;
+    EXPECT_EQ(a, read_text(dir / (std::string("b") + ext))) << ext;
+  }
+}
+
 TEST(ThrustersCli, AnalyzeReferenceHasContractKeysAndAref) {
   const auto r = run_satlayout("thrusters analyze " + example("reference-6.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "../support/layout_test_problems.hpp"
+
 using namespace satlayout;
 using namespace satlayout::layout;
 
@@ -61,18 +63,7 @@ TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
   // products vanish only when their CoM is on the axis (Ixz = Iyz = 0) and
   // they lie on a line through it along X or Y (Ixy = 0); the far rule keeps
   // them apart.
-  const auto spec = read_layout_spec(load_spec_text(R"(
-domains: [{face: deck, z: 0, side: above, outline: {shape: rectangle, size: [1.2, 0.8]}}]
-components:
-  - {name: A, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
-  - {name: B, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
-fixed_parts:
-  - {name: tank, shape: point, mass: 50, position: [0, 0, -0.5]}
-constraints:
-  far: [{a: A, b: B, distance: 0.5}]
-objective: products
-optimizer: {iterations: 60, patience: 30}
-)", "two.yaml"));
+  const auto spec = satlayout::testing::two_symmetric_boxes();
   const LayoutProblem problem(spec);
   const LayoutRun run = optimize_layout_run(problem, 11);
   ASSERT_TRUE(run.report.feasible);
@@ -95,17 +86,7 @@ TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
 }
 
 TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
-  const auto spec = read_layout_spec(load_spec_text(R"(
-domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.4}, keep_outs: [{shape: circle, radius: 0.1}]}]
-components:
-  - {name: A, shape: box, size: [0.3, 0.1, 0.1], mass: 2, face: f, rotation: free}
-  - {name: B, shape: box, size: [0.2, 0.15, 0.1], mass: 3, face: f, rotation: steps90}
-  - {name: C, shape: cylinder, radius: 0.08, height: 0.2, mass: 1, face: f}
-constraints:
-  com: {tolerance: [0.02, 0.02]}
-objective: moments
-optimizer: {iterations: 40, patience: 20, circle_accuracy: 0.01}
-)", "three.yaml"));
+  const auto spec = satlayout::testing::three_mixed_parts();
   const LayoutProblem problem(spec);
   const LayoutRun a = optimize_layout_run(problem, 3);
   const LayoutRun b = optimize_layout_run(problem, 3);

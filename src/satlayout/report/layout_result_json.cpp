@@ -134,8 +134,6 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
       a.push_back({{"seed", r.seed},
                    {"feasible", r.report.feasible},
                    {"objective", r.report.objective},
-                   {"seconds", r.seconds},
-                   {"cpu_seconds", r.cpu_seconds},
                    {"annealing_steps", r.annealing_steps},
                    {"local_evaluations", r.local_evaluations},
                    {"final_penalty", r.final_penalty},
@@ -148,23 +146,8 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                        {"success_rate", stats->success_rate},
                        {"best_objective", nan_to_null(stats->best_objective)},
                        {"median_objective", nan_to_null(stats->median_objective)},
-                       {"median_seconds", stats->median_seconds},
-                       {"median_cpu_seconds", stats->median_cpu_seconds},
-                       {"mean_seconds", stats->mean_seconds},
-                       {"min_seconds", stats->min_seconds},
-                       {"max_seconds", stats->max_seconds},
                        {"best_run_seed", runs ? nlohmann::json((*runs)[stats->best_run].seed) : nlohmann::json(nullptr)}};
   return j;
-}
-
-LayoutSpec with_pose(LayoutSpec spec, const Pose& q) {
-  for (std::size_t i = 0; i < spec.components.size(); ++i) {
-    auto& c = spec.components[i];
-    c.xy = Eigen::Vector2d(q[3 * i], q[3 * i + 1]);
-    c.angle_rad = q[3 * i + 2];
-    c.has_position = true;
-  }
-  return spec;
 }
 
 }  // namespace satlayout::layout

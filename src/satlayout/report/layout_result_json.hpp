@@ -5,7 +5,8 @@
 // `optimizer`) so that read_layout_spec(..., SpecForm::result) rebuilds it
 // and `layout check` re-verifies it from the file alone; and the outcome:
 // `objective` [kg*m^2], `feasible`, `constraints` [{name, value, limit,
-// sense, unit, margin, satisfied}], `mass_properties`, runs and statistics.
+// sense, unit, margin, satisfied}], `mass_properties`, runs and statistics
+// (no times: those go to timing.json, so the file is the same for a seed).
 
 #include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec.hpp"
@@ -30,8 +31,5 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                                   const std::vector<LayoutRun>* runs = nullptr,
                                   const RunStatistics* statistics = nullptr);
 
-// The spec with `pose` written into the components (positions and angles),
-// as layout_spec_json describes them.
-LayoutSpec with_pose(LayoutSpec spec, const Pose& pose);
 
 }  // namespace satlayout::layout

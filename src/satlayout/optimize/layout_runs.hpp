@@ -1,0 +1,52 @@
+#pragma once
+// Multi-start layout runs as a library call: what `satlayout layout
+// optimize` does between reading the spec and writing the files, for any
+// caller that builds a LayoutSpec in code (the bus design, the pipeline).
+//
+//   LayoutSpec spec = ...;                 // validate(spec) is called here
+//   LayoutRunSet set = run_layouts(spec);  // spec.settings.runs runs, seeds seed, seed+1, ...
+//   const LayoutRun& best = set.best();    // feasible first, then lowest f
+//   write_layout_run_files(set, "out");    // report/layout_run_files.hpp
+//
+// Run k uses seed + k, so a set is reproducible run by run. The caller may
+// stop a set early (`stop` is polled between annealing steps and between
+// runs); a run cut short is dropped, the finished ones are kept and the set
+// is marked interrupted.
+
+#include "satlayout/layout/layout_problem.hpp"
+#include "satlayout/optimize/layout_optimizer.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace satlayout::layout {
+
+struct LayoutRunOptions {
+  // run (0-based), annealing step, best merit so far; for progress display.
+  std::function<void(int run, int step, double merit)> progress;
+  // Polled at safe points; true stops the set (see above).
+  std::function<bool()> stop;
+};
+
+struct LayoutRunSet {
+  std::shared_ptr<const LayoutProblem> problem;  // the problem the runs solved (spec, circles)
+  std::vector<LayoutRun> runs;                   // the finished runs, in seed order
+  RunStatistics statistics;                      // over `runs`
+  int requested_runs = 0;
+  bool interrupted = false;                      // stopped before `requested_runs` finished
+
+  const LayoutSpec& spec() const { return problem->spec(); }
+  bool empty() const { return runs.empty(); }
+  // The best finished run; the set must not be empty.
+  const LayoutRun& best() const { return runs.at(statistics.best_run); }
+};
+
+// spec.settings.runs runs from spec.settings.seed. Validates the spec first
+// (InputError naming field, value and rule).
+LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options = {});
+// The same on a problem already built (shared so the set can keep it).
+LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutRunOptions& options = {});
+
+}  // namespace satlayout::layout

@@ -1,0 +1,40 @@
+#pragma once
+// The files of a layout run set, in one folder:
+//   <face>.svg    one plan per floor face, best run
+//   timing.json   wall and processor times of every run (the only file
+//                 that differs between two runs with the same seed)
+//   result.json   the best layout, verification, runs, statistics;
+//                 written last, so its presence means the set is complete
+// Every file is written atomically. For the same spec and seed every file
+// but timing.json is byte-identical.
+
+#include "satlayout/optimize/layout_runs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace satlayout::layout {
+
+inline constexpr const char* kLayoutTimingFormat = "satlayout-layout-timing-1";
+
+struct LayoutFileOptions {
+  bool circles = false;  // draw the finite circles in the plans
+};
+
+// result.json of a (non-empty) set: layout_result_json of the best run, plus
+// the runs, statistics and the interruption mark.
+nlohmann::json layout_run_set_json(const LayoutRunSet& set);
+// timing.json: per run seconds and cpu_seconds, and their statistics.
+nlohmann::json layout_timing_json(const LayoutRunSet& set);
+// One SVG plan per face for `pose` with its verification.
+void write_layout_plans(const LayoutProblem& problem, const Pose& pose, const VerificationReport& report,
+                        const std::filesystem::path& dir, const LayoutFileOptions& options = {});
+// All of the above into `dir` (created if missing); the set must not be empty.
+void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path& dir,
+                            const LayoutFileOptions& options = {});
+// The per-run table and the summary lines the CLI prints.
+std::string layout_run_summary(const LayoutRunSet& set);
+
+}  // namespace satlayout::layout

@@ -1,0 +1,43 @@
+#pragma once
+// Small layout problems shared by the optimisation and layout tests: each
+// solves in well under a second and has a known property to check.
+
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_spec_reader.hpp"
+
+namespace satlayout::testing {
+
+// Two equal boxes above a heavy point mass, products objective, far rule:
+// the optimum puts them mirror-symmetric on the X or Y axis (f -> 0).
+inline layout::LayoutSpec two_symmetric_boxes() {
+  return layout::read_layout_spec(load_spec_text(R"(
+domains: [{face: deck, z: 0, side: above, outline: {shape: rectangle, size: [1.2, 0.8]}}]
+components:
+  - {name: A, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
+  - {name: B, shape: box, size: [0.2, 0.2, 0.1], mass: 5, face: deck}
+fixed_parts:
+  - {name: tank, shape: point, mass: 50, position: [0, 0, -0.5]}
+constraints:
+  far: [{a: A, b: B, distance: 0.5}]
+objective: products
+optimizer: {iterations: 60, patience: 30}
+)", "two.yaml"));
+}
+
+// Three parts (free, 90-degree-step and fixed rotation) on a disc with a
+// keep-out and a CoM box: every kind of variable, feasible in a few steps.
+inline layout::LayoutSpec three_mixed_parts() {
+  return layout::read_layout_spec(load_spec_text(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.4}, keep_outs: [{shape: circle, radius: 0.1}]}]
+components:
+  - {name: A, shape: box, size: [0.3, 0.1, 0.1], mass: 2, face: f, rotation: free}
+  - {name: B, shape: box, size: [0.2, 0.15, 0.1], mass: 3, face: f, rotation: steps90}
+  - {name: C, shape: cylinder, radius: 0.08, height: 0.2, mass: 1, face: f}
+constraints:
+  com: {tolerance: [0.02, 0.02]}
+objective: moments
+optimizer: {iterations: 40, patience: 20, circle_accuracy: 0.01}
+)", "three.yaml"));
+}
+
+}  // namespace satlayout::testing
