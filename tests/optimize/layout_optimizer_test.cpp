@@ -2,6 +2,7 @@
 // driver on small layouts with known optima and on one Teng run.
 #include <gtest/gtest.h>
 
+#include "satlayout/core/error.hpp"
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
@@ -32,6 +33,15 @@ TEST(Lbfgs, FindsTheMinimumOfABoundedRosenbrock) {
   EXPECT_NEAR(x[0], 0.5, 1e-7);
   EXPECT_NEAR(x[1], 0.25, 1e-6);
   EXPECT_THROW(optimize::lbfgs_minimize(f, x, {0}, {1}), std::invalid_argument);
+  optimize::LbfgsOptions bad;
+  bad.max_evaluations = 0;
+  try {
+    optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2}, bad);
+    ADD_FAILURE() << "max_evaluations 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "lbfgs.max_evaluations");
+    EXPECT_EQ(e.value(), "0");
+  }
 }
 
 TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
@@ -55,7 +65,7 @@ TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
   EXPECT_EQ(ra.best, rb.best);
   EXPECT_EQ(ra.accepted, rb.accepted);
   opt.patience = 0;
-  EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), std::invalid_argument);
+  EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), InputError);
 }
 
 TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {

@@ -1,5 +1,7 @@
 #include "satlayout/thrusters/thruster_config.hpp"
 
+#include "satlayout/core/error.hpp"
+
 #include <gtest/gtest.h>
 
 using namespace satlayout::thrusters;
@@ -24,4 +26,69 @@ TEST(TorqueMatrix, ReferenceGeometryGivesAref) {
   EXPECT_EQ(force_matrix(c).col(4), Eigen::Vector3d(1, 0, 0));
   EXPECT_DOUBLE_EQ(max_thrusts(c).sum(), 60.0);
   EXPECT_NEAR(c.thrusters[0].mass_flow(), 10.0 / 2845, 1e-15);
+}
+
+namespace {
+
+ThrusterConfig two_thrusters() {
+  ThrusterConfig c;
+  c.thrusters.push_back({"A", {1, 0, 0}, {0, 1, 0}, 10, 2845, 0.003});
+  c.thrusters.push_back({"B", {-1, 0, 0}, {0, -1, 0}, 10, 2845, 0.003});
+  return c;
+}
+
+// validate() must reject `c` with an InputError whose key and rule are these.
+void expect_invalid(const ThrusterConfig& c, const std::string& key, const std::string& rule_part) {
+  try {
+    validate(c);
+    ADD_FAILURE() << "accepted; expected " << key << ": " << rule_part;
+  } catch (const satlayout::InputError& e) {
+    EXPECT_EQ(e.where().key, key) << e.what();
+    EXPECT_NE(e.rule().find(rule_part), std::string::npos) << e.what();
+    EXPECT_FALSE(e.value().empty()) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(ValidateThrusterConfig, AcceptsAGoodConfigAndNamesTheBrokenField) {
+  EXPECT_NO_THROW(validate(two_thrusters()));
+  auto c = two_thrusters();
+  c.thrusters[1].max_thrust = 0;
+  expect_invalid(c, "thrusters[1].max_thrust", "positive");
+  c = two_thrusters();
+  c.thrusters[0].isp = -1;
+  expect_invalid(c, "thrusters[0].isp", "positive");
+  c = two_thrusters();
+  c.thrusters[1].name = "A";
+  expect_invalid(c, "thrusters[1].name", "duplicate");
+  c = two_thrusters();
+  c.thrusters[0].position_B = {1.02, 0, 0};  // body box is 2 m, tolerance 0.01 m
+  expect_invalid(c, "thrusters[0].position", "outside");
+  c.thrusters[0].position_B = {1.0 + 0.5 * kBoxTolerance, 0, 0};
+  EXPECT_NO_THROW(validate(c));
+  c = two_thrusters();
+  c.thrusters[0].direction_B = {0, 2, 0};
+  expect_invalid(c, "thrusters[0].direction", "unit");
+  c = two_thrusters();
+  c.thrusters[0].min_on_time = -0.1;
+  expect_invalid(c, "thrusters[0].min_on_time", "negative");
+  c = two_thrusters();
+  c.body_size.y() = 0;
+  expect_invalid(c, "body.size", "positive");
+  c = two_thrusters();
+  c.com_B.clear();
+  expect_invalid(c, "com", "non-empty");
+  c = two_thrusters();
+  c.plume_half_angle = 2;
+  expect_invalid(c, "plume_half_angle", "90");
+  c = two_thrusters();
+  c.gain = 0;
+  expect_invalid(c, "control.gain", "positive");
+  c = two_thrusters();
+  c.thrusters.clear();
+  expect_invalid(c, "thrusters", "non-empty");
+  c = two_thrusters();
+  c.appendages.push_back({"wing", {0, 3, 0}, {1, 0, 0}, {2, 0, 0}});
+  expect_invalid(c, "appendages[0].half_edge_v", "parallel");
 }

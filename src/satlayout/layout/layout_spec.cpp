@@ -1,6 +1,141 @@
 #include "satlayout/layout/layout_spec.hpp"
 
+#include "satlayout/core/validation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
 namespace satlayout::layout {
+namespace {
+
+void validate_footprint(const std::string& at, const Footprint& f) {
+  if (const auto* c = std::get_if<Circle>(&f)) {
+    require_positive(at + ".radius", c->radius, "m");
+    if (!c->center.allFinite()) invalid_field(at + ".center", value_text(c->center), "must be finite");
+    return;
+  }
+  const auto& r = std::get<Rect>(f);
+  if (!(r.half_size.minCoeff() > 0) || !r.half_size.allFinite())
+    invalid_field(at + ".size", value_text(Eigen::Vector2d(2 * r.half_size)), "both sides must be positive (m)");
+  if (!r.center.allFinite()) invalid_field(at + ".center", value_text(r.center), "must be finite");
+  require_finite(at + ".rotation_deg", r.angle);
+}
+
+}  // namespace
+
+void validate(const OptimizerSettings& s) {
+  const std::string at = "optimizer.";
+  require_at_least(at + "runs", s.runs, 1);
+  if (s.runs > 10000) invalid_field(at + "runs", std::to_string(s.runs), "must lie in [1, 10000]");
+  require_positive(at + "circle_accuracy", s.circle_accuracy, "m");
+  require_non_negative(at + "tolerance", s.tolerance, "m");
+  require_positive(at + "penalty_start", s.penalty_start);
+  if (!(s.penalty_growth > 1) || !std::isfinite(s.penalty_growth))
+    invalid_field(at + "penalty_growth", value_text(s.penalty_growth), "must be greater than 1");
+  require_positive(at + "penalty_max", s.penalty_max);
+  if (s.penalty_max < s.penalty_start)
+    invalid_field(at + "penalty_max", value_text(s.penalty_max), "must not be below penalty_start");
+  require_at_least(at + "iterations", s.iterations, 0);
+  require_at_least(at + "patience", s.patience, 1);
+  require_at_least(at + "local_evaluations", s.local_evaluations, 10);
+  require_positive(at + "anneal_violation_target", s.anneal_violation_target);
+  if (!(s.anneal_penalty_span >= 1) || !std::isfinite(s.anneal_penalty_span))
+    invalid_field(at + "anneal_penalty_span", value_text(s.anneal_penalty_span), "must be at least 1");
+  require_at_least(at + "polish_rounds", s.polish_rounds, 1);
+  require_at_least(at + "polish_evaluation_factor", s.polish_evaluation_factor, 1);
+  require_non_negative(at + "polish_margin", s.polish_margin);
+  if (!(s.polish_overlap > 0 && s.polish_overlap <= 1))
+    invalid_field(at + "polish_overlap", value_text(s.polish_overlap), "must lie in (0, 1] (a share of tolerance)");
+}
+
+void validate(const LayoutSpec& spec) {
+  if (spec.domains.empty()) invalid_field("domains", "[]", "must list at least one domain");
+  if (spec.components.empty()) invalid_field("components", "[]", "must list at least one component");
+  std::set<std::string> faces;
+  for (std::size_t d = 0; d < spec.domains.size(); ++d) {
+    const Domain& dom = spec.domains[d];
+    const std::string at = fmt::format("domains[{}]", d);
+    if (dom.face.empty() || dom.face.find_first_of("/\\ ") != std::string::npos)
+      invalid_field(at + ".face", "'" + dom.face + "'",
+                    "must be a non-empty name without spaces or slashes (it names the SVG file)");
+    if (!faces.insert(dom.face).second) invalid_field(at + ".face", dom.face, "duplicate face name");
+    require_finite(at + ".z", dom.z_B);
+    validate_footprint(at + ".outline", dom.outline);
+    for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
+      validate_footprint(fmt::format("{}.keep_outs[{}]", at, k), dom.keep_outs[k]);
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < spec.components.size(); ++i) {
+    const Component& c = spec.components[i];
+    const std::string at = fmt::format("components[{}]", i);
+    if (c.name.empty()) invalid_field(at + ".name", "''", "must not be empty");
+    if (!names.insert(c.name).second) invalid_field(at + ".name", c.name, "duplicate component name");
+    if (c.shape == ComponentShape::box) {
+      if (!(c.size.minCoeff() > 0) || !c.size.allFinite())
+        invalid_field(at + ".size", value_text(c.size), "every side must be positive (m)");
+    } else {
+      require_positive(at + ".radius", c.radius, "m");
+      require_positive(at + ".height", c.height, "m");
+    }
+    require_positive(at + ".mass", c.mass, "kg");
+    if (c.domain >= spec.domains.size())
+      invalid_field(at + ".face", std::to_string(c.domain), "no domain has this face name");
+    if (c.position_fixed && !c.has_position) invalid_field(at, c.name, "a fixed component needs a position");
+    if (!c.xy.allFinite()) invalid_field(at + ".position", value_text(c.xy), "must be finite");
+    require_finite(at + ".rotation_deg", c.angle_rad);
+  }
+  for (std::size_t k = 0; k < spec.fixed_parts.size(); ++k)
+    if (names.count(spec.fixed_parts[k].name))
+      invalid_field(fmt::format("fixed_parts[{}].name", k), spec.fixed_parts[k].name,
+                    fmt::format("fixed part '{}' has the name of a component", spec.fixed_parts[k].name));
+  const std::size_t n = spec.components.size();
+  auto pairs = [&](const char* kind, const std::vector<PairRule>& rules) {
+    for (std::size_t k = 0; k < rules.size(); ++k) {
+      const std::string at = fmt::format("constraints.{}[{}]", kind, k);
+      const PairRule& r = rules[k];
+      if (r.a >= n) invalid_field(at + ".a", std::to_string(r.a), "no component has this index");
+      if (r.b >= n) invalid_field(at + ".b", std::to_string(r.b), "no component has this index");
+      if (r.a == r.b) invalid_field(at + ".b", spec.components[r.b].name, "a pair needs two different components");
+      require_positive(at + ".distance", r.distance, "m");
+    }
+  };
+  pairs("near", spec.near);
+  pairs("far", spec.far);
+  for (std::size_t k = 0; k < spec.near_wall.size(); ++k) {
+    const std::string at = fmt::format("constraints.near_wall[{}]", k);
+    const WallRule& r = spec.near_wall[k];
+    if (r.component >= n) invalid_field(at + ".part", std::to_string(r.component), "no component has this index");
+    const bool circle = std::holds_alternative<Circle>(spec.domains[spec.components[r.component].domain].outline);
+    if (circle != (r.wall == Wall::outline))
+      invalid_field(at + ".wall", wall_name(r.wall),
+                    circle ? "the part's face is a circle: its only wall is 'outline'"
+                           : "the part's face is a rectangle: its walls are +x, -x, +y, -y (its own axes)");
+    require_non_negative(at + ".distance", r.distance, "m");
+  }
+  if (spec.com.enabled) {
+    if (!(spec.com.tolerance.minCoeff() >= 0) || !spec.com.tolerance.allFinite())
+      invalid_field("constraints.com.tolerance", value_text(spec.com.tolerance), "tolerances must not be negative (m)");
+    if (!spec.com.expected.allFinite())
+      invalid_field("constraints.com.expected", value_text(spec.com.expected), "must be finite");
+  }
+  if (spec.inertia_angle.enabled &&
+      !(spec.inertia_angle.max_rad > 0 && spec.inertia_angle.max_rad < std::numbers::pi / 4))
+    invalid_field("constraints.inertia_angle.max", value_text(spec.inertia_angle.max_rad) + " rad",
+                  "must lie between 0 and 45 deg (exclusive)");
+  if (spec.stability.include[4] && spec.stability.region == StabilityRegion::a)
+    invalid_field("constraints.stability.include", "g11", "g11 belongs to region B (eq. 17)");
+  const Objective& o = spec.objective;
+  if (!(o.w_products >= 0 && o.w_moments >= 0) || !std::isfinite(o.w_products) || !std::isfinite(o.w_moments))
+    invalid_field("objective", fmt::format("products {}, moments {}", o.w_products, o.w_moments),
+                  "weights must not be negative");
+  if (!(o.w_products + o.w_moments > 0))
+    invalid_field("objective", fmt::format("products {}, moments {}", o.w_products, o.w_moments),
+                  "at least one weight must be positive");
+  validate(spec.settings);
+}
 
 Pose spec_pose(const LayoutSpec& spec) {
   Pose q(3 * spec.components.size(), 0.0);

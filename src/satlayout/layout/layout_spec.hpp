@@ -93,7 +93,17 @@ struct OptimizerSettings {
   int iterations = 3000;           // annealing steps (each a move + a local solve)
   int patience = 300;              // stop after this many steps without a better layout
   int local_evaluations = 400;     // L-BFGS evaluations per annealing step
+  // Tuning of the driver (optimize/layout_optimizer.cpp, docs/layout.md):
+  double anneal_violation_target = 1e-3;  // annealing stops growing r once the best violates by <= this (normalised)
+  double anneal_penalty_span = 1e4;       // r during annealing stays <= penalty_start * this
+  int polish_rounds = 60;                 // most r-growth rounds of the polish
+  int polish_evaluation_factor = 20;      // L-BFGS evaluations per polish round = this * local_evaluations
+  double polish_margin = 0.1;             // non-geometric margin in the polish = this * tolerance / L_ref
+  double polish_overlap = 0.5;            // polish ends when circle overlap <= this * tolerance
 };
+
+// Every field in range (InputError naming "optimizer.<field>", value, rule).
+void validate(const OptimizerSettings& settings);
 
 struct LayoutSpec {
   std::string source;  // file it was read from
@@ -110,6 +120,18 @@ struct LayoutSpec {
   Objective objective;
   OptimizerSettings settings;
 };
+
+// The problem's rules, whoever built it (InputError naming the field as a key
+// path of the input form, its value and the rule): at least one domain and
+// one component; unique face and component names, faces usable as file
+// names; positive sizes, masses and outline dimensions; component faces and
+// rule indices in range; a fixed component has a position; pairs of two
+// different components with positive distances; near-wall rules whose wall
+// exists on the part's face; non-negative CoM tolerances; an inertia-angle
+// limit in (0, 45) deg; g11 only in region B; non-negative objective weights
+// with a positive sum; valid optimizer settings; no fixed part named like a
+// component. The reader calls it.
+void validate(const LayoutSpec& spec);
 
 // A pose for every component: q[3i] = x, q[3i+1] = y [m], q[3i+2] = angle [rad].
 using Pose = std::vector<double>;

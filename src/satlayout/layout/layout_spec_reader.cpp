@@ -1,5 +1,6 @@
 #include "satlayout/layout/layout_spec_reader.hpp"
 
+#include "satlayout/io/spec_locate.hpp"
 #include "satlayout/mass/parts_reader.hpp"
 
 #include <fmt/format.h>
@@ -96,8 +97,6 @@ Component read_component(const SpecNode& n, const std::map<std::string, std::siz
     } else {
       c.xy = vec2(*pn, dim::length);
     }
-  } else if (c.position_fixed) {
-    n.fail("a fixed component needs a position");
   }
   c.rotation = RotationMode::fixed;
   if (const auto rn = n.find("rotation")) {
@@ -125,15 +124,13 @@ std::vector<PairRule> read_pairs(const SpecNode& list, const std::map<std::strin
     PairRule r;
     r.a = component_index(item.at("a"), names);
     r.b = component_index(item.at("b"), names);
-    if (r.a == r.b) item.at("b").fail("a pair needs two different components");
     r.distance = item.positive("distance", dim::length);
     out.push_back(r);
   }
   return out;
 }
 
-std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::string, std::size_t>& names,
-                                 const LayoutSpec& spec) {
+std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::string, std::size_t>& names) {
   if (!list.is_sequence()) list.fail("must be a list of {part, wall, distance}");
   std::vector<WallRule> out;
   for (const auto& item : list.items()) {
@@ -145,10 +142,6 @@ std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::strin
     const std::string w = wn.choice({"+x", "-x", "+y", "-y", "outline"});
     r.wall = w == "+x" ? Wall::plus_x : w == "-x" ? Wall::minus_x : w == "+y" ? Wall::plus_y
              : w == "-y" ? Wall::minus_y : Wall::outline;
-    const bool circle = std::holds_alternative<Circle>(spec.domains[spec.components[r.component].domain].outline);
-    if (circle != (r.wall == Wall::outline))
-      wn.fail(circle ? "the part's face is a circle: its only wall is 'outline'"
-                     : "the part's face is a rectangle: its walls are +x, -x, +y, -y (its own axes)");
     r.distance = item.non_negative("distance", dim::length);
     out.push_back(r);
   }
@@ -168,14 +161,12 @@ void read_constraints(const SpecNode& n, LayoutSpec& spec, const std::map<std::s
   }
   if (const auto p = n.find("near")) spec.near = read_pairs(*p, names);
   if (const auto p = n.find("far")) spec.far = read_pairs(*p, names);
-  if (const auto p = n.find("near_wall")) spec.near_wall = read_walls(*p, names, spec);
+  if (const auto p = n.find("near_wall")) spec.near_wall = read_walls(*p, names);
   if (const auto a = n.find("inertia_angle")) {
     a->allow_keys({"max", "note"});
     spec.inertia_angle.enabled = true;
     const auto mn = a->at("max");
     spec.inertia_angle.max_rad = mn.quantity(dim::angle);
-    if (!(spec.inertia_angle.max_rad > 0 && spec.inertia_angle.max_rad < std::numbers::pi / 4))
-      mn.fail("must lie between 0 and 45 deg (exclusive)");
   }
   if (const auto s = n.find("stability")) {
     s->allow_keys({"region", "include", "note"});
@@ -189,7 +180,6 @@ void read_constraints(const SpecNode& n, LayoutSpec& spec, const std::map<std::s
       for (const auto& g : inc->items()) {
         const std::string name = g.choice({"g7", "g8", "g9", "g10", "g11"});
         const int k = std::stoi(name.substr(1)) - 7;
-        if (k == 4 && spec.stability.region != StabilityRegion::b) g.fail("g11 belongs to region B (eq. 17)");
         spec.stability.include[static_cast<std::size_t>(k)] = true;
       }
     }
@@ -232,7 +222,8 @@ double read_positive_number(const SpecNode& n, std::string_view key, double fall
 OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
-                "iterations", "patience", "local_evaluations", "note"});
+                "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
+                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -251,10 +242,15 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.penalty_start = read_positive_number(n, "penalty_start", s.penalty_start, 0);
   s.penalty_growth = read_positive_number(n, "penalty_growth", s.penalty_growth, 1);
   s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
-  if (s.penalty_max < s.penalty_start) n.at("penalty_max").fail("must not be below penalty_start");
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
   s.patience = read_count(n, "patience", s.patience, 1, 100000000);
   s.local_evaluations = read_count(n, "local_evaluations", s.local_evaluations, 10, 100000000);
+  if (const auto v = n.find("anneal_violation_target")) s.anneal_violation_target = v->number();
+  if (const auto v = n.find("anneal_penalty_span")) s.anneal_penalty_span = v->number();
+  s.polish_rounds = read_count(n, "polish_rounds", s.polish_rounds, 1, 100000);
+  s.polish_evaluation_factor = read_count(n, "polish_evaluation_factor", s.polish_evaluation_factor, 1, 100000);
+  if (const auto v = n.find("polish_margin")) s.polish_margin = v->number();
+  if (const auto v = n.find("polish_overlap")) s.polish_overlap = v->number();
   return s;
 }
 
@@ -277,8 +273,7 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   std::map<std::string, std::size_t> faces;
   for (const auto& item : dn.items()) {
     spec.domains.push_back(read_domain(item));
-    if (!faces.emplace(spec.domains.back().face, spec.domains.size() - 1).second)
-      item.at("face").fail("duplicate face name");
+    faces.emplace(spec.domains.back().face, spec.domains.size() - 1);
   }
 
   const auto cn = root.at("components");
@@ -286,14 +281,9 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   std::map<std::string, std::size_t> names;
   for (const auto& item : cn.items()) {
     spec.components.push_back(read_component(item, faces, spec.domains));
-    if (!names.emplace(spec.components.back().name, spec.components.size() - 1).second)
-      item.at("name").fail("duplicate component name");
+    names.emplace(spec.components.back().name, spec.components.size() - 1);
   }
-  if (const auto fp = root.find("fixed_parts")) {
-    spec.fixed_parts = read_parts(*fp);
-    for (const auto& p : spec.fixed_parts)
-      if (names.count(p.name)) fp->fail(fmt::format("fixed part '{}' has the name of a component", p.name));
-  }
+  if (const auto fp = root.find("fixed_parts")) spec.fixed_parts = read_parts(*fp);
 
   const auto constraints = root.find(form == SpecForm::input ? "constraints" : "requirements");
   if (constraints) read_constraints(*constraints, spec, names);
@@ -303,6 +293,14 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
     root.fail(form == SpecForm::input ? "missing key 'objective' (products, moments or weights)"
                                       : "missing key 'objective_terms'");
   if (const auto s = root.find("optimizer")) spec.settings = read_settings(*s);
+  // The model's rules, reported at the line of the offending key (the
+  // result form names two sections differently).
+  check_at_source(root, [&] { validate(spec); }, [form](const std::string& key) {
+    if (form == SpecForm::input) return key;
+    if (key.rfind("constraints", 0) == 0) return "requirements" + key.substr(11);
+    if (key.rfind("objective", 0) == 0) return "objective_terms" + key.substr(9);
+    return key;
+  });
   return spec;
 }
 

@@ -1,17 +1,29 @@
 #include "satlayout/optimize/annealing.hpp"
 
+#include "satlayout/core/validation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace satlayout::optimize {
 
+void validate(const AnnealingOptions& o) {
+  require_at_least("annealing.iterations", o.iterations, 0);
+  require_at_least("annealing.patience", o.patience, 1);
+  require_at_least("annealing.epoch", o.epoch, 1);
+  if (!(o.final_temperature_ratio > 0 && o.final_temperature_ratio <= 1))
+    invalid_field("annealing.final_temperature_ratio", value_text(o.final_temperature_ratio), "must lie in (0, 1]");
+  if (!std::isfinite(o.initial_temperature))
+    invalid_field("annealing.initial_temperature", value_text(o.initial_temperature),
+                  "must be finite (<= 0: set from the first moves)");
+  require_non_negative("annealing.improvement", o.improvement);
+}
+
 AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,
                        Rng& rng) {
   if (!hooks.move || !hooks.settle || !hooks.score) throw std::invalid_argument("anneal: move, settle and score are required");
-  if (options.iterations < 0 || options.patience < 1 || options.epoch < 1 ||
-      !(options.final_temperature_ratio > 0 && options.final_temperature_ratio <= 1))
-    throw std::invalid_argument("anneal: iterations >= 0, patience >= 1, epoch >= 1, 0 < final ratio <= 1");
+  validate(options);
 
   AnnealingResult out;
   std::vector<double> current = std::move(start);

@@ -28,6 +28,11 @@ struct AnnealingOptions {
   double improvement = 1e-9;      // relative decrease that counts as a new best
 };
 
+// iterations >= 0, patience >= 1, epoch >= 1, 0 < final_temperature_ratio
+// <= 1, initial_temperature and improvement finite and >= 0 (InputError
+// naming "annealing.<field>"). anneal() calls it.
+void validate(const AnnealingOptions& options);
+
 struct AnnealingHooks {
   // Replaces x by a neighbour.
   std::function<void(std::vector<double>& x, Rng& rng)> move;

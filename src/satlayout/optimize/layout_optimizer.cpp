@@ -25,6 +25,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   const auto& settings = problem.spec().settings;
+  validate(settings);
   LayoutRun run;
   run.seed = seed;
   Rng rng(seed);
@@ -36,6 +37,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const Pose base = q;
     optimize::LbfgsOptions opt;
     opt.max_evaluations = evaluations;
+    optimize::validate(opt);
     const auto res = optimize::lbfgs_minimize(
         [&](const std::vector<double>& xv, std::vector<double>& g) { return problem.merit(xv, base, r, &g, margin); },
         x, problem.lower_bounds(), problem.upper_bounds(), opt);
@@ -45,9 +47,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   };
 
   // Global phase. The weight grows (eq. 21) each epoch while the best
-  // layout still violates by more than 1e-3 (normalised).
+  // layout still violates by more than anneal_violation_target (normalised).
   double r = settings.penalty_start;
-  const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * 1e4);
+  const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * settings.anneal_penalty_span);
   optimize::AnnealingHooks hooks;
   hooks.move = [&](std::vector<double>& q, Rng& g) { problem.random_move(q, g); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
@@ -55,7 +57,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
     problem.evaluate(best, r, nullptr, &e);
-    if (e.max_violation <= 1e-3 || r * settings.penalty_growth > r_anneal_max) return false;
+    if (e.max_violation <= settings.anneal_violation_target || r * settings.penalty_growth > r_anneal_max) return false;
     r *= settings.penalty_growth;
     return true;
   };
@@ -63,19 +65,20 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   optimize::AnnealingOptions aopt;
   aopt.iterations = problem.has_moves() ? settings.iterations : 0;
   aopt.patience = settings.patience;
+  optimize::validate(aopt);
   const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
 
-  // Polish: grow r until the circles overlap by at most half the tolerance
-  // and the other constraints hold with a small margin.
+  // Polish: grow r until the circles overlap by at most polish_overlap of
+  // the tolerance and the other constraints hold with a small margin.
   Pose q = result.best;
   const double L = problem.length_scale();
-  const double margin = 0.1 * settings.tolerance / L;
+  const double margin = settings.polish_margin * settings.tolerance / L;
   Evaluation e;
-  for (int round = 0; round < 60; ++round) {
-    local(q, r, 20 * settings.local_evaluations, margin);
+  for (int round = 0; round < settings.polish_rounds; ++round) {
+    local(q, r, settings.polish_evaluation_factor * settings.local_evaluations, margin);
     problem.evaluate(q, r, nullptr, &e, margin);
-    if (e.max_overlap <= 0.5 * settings.tolerance && e.max_other <= 0) break;
+    if (e.max_overlap <= settings.polish_overlap * settings.tolerance && e.max_other <= 0) break;
     if (r * settings.penalty_growth > settings.penalty_max) break;
     r *= settings.penalty_growth;
   }

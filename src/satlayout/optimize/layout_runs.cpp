@@ -3,6 +3,7 @@
 namespace satlayout::layout {
 
 LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options) {
+  validate(spec);
   return run_layouts(std::make_shared<const LayoutProblem>(spec), options);
 }
 

@@ -1,5 +1,7 @@
 #include "satlayout/optimize/lbfgs.hpp"
 
+#include "satlayout/core/validation.hpp"
+
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -46,10 +48,18 @@ const char* result_name(nlopt::result r) {
 
 }  // namespace
 
+void validate(const LbfgsOptions& o) {
+  require_at_least("lbfgs.max_evaluations", o.max_evaluations, 1);
+  require_at_least("lbfgs.memory", o.memory, 1);
+  require_non_negative("lbfgs.ftol_rel", o.ftol_rel);
+  require_non_negative("lbfgs.xtol_rel", o.xtol_rel);
+}
+
 LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, const std::vector<double>& lower,
                            const std::vector<double>& upper, const LbfgsOptions& options) {
   if (lower.size() != x.size() || upper.size() != x.size())
     throw std::invalid_argument("lbfgs_minimize: bounds and x must have the same size");
+  validate(options);
   LbfgsResult result;
   Context ctx{&f, {}, x, std::numeric_limits<double>::infinity(), 0};
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);

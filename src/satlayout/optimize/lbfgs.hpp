@@ -21,6 +21,10 @@ struct LbfgsOptions {
   int memory = 10;  // stored correction pairs
 };
 
+// max_evaluations >= 1, memory >= 1, tolerances finite and >= 0
+// (InputError naming "lbfgs.<field>"). lbfgs_minimize() calls it.
+void validate(const LbfgsOptions& options);
+
 struct LbfgsResult {
   double value = 0;     // f at the returned x
   int evaluations = 0;

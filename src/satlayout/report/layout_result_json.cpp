@@ -110,7 +110,13 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"penalty_max", s.penalty_max},
                     {"iterations", s.iterations},
                     {"patience", s.patience},
-                    {"local_evaluations", s.local_evaluations}};
+                    {"local_evaluations", s.local_evaluations},
+                    {"anneal_violation_target", s.anneal_violation_target},
+                    {"anneal_penalty_span", s.anneal_penalty_span},
+                    {"polish_rounds", s.polish_rounds},
+                    {"polish_evaluation_factor", s.polish_evaluation_factor},
+                    {"polish_margin", s.polish_margin},
+                    {"polish_overlap", s.polish_overlap}};
   return j;
 }
 

@@ -54,6 +54,19 @@ struct ThrusterConfig {
   double gain = 600;            //!< [N*m/rad] controller proportional gain K
 };
 
+// How far a thruster may sit outside the body box before it is an error:
+// mounting brackets and nozzle throats stand a little proud of the panels. [m]
+inline constexpr double kBoxTolerance = 0.01;
+
+// The model's rules (InputError naming field, value and rule): 1 to
+// kMaxThrusters thrusters with unique non-empty names, each inside the body
+// box (within kBoxTolerance), a unit direction, positive thrust and Isp, a
+// non-negative minimum on-time; positive body edges; at least one CoM; a
+// plume half-angle in [0, 90) deg; positive control period and gain;
+// appendages with unique names and two non-parallel, non-zero half edges.
+// The reader calls it; so must code that builds a configuration.
+void validate(const ThrusterConfig& config);
+
 // A = [(r_i - c) x d_i], 3 x n, N*m per N.
 Eigen::Matrix3Xd torque_matrix(const ThrusterConfig& config, const Eigen::Vector3d& com_B);
 // D = [d_1 ... d_n], 3 x n.

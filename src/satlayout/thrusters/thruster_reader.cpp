@@ -1,5 +1,7 @@
 #include "satlayout/thrusters/thruster_reader.hpp"
 
+#include "satlayout/io/spec_locate.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -41,14 +43,12 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
   Thruster th;
   th.name = t.at("name").string();
-  if (th.name.empty()) t.at("name").fail("must not be empty");
   th.position_B = t.at("position").vec3(dim::length);
   th.direction_B = read_direction(t);
 
   const auto f = pick(t, "max_thrust", defaults.max_thrust);
   if (!f) t.fail("max_thrust is required (here or in thruster_defaults)");
   th.max_thrust = f->quantity(dim::force);
-  if (!(th.max_thrust > 0)) f->fail("must be positive (N)");
 
   const auto isp = pick(t, "isp", t.has("mass_flow") ? std::nullopt : defaults.isp);
   const auto mdot = pick(t, "mass_flow", t.has("isp") ? std::nullopt : defaults.mass_flow);
@@ -56,7 +56,6 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   if (!isp && !mdot) t.fail("isp or mass_flow is required (here or in thruster_defaults)");
   if (isp) {
     th.isp = isp->quantity(dim::specific_impulse);
-    if (!(th.isp > 0)) isp->fail("must be positive (N*s/kg)");
   } else {
     const double m = mdot->quantity(dim::mass_flow);
     if (!(m > 0)) mdot->fail("must be positive (kg/s)");
@@ -66,7 +65,6 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   const auto tmin = pick(t, "min_on_time", defaults.min_on_time);
   if (!tmin) t.fail("min_on_time is required (here or in thruster_defaults)");
   th.min_on_time = tmin->quantity(dim::time);
-  if (!(th.min_on_time >= 0)) tmin->fail("must not be negative (s)");
   return th;
 }
 
@@ -77,10 +75,6 @@ Appendage read_appendage(const SpecNode& a) {
   ap.center_B = a.at("center").vec3(dim::length);
   ap.half_edge_u_B = a.at("half_edge_u").vec3(dim::length);
   ap.half_edge_v_B = a.at("half_edge_v").vec3(dim::length);
-  if (!(ap.half_edge_u_B.norm() > 0)) a.at("half_edge_u").fail("must not be a zero-length vector");
-  if (!(ap.half_edge_v_B.norm() > 0)) a.at("half_edge_v").fail("must not be a zero-length vector");
-  if (!(ap.half_edge_u_B.cross(ap.half_edge_v_B).norm() > 1e-9 * ap.half_edge_u_B.norm() * ap.half_edge_v_B.norm()))
-    a.at("half_edge_v").fail("the two half edges must not be parallel");
   return ap;
 }
 
@@ -111,7 +105,6 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
   body.allow_keys({"size", "frame_origin"});
   const auto size_node = body.at("size");
   c.body_size = size_node.vec3(dim::length);
-  if (!(c.body_size.minCoeff() > 0)) size_node.fail("every edge of the body box must be positive (m)");
   const std::string origin = body.at("frame_origin").choice({"body_centre", "interface_centre"});
   c.frame_origin = origin == "body_centre" ? FrameOrigin::body_centre : FrameOrigin::interface_centre;
   c.body_center_B = c.frame_origin == FrameOrigin::body_centre ? Eigen::Vector3d::Zero()
@@ -124,11 +117,7 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
     if (ctl->has("period")) c.control_period = ctl->positive("period", dim::time);
     if (ctl->has("gain")) c.gain = ctl->positive("gain", dim::torque_per_angle);
   }
-  if (const auto psi = root.find("plume_half_angle")) {
-    c.plume_half_angle = psi->quantity(dim::angle);
-    if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
-      psi->fail("must be in [0, 90) deg");
-  }
+  if (const auto psi = root.find("plume_half_angle")) c.plume_half_angle = psi->quantity(dim::angle);
 
   ThrusterDefaults defaults;
   if (const auto d = root.find("thruster_defaults")) {
@@ -138,30 +127,17 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
   }
 
   const auto list = root.at("thrusters");
-  if (!list.is_sequence() || list.size() == 0) list.fail("must be a non-empty list of thrusters");
+  if (!list.is_sequence()) list.fail("must be a non-empty list of thrusters");
   if (list.size() > static_cast<std::size_t>(kMaxThrusters))
     list.fail(fmt::format("at most {} thrusters are supported", kMaxThrusters));
-  std::set<std::string> names;
-  const Eigen::Vector3d half = 0.5 * c.body_size;
-  for (const auto& t : list.items()) {
-    Thruster th = read_thruster(t, defaults);
-    if (!names.insert(th.name).second) t.at("name").fail("duplicate thruster name");
-    const Eigen::Vector3d rel = (th.position_B - c.body_center_B).cwiseAbs();
-    if ((rel - half).maxCoeff() > kBoxTolerance)
-      t.at("position").fail(fmt::format("the thruster lies outside the {} x {} x {} m body box by more than {} m",
-                                        c.body_size.x(), c.body_size.y(), c.body_size.z(), kBoxTolerance));
-    c.thrusters.push_back(std::move(th));
-  }
+  for (const auto& t : list.items()) c.thrusters.push_back(read_thruster(t, defaults));
 
   if (const auto apps = root.find("appendages")) {
     if (!apps->is_sequence()) apps->fail("must be a list of appendages");
-    std::set<std::string> app_names;
-    for (const auto& a : apps->items()) {
-      Appendage ap = read_appendage(a);
-      if (!app_names.insert(ap.name).second) a.at("name").fail("duplicate appendage name");
-      c.appendages.push_back(std::move(ap));
-    }
+    for (const auto& a : apps->items()) c.appendages.push_back(read_appendage(a));
   }
+  // The model's rules, reported at the line of the offending key.
+  check_at_source(root, [&] { validate(c); });
   return c;
 }
 

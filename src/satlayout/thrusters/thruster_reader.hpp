@@ -1,8 +1,8 @@
 #pragma once
 // Reads a thruster-configuration file (YAML, format in docs/thrusters.md)
-// into a ThrusterConfig. Every rule broken (unknown key, zero-length
-// direction, non-positive thrust, duplicate name, a thruster outside the body
-// box, ...) is an InputError naming file, line, key, value and rule.
+// into a ThrusterConfig. Errors of form (unknown key, wrong type, zero-length
+// direction) are found here; the model's rules by validate(ThrusterConfig),
+// which the reader calls and whose errors it reports at the file's line.
 
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/thrusters/thruster_config.hpp"
@@ -10,10 +10,6 @@
 #include <string>
 
 namespace satlayout::thrusters {
-
-// How far a thruster may sit outside the body box before it is an error:
-// mounting brackets and nozzle throats stand a little proud of the panels. [m]
-inline constexpr double kBoxTolerance = 0.01;
 
 ThrusterConfig read_thruster_config(const SpecNode& root);
 ThrusterConfig read_thruster_config_file(const std::string& path);

@@ -1,0 +1,75 @@
+// validate(LayoutSpec) on specs built in code (as the bus design builds
+// them): each rule names its field, the value and the rule.
+#include <gtest/gtest.h>
+
+#include "../support/layout_test_problems.hpp"
+#include "satlayout/core/error.hpp"
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+
+using namespace satlayout;
+using namespace satlayout::layout;
+
+namespace {
+
+void expect_invalid(const LayoutSpec& spec, const std::string& key, const std::string& rule_part) {
+  try {
+    validate(spec);
+    ADD_FAILURE() << "accepted; expected " << key;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, key) << e.what();
+    EXPECT_NE(e.rule().find(rule_part), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(ValidateLayoutSpec, CodeBuiltSpecsAreCheckedLikeFiles) {
+  const LayoutSpec good = satlayout::testing::two_symmetric_boxes();
+  EXPECT_NO_THROW(validate(good));
+  auto s = good;
+  s.components[1].mass = 0;
+  expect_invalid(s, "components[1].mass", "positive");
+  s = good;
+  s.components[1].name = "A";
+  expect_invalid(s, "components[1].name", "duplicate");
+  s = good;
+  s.far[0].b = s.far[0].a;
+  expect_invalid(s, "constraints.far[0].b", "two different");
+  s = good;
+  s.near_wall.push_back({0, Wall::outline, 0.1});  // the deck is a rectangle
+  expect_invalid(s, "constraints.near_wall[0].wall", "rectangle");
+  s = good;
+  s.components[0].domain = 3;
+  expect_invalid(s, "components[0].face", "no domain");
+  s = good;
+  s.stability.region = StabilityRegion::a;
+  s.stability.include = {true, true, true, true, true};
+  expect_invalid(s, "constraints.stability.include", "region B");
+  s = good;
+  s.settings.penalty_max = 1;
+  expect_invalid(s, "optimizer.penalty_max", "penalty_start");
+  s = good;
+  s.settings.polish_overlap = 2;
+  expect_invalid(s, "optimizer.polish_overlap", "(0, 1]");
+  s = good;
+  s.objective = {0, 0};
+  expect_invalid(s, "objective", "positive");
+}
+
+TEST(ValidateLayoutSpec, TheReaderReportsAModelRuleAtItsLine) {
+  const std::string yaml =
+      "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 1}}]\n"
+      "components:\n"
+      "  - {name: A, shape: box, size: [0.1, 0.1, 0.1], mass: 1, face: f}\n"
+      "  - {name: A, shape: box, size: [0.1, 0.1, 0.1], mass: 1, face: f}\n"
+      "objective: moments\n";
+  try {
+    read_layout_spec(load_spec_text(yaml, "dup.yaml"));
+    ADD_FAILURE() << "duplicate name accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 4) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dup.yaml:4:"), std::string::npos) << e.what();
+    EXPECT_NE(e.rule().find("duplicate component name"), std::string::npos) << e.what();
+  }
+}
