@@ -55,7 +55,7 @@ int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
     text = j.dump(2) + "\n";
   }
   // The picture first: if it cannot be written, no report claims success.
-  if (!options.svg.empty()) write_file_atomically(options.svg, thruster_config_svg(config, config.com_B.front()));
+  if (!options.svg.empty()) write_file_atomically(options.svg, thruster_config_svg(config, analyses.front()));
   write_output(options.out, text);
   return 0;
 }

@@ -62,7 +62,7 @@ double attr(const std::string& element, const std::string& name) {
 }  // namespace
 
 TEST(ThrusterSvg, TagsAreBalanced) {
-  const std::string svg = thruster_config_svg(reference6(), Eigen::Vector3d::Zero());
+  const std::string svg = thruster_config_svg(reference6(), thrusters::analyze_about(reference6(), Eigen::Vector3d::Zero()));
   std::vector<std::string> stack;
   const std::regex tag(R"(<(/?)([a-zA-Z][a-zA-Z0-9]*)[^>]*?(/?)>)");
   int elements = 0;
@@ -83,14 +83,14 @@ TEST(ThrusterSvg, TagsAreBalanced) {
   // Raw '<' or '&' in text would break XML: names are escaped.
   ThrusterConfig c = reference6();
   c.thrusters[0].name = "T<1>&";
-  const std::string escaped = thruster_config_svg(c, Eigen::Vector3d::Zero());
+  const std::string escaped = thruster_config_svg(c, thrusters::analyze_about(c, Eigen::Vector3d::Zero()));
   EXPECT_NE(escaped.find("T&lt;1&gt;&amp;"), std::string::npos);
   EXPECT_EQ(escaped.find("T<1>"), std::string::npos);
 }
 
 TEST(ThrusterSvg, EveryThrusterHasAMarkerAndItsNameInEveryView) {
   const ThrusterConfig c = reference6();
-  const std::string svg = thruster_config_svg(c, Eigen::Vector3d::Zero());
+  const std::string svg = thruster_config_svg(c, thrusters::analyze_about(c, Eigen::Vector3d::Zero()));
   for (const std::string view : {"top", "front", "side"}) {
     EXPECT_NE(svg.find("<g id=\"view-" + view + "\">"), std::string::npos);
     std::string labels;
@@ -114,7 +114,7 @@ TEST(ThrusterSvg, EveryThrusterHasAMarkerAndItsNameInEveryView) {
 
 TEST(ThrusterSvg, ArrowsAndPlumesPointTheRightWayInProjection) {
   const ThrusterConfig c = reference6();
-  const std::string svg = thruster_config_svg(c, Eigen::Vector3d::Zero());
+  const std::string svg = thruster_config_svg(c, thrusters::analyze_about(c, Eigen::Vector3d::Zero()));
   // Front view: X right, Z up. T5 at (0, 0, 1) pushes +X: the arrow goes
   // right, horizontally, starting at the marker.
   const std::string a5 = group(svg, "front-arrow-4");
@@ -156,7 +156,7 @@ TEST(ThrusterSvg, ArrowsAndPlumesPointTheRightWayInProjection) {
 
 TEST(ThrusterSvg, AppendagesAreDrawnWithTheirProportions) {
   const ThrusterConfig c = reference6();
-  const std::string svg = thruster_config_svg(c, Eigen::Vector3d::Zero());
+  const std::string svg = thruster_config_svg(c, thrusters::analyze_about(c, Eigen::Vector3d::Zero()));
   auto extent = [&](const std::string& id) {
     const auto p = numbers_of(group(svg, id), "points");
     EXPECT_EQ(p.size(), 8u) << id;
@@ -186,15 +186,28 @@ TEST(ThrusterSvg, DegenerateInputsStillDrawAPicture) {
   // well-formed document.
   ThrusterConfig c;
   c.body_size = {0.1, 0.2, 0.3};
-  std::string svg = thruster_config_svg(c, Eigen::Vector3d::Zero());
+  std::string svg = thruster_config_svg(c, thrusters::ComAnalysis{});  // nothing to analyse
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   c.thrusters.push_back({"A", {0.05, 0, 0}, {-1, 0, 0}, 1, 2000, 0.01});
-  svg = thruster_config_svg(c, {0.01, 0, 0});
+  svg = thruster_config_svg(c, thrusters::analyze_about(c, {0.01, 0, 0}));
   EXPECT_FALSE(group(svg, "side-thruster-0").empty());
   EXPECT_NE(group(svg, "top-plume-0").find("<polyline"), std::string::npos);  // psi = 0: a line
   c.thrusters.push_back({"B", {0, 0.1, 0}, {0, 0, 0}, 1, 2000, 0.01});  // no direction: marker only
-  svg = thruster_config_svg(c, {0.01, 0, 0});
+  svg = thruster_config_svg(c, thrusters::analyze_about(c, {0.01, 0, 0}));
   EXPECT_FALSE(group(svg, "front-thruster-1").empty());
   EXPECT_EQ(svg.find("nan"), std::string::npos);
   EXPECT_EQ(svg.find("inf"), std::string::npos);
+}
+
+TEST(ThrusterSvg, DrawsTheAnalysisItIsGivenNotARecomputedOne) {
+  const ThrusterConfig c = reference6();
+  ComAnalysis a = analyze_about(c, Eigen::Vector3d::Zero());
+  a.capability.capability_radius = 123.4;  // a writer must show what it is handed
+  a.capability.max_torque[2] = 77.7;
+  for (std::size_t i = 0; i < a.single_failure.size(); ++i) a.single_failure[i].capability.positive_spanning = i == 3 ? false : true;
+  a.capability.positive_spanning = true;
+  const std::string svg = thruster_config_svg(c, a);
+  EXPECT_NE(svg.find("capability radius 123.4 N"), std::string::npos);
+  EXPECT_NE(svg.find("77.7"), std::string::npos);
+  EXPECT_NE(svg.find("losing " + c.thrusters[3].name + " breaks spanning"), std::string::npos);
 }

@@ -1,7 +1,7 @@
 #include "satlayout/report/thruster_svg.hpp"
 
 #include "satlayout/io/svg_document.hpp"
-#include "satlayout/thrusters/capability.hpp"
+#include "satlayout/thrusters/thruster_analysis.hpp"
 
 #include <fmt/format.h>
 
@@ -150,7 +150,8 @@ std::string vec_text(const Eigen::Vector3d& v, int digits) {
 
 }  // namespace
 
-std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vector3d& com_B) {
+std::string thruster_config_svg(const ThrusterConfig& config, const thrusters::ComAnalysis& analysis) {
+  const Eigen::Vector3d& com_B = analysis.com_B;
   const double size_max = config.body_size.maxCoeff();
   const double arrow_len = 0.3 * size_max;  // [m] drawn length of d_i
   const double plume_len = 0.4 * size_max;  // [m] drawn axial length of the exhaust cone
@@ -440,25 +441,20 @@ std::string thruster_config_svg(const ThrusterConfig& config, const Eigen::Vecto
   // Capability about the CoM drawn (SPEC §2.4), so the figure stands alone.
   y += table_rows < config.thrusters.size() ? 48 : 32;
   bold_text(svg, legend_x, y, "Capability about the CoM (at F_max)", 13.5);
-  const Eigen::Matrix3Xd A = thrusters::torque_matrix(config, com_B);
-  const Eigen::VectorXd f_max = thrusters::max_thrusts(config);
-  const bool spans = thrusters::positively_spans(A, f_max);
+  // Drawn from the analysis, never recomputed here.
+  const thrusters::Capability& cap = analysis.capability;
+  const bool spans = cap.positive_spanning;
   std::string lost;
-  for (Eigen::Index i = 0; i < f_max.size(); ++i) {
-    Eigen::VectorXd failed = f_max;
-    failed[i] = 0;
-    if (!thrusters::positively_spans(A, failed)) lost += (lost.empty() ? "" : ", ") + config.thrusters[std::size_t(i)].name;
-  }
+  for (const auto& f : analysis.single_failure)
+    if (!f.capability.positive_spanning) lost += (lost.empty() ? "" : ", ") + f.failed;
   std::string axes;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-    axes += fmt::format("{}{} {:.3g} / {:.3g}", k ? ",  " : "", axis_name(k), thrusters::max_torque_along(A, f_max, e),
-                        thrusters::max_torque_along(A, f_max, -e));
-  }
+  for (int k = 0; k < 3; ++k)
+    axes += fmt::format("{}{} {:.3g} / {:.3g}", k ? ",  " : "", axis_name(k), cap.max_torque[std::size_t(2 * k)],
+                        cap.max_torque[std::size_t(2 * k + 1)]);
   const std::vector<std::string> lines{
       fmt::format("every torque direction reachable (A spans R\u00b3 positively): {}", spans ? "yes" : "NO"),
-      fmt::format("capability radius {:.4g} N\u00b7m,  AMS volume {:.5g} (N\u00b7m)\u00b3", thrusters::capability_radius(A, f_max),
-                  thrusters::ams_volume(A, f_max)),
+      fmt::format("capability radius {:.4g} N\u00b7m,  AMS volume {:.5g} (N\u00b7m)\u00b3", cap.capability_radius,
+                  cap.ams_volume),
       "max pure torque +/\u2212 [N\u00b7m]:  " + axes,
       !spans ? std::string("single-failure tolerant: no (does not span even with all)")
              : lost.empty() ? std::string("single-failure tolerant: yes (spans with any one failed)")

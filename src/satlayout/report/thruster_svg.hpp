@@ -10,12 +10,15 @@
 // "<view>-arrow-<i>", "<view>-plume-<i>", "<view>-appendage-<i>" (view = top,
 // front, side; i = index) make the parts findable. docs/thruster-capability.md.
 
+#include "satlayout/thrusters/thruster_analysis.hpp"
 #include "satlayout/thrusters/thruster_config.hpp"
 
 #include <string>
 
 namespace satlayout {
 
-std::string thruster_config_svg(const thrusters::ThrusterConfig& config, const Eigen::Vector3d& com_B);
+// `analysis` is analyze_about(config, com) (or an entry of analyze()): the
+// picture draws its CoM and capability, it does not recompute them.
+std::string thruster_config_svg(const thrusters::ThrusterConfig& config, const thrusters::ComAnalysis& analysis);
 
 }  // namespace satlayout
