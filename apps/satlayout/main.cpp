@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include "layout_command.hpp"
 #include "massprops_command.hpp"
 #include "thrusters_command.hpp"
+#include "thrusters_design_command.hpp"
 #include "satlayout/core/error.hpp"
 
 namespace {
@@ -82,6 +84,73 @@ int main(int argc, char** argv) {
   thr_allocate_cmd->add_option("--com", thr_allocate.com_index, "Index of the CoM in the file (0 = nominal)");
   thr_allocate_cmd->add_option("-o,--out", thr_allocate.out, "Output file (default: stdout), written atomically");
 
+  // --- thrusters optimize | study | compare (thruster configuration design, issue 8) ---
+  cli::ThrustersOptimizeOptions thr_optimize;
+  cli::ThrustersStudyOptions thr_study;
+  cli::ThrustersCompareOptions thr_compare;
+  long long thr_seed = 0, thr_study_seed = 0;
+  int thr_threads = 1, thr_population = 0, thr_generations = 0;
+  int thr_study_threads = 1, thr_study_population = 0, thr_study_generations = 0;
+  const char* thr_algorithms = "de, ga, sade, pso, cmaes (one objective), nsga2 (pareto)";
+  auto* thr_opt_cmd = thrusters_cmd->add_subcommand(
+      "optimize", "Design a thruster configuration; writes DIR/best.yaml, result.json, convergence.svg, config.svg, "
+                  "timing.json (+ front.* for pareto, compare.json and fig5-on-time.svg with a reference)");
+  thr_opt_cmd->add_option("DESIGN", thr_optimize.design_file, "Thruster design file (YAML)")->required();
+  thr_opt_cmd->add_option("--algorithm", thr_optimize.algorithm, thr_algorithms)
+      ->check(CLI::IsMember({"de", "ga", "sade", "pso", "cmaes", "nsga2"}));
+  auto* thr_seed_opt = thr_opt_cmd->add_option("--seed", thr_seed, "Random seed")->check(CLI::Range(0LL, 9000000000000000LL));
+  auto* thr_threads_opt = thr_opt_cmd->add_option("--threads", thr_threads, "Evaluation threads")->check(CLI::Range(1, 256));
+  auto* thr_pop_opt = thr_opt_cmd->add_option("--population", thr_population, "Population size")->check(CLI::Range(5, 100000));
+  auto* thr_gen_opt = thr_opt_cmd->add_option("--generations", thr_generations, "Generations")->check(CLI::Range(1, 1000000));
+  thr_opt_cmd->add_flag("--polish", thr_optimize.polish, "NLopt derivative-free polish of the best individual");
+  thr_opt_cmd->add_option("--out", thr_optimize.out_dir, "Output folder (default: current folder)");
+  thr_opt_cmd->add_flag("--quiet", thr_optimize.quiet, "No progress and no summary");
+  auto* thr_study_cmd = thrusters_cmd->add_subcommand(
+      "study", "Study T's comparison: counts x algorithms x runs; writes DIR/study.json, study.md, fig3-time.svg, "
+               "fig4-fitness.svg, timing.json");
+  thr_study_cmd->add_option("DESIGN", thr_study.design_file, "Thruster design file (YAML)")->required();
+  thr_study_cmd->add_option("--counts", thr_study.counts, "Thruster counts, comma-separated (default 4,6,8,12)");
+  thr_study_cmd->add_option("--algorithms", thr_study.algorithms, "Algorithms, comma-separated (default de,ga)");
+  thr_study_cmd->add_option("--runs", thr_study.runs, "Runs per count and algorithm (run k uses seed + k)")
+      ->check(CLI::Range(1, 10000));
+  auto* thr_study_seed_opt =
+      thr_study_cmd->add_option("--seed", thr_study_seed, "First seed")->check(CLI::Range(0LL, 9000000000000000LL));
+  auto* thr_study_threads_opt =
+      thr_study_cmd->add_option("--threads", thr_study_threads, "Runs in parallel")->check(CLI::Range(1, 256));
+  auto* thr_study_pop_opt =
+      thr_study_cmd->add_option("--population", thr_study_population, "Population size")->check(CLI::Range(5, 100000));
+  auto* thr_study_gen_opt =
+      thr_study_cmd->add_option("--generations", thr_study_generations, "Generations")->check(CLI::Range(1, 1000000));
+  thr_study_cmd->add_option("--out", thr_study.out_dir, "Output folder (default: current folder)");
+  thr_study_cmd->add_flag("--quiet", thr_study.quiet, "No progress and no table");
+  auto* thr_compare_cmd = thrusters_cmd->add_subcommand(
+      "compare", "On-time of each thruster of two configurations for the same demands (study T Fig. 5); writes "
+                 "DIR/compare.json, fig5-on-time.svg");
+  thr_compare_cmd->add_option("FIRST", thr_compare.first, "Thruster configuration (YAML), e.g. the reference")->required();
+  thr_compare_cmd->add_option("SECOND", thr_compare.second, "Thruster configuration (YAML), e.g. the optimised one")->required();
+  thr_compare_cmd->add_option("--demands", thr_compare.demands, "Design file giving the demands, CoMs, allocation")->required();
+  thr_compare_cmd->add_option("--out", thr_compare.out_dir, "Output folder (default: current folder)");
+  auto run_thrusters_design = [&]() -> std::optional<int> {
+    if (*thr_opt_cmd) {
+      if (*thr_seed_opt) thr_optimize.seed = static_cast<std::uint64_t>(thr_seed);
+      if (*thr_threads_opt) thr_optimize.threads = thr_threads;
+      if (*thr_pop_opt) thr_optimize.population = thr_population;
+      if (*thr_gen_opt) thr_optimize.generations = thr_generations;
+      thr_optimize.quiet = thr_optimize.quiet || quiet;
+      return cli::run_thrusters_optimize(thr_optimize);
+    }
+    if (*thr_study_cmd) {
+      if (*thr_study_seed_opt) thr_study.seed = static_cast<std::uint64_t>(thr_study_seed);
+      if (*thr_study_threads_opt) thr_study.threads = thr_study_threads;
+      if (*thr_study_pop_opt) thr_study.population = thr_study_population;
+      if (*thr_study_gen_opt) thr_study.generations = thr_study_generations;
+      thr_study.quiet = thr_study.quiet || quiet;
+      return cli::run_thrusters_study(thr_study);
+    }
+    if (*thr_compare_cmd) return cli::run_thrusters_compare(thr_compare);
+    return std::nullopt;
+  };
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +169,7 @@ int main(int argc, char** argv) {
     if (*layout_check_cmd) return cli::run_layout_check(layout_check);
     if (*thr_analyze_cmd) return cli::run_thrusters_analyze(thr_analyze);
     if (*thr_allocate_cmd) return cli::run_thrusters_allocate(thr_allocate);
+    if (const auto code = run_thrusters_design()) return *code;
     return kExitBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());

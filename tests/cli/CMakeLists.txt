@@ -5,3 +5,6 @@ satlayout_add_test(layout_cli_test layout_cli_test.cpp)
 add_dependencies(layout_cli_test satlayout_cli)
 satlayout_add_test(thrusters_cli_test thrusters_cli_test.cpp)
 add_dependencies(thrusters_cli_test satlayout_cli)
+
+satlayout_add_test(thrusters_design_cli_test thrusters_design_cli_test.cpp)
+add_dependencies(thrusters_design_cli_test satlayout_cli)

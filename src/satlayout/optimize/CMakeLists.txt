@@ -1,6 +1,6 @@
 # The one place that talks to the optimisation libraries (NLopt, pagmo): the
 # algorithms, and the drivers that apply them to the models' problems.
 satlayout_add_layer(optimize
-  SOURCES lbfgs.cpp annealing.cpp layout_optimizer.cpp
-  DEPS satlayout_layout satlayout_thrusters
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET})
+  SOURCES lbfgs.cpp annealing.cpp layout_optimizer.cpp thruster_optimizer.cpp thruster_study.cpp
+  DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo)

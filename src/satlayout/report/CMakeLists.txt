@@ -1,4 +1,5 @@
 # Writers: they draw and serialise results, never recompute them.
 satlayout_add_layer(report
   SOURCES mass_json.cpp thruster_svg.cpp layout_svg.cpp thruster_report.cpp layout_result_json.cpp
+          chart_svg.cpp thruster_yaml.cpp thruster_design_report.cpp thruster_design_svg.cpp
   DEPS satlayout_optimize)

@@ -11,6 +11,10 @@ Eigen::Vector3d axis_direction(int k) {
   return u;
 }
 
+double minimum_attitude_error(const Thruster& thruster, double arm, double period, double gain) {
+  return thruster.max_thrust * arm * thruster.min_on_time / (period * gain);
+}
+
 Capability capability_of(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max) {
   Capability c;
   c.positive_spanning = positively_spans(A, f_max);
@@ -28,13 +32,12 @@ ComAnalysis analyze_about(const ThrusterConfig& config, const Eigen::Vector3d& c
   const Eigen::VectorXd f_max = max_thrusts(config);
   r.capability = capability_of(r.torque_matrix, f_max);
 
-  const double ts_k = config.control_period * config.gain;
   for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
     const auto& t = config.thrusters[i];
     const double arm = r.torque_matrix.col(static_cast<Eigen::Index>(i)).norm();
     r.impulse_bit.push_back(t.max_thrust * t.min_on_time);
     r.torque_impulse_bit.push_back(t.max_thrust * arm * t.min_on_time);
-    r.e_min.push_back(r.torque_impulse_bit.back() / ts_k);
+    r.e_min.push_back(minimum_attitude_error(t, arm, config.control_period, config.gain));
     if (r.e_min.back() > r.e_min_worst || r.e_min_worst_thruster.empty()) {
       r.e_min_worst = r.e_min.back();
       r.e_min_worst_thruster = t.name;

@@ -50,6 +50,10 @@ struct ComAnalysis {
   std::vector<SingleFailure> single_failure;
 };
 
+// Study T's eq. 10/16 for one thruster: e_min = F_max |a_i| t_min / (t_s K),
+// arm = |a_i| [m], period t_s [s], gain K [N*m/rad]. [rad]
+double minimum_attitude_error(const Thruster& thruster, double arm, double period, double gain);
+
 Capability capability_of(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
 ComAnalysis analyze_about(const ThrusterConfig& config, const Eigen::Vector3d& com_B);
 // One entry per CoM in config.com_B, nominal first.

@@ -37,14 +37,9 @@ Eigen::Vector3d read_direction(const SpecNode& t) {
   return direction_from_angles(alpha->quantity(dim::angle), beta->quantity(dim::angle));
 }
 
-Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
-  t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
+// F_max, Isp (or mass flow) and t_min of node t, falling back to the defaults.
+Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& defaults) {
   Thruster th;
-  th.name = t.at("name").string();
-  if (th.name.empty()) t.at("name").fail("must not be empty");
-  th.position_B = t.at("position").vec3(dim::length);
-  th.direction_B = read_direction(t);
-
   const auto f = pick(t, "max_thrust", defaults.max_thrust);
   if (!f) t.fail("max_thrust is required (here or in thruster_defaults)");
   th.max_thrust = f->quantity(dim::force);
@@ -67,6 +62,16 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   if (!tmin) t.fail("min_on_time is required (here or in thruster_defaults)");
   th.min_on_time = tmin->quantity(dim::time);
   if (!(th.min_on_time >= 0)) tmin->fail("must not be negative (s)");
+  return th;
+}
+
+Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
+  t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
+  Thruster th = read_thruster_properties(t, defaults);
+  th.name = t.at("name").string();
+  if (th.name.empty()) t.at("name").fail("must not be empty");
+  th.position_B = t.at("position").vec3(dim::length);
+  th.direction_B = read_direction(t);
   return th;
 }
 
@@ -93,16 +98,37 @@ std::vector<Eigen::Vector3d> read_coms(const SpecNode& n) {
   return out;
 }
 
+
+ThrusterDefaults read_defaults(const SpecNode& root) {
+  ThrusterDefaults defaults;
+  if (const auto d = root.find("thruster_defaults")) {
+    d->allow_keys({"max_thrust", "isp", "mass_flow", "min_on_time"});
+    defaults = {d->find("max_thrust"), d->find("isp"), d->find("mass_flow"), d->find("min_on_time")};
+    if (defaults.isp && defaults.mass_flow) defaults.mass_flow->fail("give either isp or mass_flow, not both");
+  }
+  return defaults;
+}
+
+void read_appendages(const SpecNode& root, ThrusterConfig& c) {
+  if (const auto apps = root.find("appendages")) {
+    if (!apps->is_sequence()) apps->fail("must be a list of appendages");
+    std::set<std::string> app_names;
+    for (const auto& a : apps->items()) {
+      Appendage ap = read_appendage(a);
+      if (!app_names.insert(ap.name).second) a.at("name").fail("duplicate appendage name");
+      c.appendages.push_back(std::move(ap));
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3d direction_from_angles(double alpha, double beta) {
   return {std::cos(alpha) * std::cos(beta), std::sin(alpha), std::cos(alpha) * std::sin(beta)};
 }
 
-ThrusterConfig read_thruster_config(const SpecNode& root) {
+ThrusterConfig read_shared_blocks(const SpecNode& root) {
   if (!root.is_map()) root.fail("a thruster configuration must be a map");
-  root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
-                   "appendages"});
   ThrusterConfig c;
   c.name = root.string_or("name", "");
   c.source = root.string_or("source", "");
@@ -129,13 +155,24 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
     if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
       psi->fail("must be in [0, 90) deg");
   }
+  read_appendages(root, c);
+  return c;
+}
 
-  ThrusterDefaults defaults;
-  if (const auto d = root.find("thruster_defaults")) {
-    d->allow_keys({"max_thrust", "isp", "mass_flow", "min_on_time"});
-    defaults = {d->find("max_thrust"), d->find("isp"), d->find("mass_flow"), d->find("min_on_time")};
-    if (defaults.isp && defaults.mass_flow) defaults.mass_flow->fail("give either isp or mass_flow, not both");
-  }
+Thruster read_default_thruster(const SpecNode& root) {
+  const auto d = root.find("thruster_defaults");
+  if (!d) root.fail("thruster_defaults (max_thrust, isp or mass_flow, min_on_time) is required");
+  const ThrusterDefaults defaults = read_defaults(root);
+  // The defaults block read as one thruster, so the same rules apply.
+  return read_thruster_properties(*d, defaults);
+}
+
+ThrusterConfig read_thruster_config(const SpecNode& root) {
+  if (!root.is_map()) root.fail("a thruster configuration must be a map");
+  root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
+                   "appendages"});
+  ThrusterConfig c = read_shared_blocks(root);
+  const ThrusterDefaults defaults = read_defaults(root);
 
   const auto list = root.at("thrusters");
   if (!list.is_sequence() || list.size() == 0) list.fail("must be a non-empty list of thrusters");
@@ -153,15 +190,6 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
     c.thrusters.push_back(std::move(th));
   }
 
-  if (const auto apps = root.find("appendages")) {
-    if (!apps->is_sequence()) apps->fail("must be a list of appendages");
-    std::set<std::string> app_names;
-    for (const auto& a : apps->items()) {
-      Appendage ap = read_appendage(a);
-      if (!app_names.insert(ap.name).second) a.at("name").fail("duplicate appendage name");
-      c.appendages.push_back(std::move(ap));
-    }
-  }
   return c;
 }
 

@@ -18,6 +18,15 @@ inline constexpr double kBoxTolerance = 0.01;
 ThrusterConfig read_thruster_config(const SpecNode& root);
 ThrusterConfig read_thruster_config_file(const std::string& path);
 
+// The blocks other inputs (thruster design files) share with a thruster file:
+// name, source, body, com, control, plume_half_angle, appendages; same rules.
+// The root's own keys are not checked here (the caller's allow_keys does it)
+// and `thrusters` is left empty.
+ThrusterConfig read_shared_blocks(const SpecNode& root);
+// The root's `thruster_defaults` (required) read as one thruster (name empty,
+// position 0): max_thrust, isp or mass_flow, min_on_time, all required.
+Thruster read_default_thruster(const SpecNode& root);
+
 // Study T's angles: d = (cos a cos b, sin a, cos a sin b); b in the XZ plane
 // from +X, a out of it toward +Y. [rad]
 Eigen::Vector3d direction_from_angles(double alpha, double beta);

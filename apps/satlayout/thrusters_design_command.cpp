@@ -1,0 +1,232 @@
+#include "thrusters_design_command.hpp"
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/core/progress.hpp"
+#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/optimize/thruster_optimizer.hpp"
+#include "satlayout/optimize/thruster_study.hpp"
+#include "satlayout/report/thruster_design_report.hpp"
+#include "satlayout/report/thruster_design_svg.hpp"
+#include "satlayout/report/thruster_svg.hpp"
+#include "satlayout/report/thruster_yaml.hpp"
+#include "satlayout/thruster_design/design_reader.hpp"
+#include "satlayout/thrusters/thruster_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+namespace satlayout::cli {
+namespace {
+
+namespace td = thruster_design;
+constexpr int kExitInfeasible = 3;
+
+std::string in_dir(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+void make_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the output folder {}: {}", dir, ec.message()));
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+void check_algorithm(const td::DesignSpec& spec) {
+  const auto& names = optimize::thruster_algorithms();
+  if (std::find(names.begin(), names.end(), spec.optimizer.algorithm) == names.end())
+    throw UsageError(fmt::format("--algorithm {}: not one of de, ga, sade, pso, cmaes, nsga2", spec.optimizer.algorithm));
+  if ((spec.optimizer.algorithm == "nsga2") != (spec.objective == td::Objective::pareto))
+    throw UsageError(fmt::format("--algorithm {}: the `{}` objective needs {}", spec.optimizer.algorithm,
+                                 to_string(spec.objective),
+                                 spec.objective == td::Objective::pareto ? "nsga2" : "a single-objective algorithm"));
+}
+
+std::string describe(const td::ConstraintCheck& c) {
+  return fmt::format("{}{}: value {:.6g} {}, limit {} {:.6g} {}", c.name, c.com < 0 ? "" : fmt::format(" (CoM {})", c.com),
+                     c.value, c.unit, c.relation, c.limit, c.unit);
+}
+
+}  // namespace
+
+int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
+  td::DesignSpec spec = td::read_design_spec_file(options.design_file);
+  if (!options.algorithm.empty()) spec.optimizer.algorithm = options.algorithm;
+  if (options.seed) spec.optimizer.seed = *options.seed;
+  if (options.threads) spec.optimizer.threads = *options.threads;
+  if (options.population) spec.optimizer.population = *options.population;
+  if (options.generations) spec.optimizer.generations = *options.generations;
+  if (options.polish) spec.optimizer.polish = true;
+  check_algorithm(spec);
+  td::validate(spec);
+  make_dir(options.out_dir);
+
+  const td::ThrusterDesignProblem problem(spec);
+  auto opts = optimize::optimizer_options_from(spec);
+  Progress progress(fmt::format("thrusters optimize ({})", spec.optimizer.algorithm),
+                    static_cast<std::size_t>(spec.optimizer.generations), progress_wanted(options.quiet));
+  opts.on_generation = [&](int gen, double best) {
+    progress.update(static_cast<std::size_t>(gen), fmt::format("best {:.6g}", best));
+  };
+  const auto run = optimize::optimize_thrusters(problem, opts);
+  progress.finish(fmt::format("best {:.6g}", run.best.objectives.front()));
+
+  thrusters::ThrusterConfig best = problem.encoding().decode(run.best_x);
+  best.name = spec.base.name.empty() ? "optimised" : spec.base.name + "-optimised";
+  best.source = fmt::format("satlayout thrusters optimize, algorithm {}, seed {}", run.algorithm, run.seed);
+  const std::string best_file = in_dir(options.out_dir, "best.yaml");
+  write_file_atomically(best_file,
+                        thruster_config_yaml(best, {"Best thruster configuration found by satlayout thrusters optimize.",
+                                                    "A thruster file: satlayout thrusters analyze|allocate read it unchanged."}));
+  // Re-check from the written file: what a reviewer gets is what was optimised.
+  const auto reread = thrusters::read_thruster_config_file(best_file);
+  const auto recheck = td::evaluate_design(spec, reread, true);
+
+  std::optional<thrusters::ThrusterConfig> ref_config;
+  std::optional<td::DesignEvaluation> ref_eval;
+  if (spec.has_reference()) {
+    ref_config = td::in_design_context(spec, spec.reference);
+    ref_eval = td::evaluate_design(spec, *ref_config, true);
+  }
+  auto j = optimization_result_json(spec, problem, run, best, ref_config ? &*ref_config : nullptr,
+                                    ref_eval ? &*ref_eval : nullptr);
+  j["recheck_from_file"] = {{"file", "best.yaml"}, {"feasible", recheck.feasible}, {"objective_value", recheck.objectives}};
+  write_file_atomically(in_dir(options.out_dir, "convergence.svg"), convergence_svg(run));
+  write_file_atomically(in_dir(options.out_dir, "config.svg"), thruster_config_svg(best, best.com_B.front()));
+  if (spec.objective == td::Objective::pareto) {
+    const td::DesignEvaluation* ref = ref_eval ? &*ref_eval : nullptr;
+    write_file_atomically(in_dir(options.out_dir, "front.json"), pareto_front_json(run, ref).dump(2) + "\n");
+    write_file_atomically(in_dir(options.out_dir, "front.csv"), pareto_front_csv(run));
+    write_file_atomically(in_dir(options.out_dir, "front.svg"), pareto_front_svg(run, ref));
+  }
+  if (ref_eval) {
+    OnTimeComparison cmp;
+    cmp.labels = {"reference", "optimised"};
+    auto names = [](const thrusters::ThrusterConfig& c) {
+      std::vector<std::string> n;
+      for (const auto& t : c.thrusters) n.push_back(t.name);
+      return n;
+    };
+    cmp.thrusters = {names(*ref_config), names(best)};
+    cmp.evaluations = {*ref_eval, run.best};
+    write_file_atomically(in_dir(options.out_dir, "compare.json"), on_time_comparison_json(spec, cmp).dump(2) + "\n");
+    write_file_atomically(in_dir(options.out_dir, "fig5-on-time.svg"), on_time_comparison_svg(cmp));
+  }
+  write_file_atomically(in_dir(options.out_dir, "result.json"), j.dump(2) + "\n");
+  const nlohmann::json timing{{"wall_seconds", run.wall_seconds},
+                              {"cpu_seconds", run.cpu_seconds},
+                              {"evaluations", run.evaluations},
+                              {"evaluations_per_cpu_second", run.cpu_seconds > 0 ? run.evaluations / run.cpu_seconds : 0.0},
+                              {"threads", spec.optimizer.threads}};
+  write_file_atomically(in_dir(options.out_dir, "timing.json"), timing.dump(2) + "\n");
+
+  if (!options.quiet) {
+    fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
+               to_string(spec.objective), run.best.objectives.front(), run.best.total_on_time, run.best.e_min,
+               run.best.error, run.evaluations);
+    if (ref_eval)
+      fmt::print("reference {}: total on-time {:.6g} s -> {:.1f} % less\n", spec.reference_file, ref_eval->total_on_time,
+                 100 * (1 - run.best.total_on_time / ref_eval->total_on_time));
+  }
+  if (!recheck.feasible) {
+    const auto& worst = recheck.constraints[static_cast<std::size_t>(std::max(recheck.most_violated, 0))];
+    fmt::print(stderr, "satlayout: infeasible: no design found meets every constraint; most violated: {}\n",
+               recheck.most_violated >= 0 ? describe(worst) : std::string("?"));
+    return kExitInfeasible;
+  }
+  return 0;
+}
+
+int run_thrusters_study(const ThrustersStudyOptions& options) {
+  td::DesignSpec spec = td::read_design_spec_file(options.design_file);
+  if (options.population) spec.optimizer.population = *options.population;
+  if (options.generations) spec.optimizer.generations = *options.generations;
+  if (options.seed) spec.optimizer.seed = *options.seed;
+  td::validate(spec);
+  optimize::StudyOptions so;
+  for (const auto& c : split(options.counts)) {
+    char* end = nullptr;
+    const long v = std::strtol(c.c_str(), &end, 10);
+    if (c.empty() || *end != '\0' || v < 1 || v > thrusters::kMaxThrusters)
+      throw UsageError(fmt::format("--counts '{}': '{}' is not a thruster count in 1..{}", options.counts, c,
+                                   thrusters::kMaxThrusters));
+    so.counts.push_back(static_cast<int>(v));
+  }
+  for (const auto& a : split(options.algorithms)) {
+    spec.optimizer.algorithm = a;
+    check_algorithm(spec);
+    so.algorithms.push_back(a);
+  }
+  if (options.runs < 1) throw UsageError("--runs must be >= 1");
+  so.runs = options.runs;
+  so.threads = options.threads.value_or(spec.optimizer.threads);
+  for (int count : so.counts) {
+    try {
+      (void)optimize::spec_for_count(spec, count);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("--counts: {}", e.what()));
+    }
+  }
+  make_dir(options.out_dir);
+  Progress progress("thrusters study", 0, progress_wanted(options.quiet));
+  so.on_run = [&](std::size_t done, std::size_t total) { progress.update(done, fmt::format("{}/{} runs", done, total)); };
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto cells = optimize::run_thruster_study(spec, so);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  progress.finish();
+
+  write_file_atomically(in_dir(options.out_dir, "study.json"), study_json(spec, so, cells).dump(2) + "\n");
+  const std::string md = study_markdown(spec, so, cells);
+  write_file_atomically(in_dir(options.out_dir, "study.md"), md);
+  write_file_atomically(in_dir(options.out_dir, "fig4-fitness.svg"), study_fitness_svg(cells));
+  // Fig. 3 plots CPU time: like timing.json it differs from run to run.
+  write_file_atomically(in_dir(options.out_dir, "fig3-time.svg"), study_time_svg(cells));
+  nlohmann::json timing{{"wall_seconds", wall}, {"threads", so.threads}, {"cells", nlohmann::json::array()}};
+  for (const auto& c : cells)
+    timing["cells"].push_back({{"count", c.count},
+                               {"algorithm", c.algorithm},
+                               {"cpu_seconds_median", c.cpu_seconds_median},
+                               {"cpu_seconds_total", c.cpu_seconds_total}});
+  write_file_atomically(in_dir(options.out_dir, "timing.json"), timing.dump(2) + "\n");
+  if (!options.quiet) fmt::print("{}", md);
+  return 0;
+}
+
+int run_thrusters_compare(const ThrustersCompareOptions& options) {
+  const td::DesignSpec spec = td::read_design_spec_file(options.demands);
+  OnTimeComparison cmp;
+  for (const auto& file : {options.first, options.second}) {
+    const auto config = td::in_design_context(spec, thrusters::read_thruster_config_file(file));
+    cmp.labels.push_back(config.name.empty() ? std::filesystem::path(file).stem().string() : config.name);
+    std::vector<std::string> names;
+    for (const auto& t : config.thrusters) names.push_back(t.name);
+    cmp.thrusters.push_back(names);
+    cmp.evaluations.push_back(td::evaluate_design(spec, config, true));
+  }
+  make_dir(options.out_dir);
+  const auto j = on_time_comparison_json(spec, cmp);
+  write_file_atomically(in_dir(options.out_dir, "fig5-on-time.svg"), on_time_comparison_svg(cmp));
+  write_file_atomically(in_dir(options.out_dir, "compare.json"), j.dump(2) + "\n");
+  for (std::size_t k = 0; k < cmp.labels.size(); ++k)
+    fmt::print("{}: total on-time {:.6g} s, error {:.3g} N*m\n", cmp.labels[k],
+               cmp.evaluations[k].per_com.front().total_on_time, cmp.evaluations[k].per_com.front().error);
+  return 0;
+}
+
+}  // namespace satlayout::cli

@@ -1,0 +1,129 @@
+#include "satlayout/optimize/thruster_study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace satlayout::optimize {
+
+thruster_design::DesignSpec spec_for_count(const thruster_design::DesignSpec& spec, int count) {
+  using thruster_design::Symmetry;
+  thruster_design::DesignSpec s = spec;
+  if (count == spec.count) return s;
+  const bool uniform = std::all_of(spec.faces.begin(), spec.faces.end(), [&](const auto& f) { return f == spec.faces.front(); });
+  if (!uniform)
+    throw std::invalid_argument(fmt::format("the design gives per-thruster faces for {} thrusters; a study of {} "
+                                            "thrusters needs one `faces` rule for all", spec.count, count));
+  if (spec.symmetry != Symmetry::none && count % 2 != 0)
+    throw std::invalid_argument(fmt::format("mirror symmetry needs even counts (got {})", count));
+  s.count = count;
+  s.faces.assign(static_cast<std::size_t>(s.free_thrusters()), spec.faces.front());
+  s.initial.clear();
+  s.initial_files.clear();
+  for (std::size_t i = 0; i < spec.initial.size(); ++i)
+    if (static_cast<int>(spec.initial[i].thrusters.size()) == count) {
+      s.initial.push_back(spec.initial[i]);
+      s.initial_files.push_back(spec.initial_files[i]);
+    }
+  thruster_design::validate(s);
+  return s;
+}
+
+std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spec, const StudyOptions& options) {
+  if (options.runs < 1) throw std::invalid_argument("runs must be >= 1");
+  std::vector<std::unique_ptr<thruster_design::ThrusterDesignProblem>> problems;
+  std::vector<StudyCell> cells;
+  for (int count : options.counts) {
+    problems.push_back(std::make_unique<thruster_design::ThrusterDesignProblem>(spec_for_count(spec, count)));
+    for (const auto& a : options.algorithms) {
+      StudyCell c;
+      c.count = count;
+      c.algorithm = a;
+      c.runs.resize(static_cast<std::size_t>(options.runs));
+      cells.push_back(std::move(c));
+    }
+  }
+  struct Job {
+    std::size_t cell, run, problem;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    for (int r = 0; r < options.runs; ++r) jobs.push_back({c, static_cast<std::size_t>(r), c / options.algorithms.size()});
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::mutex m;
+  std::condition_variable cv;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t j = next.fetch_add(1);
+      if (j >= jobs.size()) break;
+      try {
+        const Job& job = jobs[j];
+        const auto& problem = *problems[job.problem];
+        ThrusterOptimizerOptions o = optimizer_options_from(problem.spec());
+        o.algorithm = cells[job.cell].algorithm;
+        o.seed = problem.spec().optimizer.seed + job.run;
+        o.threads = 1;
+        const auto r = optimize_thrusters(problem, o);
+        StudyRun& s = cells[job.cell].runs[job.run];
+        s.seed = o.seed;
+        s.fitness = r.best.objectives.front();
+        s.e_min = r.best.e_min;
+        s.total_on_time = r.best.total_on_time;
+        s.fuel = r.best.fuel;
+        s.feasible = r.best.feasible;
+        s.evaluations = r.evaluations;
+        s.best_x = r.best_x;
+        s.cpu_seconds = r.cpu_seconds;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+      }
+      done.fetch_add(1);
+      cv.notify_one();
+    }
+  };
+  const int t = std::max(1, std::min<int>(options.threads, static_cast<int>(jobs.size())));
+  std::vector<std::thread> pool;
+  for (int i = 0; i < t; ++i) pool.emplace_back(worker);
+  {
+    std::unique_lock<std::mutex> lock(m);
+    for (;;) {
+      const std::size_t d = done.load();
+      if (options.on_run) options.on_run(d, jobs.size());
+      if (d >= jobs.size()) break;
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+    }
+  }
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+
+  for (auto& c : cells) {
+    std::vector<double> f, cpu;
+    for (const auto& r : c.runs) {
+      f.push_back(r.fitness);
+      cpu.push_back(r.cpu_seconds);
+      c.cpu_seconds_total += r.cpu_seconds;
+    }
+    c.best_run = static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+    std::vector<double> sorted = f;
+    std::sort(sorted.begin(), sorted.end());
+    std::sort(cpu.begin(), cpu.end());
+    const std::size_t mid = sorted.size() / 2;
+    c.best = sorted.front();
+    c.worst = sorted.back();
+    c.median = sorted.size() % 2 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
+    c.cpu_seconds_median = cpu.size() % 2 ? cpu[mid] : 0.5 * (cpu[mid - 1] + cpu[mid]);
+  }
+  return cells;
+}
+
+}  // namespace satlayout::optimize

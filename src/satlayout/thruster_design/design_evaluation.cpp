@@ -1,0 +1,219 @@
+#include "satlayout/thruster_design/design_evaluation.hpp"
+
+#include "satlayout/thruster_design/design_encoding.hpp"
+#include "satlayout/thruster_design/plume_geometry.hpp"
+#include "satlayout/thrusters/capability.hpp"
+#include "satlayout/thrusters/thruster_analysis.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace satlayout::thruster_design {
+namespace {
+
+constexpr double kGeometryTolerance = 1e-9;  // [m, rad] round-off allowed on face, margin and cone checks
+
+// Collects constraints: always the violation sum, the list only when detailed.
+class ConstraintSink {
+ public:
+  ConstraintSink(bool detailed, DesignEvaluation& out) : detailed_(detailed), out_(out) {}
+  void add(std::string_view name, int com, std::string_view relation, double value, double limit, std::string_view unit,
+           bool satisfied, double violation) {
+    if (!satisfied) {
+      out_.violation += violation;
+      out_.feasible = false;
+    }
+    if (!detailed_) return;
+    const double margin = relation == "<=" ? limit - value : value - limit;
+    out_.constraints.push_back(ConstraintCheck{std::string(name), com, std::string(relation), value, limit, margin,
+                                               std::string(unit), satisfied, satisfied ? 0.0 : violation});
+  }
+  bool detailed() const { return detailed_; }
+
+ private:
+  bool detailed_;
+  DesignEvaluation& out_;
+};
+
+std::vector<Face> allowed_faces_of(const DesignSpec& spec, std::size_t thruster) {
+  if (spec.symmetry == Symmetry::none) return spec.faces.at(thruster);
+  std::vector<Face> faces = spec.faces.at(thruster / 2);
+  if (thruster % 2 == 1) {
+    const int axis = static_cast<int>(spec.symmetry) - 1;
+    for (Face& f : faces)
+      if (face_axis(f) == axis) f = static_cast<Face>(static_cast<int>(f) ^ 1);
+  }
+  return faces;
+}
+
+void check_geometry(const DesignSpec& spec, const thrusters::ThrusterConfig& config, ConstraintSink& sink) {
+  for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
+    const auto& t = config.thrusters[i];
+    const auto allowed = allowed_faces_of(spec, i);
+    const Face f = allowed[mounting_face_index(spec, allowed, t)];
+    const int a = face_axis(f);
+    const double plane = spec.base.body_center_B[a] + face_sign(f) * 0.5 * spec.base.body_size[a];
+    const double off_plane = std::abs(t.position_B[a] - plane);
+    sink.add(fmt::format("{} on an allowed face ({})", t.name, to_string(f)), -1, "<=", off_plane, kGeometryTolerance,
+             "m", off_plane <= kGeometryTolerance, 1 + off_plane);
+    double outside = -INFINITY;  // beyond the edge margin, largest over the two in-plane axes
+    for (int k = 0; k < 3; ++k) {
+      if (k == a) continue;
+      const double half = 0.5 * spec.base.body_size[k] - spec.edge_margin;
+      outside = std::max(outside, std::abs(t.position_B[k] - spec.base.body_center_B[k]) - half);
+    }
+    sink.add(fmt::format("{} within the edge margin", t.name), -1, "<=", outside, kGeometryTolerance, "m",
+             outside <= kGeometryTolerance, 1 + outside);
+    const Eigen::Vector3d exhaust = -t.direction_B.normalized();
+    const double angle = std::acos(std::clamp(exhaust.dot(face_normal(f)), -1.0, 1.0));
+    sink.add(fmt::format("{} exhaust angle to the face normal", t.name), -1, "<=", angle, spec.max_exhaust_angle,
+             "rad", angle <= spec.max_exhaust_angle + kGeometryTolerance, 1 + angle - spec.max_exhaust_angle);
+  }
+}
+
+void check_plumes(const DesignSpec& spec, const thrusters::ThrusterConfig& config, ConstraintSink& sink) {
+  const double psi = config.plume_half_angle;
+  for (const auto& t : config.thrusters) {
+    const Eigen::Vector3d exhaust = -t.direction_B.normalized();
+    for (const auto& app : config.appendages) {
+      const double angle = smallest_angle_to_rectangle(t.position_B, exhaust, app);
+      const bool clear = angle > psi;
+      // Penetration in units of the cone, plus a floor so that touching counts.
+      const double violation = 1e-3 + (psi - angle) / std::max(psi, 0.01);
+      sink.add(sink.detailed() ? fmt::format("plume {} misses {}", t.name, app.name) : std::string(), -1, ">", angle,
+               psi, "rad", clear, violation);
+    }
+  }
+  (void)spec;
+}
+
+double aggregate(const std::vector<ComTerms>& terms, ComAggregate how, double ComTerms::*field) {
+  double worst = -INFINITY, sum = 0;
+  for (const auto& t : terms) {
+    worst = std::max(worst, t.*field);
+    sum += t.*field;
+  }
+  return how == ComAggregate::worst ? worst : sum / static_cast<double>(terms.size());
+}
+
+}  // namespace
+
+double infeasible_offset(const DesignSpec& spec) {
+  const double n = spec.count;
+  const double on_time_bound = static_cast<double>(spec.demands.size()) * n * spec.base.control_period;
+  if (spec.objective != Objective::study) return 1 + on_time_bound;
+  // Study T's fitness is bounded by its terms' bounds: error <= |M| + the largest torque of all thrusters.
+  const double largest_torque = n * spec.thruster_template.max_thrust * spec.base.body_size.norm();
+  double error_bound = 0;
+  for (const auto& m : spec.demands) error_bound += m.norm() + largest_torque;
+  return 1 + std::abs(spec.weights.k1) * error_bound + std::abs(spec.weights.k2) + std::abs(spec.weights.k3) * on_time_bound;
+}
+
+thrusters::ThrusterConfig in_design_context(const DesignSpec& spec, thrusters::ThrusterConfig c) {
+  c.com_B = spec.base.com_B;
+  c.control_period = spec.base.control_period;
+  c.gain = spec.base.gain;
+  c.appendages = spec.base.appendages;
+  c.plume_half_angle = spec.base.plume_half_angle;
+  return c;
+}
+
+DesignEvaluation evaluate_design(const DesignSpec& spec, const thrusters::ThrusterConfig& config, bool detailed) {
+  DesignEvaluation out;
+  ConstraintSink sink(detailed, out);
+  if (detailed) check_geometry(spec, config, sink);
+  check_plumes(spec, config, sink);
+
+  const bool constrained = spec.objective != Objective::study;
+  const bool need_spanning = detailed || (constrained && spec.constraints.positive_spanning);
+  const bool need_failures = detailed || (constrained && spec.constraints.single_failure_tolerant);
+  const Eigen::VectorXd f_max = thrusters::max_thrusts(config);
+  const std::size_t n = config.thrusters.size();
+
+  for (std::size_t c = 0; c < config.com_B.size(); ++c) {
+    const Eigen::Vector3d& com = config.com_B[c];
+    ComTerms terms;
+    terms.com_B = com;
+    const Eigen::Matrix3Xd A = thrusters::torque_matrix(config, com);
+    const auto allocator = thrusters::make_allocator(spec.allocation, A, f_max);
+    thrusters::Firing firing(config, com, spec.min_on_time);
+    thrusters::AllocationResult alloc;
+    thrusters::FiringResult fired;
+    if (detailed) terms.on_time.assign(n, 0.0);
+    terms.demand_error.reserve(spec.demands.size());
+    for (const auto& demand : spec.demands) {
+      allocator->allocate(demand, alloc);
+      firing.reset();  // demands are separate manoeuvres
+      firing.fire(alloc.thrust, fired);
+      terms.error += alloc.error;
+      terms.error_max = std::max(terms.error_max, alloc.error);
+      terms.total_on_time += fired.total_on_time;
+      terms.fuel += fired.fuel;
+      terms.demand_error.push_back(alloc.error);
+      if (detailed) {
+        for (std::size_t i = 0; i < n; ++i) terms.on_time[i] += fired.on_time[static_cast<Eigen::Index>(i)];
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      terms.e_min = std::max(terms.e_min, thrusters::minimum_attitude_error(config.thrusters[i],
+                                                                           A.col(static_cast<Eigen::Index>(i)).norm(),
+                                                                           config.control_period, config.gain));
+    if (need_spanning) terms.positive_spanning = thrusters::positively_spans(A, f_max);
+    if (need_failures) {
+      Eigen::VectorXd failed = f_max;
+      for (std::size_t i = 0; i < n; ++i) {
+        failed[static_cast<Eigen::Index>(i)] = 0;
+        if (!thrusters::positively_spans(A, failed)) ++terms.failures_breaking_spanning;
+        failed[static_cast<Eigen::Index>(i)] = f_max[static_cast<Eigen::Index>(i)];
+      }
+    }
+    terms.study_fitness = spec.weights.k1 * terms.error + spec.weights.k2 * terms.e_min + spec.weights.k3 * terms.total_on_time;
+
+    if (constrained) {
+      const int ci = static_cast<int>(c);
+      const double tol = spec.constraints.demand_tolerance;
+      for (std::size_t k = 0; k < spec.demands.size(); ++k) {
+        const double err = terms.demand_error[k];
+        sink.add(detailed ? fmt::format("demand {} attained (error)", k + 1) : std::string(), ci, "<=", err, tol,
+                 "N*m", err <= tol, (err - tol) / spec.demands[k].norm());
+      }
+      if (std::isfinite(spec.constraints.pointing_budget)) {
+        const double b = spec.constraints.pointing_budget;
+        sink.add("e_min within the pointing budget", ci, "<=", terms.e_min, b, "rad", terms.e_min <= b,
+                 (terms.e_min - b) / b);
+      }
+      if (spec.constraints.positive_spanning)
+        sink.add("positive spanning", ci, ">=", terms.positive_spanning ? 1 : 0, 1, "", terms.positive_spanning, 1);
+      if (spec.constraints.single_failure_tolerant)
+        sink.add("single failures breaking positive spanning", ci, "<=", terms.failures_breaking_spanning, 0, "",
+                 terms.failures_breaking_spanning == 0, terms.failures_breaking_spanning);
+    }
+    out.per_com.push_back(std::move(terms));
+  }
+
+  out.error = aggregate(out.per_com, spec.com_aggregate, &ComTerms::error);
+  out.e_min = aggregate(out.per_com, spec.com_aggregate, &ComTerms::e_min);
+  out.total_on_time = aggregate(out.per_com, spec.com_aggregate, &ComTerms::total_on_time);
+  out.fuel = aggregate(out.per_com, spec.com_aggregate, &ComTerms::fuel);
+  out.study_fitness = aggregate(out.per_com, spec.com_aggregate, &ComTerms::study_fitness);
+
+  const double penalty = out.feasible ? 0.0 : infeasible_offset(spec) + out.violation;
+  switch (spec.objective) {
+    case Objective::study: out.objectives = {out.study_fitness + penalty}; break;
+    case Objective::fuel: out.objectives = {out.total_on_time + penalty}; break;
+    case Objective::pareto: out.objectives = {out.total_on_time + penalty, out.e_min + penalty}; break;
+  }
+  if (detailed) {
+    double worst = 0;
+    for (std::size_t k = 0; k < out.constraints.size(); ++k)
+      if (!out.constraints[k].satisfied && out.constraints[k].violation > worst) {
+        worst = out.constraints[k].violation;
+        out.most_violated = static_cast<int>(k);
+      }
+  }
+  return out;
+}
+
+}  // namespace satlayout::thruster_design

@@ -1,0 +1,4 @@
+satlayout_add_test(plume_geometry_test plume_geometry_test.cpp)
+satlayout_add_test(design_encoding_test design_encoding_test.cpp)
+satlayout_add_test(design_evaluation_test design_evaluation_test.cpp)
+satlayout_add_test(design_reader_test design_reader_test.cpp)
