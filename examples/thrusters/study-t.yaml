@@ -7,9 +7,11 @@
 # diagonals (14 demands), which the reference configuration attains.
 # Design space: 6 thrusters, any face, exhaust up to 90 deg from the face
 # normal (tangential firing allowed, as the reference does), no edge margin
-# (study T's eq. 20: -1 <= r <= 1 m), the reference seeded into the
-# population. Study T gives no solar-array geometry, so no plume keep-out
-# here (docs/thruster-design.md).
+# (study T's eq. 20: -1 <= r <= 1 m), mirror pairs about the z = 0 plane
+# (the reference is symmetric so), the reference seeded into the
+# population, and an NLopt polish of the best individual. Study T gives no
+# solar-array geometry, so no plume keep-out here. What each of these
+# choices is worth: docs/thruster-design.md.
 name: study-t
 source: "study T (SPEC 2.6); demands chosen for satlayout"
 body:
@@ -29,7 +31,7 @@ design:
   faces: any
   edge_margin: 0 m
   max_exhaust_angle: 90 deg
-  symmetry: none
+  symmetry: z
   initial: [reference-6.yaml]
   reference: reference-6.yaml
   demands:
@@ -38,4 +40,4 @@ design:
   study_weights: {k1: 100, k2: -99, k3: 12}
   allocation: redistributed
   min_on_time: drop
-  optimizer: {algorithm: de, population: 50, generations: 400, seed: 1, threads: 1}
+  optimizer: {algorithm: de, population: 50, generations: 400, seed: 1, threads: 1, polish: true}

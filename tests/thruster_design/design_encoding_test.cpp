@@ -14,7 +14,10 @@ using namespace satlayout;
 using namespace satlayout::thruster_design;
 
 TEST(DesignEncoding, DimensionAndBounds) {
-  const auto spec = satlayout::testing::study_t_spec();
+  auto spec = satlayout::testing::study_t_spec();
+  EXPECT_EQ(DesignEncoding(spec).dimension(), 3 * 5);  // mirror pairs about z = 0: one free thruster per pair
+  spec.symmetry = Symmetry::none;
+  spec.faces.assign(6, spec.faces.front());
   const DesignEncoding enc(spec);
   EXPECT_EQ(enc.dimension(), 6 * 5);  // face gene + u, v, p, q per thruster
   EXPECT_EQ(enc.face_genes().size(), 6u);
@@ -23,19 +26,38 @@ TEST(DesignEncoding, DimensionAndBounds) {
 }
 
 TEST(DesignEncoding, ReferenceIsExactlyInTheFreeFaceTangentialSpace) {
-  const auto spec = satlayout::testing::study_t_spec();
-  const DesignEncoding enc(spec);
-  bool exact = false;
-  const auto x = enc.encode(spec.reference, &exact);
-  EXPECT_TRUE(exact);
-  const auto c = enc.decode(x);
-  const Eigen::Matrix3Xd A = thrusters::torque_matrix(c, Eigen::Vector3d::Zero());
-  const Eigen::Matrix3Xd A_ref = thrusters::torque_matrix(spec.reference, Eigen::Vector3d::Zero());
-  EXPECT_LT((A - A_ref).cwiseAbs().maxCoeff(), 1e-12);
+  // With and without the z = 0 mirror pairs (the reference lists T1, T2 but
+  // T1's mirror is T4: the partners are matched, not taken in file order).
+  auto spec = satlayout::testing::study_t_spec();
+  for (Symmetry s : {Symmetry::z, Symmetry::none}) {
+    spec.symmetry = s;
+    spec.faces.assign(static_cast<std::size_t>(spec.free_thrusters()), spec.faces.front());
+    const DesignEncoding enc(spec);
+    bool exact = false;
+    const auto x = enc.encode(spec.reference, &exact);
+    EXPECT_TRUE(exact);
+    const auto c = enc.decode(x);
+    // Same set of torque columns (the order may differ with pairs).
+    const Eigen::Matrix3Xd A = thrusters::torque_matrix(c, Eigen::Vector3d::Zero());
+    const Eigen::Matrix3Xd A_ref = thrusters::torque_matrix(spec.reference, Eigen::Vector3d::Zero());
+    for (int j = 0; j < 6; ++j) {
+      double nearest = INFINITY;
+      for (int k = 0; k < 6; ++k) nearest = std::min(nearest, (A.col(k) - A_ref.col(j)).norm());
+      EXPECT_LT(nearest, 1e-12) << j;
+    }
+  }
+  // Not symmetric about x = 0 pairwise with matching directions: T5 and T6 both fire +x.
+  spec.symmetry = Symmetry::x;
+  spec.faces.assign(3, spec.faces.front());
+  bool exact = true;
+  (void)DesignEncoding(spec).encode(spec.reference, &exact);
+  EXPECT_FALSE(exact);
 }
 
 TEST(DesignEncoding, ReferenceIsOutsideAnEightyDegreeSpace) {
   auto spec = satlayout::testing::study_t_spec();
+  spec.symmetry = Symmetry::none;
+  spec.faces.assign(6, spec.faces.front());
   spec.max_exhaust_angle = 80 * M_PI / 180;  // T5, T6 fire tangentially (90 deg)
   const DesignEncoding enc(spec);
   bool exact = true;
@@ -45,6 +67,8 @@ TEST(DesignEncoding, ReferenceIsOutsideAnEightyDegreeSpace) {
 
 TEST(DesignEncoding, DecodeEncodeRoundTripAndGeometry) {
   auto spec = satlayout::testing::study_t_spec();
+  spec.symmetry = Symmetry::none;
+  spec.faces.assign(6, spec.faces.front());
   spec.edge_margin = 0.1;
   spec.max_exhaust_angle = 60 * M_PI / 180;
   const DesignEncoding enc(spec);

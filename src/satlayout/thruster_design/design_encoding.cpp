@@ -137,9 +137,45 @@ std::vector<double> DesignEncoding::encode(const thrusters::ThrusterConfig& conf
   std::vector<double> x(static_cast<std::size_t>(dimension_), 0.0);
   bool all_exact = true;
   const bool pairs = spec.symmetry != Symmetry::none;
+  const int axis = static_cast<int>(spec.symmetry) - 1;
+  // With mirror pairs: each thruster's partner is the one nearest its mirror
+  // image (greedy, in file order), so a symmetric seed need not list pairs adjacently.
+  std::vector<std::size_t> order(config.thrusters.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::vector<double> pair_error(slots_.size(), 0.0);
+  if (pairs) {
+    std::vector<bool> used(config.thrusters.size(), false);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < config.thrusters.size() && next < slots_.size(); ++i) {
+      if (used[i]) continue;
+      used[i] = true;
+      const auto& a = config.thrusters[i];
+      Eigen::Vector3d mp = a.position_B, md = a.direction_B.normalized();
+      mp[axis] = 2 * spec.base.body_center_B[axis] - mp[axis];
+      md[axis] = -md[axis];
+      std::size_t best_j = i;
+      double best_e = INFINITY;
+      for (std::size_t j = 0; j < config.thrusters.size(); ++j) {
+        if (used[j]) continue;
+        const auto& b = config.thrusters[j];
+        const double e = (b.position_B - mp).norm() + (b.direction_B.normalized() - md).norm();
+        if (e < best_e) {
+          best_e = e;
+          best_j = j;
+        }
+      }
+      if (best_j == i) break;
+      used[best_j] = true;
+      order[2 * next] = i;
+      order[2 * next + 1] = best_j;
+      pair_error[next++] = best_e;
+    }
+    if (next < slots_.size()) all_exact = false;
+  }
   for (std::size_t s = 0; s < slots_.size(); ++s) {
     const Slot& slot = slots_[s];
-    const auto& t = config.thrusters.at(pairs ? 2 * s : s);
+    const auto& t = config.thrusters.at(order[pairs ? 2 * s : s]);
+    if (pairs && pair_error[s] > kExact) all_exact = false;
     double best_distance = 0;
     const std::size_t best = mounting_face_index(spec, slot.allowed, t, &best_distance);
     if (best_distance > kExact) all_exact = false;
@@ -167,15 +203,6 @@ std::vector<double> DesignEncoding::encode(const thrusters::ThrusterConfig& conf
     g[2] = tn > 0 ? r * tangent[i] : 0.0;
     g[3] = tn > 0 ? r * tangent[j] : 0.0;
     if (tilt > 1e-12 && !(tn > 0)) all_exact = false;  // exhaust straight into the face
-    if (pairs) {
-      // The partner must be the mirror image for the seed to be exact.
-      const auto& m = config.thrusters.at(2 * s + 1);
-      const int axis = static_cast<int>(spec.symmetry) - 1;
-      Eigen::Vector3d mp = t.position_B, md = t.direction_B.normalized();
-      mp[axis] = 2 * spec.base.body_center_B[axis] - mp[axis];
-      md[axis] = -md[axis];
-      if ((m.position_B - mp).norm() > kExact || (m.direction_B.normalized() - md).norm() > kExact) all_exact = false;
-    }
   }
   if (exact) *exact = all_exact;
   return x;
