@@ -58,6 +58,24 @@ TEST(ThrustersDesignCli, OptimizeIsByteIdenticalForOneAndTwoThreads) {
   ASSERT_EQ(al.exit_code, 0) << al.err;
 }
 
+TEST(ThrustersDesignCli, Geo12DesignIsSingleFailureTolerantAtBothComsFromTheWrittenFile) {
+  const auto out = temp_dir("thr-geo12") / "g";
+  const auto r = run_satlayout("thrusters optimize " + example("geo-12-design.yaml") +
+                               " --generations 10 --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_text(out / "result.json"));
+  EXPECT_TRUE(j["recheck_from_file"]["feasible"].get<bool>());
+  for (const auto& c : j["best"]["constraints"]) EXPECT_TRUE(c["satisfied"].get<bool>()) << c["name"];
+  const auto a = run_satlayout("thrusters analyze '" + (out / "best.yaml").string() + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto k = nlohmann::json::parse(a.out);
+  ASSERT_EQ(k["per_com"].size(), 2u);
+  for (const auto& com : k["per_com"]) {
+    EXPECT_TRUE(com["positive_spanning"].get<bool>());
+    for (const auto& f : com["single_failure"]) EXPECT_TRUE(f["positive_spanning"].get<bool>()) << f["failed"];
+  }
+}
+
 TEST(ThrustersDesignCli, InfeasibleSpecExitsThreeNamingTheConstraint) {
   // Four thrusters all on +x firing along the normal cannot span the torque space.
   const auto design = write_temp_file("infeasible.yaml", R"(name: infeasible
