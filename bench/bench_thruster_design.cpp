@@ -41,6 +41,7 @@ static void BM_OptimizeStudy12Pop50Gen400(benchmark::State& state) {
   o.threads = 1;
   o.population = 50;
   o.generations = 400;
+  o.polish = false;  // the budget: 50 x 400 evaluations, no polish
   long long evaluations = 0;
   double cpu = 0;
   for (auto _ : state) {

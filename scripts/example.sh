@@ -23,6 +23,9 @@ echo "== thruster configuration: examples/thrusters/geo-12.yaml"
 "$satlayout" thrusters allocate examples/thrusters/geo-12.yaml --torque 5,-3,2 --method lp \
   --out "$out/allocation-lp.json"
 
+echo "== thruster configuration design: examples/thrusters/study-t.yaml (study T, 6 thrusters)"
+"$satlayout" thrusters optimize examples/thrusters/study-t.yaml --out "$out/thruster-design"
+
 echo "== mass properties: examples/parts/geo-bus.yaml"
 "$satlayout" massprops examples/parts/geo-bus.yaml --out "$out/massprops.json"
 
