@@ -76,6 +76,38 @@ TEST(ThrustersDesignCli, Geo12DesignIsSingleFailureTolerantAtBothComsFromTheWrit
   }
 }
 
+TEST(ThrustersDesignCli, ParetoWritesTheFrontWithTheReferenceMarked) {
+  const std::string ref = source_path("examples/thrusters/reference-6.yaml");
+  const auto design = write_temp_file("pareto.yaml", R"(name: pareto
+body: {size: [2, 2, 2], frame_origin: body_centre}
+com: [0, 0, 0]
+thruster_defaults: {max_thrust: 10 N, mass_flow: 3.5 g/s, min_on_time: 3 ms}
+design:
+  thrusters: 6
+  max_exhaust_angle: 90 deg
+  symmetry: z
+  initial: [")" + ref + R"("]
+  reference: ")" + ref + R"("
+  demands: {axes_and_diagonals: 5 N*m}
+  objective: pareto
+  optimizer: {population: 16, generations: 10, seed: 3}
+)");
+  const auto out = temp_dir("thr-pareto") / "p";
+  const auto r = run_satlayout("thrusters optimize '" + design.string() + "' --threads 2 --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_text(out / "front.json"));
+  ASSERT_FALSE(j["front"].empty());
+  EXPECT_TRUE(j.contains("reference"));
+  const std::string csv = read_text(out / "front.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(j["front"].size()) + 1);
+  const std::string svg = read_text(out / "front.svg");
+  EXPECT_NE(svg.find("reference configuration"), std::string::npos);
+  const auto res = nlohmann::json::parse(read_text(out / "result.json"));
+  EXPECT_EQ(res["algorithm"], "nsga2");
+  // The written design is the feasible front point of least on-time.
+  EXPECT_NEAR(res["best"]["terms"]["total_on_time"].get<double>(), j["front"][0]["total_on_time"].get<double>(), 1e-12);
+}
+
 TEST(ThrustersDesignCli, InfeasibleSpecExitsThreeNamingTheConstraint) {
   // Four thrusters all on +x firing along the normal cannot span the torque space.
   const auto design = write_temp_file("infeasible.yaml", R"(name: infeasible

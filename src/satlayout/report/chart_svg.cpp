@@ -77,9 +77,11 @@ void frame(SvgDocument& svg, const std::string& title, const std::string& xl, co
 
 std::string line_chart_svg(const LineChart& c) {
   Range xr, yr;
+  const bool clip = std::isfinite(c.y_clip_max);
+  auto clipped = [&](double v) { return clip ? std::min(v, c.y_clip_max) : v; };
   for (const auto& s : c.series) {
     for (double v : s.x) xr.add(v);
-    for (double v : s.y) yr.add(v);
+    for (double v : s.y) yr.add(clipped(v));
   }
   xr.pad();
   yr.pad();
@@ -105,7 +107,7 @@ std::string line_chart_svg(const LineChart& c) {
     svg.begin_group(fmt::format("series-{}", k));
     std::vector<std::pair<double, double>> pts;
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) pts.emplace_back(X(s.x[i]), Y(s.y[i]));
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) pts.emplace_back(X(s.x[i]), Y(clipped(s.y[i])));
     if (s.line && pts.size() > 1) svg.polyline(pts, st(s.color, 1.5, "none"));
     if (s.markers)
       for (const auto& p : pts) svg.circle(p.first, p.second, s.marker_radius, st(s.color, 1, s.color));

@@ -3,6 +3,7 @@
 // reports: linear axes with rounded ticks, a legend, a title. Draws the
 // numbers it is given; computes nothing else.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct ChartSeries {
 struct LineChart {
   std::string title, x_label, y_label;
   std::vector<ChartSeries> series;
+  // Values above this are drawn at the top edge (NaN: no clipping), so that
+  // a few huge early values do not flatten the rest.
+  double y_clip_max = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct BarGroup {

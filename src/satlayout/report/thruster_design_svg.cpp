@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace satlayout {
@@ -44,8 +45,18 @@ std::string convergence_svg(const optimize::ThrusterOptimization& run) {
     median.x.push_back(r.generation);
     median.y.push_back(r.median);
   }
-  return line_chart_svg({fmt::format("Convergence: {} (seed {}, population {})", run.algorithm, run.seed, run.population),
-                         "generation", "objective", {median, best}});
+  LineChart chart{fmt::format("Convergence: {} (seed {}, population {})", run.algorithm, run.seed, run.population),
+                  "generation", "objective (median clipped at the top)", {median, best}};
+  if (run.polished && !run.history.empty() && !run.best.objectives.empty())
+    chart.series.push_back({"after the polish", {static_cast<double>(run.history.back().generation)},
+                            {run.best.objectives.front()}, kColors[2], false, true, 5});
+  if (!best.y.empty()) {
+    // Show the best curve's range with room above; early medians are often far higher.
+    const double top = best.y.front();
+    const double bottom = std::min(best.y.back(), run.best.objectives.empty() ? best.y.back() : run.best.objectives.front());
+    chart.y_clip_max = top + (top - bottom) + 0.1 * std::abs(top) + 1e-12;
+  }
+  return line_chart_svg(chart);
 }
 
 std::string pareto_front_svg(const optimize::ThrusterOptimization& run, const thruster_design::DesignEvaluation* reference) {

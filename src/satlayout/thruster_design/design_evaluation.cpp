@@ -73,7 +73,7 @@ void check_geometry(const DesignSpec& spec, const thrusters::ThrusterConfig& con
   }
 }
 
-void check_plumes(const DesignSpec& spec, const thrusters::ThrusterConfig& config, ConstraintSink& sink) {
+void check_plumes(const thrusters::ThrusterConfig& config, ConstraintSink& sink) {
   const double psi = config.plume_half_angle;
   for (const auto& t : config.thrusters) {
     const Eigen::Vector3d exhaust = -t.direction_B.normalized();
@@ -86,7 +86,6 @@ void check_plumes(const DesignSpec& spec, const thrusters::ThrusterConfig& confi
                psi, "rad", clear, violation);
     }
   }
-  (void)spec;
 }
 
 double aggregate(const std::vector<ComTerms>& terms, ComAggregate how, double ComTerms::*field) {
@@ -124,7 +123,7 @@ DesignEvaluation evaluate_design(const DesignSpec& spec, const thrusters::Thrust
   DesignEvaluation out;
   ConstraintSink sink(detailed, out);
   if (detailed) check_geometry(spec, config, sink);
-  check_plumes(spec, config, sink);
+  check_plumes(config, sink);
 
   const bool constrained = spec.objective != Objective::study;
   const bool need_spanning = detailed || (constrained && spec.constraints.positive_spanning);
