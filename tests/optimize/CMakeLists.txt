@@ -1,2 +1,3 @@
 satlayout_add_test(layout_optimizer_test layout_optimizer_test.cpp)
 satlayout_add_test(layout_runs_test layout_runs_test.cpp)
+satlayout_add_test(thruster_optimizer_test thruster_optimizer_test.cpp)

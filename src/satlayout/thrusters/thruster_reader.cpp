@@ -39,13 +39,9 @@ Eigen::Vector3d read_direction(const SpecNode& t) {
   return direction_from_angles(alpha->quantity(dim::angle), beta->quantity(dim::angle));
 }
 
-Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
-  t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
+// F_max, Isp (or mass flow) and t_min of node t, falling back to the defaults.
+Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& defaults) {
   Thruster th;
-  th.name = t.at("name").string();
-  th.position_B = t.at("position").vec3(dim::length);
-  th.direction_B = read_direction(t);
-
   const auto f = pick(t, "max_thrust", defaults.max_thrust);
   if (!f) t.fail("max_thrust is required (here or in thruster_defaults)");
   th.max_thrust = f->quantity(dim::force);
@@ -68,6 +64,15 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   return th;
 }
 
+Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
+  t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
+  Thruster th = read_thruster_properties(t, defaults);
+  th.name = t.at("name").string();
+  th.position_B = t.at("position").vec3(dim::length);
+  th.direction_B = read_direction(t);
+  return th;
+}
+
 Appendage read_appendage(const SpecNode& a) {
   a.allow_keys({"name", "center", "half_edge_u", "half_edge_v"});
   Appendage ap;
@@ -87,16 +92,32 @@ std::vector<Eigen::Vector3d> read_coms(const SpecNode& n) {
   return out;
 }
 
+
+ThrusterDefaults read_defaults(const SpecNode& root) {
+  ThrusterDefaults defaults;
+  if (const auto d = root.find("thruster_defaults")) {
+    d->allow_keys({"max_thrust", "isp", "mass_flow", "min_on_time"});
+    defaults = {d->find("max_thrust"), d->find("isp"), d->find("mass_flow"), d->find("min_on_time")};
+    if (defaults.isp && defaults.mass_flow) defaults.mass_flow->fail("give either isp or mass_flow, not both");
+  }
+  return defaults;
+}
+
+void read_appendages(const SpecNode& root, ThrusterConfig& c) {
+  if (const auto apps = root.find("appendages")) {
+    if (!apps->is_sequence()) apps->fail("must be a list of appendages");
+    for (const auto& a : apps->items()) c.appendages.push_back(read_appendage(a));
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3d direction_from_angles(double alpha, double beta) {
   return {std::cos(alpha) * std::cos(beta), std::sin(alpha), std::cos(alpha) * std::sin(beta)};
 }
 
-ThrusterConfig read_thruster_config(const SpecNode& root) {
+ThrusterConfig read_shared_blocks(const SpecNode& root) {
   if (!root.is_map()) root.fail("a thruster configuration must be a map");
-  root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
-                   "appendages"});
   ThrusterConfig c;
   c.name = root.string_or("name", "");
   c.source = root.string_or("source", "");
@@ -118,13 +139,24 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
     if (ctl->has("gain")) c.gain = ctl->positive("gain", dim::torque_per_angle);
   }
   if (const auto psi = root.find("plume_half_angle")) c.plume_half_angle = psi->quantity(dim::angle);
+  read_appendages(root, c);
+  return c;
+}
 
-  ThrusterDefaults defaults;
-  if (const auto d = root.find("thruster_defaults")) {
-    d->allow_keys({"max_thrust", "isp", "mass_flow", "min_on_time"});
-    defaults = {d->find("max_thrust"), d->find("isp"), d->find("mass_flow"), d->find("min_on_time")};
-    if (defaults.isp && defaults.mass_flow) defaults.mass_flow->fail("give either isp or mass_flow, not both");
-  }
+Thruster read_default_thruster(const SpecNode& root) {
+  const auto d = root.find("thruster_defaults");
+  if (!d) root.fail("thruster_defaults (max_thrust, isp or mass_flow, min_on_time) is required");
+  const ThrusterDefaults defaults = read_defaults(root);
+  // The defaults block read as one thruster, so the same rules apply.
+  return read_thruster_properties(*d, defaults);
+}
+
+ThrusterConfig read_thruster_config(const SpecNode& root) {
+  if (!root.is_map()) root.fail("a thruster configuration must be a map");
+  root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
+                   "appendages"});
+  ThrusterConfig c = read_shared_blocks(root);
+  const ThrusterDefaults defaults = read_defaults(root);
 
   const auto list = root.at("thrusters");
   if (!list.is_sequence()) list.fail("must be a non-empty list of thrusters");
@@ -132,10 +164,6 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
     list.fail(fmt::format("at most {} thrusters are supported", kMaxThrusters));
   for (const auto& t : list.items()) c.thrusters.push_back(read_thruster(t, defaults));
 
-  if (const auto apps = root.find("appendages")) {
-    if (!apps->is_sequence()) apps->fail("must be a list of appendages");
-    for (const auto& a : apps->items()) c.appendages.push_back(read_appendage(a));
-  }
   // The model's rules, reported at the line of the offending key.
   check_at_source(root, [&] { validate(c); });
   return c;
