@@ -19,6 +19,12 @@ body:
 com:
   - [0, 0, 0]
   - [0.05, -0.03, 0.05]
+# Study T's satellite (SPEC 2.6): about 900 kg, CoM at the cube's centre,
+# principal axes along the body axes. Used by `thrusters simulate`.
+mass_properties:
+  mass: 900 kg
+  com: [0, 0, 0]
+  inertia: [[1218.6, 0, 0], [0, 442.2, 0], [0, 0, 1429.4]]   # kg*m^2, about the CoM
 control:
   period: 0.2 s
   gain: 600

@@ -12,6 +12,12 @@ body:
   size: [2 m, 2 m, 2 m]
   frame_origin: body_centre      # body frame origin at the cube's geometric centre (study T)
 com: [0, 0, 0]
+# Study T's satellite (SPEC 2.6): about 900 kg, CoM at the cube's centre,
+# principal axes along the body axes. Used by `thrusters simulate`.
+mass_properties:
+  mass: 900 kg
+  com: [0, 0, 0]
+  inertia: [[1218.6, 0, 0], [0, 442.2, 0], [0, 0, 1429.4]]   # kg*m^2, about the CoM
 control:
   period: 0.2 s
   gain: 600                      # N*m/rad

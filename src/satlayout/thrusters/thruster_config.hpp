@@ -3,8 +3,11 @@
 // the CoM (or CoMs) about which torques are taken, appendages the plumes must
 // miss, and the control loop's period and gain.
 
+#include "satlayout/mass/mass_properties.hpp"
+
 #include <Eigen/Dense>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +55,9 @@ struct ThrusterConfig {
   double plume_half_angle = 0;  //!< [rad] exhaust cone half-angle psi
   double control_period = 0.2;  //!< [s] t_s
   double gain = 600;            //!< [N*m/rad] controller proportional gain K
+  // Mass, CoM and inertia about the CoM of the whole satellite, for the
+  // closed-loop simulation (optional `mass_properties` block; its CoM is com_B[0]).
+  std::optional<MassProperties> mass_properties;
 };
 
 // A = [(r_i - c) x d_i], 3 x n, N*m per N.

@@ -1,8 +1,11 @@
 #include "satlayout/thrusters/thruster_reader.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <set>
 
@@ -93,6 +96,64 @@ std::vector<Eigen::Vector3d> read_coms(const SpecNode& n) {
   return out;
 }
 
+// A physical inertia tensor about the CoM: symmetric, positive definite and
+// its principal moments obey the triangle inequality. Returns the broken rule.
+std::string inertia_rule_broken(const Eigen::Matrix3d& I) {
+  if (!I.allFinite()) return "the inertia tensor must be finite";
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * I.cwiseAbs().maxCoeff())
+    return "the inertia tensor must be symmetric (kg*m^2; off-diagonal terms are -Ixy, -Iyz, -Ixz)";
+  const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  if (!(m.minCoeff() > 0)) return "the inertia tensor must be positive definite (kg*m^2)";
+  if (m[0] + m[1] < m[2] * (1 - 1e-9)) return "the principal moments must obey I1 + I2 >= I3 (triangle inequality)";
+  return {};
+}
+
+// Mass properties given inline or as the path of a `satlayout massprops` JSON
+// file (relative to the configuration file).
+MassProperties read_mass_properties(const SpecNode& n) {
+  n.allow_keys({"mass", "com", "inertia", "file"});
+  double mass = 0;
+  Eigen::Vector3d com;
+  Eigen::Matrix3d inertia;
+  if (const auto file = n.find("file")) {
+    for (const char* k : {"mass", "com", "inertia"})
+      if (n.has(k)) n.at(k).fail("give either `file` or mass, com and inertia, not both");
+    std::filesystem::path path = file->string();
+    if (path.is_relative()) path = std::filesystem::path(n.file()).parent_path() / path;
+    std::ifstream in(path);
+    if (!in) file->fail(fmt::format("cannot open the mass-properties file '{}'", path.string()));
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    const auto bad = [&](const std::string& key, const std::string& rule) -> InputError {
+      return InputError(SourceLocation{path.string(), 0, 0, key}, j.is_object() && j.contains(key) ? j[key].dump() : "",
+                        rule);
+    };
+    if (j.is_discarded() || !j.is_object()) throw bad("", "must be a JSON object as written by `satlayout massprops`");
+    try {
+      mass = j.at("mass").get<double>();
+      const auto c = j.at("com").get<std::vector<double>>();
+      const auto rows = j.at("inertia").get<std::vector<std::vector<double>>>();
+      if (c.size() != 3) throw bad("com", "must be [x, y, z] in m");
+      if (rows.size() != 3) throw bad("inertia", "must be 3 rows of 3 values (kg*m^2)");
+      for (int r = 0; r < 3; ++r) {
+        if (rows[static_cast<std::size_t>(r)].size() != 3) throw bad("inertia", "must be 3 rows of 3 values (kg*m^2)");
+        com[r] = c[static_cast<std::size_t>(r)];
+        for (int k = 0; k < 3; ++k) inertia(r, k) = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(k)];
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw bad("", fmt::format("needs numbers `mass`, `com` [x, y, z] and `inertia` (3x3): {}", e.what()));
+    }
+    if (!(mass > 0) || !std::isfinite(mass)) throw bad("mass", "must be positive (kg)");
+    if (!com.allFinite()) throw bad("com", "must be finite (m)");
+    if (const auto rule = inertia_rule_broken(inertia); !rule.empty()) throw bad("inertia", rule);
+  } else {
+    mass = n.positive("mass", dim::mass);
+    com = n.at("com").vec3(dim::length);
+    inertia = n.at("inertia").mat3(dim::inertia);
+    if (const auto rule = inertia_rule_broken(inertia); !rule.empty()) n.at("inertia").fail(rule);
+  }
+  return mass_properties_from(mass, com, inertia);
+}
+
 }  // namespace
 
 Eigen::Vector3d direction_from_angles(double alpha, double beta) {
@@ -102,7 +163,7 @@ Eigen::Vector3d direction_from_angles(double alpha, double beta) {
 ThrusterConfig read_thruster_config(const SpecNode& root) {
   if (!root.is_map()) root.fail("a thruster configuration must be a map");
   root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
-                   "appendages"});
+                   "appendages", "mass_properties"});
   ThrusterConfig c;
   c.name = root.string_or("name", "");
   c.source = root.string_or("source", "");
@@ -117,7 +178,19 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
   c.body_center_B = c.frame_origin == FrameOrigin::body_centre ? Eigen::Vector3d::Zero()
                                                                 : Eigen::Vector3d(0, 0, 0.5 * c.body_size.z());
 
-  c.com_B = read_coms(root.at("com"));
+  // The nominal CoM is one quantity: with a mass_properties block, `com` may
+  // be left out, and when given its first point must be that CoM.
+  if (const auto mp = root.find("mass_properties")) c.mass_properties = read_mass_properties(*mp);
+  if (const auto com = root.find("com")) {
+    c.com_B = read_coms(*com);
+    if (c.mass_properties && (c.com_B.front() - c.mass_properties->com_B).norm() > 1e-6)
+      com->fail(fmt::format("the nominal (first) CoM must equal mass_properties' CoM [{}, {}, {}] m",
+                            c.mass_properties->com_B.x(), c.mass_properties->com_B.y(), c.mass_properties->com_B.z()));
+  } else if (c.mass_properties) {
+    c.com_B = {c.mass_properties->com_B};
+  } else {
+    root.at("com");  // required without mass_properties: fails naming the key
+  }
 
   if (const auto ctl = root.find("control")) {
     ctl->allow_keys({"period", "gain"});

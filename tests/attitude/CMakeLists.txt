@@ -1,0 +1,5 @@
+satlayout_add_test(rigid_body_test rigid_body_test.cpp)
+satlayout_add_test(environment_test environment_test.cpp)
+satlayout_add_test(maneuver_reader_test maneuver_reader_test.cpp)
+satlayout_add_test(simulation_test simulation_test.cpp)
+satlayout_add_test(monte_carlo_test monte_carlo_test.cpp)

@@ -1,0 +1,91 @@
+// Rigid body and quaternions: conventions, torque-free invariants, the
+// analytic angle under a constant torque.
+#include "satlayout/attitude/rigid_body.hpp"
+#include "satlayout/attitude/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+
+#include <numbers>
+
+#include "attitude_test_support.hpp"
+
+using namespace satlayout;
+using namespace satlayout::attitude;
+
+namespace {
+const Eigen::Matrix3d kStudyTInertia = Eigen::Vector3d(1218.6, 442.2, 1429.4).asDiagonal();
+}
+
+TEST(Quaternion, RotationMatrixTurnsBodyIntoInertial) {
+  // 90 deg about Z: body X points along inertial Y.
+  const Quaternion q = axis_angle(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2);
+  EXPECT_LE((rotation_matrix(q) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_LE((rotation_matrix(multiply(q, conjugate(q))) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+}
+
+TEST(Quaternion, EulerSequenceIsIntrinsic) {
+  // ZYX (yaw, pitch, roll) = rotations about Z, then the new Y, then the new X.
+  const Eigen::Vector3d a(0.3, -0.2, 0.1);
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+  EXPECT_LE((rotation_matrix(from_euler("ZYX", a)) - expected).norm(), 1e-14);
+  EXPECT_LE((rotation_matrix(from_euler("321", a)) - expected).norm(), 1e-14);
+  EXPECT_FALSE(valid_euler_sequence("ZZX"));
+  EXPECT_THROW(from_euler("XY", a), std::invalid_argument);
+}
+
+TEST(Quaternion, ErrorIsTheRotationVectorTheShortWay) {
+  const Quaternion t = axis_angle(Eigen::Vector3d(1, 2, 3), 0.4);
+  const Quaternion q = multiply(t, axis_angle(Eigen::Vector3d::UnitY(), 0.05));
+  EXPECT_LE((attitude_error(t, q) - Eigen::Vector3d(0, 0.05, 0)).norm(), 1e-14);
+  EXPECT_LE((attitude_error(t, -q) - Eigen::Vector3d(0, 0.05, 0)).norm(), 1e-14);  // q and -q: one attitude
+  EXPECT_NEAR(error_angle(identity_quaternion(), axis_angle(Eigen::Vector3d::UnitZ(), 3.0)), 3.0, 1e-14);
+}
+
+TEST(RigidBody, StepMatchesOdeintOnTheRawDerivative) {
+  // rk4_step is Odeint's RK4 plus renormalisation: on a unit state the two agree to round-off.
+  const RigidBody body(kStudyTInertia);
+  State x = make_state(axis_angle(Eigen::Vector3d(1, 1, 0), 0.3), Eigen::Vector3d(0.02, -0.05, 0.03));
+  State y = x;
+  const Eigen::Vector3d torque(0.5, -1, 2);
+  rk4_step(body, x, 0, 0.2, [&](double, const State&) { return torque; });
+  boost::numeric::odeint::runge_kutta4<State> rk;
+  rk.do_step([&](const State& s, State& d, double) { body.derivative(s, torque, d); }, y, 0.0, 0.2);
+  for (int k = 0; k < 7; ++k) EXPECT_NEAR(x[k], y[k], 1e-13) << k;
+}
+
+TEST(RigidBody, TorqueFreeMotionConservesMomentumAndEnergy) {
+  // Tumbling study T satellite, 1000 s, controller none: |ΔH_N|/|H| and ΔT/T below 1e-9.
+  const auto config = attitude_testing::study_t_reference();
+  const auto m = attitude_testing::free_motion(Eigen::Vector3d(0.03, -0.05, 0.02), 1000, 0.02);
+  const auto plant = nominal_plant(config, m);
+  const auto r = simulate(config, m, plant);
+  const RigidBody body(plant.inertia_C);
+  const State x0 = make_state(identity_quaternion(), m.initial_rates_B);
+  const Eigen::Vector3d H0 = body.angular_momentum_N(x0), H1 = body.angular_momentum_N(r.final_state);
+  EXPECT_NEAR(r.simulated_time, 1000, 1e-9);
+  EXPECT_LE((H1 - H0).norm() / H0.norm(), 1e-9);
+  EXPECT_LE(std::abs(body.kinetic_energy(r.final_state) - body.kinetic_energy(x0)) / body.kinetic_energy(x0), 1e-9);
+  // The motion is a real tumble, not a rest: the attitude moved far.
+  EXPECT_GT(error_angle(identity_quaternion(), quaternion_of(r.final_state)), 0.5);
+  EXPECT_EQ(r.pulses, 0);
+}
+
+TEST(RigidBody, ConstantTorqueAboutAPrincipalAxisGivesTheAnalyticAngle) {
+  // From rest, T about Z: θ = T t² / (2 Izz), ω = T t / Izz.
+  const auto config = attitude_testing::study_t_reference();
+  auto m = attitude_testing::free_motion(Eigen::Vector3d::Zero(), 60, 0.2);
+  m.disturbances.constant_torque_B = Eigen::Vector3d(0, 0, 2.0);
+  const auto r = simulate(config, m, nominal_plant(config, m));
+  const double Izz = 1429.4, t = 60;
+  const double theta = 2.0 * t * t / (2 * Izz);
+  const Quaternion q = quaternion_of(r.final_state);
+  EXPECT_NEAR(2 * std::atan2(q[3], q[0]), theta, 1e-9);
+  EXPECT_NEAR(std::hypot(q[1], q[2]), 0, 1e-15);
+  EXPECT_NEAR(r.final_state[6], 2.0 * t / Izz, 1e-12);
+  EXPECT_GT(theta, 2.0);  // a large angle, beyond any small-angle shortcut
+}

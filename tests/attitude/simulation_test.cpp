@@ -1,0 +1,119 @@
+// Closed loop: split steps, fuel bookkeeping, slew settling against ω_n and ζ, stop flag.
+#include "satlayout/attitude/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "attitude_test_support.hpp"
+
+using namespace satlayout;
+using namespace satlayout::attitude;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+const auto no_disturbance = [](double, const State&) { return Eigen::Vector3d::Zero().eval(); };
+}  // namespace
+
+TEST(Simulation, SplitStepGivesTheAnalyticImpulse) {
+  // One thruster, torque τ about X for t_on = 13.7 ms of a 0.2 s period, from rest:
+  // ω = τ t_on / Ixx, θ = τ t_on² / (2 Ixx) + ω (t_s - t_on), to round-off.
+  const double Ixx = 1218.6, tau = 10.0, t_on = 0.0137, ts = 0.2;
+  const RigidBody body(Eigen::Vector3d(Ixx, 442.2, 1429.4).asDiagonal());
+  thrusters::TorqueMatrix A(3, 2);
+  A.col(0) = Eigen::Vector3d(tau, 0, 0);
+  A.col(1) = Eigen::Vector3d(0, 5, 0);
+  thrusters::ThrustVector on(2);
+  on << t_on, 0;
+  State x = make_state(identity_quaternion(), Eigen::Vector3d::Zero());
+  propagate_period(body, x, 0, ts, ts, on, A, no_disturbance);
+  const double w = tau * t_on / Ixx;
+  EXPECT_NEAR(x[4], w, 1e-16);
+  EXPECT_EQ(x[5], 0.0);
+  const double theta = tau * t_on * t_on / (2 * Ixx) + w * (ts - t_on);
+  EXPECT_NEAR(2 * std::atan2(x[1], x[0]), theta, 1e-15);
+  // Smearing the same impulse over the period would be off by τ t_on (t_s - t_on) / (2 Ixx): far above the tolerance.
+  EXPECT_GT(tau * t_on * (ts - t_on) / (2 * Ixx), 1e-7);
+}
+
+TEST(Simulation, SlewSettlesInTheTimeOfItsNaturalFrequencyAndDamping) {
+  // 5 deg about X, ω_n = 0.3 rad/s, ζ = 0.7 (no saturation: K θ = 9.6 N*m < 20 N*m).
+  // Linear second order, 2 % band: t_s ≈ ln(1 / (0.02 sqrt(1 - ζ²))) / (ζ ω_n).
+  const auto config = attitude_testing::study_t_reference();
+  const double wn = 0.3, zeta = 0.7;
+  auto m = attitude_testing::slew_about_x(5 * kDeg, wn, zeta, 120);
+  m.settling_band = 0.02 * 5 * kDeg;
+  const auto r = simulate(config, m, nominal_plant(config, m));
+  ASSERT_TRUE(r.settling_time.has_value());
+  const double expected = std::log(1 / (0.02 * std::sqrt(1 - zeta * zeta))) / (zeta * wn);
+  EXPECT_GT(*r.settling_time, 0.7 * expected);
+  EXPECT_LT(*r.settling_time, 1.3 * expected);
+  EXPECT_LE(*r.max_error_after_settling, m.settling_band);
+  EXPECT_LT(r.final_error, m.settling_band);
+  EXPECT_EQ(r.unattainable_periods, 0);
+  // Rows: t = 0 and one per period.
+  EXPECT_EQ(r.time.size(), 601u);
+  EXPECT_NEAR(r.error.front(), 5 * kDeg, 1e-12);
+}
+
+TEST(Simulation, FuelIsMassFlowTimesTotalOnTime) {
+  const auto config = attitude_testing::study_t_reference();
+  auto m = attitude_testing::slew_about_x(5 * kDeg, 0.3, 0.7, 60);
+  m.controller.min_on_time_policy = thrusters::MinOnTimePolicy::drop;
+  const auto r = simulate(config, m, nominal_plant(config, m));
+  ASSERT_GT(r.pulses, 0);
+  EXPECT_NEAR(r.fuel, 3.5e-3 * r.total_on_time, 1e-12 * r.fuel);
+  double on = 0, fuel = 0;
+  long pulses = 0;
+  for (const auto& t : r.per_thruster) {
+    on += t.on_time;
+    fuel += t.fuel;
+    pulses += t.pulses;
+  }
+  EXPECT_NEAR(on, r.total_on_time, 1e-12);
+  EXPECT_NEAR(fuel, r.fuel, 1e-15);
+  EXPECT_EQ(pulses, r.pulses);
+  // The timeseries on-times add up to the same total.
+  double rows = 0;
+  for (double v : r.on_time) rows += v;
+  EXPECT_NEAR(rows, r.total_on_time, 1e-12);
+}
+
+TEST(Simulation, StopFlagEndsTheRunAtAPeriodAndKeepsTheResults) {
+  const auto config = attitude_testing::study_t_reference();
+  const auto m = attitude_testing::slew_about_x(5 * kDeg, 0.3, 0.7, 60);
+  int calls = 0;
+  SimulationOptions o;
+  o.should_stop = [&] { return ++calls > 50; };
+  const auto r = simulate(config, m, nominal_plant(config, m), o);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_NEAR(r.simulated_time, 50 * 0.2, 1e-12);
+  EXPECT_EQ(r.time.size(), 51u);  // t = 0 and 50 periods; the stop point is the last of them
+  EXPECT_NEAR(r.time.back(), 10.0, 1e-12);
+}
+
+TEST(Simulation, DeadBandSavesFuelInAHoldUnderAConstantTorque) {
+  // Hold against 0.05 N*m: without a dead band the loop fights every period; with 0.5 deg it limit-cycles.
+  const auto config = attitude_testing::study_t_reference();
+  Maneuver m;
+  m.controller.gain_mode = GainMode::proportional_gain;
+  m.controller.proportional_gain = Eigen::Vector3d::Constant(kStudyTGain);
+  m.disturbances.constant_torque_B = Eigen::Vector3d(0.05, 0, 0);
+  m.segments.push_back({SegmentType::hold, 600, std::nullopt, "hold"});
+  const auto tight = simulate(config, m, nominal_plant(config, m));
+  m.controller.dead_band = 0.5 * kDeg;
+  const auto loose = simulate(config, m, nominal_plant(config, m));
+  EXPECT_LT(loose.pulses, tight.pulses);
+  EXPECT_LT(loose.final_error, 0.6 * kDeg);
+  // Both return the impulse the disturbance brings, 0.05 N*m × 600 s, with +X thrusters of 10 N × 1 m:
+  // on-time ≈ 3 s (the attitude error stays bounded, so the impulses balance).
+  EXPECT_NEAR(tight.total_on_time * 10 * 1.0, 0.05 * 600, 0.2 * 0.05 * 600);
+  EXPECT_NEAR(loose.total_on_time * 10 * 1.0, 0.05 * 600, 0.2 * 0.05 * 600);
+}
+
+TEST(Simulation, ConfigurationWithoutMassPropertiesIsAnInputError) {
+  auto config = attitude_testing::study_t_reference();
+  config.mass_properties.reset();
+  const auto m = attitude_testing::free_motion(Eigen::Vector3d::Zero(), 1, 0.2);
+  EXPECT_THROW(nominal_plant(config, m), InputError);
+}
