@@ -4,6 +4,7 @@ add_executable(satlayout_cli
   massprops_command.cpp
   layout_command.cpp
   thrusters_command.cpp
+  thrusters_simulate_command.cpp
 )
 set_target_properties(satlayout_cli PROPERTIES OUTPUT_NAME satlayout)
 target_link_libraries(satlayout_cli PRIVATE satlayout satlayout_flags CLI11::CLI11)

@@ -11,6 +11,7 @@
 #include "layout_command.hpp"
 #include "massprops_command.hpp"
 #include "thrusters_command.hpp"
+#include "thrusters_simulate_command.hpp"
 #include "satlayout/core/error.hpp"
 
 namespace {
@@ -82,6 +83,25 @@ int main(int argc, char** argv) {
   thr_allocate_cmd->add_option("--com", thr_allocate.com_index, "Index of the CoM in the file (0 = nominal)");
   thr_allocate_cmd->add_option("-o,--out", thr_allocate.out, "Output file (default: stdout), written atomically");
 
+  // --- thrusters simulate (closed-loop attitude simulation, issue 9) ---
+  cli::ThrustersSimulateOptions thr_simulate;
+  long long thr_simulate_seed = 1;
+  auto* thr_simulate_cmd = thrusters_cmd->add_subcommand(
+      "simulate", "Closed-loop attitude simulation of a manoeuvre; writes DIR/summary.json, timeseries.csv, SVG plots");
+  thr_simulate_cmd->add_option("CONFIG", thr_simulate.config_file, "Thruster configuration with mass_properties (YAML)")
+      ->required();
+  thr_simulate_cmd->add_option("MANEUVER", thr_simulate.maneuver_file, "Manoeuvre (YAML)")->required();
+  thr_simulate_cmd->add_option("--out", thr_simulate.out_dir, "Output folder (default: current folder)");
+  thr_simulate_cmd->add_option("--compare", thr_simulate.compare_file,
+                               "Second configuration on the same manoeuvre (DIR/compare/, DIR/compare.txt)");
+  thr_simulate_cmd->add_option("--monte-carlo", thr_simulate.monte_carlo, "Monte Carlo cases (DIR/monte_carlo.*)")
+      ->check(CLI::Range(1, 1000000));
+  thr_simulate_cmd->add_option("--seed", thr_simulate_seed, "Monte Carlo seed")
+      ->check(CLI::Range(0LL, 9000000000000000LL));
+  thr_simulate_cmd->add_option("--threads", thr_simulate.threads, "Monte Carlo threads (0 = all cores)")
+      ->check(CLI::Range(0, 1024));
+  thr_simulate_cmd->add_flag("--quiet", thr_simulate.quiet, "No progress and no summary line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +120,11 @@ int main(int argc, char** argv) {
     if (*layout_check_cmd) return cli::run_layout_check(layout_check);
     if (*thr_analyze_cmd) return cli::run_thrusters_analyze(thr_analyze);
     if (*thr_allocate_cmd) return cli::run_thrusters_allocate(thr_allocate);
+    if (*thr_simulate_cmd) {
+      thr_simulate.seed = static_cast<std::uint64_t>(thr_simulate_seed);
+      thr_simulate.quiet = thr_simulate.quiet || quiet;
+      return cli::run_thrusters_simulate(thr_simulate);
+    }
     return kExitBadInput;
   } catch (const InputError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());

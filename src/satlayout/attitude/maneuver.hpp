@@ -43,7 +43,7 @@ struct ControllerSpec {
   Eigen::Vector3d proportional_gain = Eigen::Vector3d::Constant(600);  //!< [N*m/rad] K per axis (proportional_gain, direct)
   Eigen::Vector3d derivative_gain = Eigen::Vector3d::Zero();           //!< [N*m*s/rad] K_d per axis (direct)
   double damping_ratio = 0.7;                       //!< ζ
-  double dead_band = 0;                             //!< [rad] per-axis dead band on θ + (K_d/K) ω; 0 = none
+  double dead_band = 0;                             //!< [rad] per-axis dead zone on s = θ + (K_d/K) ω: demand −K (s ∓ band) outside; 0 = none
   thrusters::AllocationMethod allocation = thrusters::AllocationMethod::redistributed;
   thrusters::MinOnTimePolicy min_on_time_policy = thrusters::MinOnTimePolicy::drop;
   std::optional<double> period;                     //!< [s] t_s; default: the configuration's control.period

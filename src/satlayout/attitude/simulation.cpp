@@ -192,10 +192,12 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
           if (seg.type == SegmentType::damp) {
             demand[k] = -gains.kd[k] * omega[k];
           } else {
-            demand[k] = -gains.kp[k] * theta[k] - gains.kd[k] * omega[k];
-            // Dead band on the switching line θ + (K_d/K) ω: inside it, no command.
-            if (ctl.dead_band > 0 && std::abs(theta[k] + gains.kd[k] / gains.kp[k] * omega[k]) < ctl.dead_band)
-              demand[k] = 0;
+            // Dead zone on the switching line s = θ + (K_d/K) ω: no command inside the band, and
+            // outside it only the excess is commanded, so the loop nudges the attitude back
+            // with minimum impulse bits instead of bouncing from edge to edge.
+            const double sw = theta[k] + gains.kd[k] / gains.kp[k] * omega[k];
+            const double excess = std::abs(sw) <= ctl.dead_band ? 0.0 : sw - std::copysign(ctl.dead_band, sw);
+            demand[k] = -gains.kp[k] * excess;
           }
         }
         allocator->allocate(demand, alloc);
@@ -235,6 +237,7 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
     const double band = on_rate ? maneuver.rate_band : maneuver.settling_band;
     sum.final_value = on_rate ? rates_of(x).norm() : error_angle(target, quaternion_of(x));
     sum.duration = t - sum.start;
+    for (long i = first; i < last; ++i) sum.max_value = std::max(sum.max_value, v[static_cast<std::size_t>(i)]);
     long k = last;
     while (k > first && v[static_cast<std::size_t>(k - 1)] <= band) --k;
     if (last > first && k < last && sum.final_value <= band) {
@@ -263,6 +266,7 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
     r.total_on_time += s.on_time;
     r.pulses += s.pulses;
     if (s.type != SegmentType::slew && s.type != SegmentType::hold) continue;
+    r.max_error = std::max(r.max_error, s.max_value);
     if (!s.settled) {
       all_settled = false;
       continue;

@@ -60,6 +60,7 @@ struct SegmentSummary {
   bool settled = false;
   std::optional<double> settling_time;     //!< [s] from the segment start
   std::optional<double> max_after_settling, rms_after_settling;
+  double max_value = 0;  //!< over the whole segment
   double final_value = 0;
   double fuel = 0, on_time = 0;            //!< [kg], [s]
   long pulses = 0;
@@ -85,6 +86,7 @@ struct SimulationResult {
   // Over the pointing segments (slew, hold) only:
   std::optional<double> settling_time;  //!< [s] the longest segment settling time; empty if one never settled
   std::optional<double> max_error_after_settling, rms_error_after_settling;  //!< [rad]
+  double max_error = 0;                 //!< [rad] over the whole of every slew and hold, settled or not
   double final_error = 0;               //!< [rad] at the end
   State final_state{};
 
