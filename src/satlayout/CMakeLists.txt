@@ -16,6 +16,7 @@ add_subdirectory(mass)
 add_subdirectory(thrusters)
 add_subdirectory(layout)
 add_subdirectory(thruster_design)
+add_subdirectory(attitude)
 add_subdirectory(optimize)
 add_subdirectory(report)
 

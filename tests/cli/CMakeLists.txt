@@ -8,3 +8,5 @@ add_dependencies(thrusters_cli_test satlayout_cli)
 
 satlayout_add_test(thrusters_design_cli_test thrusters_design_cli_test.cpp)
 add_dependencies(thrusters_design_cli_test satlayout_cli)
+satlayout_add_test(thrusters_simulate_cli_test thrusters_simulate_cli_test.cpp)
+add_dependencies(thrusters_simulate_cli_test satlayout_cli)

@@ -12,4 +12,6 @@ satlayout_add_layer(report
     thruster_yaml.cpp
     thruster_design_report.cpp
     thruster_design_svg.cpp
-  DEPS satlayout_optimize)
+    attitude_report.cpp
+    attitude_svg.cpp
+  DEPS satlayout_optimize satlayout_attitude)
