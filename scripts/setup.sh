@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libpagmo-dev libnlopt-cxx-dev libnlopt-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev coinor-libclp-dev libqhull-dev libboost-dev
+  libgtest-dev libgmock-dev libbenchmark-dev coinor-libclp-dev coinor-libcbc-dev libqhull-dev libboost-dev
 )
 
 missing=()

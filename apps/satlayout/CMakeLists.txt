@@ -3,6 +3,7 @@ add_executable(satlayout_cli
   main.cpp
   massprops_command.cpp
   layout_command.cpp
+  layout_design_command.cpp
   thrusters_command.cpp
 )
 set_target_properties(satlayout_cli PROPERTIES OUTPUT_NAME satlayout)

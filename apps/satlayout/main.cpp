@@ -9,6 +9,7 @@
 #include <exception>
 
 #include "layout_command.hpp"
+#include "layout_design_command.hpp"
 #include "massprops_command.hpp"
 #include "thrusters_command.hpp"
 #include "satlayout/core/error.hpp"
@@ -58,6 +59,27 @@ int main(int argc, char** argv) {
   layout_check_cmd->add_option("RESULT", layout_check.result_file, "result.json of layout optimize")->required();
   layout_check_cmd->add_flag("--quiet", layout_check.quiet, "Only the verdict line");
 
+  // --- layout design (bus configuration, primary + detail layout, issue 10) ---
+  cli::LayoutDesignOptions design_opt;
+  long long design_seed = 0;
+  int design_runs = 0;
+  auto* design_cmd = layout_cmd->add_subcommand(
+      "design", "Bus configuration design, floor assignment (MILP), detail layout of all floors, two conditions; "
+                "writes DIR/result.json, timing.json, bus.svg, summary.md, floor*.svg");
+  design_cmd->add_option("SPEC", design_opt.spec_file, "Bus design file (YAML)")->required();
+  auto* design_seed_opt = design_cmd->add_option("--seed", design_seed, "Random seed (run k uses seed + k)")
+                              ->check(CLI::Range(0LL, 2000000000LL));
+  auto* design_runs_opt = design_cmd->add_option("--runs", design_runs, "Detail-layout runs per attempt; the best is kept")
+                              ->check(CLI::Range(1, 10000));
+  design_cmd->add_option("--out", design_opt.out_dir, "Output folder (default: current folder)");
+  design_cmd->add_flag("--quiet", design_opt.quiet, "No progress and no summary lines");
+  auto run_design = [&] {
+    if (*design_seed_opt) design_opt.seed = static_cast<std::uint64_t>(design_seed);
+    if (*design_runs_opt) design_opt.runs = design_runs;
+    design_opt.quiet = design_opt.quiet || quiet;
+    return cli::run_layout_design(design_opt);
+  };
+
   // thrusters analyze | allocate
   cli::ThrustersAnalyzeOptions thr_analyze;
   cli::ThrustersAllocateOptions thr_allocate;
@@ -98,6 +120,7 @@ int main(int argc, char** argv) {
       return cli::run_layout_optimize(layout_opt);
     }
     if (*layout_check_cmd) return cli::run_layout_check(layout_check);
+    if (*design_cmd) return run_design();
     if (*thr_analyze_cmd) return cli::run_thrusters_analyze(thr_analyze);
     if (*thr_allocate_cmd) return cli::run_thrusters_allocate(thr_allocate);
     return kExitBadInput;

@@ -15,6 +15,7 @@ add_subdirectory(io)
 add_subdirectory(mass)
 add_subdirectory(thrusters)
 add_subdirectory(layout)
+add_subdirectory(bus)
 add_subdirectory(optimize)
 add_subdirectory(report)
 

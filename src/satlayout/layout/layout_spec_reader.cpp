@@ -267,7 +267,7 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   else
     root.allow_keys({"format", "source", "description", "domains", "components", "fixed_parts", "requirements",
                      "objective_terms", "optimizer", "objective", "feasible", "constraints", "mass_properties",
-                     "runs", "statistics", "units"});
+                     "runs", "statistics", "units", "design"});
   LayoutSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");

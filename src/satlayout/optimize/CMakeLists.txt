@@ -2,5 +2,6 @@
 # algorithms, and the drivers that apply them to the models' problems.
 satlayout_add_layer(optimize
   SOURCES lbfgs.cpp annealing.cpp layout_optimizer.cpp
-  DEPS satlayout_layout satlayout_thrusters
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET})
+          bus_assignment_milp.cpp bus_assignment_pso.cpp bus_design.cpp
+  DEPS satlayout_layout satlayout_thrusters satlayout_bus
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo PkgConfig::CBC)

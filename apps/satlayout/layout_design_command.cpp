@@ -1,0 +1,106 @@
+#include "layout_design_command.hpp"
+
+#include "satlayout/bus/bus_spec_reader.hpp"
+#include "satlayout/core/error.hpp"
+#include "satlayout/core/progress.hpp"
+#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/optimize/bus_design.hpp"
+#include "satlayout/report/bus_result_json.hpp"
+#include "satlayout/report/bus_summary_md.hpp"
+#include "satlayout/report/bus_svg.hpp"
+#include "satlayout/report/layout_svg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+namespace satlayout::cli {
+namespace {
+
+constexpr int kExitInfeasible = 3;
+
+// One plan per floor of the best run; violated units from the exact check.
+void write_floor_plans(const bus::BusDesign& d, const std::filesystem::path& dir) {
+  const auto& ls = d.layout;
+  const auto& run = d.best();
+  for (std::size_t f = 0; f < ls.domains.size(); ++f) {
+    FacePlan plan;
+    plan.domain = ls.domains[f];
+    plan.title = fmt::format("{}: z = {:.0f} mm, {}", plan.domain.face, 1e3 * plan.domain.z_B,
+                             run.report.feasible ? "exactly feasible" : "NOT feasible");
+    for (std::size_t i = 0; i < ls.components.size(); ++i) {
+      if (ls.components[i].domain != f) continue;
+      PlanItem item;
+      item.label = ls.components[i].name;
+      item.footprint = layout::component_footprint(ls.components[i], run.pose[3 * i], run.pose[3 * i + 1],
+                                                   run.pose[3 * i + 2]);
+      plan.items.push_back(std::move(item));
+    }
+    mark_violations(plan, ls.settings.tolerance);
+    plan.com_xy = run.report.mass_properties.com_B.head<2>();
+    write_file_atomically((dir / (plan.domain.face + ".svg")).string(), layout_plan_svg(plan, false));
+  }
+}
+
+}  // namespace
+
+int run_layout_design(const LayoutDesignOptions& options) {
+  const bus::BusSpec spec = bus::read_bus_spec_file(options.spec_file);
+  bus::BusDesignOptions opt;
+  opt.seed = options.seed.value_or(spec.settings.seed);
+  opt.runs = options.runs.value_or(spec.settings.runs);
+  if (opt.runs < 1 || opt.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
+  const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
+
+  const std::size_t per_run = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
+  Progress progress(fmt::format("design {}", std::filesystem::path(options.spec_file).filename().string()),
+                    static_cast<std::size_t>(opt.runs) * per_run, progress_wanted(options.quiet));
+  opt.progress = [&](int attempt, int run, int step, double merit) {
+    progress.update(static_cast<std::size_t>(run) * per_run + static_cast<std::size_t>(step),
+                    fmt::format("attempt {}, run {}/{}, merit {:.6g}", attempt + 1, run + 1, opt.runs, merit));
+    return true;
+  };
+  bus::BusDesign design;
+  try {
+    design = bus::design_bus(spec, opt);
+  } catch (const bus::InfeasibleDesign& e) {
+    progress.finish("infeasible");
+    fmt::print(stderr, "satlayout: design infeasible: {}\n", e.what());
+    return kExitInfeasible;
+  }
+  progress.finish(fmt::format("{}/{} feasible", design.statistics.feasible, design.statistics.runs));
+
+  write_file_atomically((dir / "result.json").string(), bus::bus_result_json(spec, design).dump(2) + "\n");
+  write_file_atomically((dir / "timing.json").string(), bus::bus_timing_json(design).dump(2) + "\n");
+  write_file_atomically((dir / "bus.svg").string(), bus::bus_three_view_svg(spec, design));
+  write_file_atomically((dir / "summary.md").string(), bus::bus_summary_markdown(spec, design));
+  write_floor_plans(design, dir);
+
+  if (!options.quiet) {
+    const auto& c = design.config;
+    const auto& k = design.conditions;
+    fmt::print("bus {:.0f} x {:.0f} x {:.0f} mm, {} floors, wet mass {:.1f} kg (margin {:.1f} %), first modes "
+               "{:.1f} Hz lateral, {:.1f} Hz axial\n",
+               1e3 * c.size.x(), 1e3 * c.size.y(), 1e3 * c.size.z(), c.floors.size(), c.budget.wet,
+               100 * c.budget.margin, k.lateral.frequency_hz, k.axial.frequency_hz);
+    fmt::print("primary layout: {} |z_m - z_e| = {:.6g} m ({}); {} attempt(s)\n", design.assignment.method,
+               design.assignment.objective, design.assignment.proven_optimal ? "proven optimum" : "no proof",
+               design.attempts.size());
+    const auto& mp = k.nominal;
+    fmt::print("detail layout: {}/{} runs exactly feasible; nominal sum |products| = {:.3e} kg*m^2, CoM ({:.3f}, "
+               "{:.3f}, {:.3f}) mm\n",
+               design.statistics.feasible, design.statistics.runs,
+               std::abs(mp.products.xy) + std::abs(mp.products.yz) + std::abs(mp.products.xz), 1e3 * mp.com_B.x(),
+               1e3 * mp.com_B.y(), 1e3 * mp.com_B.z());
+    fmt::print("wrote {}/{{result.json, timing.json, bus.svg, summary.md, floor*.svg}}\n", dir.string());
+  }
+  return design.feasible ? 0 : kExitInfeasible;
+}
+
+}  // namespace satlayout::cli

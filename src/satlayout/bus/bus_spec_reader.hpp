@@ -1,0 +1,15 @@
+#pragma once
+// Reading a bus design file (docs/bus-design.md describes the format,
+// examples/layout/geo-comsat.yaml is study L's satellite) into a BusSpec.
+
+#include "satlayout/bus/bus_spec.hpp"
+#include "satlayout/io/spec_node.hpp"
+
+#include <string>
+
+namespace satlayout::bus {
+
+BusSpec read_bus_spec(const SpecNode& root);
+BusSpec read_bus_spec_file(const std::string& path);
+
+}  // namespace satlayout::bus
