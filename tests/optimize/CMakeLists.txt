@@ -1,1 +1,2 @@
 satlayout_add_test(layout_optimizer_test layout_optimizer_test.cpp)
+satlayout_add_test(bus_design_test bus_design_test.cpp)

@@ -55,7 +55,15 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     at.gamma = gamma;
     const AssignmentProblem problem = assignment_problem(spec, d.config, gamma);
     auto t0 = std::chrono::steady_clock::now();
-    at.assignment = solve_assignment(spec, problem, options.seed);
+    try {
+      at.assignment = solve_assignment(spec, problem, options.seed);
+    } catch (const InfeasibleDesign& e) {
+      if (attempt == 0) throw;
+      // The tightened γ admits no assignment: keep the previous attempt.
+      d.stop_reason = std::string("tightened gamma leaves no admissible assignment: ") + e.what();
+      d.attempts.back().tightened.clear();
+      break;
+    }
     d.primary_seconds += seconds_since(t0);
 
     d.layout = detail_layout_spec(spec, d.config, at.assignment);
@@ -76,6 +84,7 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     d.assignment = at.assignment;
     d.feasible = d.best().report.feasible;
     if (d.feasible || attempt == spec.primary.retries) {
+      d.stop_reason = d.feasible ? "exactly feasible" : "retries exhausted";
       d.attempts.push_back(at);
       break;
     }
@@ -89,9 +98,13 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
       }
     }
     d.attempts.push_back(at);
-    if (!changed) break;  // every failing floor already at γ0
+    if (!changed) {  // every failing floor already at γ0
+      d.stop_reason = "every failing floor is at gamma0";
+      break;
+    }
   }
   // The other method on the final γ, for the comparison in the report.
+  // The design is the last attempt's (its γ, assignment, layout and runs).
   d.problem = assignment_problem(spec, d.config, d.attempts.back().gamma);
   auto t0 = std::chrono::steady_clock::now();
   try {
@@ -99,7 +112,7 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
   } catch (const InfeasibleDesign& e) {
     d.alternative.method = e.what();
   }
-  d.primary_seconds += seconds_since(t0);
+  d.alternative_seconds = seconds_since(t0);
   d.conditions = evaluate_conditions(spec, d.config, d.layout, d.best().pose);
   return d;
 }

@@ -38,7 +38,9 @@ struct BusDesign {
   layout::RunStatistics statistics;
   Conditions conditions;                // of the best run
   bool feasible = false;
-  double primary_seconds = 0;  //!< [s] wall time of all assignment solves (timing.json only)
+  std::string stop_reason;  // why the loop ended
+  double primary_seconds = 0;      //!< [s] wall time of the assignment solves of every attempt (timing.json only)
+  double alternative_seconds = 0;  //!< [s] wall time of the other method's solve
   double detail_seconds = 0;   //!< [s] wall time of all detail-layout runs
   const layout::LayoutRun& best() const { return runs[statistics.best_run]; }
 };

@@ -105,6 +105,7 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
                         {"tightened_floors", a.tightened}});
   }
   j["attempts"] = attempts;
+  j["stop_reason"] = d.stop_reason;
   auto runs = nlohmann::json::array();
   for (const auto& r : d.runs)
     runs.push_back({{"seed", r.seed},
@@ -145,6 +146,9 @@ nlohmann::json bus_timing_json(const BusDesign& d) {
   auto runs = nlohmann::json::array();
   for (const auto& r : d.runs) runs.push_back({{"seed", r.seed}, {"seconds", r.seconds}, {"cpu_seconds", r.cpu_seconds}});
   return {{"primary_layout_seconds", d.primary_seconds},
+          {"primary_layout_method", d.assignment.method},
+          {"alternative_seconds", d.alternative_seconds},
+          {"alternative_method", d.alternative.method},
           {"detail_layout_seconds", d.detail_seconds},
           {"detail_runs", runs},
           {"median_seconds", d.statistics.median_seconds},
