@@ -84,7 +84,7 @@ Assignment solve_assignment_pso(const AssignmentProblem& p, const PsoSettings& s
   a.objective = p.objective(a.floor_of);
   a.bound = 0;  // a swarm proves nothing
   a.proven_optimal = false;
-  a.nodes = static_cast<long long>(prob.get_fevals());
+  a.nodes = static_cast<long long>(pop.get_problem().get_fevals());
   return a;
 }
 
