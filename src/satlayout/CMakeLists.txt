@@ -17,6 +17,7 @@ add_subdirectory(thrusters)
 add_subdirectory(layout)
 add_subdirectory(thruster_design)
 add_subdirectory(attitude)
+add_subdirectory(bus)
 add_subdirectory(optimize)
 add_subdirectory(report)
 

@@ -263,7 +263,7 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   else
     root.allow_keys({"format", "source", "description", "domains", "components", "fixed_parts", "requirements",
                      "objective_terms", "optimizer", "objective", "feasible", "constraints", "mass_properties",
-                     "runs", "statistics", "units", "interrupted", "runs_requested"});
+                     "runs", "statistics", "units", "interrupted", "runs_requested", "design"});
   LayoutSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");

@@ -9,5 +9,8 @@ satlayout_add_layer(optimize
     layout_runs.cpp
     thruster_optimizer.cpp
     thruster_study.cpp
-  DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo)
+    bus_assignment_milp.cpp
+    bus_assignment_pso.cpp
+    bus_design.cpp
+  DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design satlayout_bus
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo PkgConfig::CBC)

@@ -14,4 +14,7 @@ satlayout_add_layer(report
     thruster_design_svg.cpp
     attitude_report.cpp
     attitude_svg.cpp
+    bus_result_json.cpp
+    bus_svg.cpp
+    bus_summary_md.cpp
   DEPS satlayout_optimize satlayout_attitude)
