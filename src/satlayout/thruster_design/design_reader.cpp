@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <numbers>
 #include <set>
 
 namespace satlayout::thruster_design {

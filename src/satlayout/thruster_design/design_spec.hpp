@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -74,7 +75,7 @@ struct DesignSpec {
   // (one per pair; the mirror takes the mirrored face).
   std::vector<std::vector<Face>> faces;
   double edge_margin = 0;                  //!< [m] from every edge of the face
-  double max_exhaust_angle = 80.0 * 3.14159265358979323846 / 180.0;  //!< [rad] exhaust vs outward normal, <= pi/2
+  double max_exhaust_angle = 80.0 * std::numbers::pi / 180.0;  //!< [rad] exhaust vs outward normal, <= pi/2
   Symmetry symmetry = Symmetry::none;
 
   std::vector<std::string> initial_files;
