@@ -128,7 +128,7 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
     std::vector<double> fuel_g, max_deg;
     for (const auto& c : mc.cases) {
       fuel_g.push_back(c.fuel * 1e3);
-      if (c.max_error) max_deg.push_back(*c.max_error * 180 / 3.141592653589793);
+      max_deg.push_back(c.max_error_run * 180 / 3.141592653589793);
     }
     files.emplace_back((out / "monte_carlo_fuel.svg").string(),
                        histogram_svg(fuel_g, mc.fuel.p99 * 1e3,
@@ -136,10 +136,10 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
                                                  maneuver.name, main_run.config.name),
                                      "fuel [g]"));
     files.emplace_back((out / "monte_carlo_pointing.svg").string(),
-                       histogram_svg(max_deg, mc.max_error.p99 * 180 / 3.141592653589793,
-                                     fmt::format("Max pointing error after settling, {} cases: {} on {}",
+                       histogram_svg(max_deg, mc.max_error_run.p99 * 180 / 3.141592653589793,
+                                     fmt::format("Max pointing error over the run, {} cases: {} on {}",
                                                  mc.cases.size(), maneuver.name, main_run.config.name),
-                                     "max error after settling [deg]"));
+                                     "max error over the run [deg]"));
     timing["monte_carlo"] = {{"cases", mc.cases.size()}, {"threads", options.threads}, {"wall_time", wall}};
   }
   files.emplace_back((out / "timing.json").string(), timing.dump(2) + "\n");

@@ -132,6 +132,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
     c.max_error = s.max_error_after_settling;
     c.rms_error = s.rms_error_after_settling;
     c.final_error = s.final_error;
+    c.max_error_run = s.max_error;
     done[static_cast<std::size_t>(k)] = 1;
     if (options.on_progress) {
       const std::lock_guard<std::mutex> lock(progress_lock);
@@ -147,7 +148,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
   });
 
   r.stopped = stop.load();
-  std::vector<double> fuel, on, pulses, mx, rms, settle, fin;
+  std::vector<double> fuel, on, pulses, mx, rms, settle, fin, run_max;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     if (!done[k]) continue;
     const auto& c = cases[k];
@@ -156,6 +157,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
     on.push_back(c.total_on_time);
     pulses.push_back(static_cast<double>(c.pulses));
     fin.push_back(c.final_error);
+    run_max.push_back(c.max_error_run);
     if (c.settled) {
       mx.push_back(*c.max_error);
       rms.push_back(*c.rms_error);
@@ -171,6 +173,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
   r.rms_error = distribution_of(rms);
   r.settling_time = distribution_of(settle);
   r.final_error = distribution_of(fin);
+  r.max_error_run = distribution_of(run_max);
   return r;
 }
 

@@ -26,6 +26,7 @@ struct MonteCarloCase {
   long pulses = 0;
   bool settled = false;
   std::optional<double> settling_time, max_error, rms_error;  //!< [s], [rad], [rad]
+  double max_error_run = 0;                         //!< [rad] over the whole of every slew and hold
   double final_error = 0;                           //!< [rad]
 };
 
@@ -43,6 +44,7 @@ struct MonteCarloResult {
   MonteCarloSigmas sigmas;
   std::vector<MonteCarloCase> cases;  //!< in index order
   Distribution fuel, total_on_time, pulses, max_error, rms_error, settling_time, final_error;
+  Distribution max_error_run;  //!< every case: the pointing figure of a hold, settled or not
   int unsettled = 0;
 };
 

@@ -237,7 +237,12 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
     const double band = on_rate ? maneuver.rate_band : maneuver.settling_band;
     sum.final_value = on_rate ? rates_of(x).norm() : error_angle(target, quaternion_of(x));
     sum.duration = t - sum.start;
-    for (long i = first; i < last; ++i) sum.max_value = std::max(sum.max_value, v[static_cast<std::size_t>(i)]);
+    double whole = 0;
+    for (long i = first; i < last; ++i) {
+      sum.max_value = std::max(sum.max_value, v[static_cast<std::size_t>(i)]);
+      whole += v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
+    }
+    if (last > first) sum.rms_value = std::sqrt(whole / static_cast<double>(last - first));
     long k = last;
     while (k > first && v[static_cast<std::size_t>(k - 1)] <= band) --k;
     if (last > first && k < last && sum.final_value <= band) {

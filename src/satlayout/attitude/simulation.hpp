@@ -60,7 +60,7 @@ struct SegmentSummary {
   bool settled = false;
   std::optional<double> settling_time;     //!< [s] from the segment start
   std::optional<double> max_after_settling, rms_after_settling;
-  double max_value = 0;  //!< over the whole segment
+  double max_value = 0, rms_value = 0;  //!< over the whole segment
   double final_value = 0;
   double fuel = 0, on_time = 0;            //!< [kg], [s]
   long pulses = 0;

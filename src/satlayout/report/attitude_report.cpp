@@ -22,6 +22,7 @@ nlohmann::json segment_json(const SegmentSummary& s) {
           {"max_after_settling", opt(s.max_after_settling)},
           {"rms_after_settling", opt(s.rms_after_settling)},
           {"max", s.max_value},
+          {"rms", s.rms_value},
           {"final", s.final_value},
           {"fuel", s.fuel},
           {"on_time", s.on_time},
@@ -125,6 +126,11 @@ std::string comparison_table(const thrusters::ThrusterConfig& a, const Simulatio
     const auto& sb = rb.segments[k];
     t.add_row({fmt::format("[{}] {}: fuel [g]", k, sa.label), g(sa.fuel * 1e3), g(sb.fuel * 1e3)});
     t.add_row({fmt::format("[{}] {}: settling [s]", k, sa.label), g(sa.settling_time), g(sb.settling_time)});
+    const bool rate = sa.type == SegmentType::damp;
+    const double unit = kDeg;  // rad -> deg, rad/s -> deg/s
+    t.add_row({fmt::format("[{}] {}: max / RMS {} [deg{}]", k, sa.label, rate ? "rate" : "error", rate ? "/s" : ""),
+               g(sa.max_value * unit) + " / " + g(sa.rms_value * unit),
+               g(sb.max_value * unit) + " / " + g(sb.rms_value * unit)});
   }
   return t.render();
 }
@@ -170,7 +176,9 @@ nlohmann::json monte_carlo_to_json(const thrusters::ThrusterConfig& config, cons
   j["rms_error_after_settling"] = distribution_json(mc.rms_error);
   j["settling_time"] = distribution_json(mc.settling_time);
   j["final_error"] = distribution_json(mc.final_error);
+  j["max_error"] = distribution_json(mc.max_error_run);
   j["p99"] = {{"fuel", mc.fuel.p99},
+              {"max_error", mc.max_error_run.p99},
               {"max_error_after_settling", mc.max_error.p99},
               {"rms_error_after_settling", mc.rms_error.p99},
               {"settling_time", mc.settling_time.p99}};
@@ -180,13 +188,13 @@ nlohmann::json monte_carlo_to_json(const thrusters::ThrusterConfig& config, cons
 std::string monte_carlo_csv(const MonteCarloResult& mc) {
   std::string out =
       "case,seed,inertia_scale_x,inertia_scale_y,inertia_scale_z,com_offset_x,com_offset_y,com_offset_z,"
-      "max_misalignment,fuel,total_on_time,pulses,settled,settling_time,max_error,rms_error,final_error\n";
+      "max_misalignment,fuel,total_on_time,pulses,settled,settling_time,max_error_after_settling,rms_error_after_settling,max_error,final_error\n";
   const auto o = [](const std::optional<double>& v) { return v ? fmt::format("{}", *v) : std::string(); };
   for (const auto& c : mc.cases)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.index, c.seed, c.inertia_scale.x(),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.index, c.seed, c.inertia_scale.x(),
                        c.inertia_scale.y(), c.inertia_scale.z(), c.com_offset_B.x(), c.com_offset_B.y(),
                        c.com_offset_B.z(), c.max_misalignment, c.fuel, c.total_on_time, c.pulses, c.settled ? 1 : 0,
-                       o(c.settling_time), o(c.max_error), o(c.rms_error), c.final_error);
+                       o(c.settling_time), o(c.max_error), o(c.rms_error), c.max_error_run, c.final_error);
   return out;
 }
 
