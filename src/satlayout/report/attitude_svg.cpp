@@ -71,7 +71,7 @@ std::vector<std::pair<double, double>> envelope(const Series& s, double x0, doub
 std::string plot(const std::string& title, const std::string& y_label, double t_span, const std::vector<Series>& series,
                  double band = -1) {
   SvgDocument svg(kW, kH);
-  svg.text(kW / 2, 28, title, 16, "middle");
+  svg.text(kW / 2, 24, title, 16, "middle");
   const auto [tu, tname] = time_unit(t_span);
   double ymin = 0, ymax = 0;
   for (const auto& s : series)
@@ -99,7 +99,7 @@ std::string plot(const std::string& title, const std::string& y_label, double t_
     svg.text(x, y0 + 16, fmt::format("{:.4g}", v), 11, "middle");
   }
   svg.text(kLeft + pw / 2, kH - 18, fmt::format("time [{}]", tname), 12, "middle");
-  svg.text(18, kTop + ph / 2, y_label, 12, "middle");
+  svg.text(kLeft, kTop - 8, y_label, 12, "start");  // above the axis: SvgDocument has no rotated text
   if (band > 0) {
     const double y = y0 - (band - ymin) * sy;
     svg.line(kLeft, y, kLeft + pw, y, stroke("#888", 1, "5 3"));
@@ -142,7 +142,7 @@ std::string firing_svg(const thrusters::ThrusterConfig& config, const Simulation
   const std::size_t n = config.thrusters.size();
   const double row = 22, h = kTop + kBottom + row * static_cast<double>(n);
   SvgDocument svg(kW, h);
-  svg.text(kW / 2, 28, title, 16, "middle");
+  svg.text(kW / 2, 24, title, 16, "middle");
   const double pw = kW - kLeft - kRight;
   const double span = r.simulated_time > 0 ? r.simulated_time : 1;
   const double sx = pw / span;
@@ -189,7 +189,7 @@ std::string error_comparison_svg(const std::string& name_a, const SimulationResu
 std::string histogram_svg(const std::vector<double>& values, double p99, const std::string& title,
                           const std::string& x_label) {
   SvgDocument svg(kW, kH);
-  svg.text(kW / 2, 28, title, 16, "middle");
+  svg.text(kW / 2, 24, title, 16, "middle");
   const double pw = kW - kLeft - kRight, ph = kH - kTop - kBottom;
   svg.rect(kLeft, kTop, pw, ph, stroke("#444", 1));
   if (values.empty()) {
@@ -222,7 +222,7 @@ std::string histogram_svg(const std::vector<double>& values, double p99, const s
   svg.text(kLeft - 6, kTop + ph * 0.05 + 4, std::to_string(cmax), 11, "end");
   svg.text(kLeft - 6, kTop + ph + 4, "0", 11, "end");
   svg.text(kLeft + pw / 2, kH - 18, x_label, 12, "middle");
-  svg.text(18, kTop + ph / 2, "cases", 12, "middle");
+  svg.text(kLeft, kTop - 8, "cases", 12, "start");
   const double xp = kLeft + (p99 - lo) / (hi - lo) * pw;
   svg.line(xp, kTop, xp, kTop + ph, stroke("#d62728", 1.5, "5 3"));
   svg.text(xp + 4, kTop + 14, fmt::format("p99 = {:.4g}", p99), 11, "start", "#d62728");
