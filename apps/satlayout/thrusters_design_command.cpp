@@ -108,7 +108,7 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
                                     ref_eval ? &*ref_eval : nullptr);
   j["recheck_from_file"] = {{"file", "best.yaml"}, {"feasible", recheck.feasible}, {"objective_value", recheck.objectives}};
   write_file_atomically(in_dir(options.out_dir, "convergence.svg"), convergence_svg(run));
-  write_file_atomically(in_dir(options.out_dir, "config.svg"), thruster_config_svg(best, best.com_B.front()));
+  write_file_atomically(in_dir(options.out_dir, "config.svg"), thruster_config_svg(best, thrusters::analyze_about(best, best.com_B.front())));
   if (spec.objective == td::Objective::pareto) {
     const td::DesignEvaluation* ref = ref_eval ? &*ref_eval : nullptr;
     write_file_atomically(in_dir(options.out_dir, "front.json"), pareto_front_json(run, ref).dump(2) + "\n");
