@@ -16,6 +16,10 @@ echo "== component layout: examples/layout/study-l-floors.yaml"
 "$satlayout" layout optimize examples/layout/study-l-floors.yaml --seed 1 --runs 3 --out "$out/layout"
 "$satlayout" layout check "$out/layout/result.json" --quiet
 
+echo "== bus design: examples/layout/geo-comsat.yaml"
+"$satlayout" layout design examples/layout/geo-comsat.yaml --seed 1 --out "$out/bus"
+"$satlayout" layout check "$out/bus/result.json" --quiet
+
 echo "== thruster configuration: examples/thrusters/geo-12.yaml"
 "$satlayout" thrusters analyze examples/thrusters/geo-12.yaml --out "$out/thrusters-geo-12.json" \
   --svg "$out/thrusters-geo-12.svg"

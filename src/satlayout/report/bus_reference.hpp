@@ -3,6 +3,7 @@
 // report prints beside the computed ones. Lengths in m, inertias in kg*m^2.
 
 #include <array>
+#include <string_view>
 
 namespace satlayout::bus::study_l {
 
@@ -19,5 +20,18 @@ inline constexpr double kSuccessRate = 0.4;                                     
 inline constexpr std::array<double, 2> kFloorHeights{0.9, 2.3};                     // §3.1
 inline constexpr std::array<double, 3> kBusSize{1.7, 1.4, 2.8};                     // §3.1
 inline constexpr double kFirstModeHz = 20.4;                                        // §3.1, study L's FE model
+
+// Table 10 (seed 002, text): x, y [mm] and α [deg] of each unit; z is not given.
+struct Position {
+  std::string_view unit;
+  double x_mm, y_mm, angle_deg;
+};
+inline constexpr std::array<Position, 17> kTable10{{
+    {"PLR", 145.886, 595, 180},        {"PLT", 443.712, -617.5, 180},    {"PWB1", -700.208, 550, 90},
+    {"PWB2", -334.507, -550, 90},      {"PWC", 59.197, 293.347, 119.590}, {"OBDH", 317.304, -293.741, 23.535},
+    {"TCRT", 672.992, -110.962, 157.290}, {"TCRR", -190.298, -568.651, 8.645}, {"TCI", 671.003, 96.161, 97.716},
+    {"ACGR1", -552.148, 312.255, 54.208}, {"ACGR2", -560.281, 321.554, 25.073}, {"ACMW4", 605.196, 313.964, 73.629},
+    {"ACMW1", 596.371, 489.508, 0},    {"ACMW2", -374.475, 618, 0},      {"ACMW3", -768, 507.153, 0},
+    {"PRP1", 600, 450, 0},             {"PRP2", -600, -450, 90}}};
 
 }  // namespace satlayout::bus::study_l

@@ -98,11 +98,18 @@ std::string bus_summary_markdown(const BusSpec& spec, const BusDesign& d) {
 
   const auto& ls = d.layout;
   const auto& best = d.best();
-  s += "\n## Detail layout (Table 10: positions, CoM in B)\n\n| unit | floor | x [mm] | y [mm] | z [mm] | rotation [deg] |\n|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < ls.components.size(); ++i)
-    s += fmt::format("| {} | {} | {} | {} | {} | {:.0f} |\n", ls.components[i].name, ls.domains[ls.components[i].domain].face,
-                     mm(best.pose[3 * i]), mm(best.pose[3 * i + 1]), mm(layout::component_z(ls, i)),
-                     std::remainder(best.pose[3 * i + 2], 2 * std::numbers::pi) * 180 / std::numbers::pi);
+  s += "\n## Detail layout (Table 10: positions, CoM in B)\n\n| unit | floor | x [mm] | y [mm] | z [mm] | rotation [deg] "
+       "| study L x, y [mm], α [deg] |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < ls.components.size(); ++i) {
+    std::string ref = "-";
+    for (const auto& p : study_l::kTable10)
+      if (p.unit == ls.components[i].name) ref = fmt::format("{:.2f}, {:.2f}, {:.1f}", p.x_mm, p.y_mm, p.angle_deg);
+    s += fmt::format("| {} | {} | {} | {} | {} | {:.0f} | {} |\n", ls.components[i].name,
+                     ls.domains[ls.components[i].domain].face, mm(best.pose[3 * i]), mm(best.pose[3 * i + 1]),
+                     mm(layout::component_z(ls, i)),
+                     std::remainder(best.pose[3 * i + 2], 2 * std::numbers::pi) * 180 / std::numbers::pi, ref);
+  }
+  s += "\nStudy L's boxes turn freely (α); here boxes turn by quarter turns so their sides stay parallel to the walls.\n";
 
   s += "\n## Nominal condition, tanks empty, arrays deployed (Table 11)\n\n";
   mass_table(s, k.nominal, study_l::kNominalMoments, study_l::kNominalCom, nullptr);
