@@ -59,7 +59,6 @@ std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
   const SvgStyle fairing{"#888", 1.5, "none", 1, "6 4"};
   const SvgStyle structure{"black", 1.5, "none", 1, ""};
   const SvgStyle cylinder{"#555", 1, "#eeeeee", 0.6, ""};
-  const SvgStyle tank{"#2c7fb8", 1, "#c6dbef", 0.8, ""};
   const SvgStyle array{"#333", 1, "#1f3b73", 0.5, ""};
   const SvgStyle wall_unit{"#333", 0.8, "#999", 0.8, ""};
 
@@ -102,7 +101,6 @@ std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
                         1e3 * t.length));
     svg.end_group();
   }
-  (void)tank;
   for (const auto& fl : c.floors) {
     svg.begin_group(fmt::format("floor{}", fl.number));
     const SvgStyle plate{"black", 1, "#444", 1, ""};
