@@ -1,10 +1,12 @@
 #include "layout_command.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/interrupt.hpp"
 #include "satlayout/core/progress.hpp"
 #include "satlayout/io/atomic_file.hpp"
 #include "satlayout/io/text_table.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
+#include "satlayout/report/layout_result_check.hpp"
 #include "satlayout/report/layout_run_files.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
@@ -14,6 +16,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace satlayout::cli {
 namespace {
@@ -21,6 +25,13 @@ namespace {
 using namespace satlayout::layout;
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "-"; }
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 std::string constraints_table(const VerificationReport& report) {
   TextTable t({"constraint", "value", "sense", "limit", "margin", "unit", "ok"});
@@ -49,15 +60,27 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
   const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
   Progress progress(fmt::format("layout {}", std::filesystem::path(options.spec_file).filename().string()),
                     static_cast<std::size_t>(runs) * steps, progress_wanted(options.quiet));
+  const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: keep the finished runs (core/interrupt.hpp)
   LayoutRunOptions run_options;
+  run_options.stop = interrupt_requested;
   run_options.progress = [&](int k, int step, double merit) {
     progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
                     fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
   };
   const LayoutRunSet set = run_layouts(spec, run_options);
   progress.finish(fmt::format("{}/{} feasible", set.statistics.feasible, set.statistics.runs));
+  if (set.empty()) {
+    fmt::print(stderr, "satlayout: interrupted before the first run finished; nothing written\n");
+    return kExitInterrupted;
+  }
 
   write_layout_run_files(set, dir, LayoutFileOptions{options.circles});
+  if (set.interrupted) {
+    fmt::print(stderr, "satlayout: interrupted: wrote the best of the {} of {} runs that finished to {}\n",
+               set.runs.size(), set.requested_runs, (dir / "result.json").string());
+    if (!options.quiet) std::fputs(layout_run_summary(set).c_str(), stdout);
+    return kExitInterrupted;
+  }
   if (!options.quiet) {
     std::fputs(layout_run_summary(set).c_str(), stdout);
     fmt::print("wrote {}, timing.json and one SVG plan per face (best run, seed {})\n",
@@ -68,30 +91,27 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
 
 int run_layout_check(const LayoutCheckOptions& options) {
   const SpecNode root = load_spec_file(options.result_file);
+  // The claims, read strictly as JSON (types matter: feasible must be a
+  // boolean, not the string "yes").
+  nlohmann::json file;
+  try {
+    file = nlohmann::json::parse(read_text_file(options.result_file));
+  } catch (const nlohmann::json::exception& e) {
+    root.fail(fmt::format("a layout result must be JSON ({})", e.what()));
+  }
+  check_result_claim_types(file, root);
+  // Everything reported is recomputed from the geometry and masses.
   const LayoutSpec spec = read_layout_spec(root, SpecForm::result);
-  const Pose pose = spec_pose(spec);
-  const VerificationReport report = verify_layout(spec, pose);
-  bool consistent = true;
-  std::string notes;
-  // The verdict and objective written in the file must be the ones recomputed.
-  if (const auto f = root.find("feasible"); f && f->boolean() != report.feasible) {
-    consistent = false;
-    notes += fmt::format("the file says feasible = {}, the check finds {}\n", f->boolean(), report.feasible);
-  }
-  if (const auto o = root.find("objective"); o && o->is_scalar()) {
-    const double stated = o->number();
-    if (std::abs(stated - report.objective) > 1e-9 * std::max(1.0, std::abs(report.objective))) {
-      consistent = false;
-      notes += fmt::format("the file says objective = {}, the check finds {} kg*m^2\n", stated, report.objective);
-    }
-  }
+  const VerificationReport report = verify_layout(spec, spec_pose(spec));
+  const std::vector<std::string> disagreements = result_disagreements(file, report);
   if (!options.quiet) std::fputs(constraints_table(report).c_str(), stdout);
-  std::fputs(notes.c_str(), stdout);
-  const bool ok = report.feasible && consistent;
+  for (const auto& d : disagreements) fmt::print("{}\n", d);
+  const bool ok = report.feasible && disagreements.empty();
   const auto failed = std::count_if(report.constraints.begin(), report.constraints.end(),
                                     [](const ConstraintCheck& c) { return !c.satisfied; });
-  fmt::print("{}: {} ({} constraints, {} violated), objective {} kg*m^2\n", options.result_file,
-             ok ? "feasible" : "NOT feasible", report.constraints.size(), failed, number(report.objective));
+  fmt::print("{}: {} ({} constraints, {} violated), objective {} kg*m^2{}\n", options.result_file,
+             ok ? "feasible" : "NOT feasible", report.constraints.size(), failed, number(report.objective),
+             disagreements.empty() ? "" : fmt::format("; {} stored claims disagree", disagreements.size()));
   return ok ? 0 : kExitInfeasible;
 }
 

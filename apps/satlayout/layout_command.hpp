@@ -19,7 +19,8 @@ struct LayoutCheckOptions {
   bool quiet = false;  // only the verdict line
 };
 
-// Exit status: 0 the (best) layout is exactly feasible, 3 it is not.
+// Exit status: 0 the (best) layout is exactly feasible, 3 it is not, 130
+// interrupted (core/interrupt.hpp; the finished runs are written).
 inline constexpr int kExitInfeasible = 3;
 
 int run_layout_optimize(const LayoutOptimizeOptions& options);

@@ -112,6 +112,48 @@ TEST(LayoutCli, CheckFailsOnATamperedResult) {
   EXPECT_EQ(run_satlayout("layout check '" + tampered.string() + "'").exit_code, 3);
 }
 
+TEST(LayoutCli, CheckRecomputesEveryClaimAndRejectsMalformedTypes) {
+  const auto dir = temp_dir("layout-claims");
+  const auto out = dir / "out";
+  ASSERT_EQ(run_satlayout("layout optimize '" + kExample + "' --quiet --out '" + out.string() + "'").exit_code, 0);
+  const auto good = nlohmann::json::parse(read_text(out / "result.json"));
+  const auto tampered = dir / "claims.json";
+  auto check = [&](const nlohmann::json& j) {
+    std::ofstream(tampered) << j.dump(2);
+    return run_satlayout("layout check '" + tampered.string() + "'");
+  };
+  EXPECT_EQ(check(good).exit_code, 0);
+
+  auto j = good;
+  j["mass_properties"]["mass"] = 1;
+  auto r = check(j);
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("mass_properties.mass: the file says 1"), std::string::npos) << r.out;
+
+  j = good;
+  for (auto& c : j["constraints"]) c["satisfied"] = false;
+  r = check(j);
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find(".satisfied: the file says false, the check finds true"), std::string::npos) << r.out;
+
+  j = good;
+  j["constraints"].erase(j["constraints"].begin());
+  EXPECT_EQ(check(j).exit_code, 3);
+
+  j = good;
+  j.erase("format");
+  r = check(j);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("format"), std::string::npos) << r.err;
+
+  j = good;
+  j["feasible"] = "yes";
+  r = check(j);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("feasible"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("boolean"), std::string::npos) << r.err;
+}
+
 TEST(LayoutCli, BadInputExitsTwoAndNamesTheKey) {
   const auto bad = write_temp_file("bad-layout.yaml",
                                    "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 1}}]\n"
