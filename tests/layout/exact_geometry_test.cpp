@@ -25,6 +25,46 @@ using Eigen::Vector2d;
 
 namespace {
 
+// The whole-face check the verifier makes, as a test helper: every part
+// against the domain and every pair (the library's verifier builds its own
+// constraint list from the same two functions).
+struct PairSeparation {
+  std::size_t i = 0, j = 0;  // indices into the parts, i < j
+  double separation = 0;     //!< [m] signed_separation(parts[i], parts[j])
+};
+
+struct LayoutCheck {
+  std::vector<double> domain_margin;  //!< [m] per part, domain_margin(part, domain)
+  std::vector<PairSeparation> pairs;  // every pair i < j, ordered by (i, j)
+  double worst_domain_margin = std::numeric_limits<double>::infinity();  //!< [m] min over the parts
+  double worst_separation = std::numeric_limits<double>::infinity();     //!< [m] min over the pairs
+
+  // True when no part leaves the domain or enters a keep-out by more than
+  // `tolerance` [m] and no pair overlaps deeper than it (Teng: 1 µm).
+  bool feasible(double tolerance) const {
+    return worst_domain_margin >= -tolerance && worst_separation >= -tolerance;
+  }
+};
+
+LayoutCheck check_layout(const Domain& domain, const std::vector<Footprint>& parts) {
+  LayoutCheck out;
+  out.domain_margin.reserve(parts.size());
+  for (const Footprint& p : parts) {
+    out.domain_margin.push_back(domain_margin(p, domain));
+    out.worst_domain_margin = std::min(out.worst_domain_margin, out.domain_margin.back());
+  }
+  if (parts.size() > 1) out.pairs.reserve(parts.size() * (parts.size() - 1) / 2);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    for (std::size_t j = i + 1; j < parts.size(); ++j) {
+      out.pairs.push_back({i, j, signed_separation(parts[i], parts[j])});
+      out.worst_separation = std::min(out.worst_separation, out.pairs.back().separation);
+    }
+  }
+  return out;
+}
+
+
+
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 const double kSqrt2 = std::numbers::sqrt2;
 
@@ -193,18 +233,6 @@ TEST(DomainMargin, KeepOutsAndOutline) {
   EXPECT_NEAR(domain_margin(rect(0.7, 0.4, 0.1, 0.1), d), 0.05, 1e-15);    // outline is nearer
   EXPECT_NEAR(domain_margin(rect(0.35, 0, 0.1, 0.1), d), -0.05, 1e-15);    // enters the cylinder
   EXPECT_NEAR(domain_margin(rect(0.8, 0.4, 0.1, 0.1), d), -0.05, 1e-15);   // leaves the floor
-}
-
-TEST(DistanceToLine, RectAndCircle) {
-  // Wall x = 0.85 with inward normal −x.
-  const Vector2d wall(0.85, 0), inward(-1, 0);
-  EXPECT_NEAR(distance_to_line(rect(0.6, 0.2, 0.1, 0.05), wall, inward), 0.15, 1e-15);
-  EXPECT_NEAR(distance_to_line(circle(0.6, 0.2, 0.1), wall, 5 * inward), 0.15, 1e-15);  // normal need not be unit
-  // Turned 45°: its corner reaches 0.1√2 towards the wall.
-  EXPECT_NEAR(distance_to_line(rect(0.6, 0.2, 0.1, 0.1, std::numbers::pi / 4), wall, inward), 0.25 - 0.1 * kSqrt2,
-              1e-15);
-  EXPECT_NEAR(distance_to_line(rect(0.8, 0.2, 0.1, 0.05), wall, inward), -0.05, 1e-15);  // crosses the wall
-  EXPECT_THROW(distance_to_line(circle(0, 0, 1), wall, Vector2d::Zero()), std::invalid_argument);
 }
 
 TEST(Corners, CounterClockwiseAndBoundingBox) {

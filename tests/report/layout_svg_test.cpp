@@ -199,22 +199,3 @@ TEST(LayoutPlanSvg, EmptyPlanAndEmptyLabelStillDraw) {
 }
 }  // namespace
 
-namespace {
-TEST(MarkViolations, FlagsOverlapsDomainAndKeepOutsBeyondTolerance) {
-  FacePlan plan;
-  plan.domain.outline = Rect{{0, 0}, {1, 1}, 0};
-  plan.domain.keep_outs = {Circle{{0, 0}, 0.2}};
-  plan.items = {item("a", Rect{{0.5, 0.5}, {0.1, 0.1}, 0}),            // overlaps b by 1 mm
-                item("b", Rect{{0.699, 0.5}, {0.1, 0.1}, 0}),
-                item("c", Circle{{-0.95, 0}, 0.05}),                    // touches the outline: fine
-                item("d", Circle{{0, -0.3}, 0.1 + 2e-6}),              // 2 µm into the keep-out
-                item("e", Rect{{-0.5, -0.5}, {0.1, 0.1}, 0}, false, true)};  // stale flag, cleared
-  EXPECT_EQ(mark_violations(plan, 1e-6), 3u);
-  EXPECT_TRUE(plan.items[0].violated);
-  EXPECT_TRUE(plan.items[1].violated);
-  EXPECT_FALSE(plan.items[2].violated);
-  EXPECT_TRUE(plan.items[3].violated);
-  EXPECT_FALSE(plan.items[4].violated);
-  EXPECT_EQ(mark_violations(plan, 2e-3), 0u);  // all within 2 mm
-}
-}  // namespace

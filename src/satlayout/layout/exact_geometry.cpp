@@ -179,31 +179,4 @@ double domain_margin(const Footprint& part, const Domain& domain) {
   return std::min(containment_margin(part, domain.outline), keep_out_margin(part, domain));
 }
 
-double distance_to_line(const Footprint& f, const Vector2d& point, const Vector2d& normal) {
-  validate(f);
-  require(point.allFinite() && normal.allFinite() && normal.norm() > 0,
-          "distance_to_line needs a finite point and a finite non-zero normal");
-  const Vector2d n = normal.normalized();
-  if (const auto* c = std::get_if<Circle>(&f)) return (c->center - point).dot(n) - c->radius;
-  const auto& r = std::get<Rect>(f);
-  return (r.center - point).dot(n) - projected_radius(r, n);
-}
-
-LayoutCheck check_layout(const Domain& domain, const std::vector<Footprint>& parts) {
-  LayoutCheck out;
-  out.domain_margin.reserve(parts.size());
-  for (const Footprint& p : parts) {
-    out.domain_margin.push_back(domain_margin(p, domain));
-    out.worst_domain_margin = std::min(out.worst_domain_margin, out.domain_margin.back());
-  }
-  if (parts.size() > 1) out.pairs.reserve(parts.size() * (parts.size() - 1) / 2);
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    for (std::size_t j = i + 1; j < parts.size(); ++j) {
-      out.pairs.push_back({i, j, signed_separation(parts[i], parts[j])});
-      out.worst_separation = std::min(out.worst_separation, out.pairs.back().separation);
-    }
-  }
-  return out;
-}
-
 }  // namespace satlayout::layout

@@ -47,33 +47,5 @@ double keep_out_margin(const Footprint& part, const Domain& domain);
 // >= 0 the part is placeable on this face, < 0 by how much it is not.
 double domain_margin(const Footprint& part, const Domain& domain);
 
-// Signed distance of a footprint from a straight line (a wall seen in plan):
-// min over the points x of the footprint of (x - point)·n, with n = normal
-// normalised (normal must be non-zero). > 0: the whole part is on the side
-// `normal` points to, that far from the line; < 0: it crosses the line by
-// that much. For "part within d of the +X wall at x = w" use point (w, 0),
-// normal (-1, 0) and require 0 <= distance_to_line <= d.
-double distance_to_line(const Footprint& f, const Eigen::Vector2d& point, const Eigen::Vector2d& normal);
-
-// Exact check of a whole face: every part against the domain and every pair.
-struct PairSeparation {
-  std::size_t i = 0, j = 0;  // indices into the parts, i < j
-  double separation = 0;     //!< [m] signed_separation(parts[i], parts[j])
-};
-
-struct LayoutCheck {
-  std::vector<double> domain_margin;  //!< [m] per part, domain_margin(part, domain)
-  std::vector<PairSeparation> pairs;  // every pair i < j, ordered by (i, j)
-  double worst_domain_margin = std::numeric_limits<double>::infinity();  //!< [m] min over the parts
-  double worst_separation = std::numeric_limits<double>::infinity();     //!< [m] min over the pairs
-
-  // True when no part leaves the domain or enters a keep-out by more than
-  // `tolerance` [m] and no pair overlaps deeper than it (Teng: 1 µm).
-  bool feasible(double tolerance) const {
-    return worst_domain_margin >= -tolerance && worst_separation >= -tolerance;
-  }
-};
-
-LayoutCheck check_layout(const Domain& domain, const std::vector<Footprint>& parts);
 
 }  // namespace satlayout::layout

@@ -52,7 +52,6 @@ class LayoutProblem {
 
   // Circles of component i in the face plane at pose q.
   std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;
-  const std::vector<LocalCircle>& local_circles(std::size_t i) const { return circles_[i]; }
 
   // A start pose: given positions kept, the others drawn inside their domains.
   Pose random_pose(Rng& rng) const;

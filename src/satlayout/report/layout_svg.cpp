@@ -311,16 +311,4 @@ std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
   return doc.str();
 }
 
-std::size_t mark_violations(FacePlan& plan, double tolerance) {
-  std::vector<Footprint> parts;
-  parts.reserve(plan.items.size());
-  for (const auto& item : plan.items) parts.push_back(item.footprint);
-  const layout::LayoutCheck check = layout::check_layout(plan.domain, parts);
-  for (std::size_t i = 0; i < plan.items.size(); ++i) plan.items[i].violated = check.domain_margin[i] < -tolerance;
-  for (const auto& pair : check.pairs) {
-    if (pair.separation < -tolerance) plan.items[pair.i].violated = plan.items[pair.j].violated = true;
-  }
-  return std::count_if(plan.items.begin(), plan.items.end(), [](const PlanItem& i) { return i.violated; });
-}
-
 }  // namespace satlayout

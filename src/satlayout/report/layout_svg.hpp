@@ -10,7 +10,7 @@
 // inside, along the longer side of a rectangle, or outside with a leader
 // line when too small) and a <title> tooltip; the circles, when shown, are
 // in <g id="finite-circles">, the CoM marker in <g id="com">. `violated` is
-// the caller's verdict (mark_violations sets it from the exact check); the
+// the caller's verdict (from the exact verification, layout_verifier); the
 // picture does not test geometry itself. See docs/layout-geometry.md.
 
 #include "satlayout/layout/shapes2d.hpp"
@@ -39,11 +39,5 @@ struct FacePlan {
 
 // The whole SVG document. show_circles: draw each item's finite circles.
 std::string layout_plan_svg(const FacePlan& plan, bool show_circles);
-
-// Sets each item's `violated` from the exact check (layout::check_layout):
-// true when the part leaves the domain, enters a keep-out, or overlaps
-// another part by more than `tolerance` [m]; false otherwise. Returns the
-// number of violated items.
-std::size_t mark_violations(FacePlan& plan, double tolerance);
 
 }  // namespace satlayout
