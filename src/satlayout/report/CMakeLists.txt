@@ -8,6 +8,7 @@ satlayout_add_layer(report
     thruster_report.cpp
     layout_result_json.cpp
     layout_run_files.cpp
+    layout_result_check.cpp
     chart_svg.cpp
     thruster_yaml.cpp
     thruster_design_report.cpp
