@@ -8,7 +8,7 @@
 #include "satlayout/report/bus_result_json.hpp"
 #include "satlayout/report/bus_summary_md.hpp"
 #include "satlayout/report/bus_svg.hpp"
-#include "satlayout/report/layout_svg.hpp"
+#include "satlayout/report/layout_run_files.hpp"
 
 #include <fmt/format.h>
 
@@ -21,27 +21,10 @@ namespace {
 
 constexpr int kExitInfeasible = 3;
 
-// One plan per floor of the best run; violated units from the exact check.
+// One plan per floor of the best run (the layout-run writer's plans).
 void write_floor_plans(const bus::BusDesign& d, const std::filesystem::path& dir) {
-  const auto& ls = d.layout;
-  const auto& run = d.best();
-  for (std::size_t f = 0; f < ls.domains.size(); ++f) {
-    FacePlan plan;
-    plan.domain = ls.domains[f];
-    plan.title = fmt::format("{}: z = {:.0f} mm, {}", plan.domain.face, 1e3 * plan.domain.z_B,
-                             run.report.feasible ? "exactly feasible" : "NOT feasible");
-    for (std::size_t i = 0; i < ls.components.size(); ++i) {
-      if (ls.components[i].domain != f) continue;
-      PlanItem item;
-      item.label = ls.components[i].name;
-      item.footprint = layout::component_footprint(ls.components[i], run.pose[3 * i], run.pose[3 * i + 1],
-                                                   run.pose[3 * i + 2]);
-      plan.items.push_back(std::move(item));
-    }
-    mark_violations(plan, ls.settings.tolerance);
-    plan.com_xy = run.report.mass_properties.com_B.head<2>();
-    write_file_atomically((dir / (plan.domain.face + ".svg")).string(), layout_plan_svg(plan, false));
-  }
+  const layout::LayoutProblem problem(d.layout);
+  layout::write_layout_plans(problem, d.best().pose, d.best().report, dir);
 }
 
 }  // namespace
