@@ -12,6 +12,7 @@ endif()
 option(SATLAYOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SATLAYOUT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SATLAYOUT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SATLAYOUT_FUZZ "Build the libFuzzer programs in fuzz/ (clang only; instruments the whole build)" OFF)
 
 # Every target of the project gets the same warnings and sanitizer flags.
 add_library(satlayout_flags INTERFACE)
@@ -20,6 +21,13 @@ target_compile_options(satlayout_flags INTERFACE -Wall -Wextra -Wpedantic)
 # 105651), a false positive in code that only concatenates strings.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(satlayout_flags INTERFACE -Wno-restrict)
+endif()
+if(SATLAYOUT_FUZZ)
+  # Coverage instrumentation plus ASan and UBSan for every target; the
+  # fuzz programs add -fsanitize=fuzzer (the libFuzzer main) at link time.
+  target_compile_options(satlayout_flags INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  target_link_options(satlayout_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(SATLAYOUT_SANITIZE)
   target_compile_options(satlayout_flags INTERFACE
@@ -49,6 +57,7 @@ endif()
 
 add_subdirectory(src/satlayout)
 add_subdirectory(apps/satlayout)
+add_subdirectory(fuzz)
 
 if(SATLAYOUT_BUILD_TESTS)
   enable_testing()

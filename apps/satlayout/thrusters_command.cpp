@@ -1,7 +1,10 @@
 #include "thrusters_command.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/physical_limits.hpp"
 #include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
 #include "satlayout/report/thruster_svg.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
@@ -37,6 +40,9 @@ Eigen::Vector3d parse_torque(const std::string& text) {
     while (*end == ' ') ++end;
     if (end == item.c_str() || *end != '\0' || !std::isfinite(v[k]))
       throw UsageError(fmt::format("--torque '{}': '{}' is not a finite number (N*m)", text, item));
+    if (!(std::abs(v[k]) <= kMaxTorque))
+      throw UsageError(fmt::format("--torque '{}': '{}' must not exceed {:g} N*m in magnitude (the physical bound)",
+                                   text, item, kMaxTorque));
   }
   return v;
 }
@@ -46,17 +52,19 @@ Eigen::Vector3d parse_torque(const std::string& text) {
 int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
   const auto config = thrusters::read_thruster_config_file(options.config_file);
   const auto analyses = thrusters::analyze(config);
-  std::string text;
-  if (options.format == "table") {
-    text = thrusters::analysis_table(config, analyses);
-  } else {
-    auto j = thrusters::analysis_to_json(config, analyses);
-    j["config_file"] = options.config_file;
-    text = j.dump(2) + "\n";
-  }
-  // The picture first: if it cannot be written, no report claims success.
-  if (!options.svg.empty()) write_file_atomically(options.svg, thruster_config_svg(config, config.com_B.front()));
-  write_output(options.out, text);
+  auto j = thrusters::analysis_to_json(config, analyses);
+  j["config_file"] = options.config_file;
+  // The table shows the same numbers: the guard runs for both formats.
+  require_finite_json(j, "the thruster analysis");
+  const std::string text = options.format == "table" ? thrusters::analysis_table(config, analyses) : j.dump(2) + "\n";
+  // Both files are staged before either is renamed, the report last: a
+  // report never stands beside a missing or stale picture.
+  StagedFiles files;
+  if (!options.svg.empty()) files.stage(options.svg, thruster_config_svg(config, config.com_B.front()));
+  const bool to_stdout = options.out.empty() || options.out == "-";
+  if (!to_stdout) files.stage(options.out, text);
+  files.commit();
+  if (to_stdout) write_output(options.out, text);
   return 0;
 }
 
@@ -78,7 +86,7 @@ int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
   const auto fired = firing.fire(result.thrust);
   auto j = thrusters::allocation_to_json(config, method, com, demand, result, policy, fired);
   j["config_file"] = options.config_file;
-  write_output(options.out, j.dump(2) + "\n");
+  write_output(options.out, dump_checked_json(j, "the allocation"));
   return 0;
 }
 

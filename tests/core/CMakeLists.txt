@@ -1,2 +1,4 @@
 satlayout_add_test(units_test units_test.cpp)
 satlayout_add_test(error_test error_test.cpp)
+satlayout_add_test(input_file_test input_file_test.cpp)
+satlayout_add_test(vector_math_test vector_math_test.cpp)

@@ -1,2 +1,5 @@
 satlayout_add_test(spec_node_test spec_node_test.cpp)
 satlayout_add_test(atomic_file_test atomic_file_test.cpp)
+satlayout_add_test(yaml_subset_test yaml_subset_test.cpp)
+satlayout_add_test(json_output_test json_output_test.cpp)
+satlayout_add_test(output_set_test output_set_test.cpp)

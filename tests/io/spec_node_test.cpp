@@ -64,7 +64,7 @@ TEST(SpecNode, SyntaxErrorHasLine) {
 
 TEST(SpecNode, MissingFile) {
   const std::string msg = error_of([] { load_spec_file("/nonexistent/x.yaml"); });
-  EXPECT_EQ(msg, "/nonexistent/x.yaml: cannot open the file for reading");
+  EXPECT_EQ(msg.rfind("/nonexistent/x.yaml: cannot open the file for reading (", 0), 0u) << msg;
 }
 
 TEST(SpecNode, ChoiceVec3AndMatrix) {
@@ -74,4 +74,32 @@ TEST(SpecNode, ChoiceVec3AndMatrix) {
   EXPECT_EQ(root.at("v").vec3(dim::length), Eigen::Vector3d(1, 0.2, 3));
   EXPECT_EQ(root.at("I").mat3(dim::inertia).diagonal(), Eigen::Vector3d(1, 2, 3));
   EXPECT_NE(error_of([&] { root.at("m").vec3(dim::length); }).find("list of 3"), std::string::npos);
+}
+
+TEST(SpecNode, QuantitiesBeyondTheirPhysicalBoundAreRefusedWhereRead) {
+  const auto root = load_spec_text(
+      "len: 1e308\nkm: 1.5 km\nok: 1 km\nm: 2e6 kg\nf: 1e300 kN\nang: 1e308 deg\nangdeg: 1e308\nfree: 1e308\n"
+      "t: 1e10 s\n",
+      "t.yaml");
+  EXPECT_NE(error_of([&] { root.quantity("len", dim::length); }).find("len = 1e308: must not exceed 1000 m"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { root.quantity("km", dim::length); }).find("must not exceed"), std::string::npos);
+  EXPECT_DOUBLE_EQ(root.quantity("ok", dim::length), 1000);
+  EXPECT_NE(error_of([&] { root.quantity("m", dim::mass); }).find("must not exceed 1e+06 kg"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.quantity("f", dim::force); }).find("must not exceed"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.quantity("ang", dim::angle); }).find("must not exceed"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.at("angdeg").angle_deg(); }).find("must not exceed 3600 deg"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.quantity("t", dim::time); }).find("must not exceed"), std::string::npos);
+  // A pure number keeps only the finiteness rule (a direction is normalised safely).
+  EXPECT_DOUBLE_EQ(root.quantity("free", dim::none), 1e308);
+}
+
+TEST(SpecNode, NamesHaveALengthLimitAndNoControlCharacters) {
+  const auto root = load_spec_text("a: " + std::string(kMaxNameBytes, 'n') + "\nb: " +
+                                       std::string(kMaxNameBytes + 1, 'n') + "\nc: \"x\\ty\"\nd: ''\n",
+                                   "t.yaml");
+  EXPECT_EQ(root.at("a").name().size(), kMaxNameBytes);
+  EXPECT_NE(error_of([&] { root.at("b").name(); }).find("longer than 64 bytes"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.at("c").name(); }).find("control characters"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.at("d").name(); }).find("must not be empty"), std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,13 +35,15 @@ inline std::filesystem::path temp_dir(const std::string& tag) {
 
 inline std::string source_path(const std::string& relative) { return std::string(SATLAYOUT_SOURCE_DIR) + "/" + relative; }
 
-// args is appended to the program path as shell words.
-inline CommandResult run_satlayout(const std::string& args) {
-  static int counter = 0;
+// args is appended to the program path as shell words; `prefix` (e.g.
+// "timeout 60 ") goes before the program. Safe to call from several threads.
+inline CommandResult run_satlayout_in(const std::string& prefix, const std::string& args) {
+  static std::atomic<int> counter{0};
   const auto dir = temp_dir("cmd");
-  const auto out = dir / ("out" + std::to_string(counter));
-  const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string cmd = std::string("'") + SATLAYOUT_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
+  const int k = counter++;
+  const auto out = dir / ("out" + std::to_string(k));
+  const auto err = dir / ("err" + std::to_string(k));
+  const std::string cmd = prefix + "'" + SATLAYOUT_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
                           err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CommandResult r;
@@ -51,6 +54,8 @@ inline CommandResult run_satlayout(const std::string& args) {
   std::filesystem::remove(err);
   return r;
 }
+
+inline CommandResult run_satlayout(const std::string& args) { return run_satlayout_in("", args); }
 
 inline std::filesystem::path write_temp_file(const std::string& name, const std::string& contents) {
   const auto p = temp_dir("files") / name;

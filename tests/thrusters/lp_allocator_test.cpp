@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "allocation_test_support.hpp"
+#include "satlayout/core/vector_math.hpp"
 #include "satlayout/thrusters/allocation_simplex.hpp"
 #include "satlayout/thrusters/clp_allocation_lp.hpp"
 
+#include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 using namespace satlayout;
 using namespace satlayout::thrusters;
@@ -192,5 +196,43 @@ TEST(LpAllocator, NeverUsesMoreFuelThanRedistributedOrPinv) {
       EXPECT_EQ(rl.status, AllocationStatus::exact);
       EXPECT_LE(rl.thrust.sum(), rr.thrust.sum() * (1 + 1e-12));
     }
+  }
+}
+
+// Item 1 of issue 11: a demand of any finite size gets a defined answer
+// from every method and solver: thrusts within their bounds, a finite error
+// and, beyond the reach of the set, the status unattainable.
+TEST(Allocation, AnyFiniteDemandGivesADefinedAnswerWithEveryMethod) {
+  const auto c = example_case("reference-6.yaml");
+  const double big = std::numeric_limits<double>::max() / 4;
+  const std::vector<Eigen::Vector3d> demands{
+      {1e300, -1e300, 1e300}, {1e155, 0, 0}, {1e100, 0, 0}, {1e30, 1e30, 1e30}, {-big, big, -big}, {0, 0, 5e6}};
+  for (const auto& [method, solver] : std::vector<std::pair<AllocationMethod, LpSolver>>{
+           {AllocationMethod::pinv, LpSolver::fast}, {AllocationMethod::redistributed, LpSolver::fast},
+           {AllocationMethod::lp, LpSolver::fast}, {AllocationMethod::lp, LpSolver::clp}}) {
+    AllocatorOptions opt;
+    opt.lp_solver = solver;
+    const auto alloc = make_allocator(method, c.A, c.f_max, opt);
+    for (const auto& M : demands) {
+      const auto r = alloc->allocate(M);
+      EXPECT_TRUE(r.thrust.allFinite() && (r.thrust.array() >= 0).all() && (r.thrust.array() <= c.f_max.array()).all());
+      EXPECT_TRUE(std::isfinite(r.error)) << M.transpose();
+      EXPECT_EQ(r.status, AllocationStatus::unattainable) << to_string(method) << " " << M.transpose();
+      // The answer points along the demand: A F has a positive component along M.
+      EXPECT_GT(r.achieved.dot(*safe_normalized(M)), 0.0) << to_string(method) << " " << M.transpose();
+    }
+  }
+}
+
+TEST(Allocation, FarDemandAnswerEqualsTheAnswerForTheScaledDemand) {
+  // Beyond kFarDemand times the reach the direction alone decides: 1e12 and
+  // 1e300 along the same direction give the same thrusts.
+  const auto c = example_case("reference-6.yaml");
+  for (auto method : {AllocationMethod::pinv, AllocationMethod::redistributed, AllocationMethod::lp}) {
+    const auto alloc = make_allocator(method, c.A, c.f_max);
+    const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+    const auto a = alloc->allocate(1e12 * dir);
+    const auto b = alloc->allocate(1e300 * dir);
+    EXPECT_LE((a.thrust - b.thrust).cwiseAbs().maxCoeff(), 1e-9 * c.f_max.maxCoeff()) << to_string(method);
   }
 }

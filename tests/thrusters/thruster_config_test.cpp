@@ -25,3 +25,15 @@ TEST(TorqueMatrix, ReferenceGeometryGivesAref) {
   EXPECT_DOUBLE_EQ(max_thrusts(c).sum(), 60.0);
   EXPECT_NEAR(c.thrusters[0].mass_flow(), 10.0 / 2845, 1e-15);
 }
+
+TEST(ThrusterConfig, ComRuleAcceptsTheBodyAndAStatedMarginOnly) {
+  ThrusterConfig c;  // 2 m cube about the origin
+  EXPECT_EQ(distance_outside_body(c, Eigen::Vector3d(0.5, -0.9, 1.0)), 0);
+  EXPECT_DOUBLE_EQ(distance_outside_body(c, Eigen::Vector3d(4, 1, 0)), 3);
+  EXPECT_FALSE(com_rule_violation(c, Eigen::Vector3d(1 + kMaxComOutsideBody, 0, 0)));
+  const auto rule = com_rule_violation(c, Eigen::Vector3d(101, 0, 0));
+  ASSERT_TRUE(rule);
+  EXPECT_NE(rule->find("100 m outside the 2 x 2 x 2 m body box"), std::string::npos) << *rule;
+  c.body_center_B = Eigen::Vector3d(0, 0, 1);  // interface-centre origin
+  EXPECT_EQ(distance_outside_body(c, Eigen::Vector3d(0, 0, 1.9)), 0);
+}

@@ -1,5 +1,9 @@
 #include "satlayout/io/spec_node.hpp"
 
+#include "satlayout/core/input_file.hpp"
+#include "satlayout/core/physical_limits.hpp"
+#include "satlayout/io/yaml_subset.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
@@ -28,6 +32,15 @@ bool parse_plain_number(const std::string& s, double& out) {
     return false;
   }
   return used == s.size();
+}
+
+// Non-finite values and values beyond the physical bound of their dimension
+// are refused here, where every quantity is read, so none reaches the numerics.
+void check_magnitude(const SpecNode& n, double v, const Dimension& d) {
+  if (!std::isfinite(v)) n.fail("must be finite");
+  if (const auto limit = magnitude_limit(d); limit && !(std::abs(v) <= *limit))
+    n.fail(fmt::format("must not exceed {:g} {} in magnitude (the physical bound for this quantity)", *limit,
+                       si_unit_name(d)));
 }
 
 }  // namespace
@@ -165,23 +178,35 @@ bool SpecNode::boolean() const {
 double SpecNode::quantity(const Dimension& expected) const {
   const std::string s = text();
   double v = 0;
-  if (parse_plain_number(s, v)) {
-    if (!std::isfinite(v)) fail("must be finite");
-    return v;
+  if (!parse_plain_number(s, v)) {
+    try {
+      v = parse_quantity(s, expected);
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
   }
-  try {
-    return parse_quantity(s, expected);
-  } catch (const std::invalid_argument& e) {
-    fail(e.what());
-  }
+  check_magnitude(*this, v, expected);
+  return v;
 }
 
 double SpecNode::angle_deg() const {
   const std::string s = text();
   double v = 0;
-  const double rad = parse_plain_number(s, v) ? v * std::numbers::pi / 180.0 : quantity(dim::angle);
-  if (!std::isfinite(rad)) fail("must be finite");
-  return rad;
+  if (!parse_plain_number(s, v)) return quantity(dim::angle);
+  if (!std::isfinite(v)) fail("must be finite");
+  // Bounded in degrees first, so 1e308 deg does not overflow on conversion.
+  if (!(std::abs(v) <= kMaxAngle * 180.0 / std::numbers::pi))
+    fail(fmt::format("must not exceed {:g} deg in magnitude (the physical bound for this quantity)",
+                     kMaxAngle * 180.0 / std::numbers::pi));
+  return v * std::numbers::pi / 180.0;
+}
+
+std::string SpecNode::name() const {
+  const std::string s = string();
+  if (s.size() > kMaxNameBytes) fail(fmt::format("a name must not be longer than {} bytes", kMaxNameBytes));
+  for (const unsigned char c : s)
+    if (c < 0x20 || c == 0x7f) fail("a name must not contain control characters");
+  return s;
 }
 
 std::string SpecNode::choice(std::initializer_list<std::string_view> choices) const {
@@ -248,6 +273,7 @@ bool SpecNode::boolean_or(std::string_view key, bool fallback) const {
 
 SpecNode load_spec_text(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
+  check_yaml_subset(text, file);
   try {
     YAML::Node root = YAML::Load(text);
     return SpecNode(root, name, "");
@@ -262,11 +288,7 @@ SpecNode load_spec_text(const std::string& text, const std::string& file) {
 }
 
 SpecNode load_spec_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0, ""}, "", "cannot open the file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  SpecNode root = load_spec_text(buf.str(), path);
+  SpecNode root = load_spec_text(read_input_file(path), path);
   if (!root.is_map()) root.fail("the file must hold a YAML map at its top level");
   return root;
 }

@@ -22,6 +22,8 @@ class Node;
 
 namespace satlayout {
 
+inline constexpr std::size_t kMaxNameBytes = 64;
+
 class SpecNode {
  public:
   SpecNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path);
@@ -54,6 +56,9 @@ class SpecNode {
   // Scalars.
   std::string text() const;  // the scalar as written
   std::string string() const;
+  // A non-empty name (of a part, thruster, face...): at most kMaxNameBytes,
+  // no control characters (the YAML reader already ensures valid UTF-8).
+  std::string name() const;
   double number() const;  // a plain finite number, no unit
   long long integer() const;
   bool boolean() const;
@@ -86,7 +91,9 @@ class SpecNode {
 };
 
 // Loads and parses a YAML file; a syntax error or a missing file is an
-// InputError naming the file (and line for syntax errors).
+// InputError naming the file (and line for syntax errors). The file is read
+// with read_input_file's limits and must keep to the YAML subset of
+// yaml_subset.hpp.
 SpecNode load_spec_file(const std::string& path);
 // Parses YAML text; `file` is the name used in messages.
 SpecNode load_spec_text(const std::string& text, const std::string& file);

@@ -44,7 +44,7 @@ Domain read_domain(const SpecNode& n) {
   if (!n.is_map()) n.fail("each domain must be a map");
   n.allow_keys({"face", "z", "side", "outline", "keep_outs", "note"});
   Domain d;
-  d.face = n.at("face").string();
+  d.face = n.at("face").name();
   if (d.face.empty() || d.face.find_first_of("/\\ ") != std::string::npos)
     n.at("face").fail("must be a non-empty name without spaces or slashes (it names the SVG file)");
   d.z_B = n.quantity("z", dim::length);
@@ -61,7 +61,7 @@ Component read_component(const SpecNode& n, const std::map<std::string, std::siz
                          const std::vector<Domain>& domains) {
   if (!n.is_map()) n.fail("each component must be a map");
   Component c;
-  c.name = n.at("name").string();
+  c.name = n.at("name").name();
   const std::string shape = n.at("shape").choice({"box", "cylinder"});
   if (shape == "box") {
     n.allow_keys({"name", "shape", "size", "mass", "face", "position", "fixed", "rotation", "rotation_deg", "note"});

@@ -1,5 +1,7 @@
 #include "satlayout/mass/parts_reader.hpp"
 
+#include "satlayout/core/vector_math.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -58,20 +60,21 @@ Eigen::Matrix3d read_rotation(const SpecNode& map) {
     if (rot->has("axis") || rot->has("angle")) rot->fail("give either matrix or axis and angle");
     const auto mnode = rot->at("matrix");
     const Eigen::Matrix3d R = mnode.mat3(dim::none);
-    if ((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || R.determinant() < 0)
+    // Written so that a NaN from huge entries fails the test too.
+    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9) || !(R.determinant() > 0))
       mnode.fail("must be a proper rotation matrix (orthonormal, determinant +1, to 1e-9)");
     return R;
   }
   const auto axis_node = rot->at("axis");
-  const Eigen::Vector3d axis = axis_node.vec3(dim::none);
-  if (!(axis.norm() > 1e-12)) axis_node.fail("the rotation axis must not be zero");
-  return Eigen::AngleAxisd(rot->quantity("angle", dim::angle), axis.normalized()).toRotationMatrix();
+  const auto axis = safe_normalized(axis_node.vec3(dim::none), 1e-12);
+  if (!axis) axis_node.fail("the rotation axis must not be zero");
+  return Eigen::AngleAxisd(rot->quantity("angle", dim::angle), *axis).toRotationMatrix();
 }
 
 Part read_part(const SpecNode& node) {
   if (!node.is_map()) node.fail("each part must be a map");
   Part part;
-  part.name = node.at("name").string();
+  part.name = node.at("name").name();
   const std::string shape = node.at("shape").choice({"box", "cylinder", "panel", "hollow_cylinder", "point", "given"});
   if (shape == "box" || shape == "panel")
     node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "size", "note"});

@@ -1,5 +1,7 @@
 #include "satlayout/report/thruster_report.hpp"
 
+#include "satlayout/core/vector_math.hpp"
+
 #include "satlayout/io/text_table.hpp"
 
 #include <fmt/format.h>
@@ -155,7 +157,7 @@ json allocation_to_json(const ThrusterConfig& config, AllocationMethod method, c
           {"commanded_on_time", list(firing.commanded_on_time)},
           {"on_time", list(firing.on_time)},
           {"fired_achieved", vec(firing.achieved)},
-          {"fired_error", (firing.achieved - demand).norm()},
+          {"fired_error", safe_norm(firing.achieved - demand)},
           {"fuel", firing.fuel},
           {"control_period", config.control_period},
           {"units", "SI: N, N*m (body axes, about the CoM), s, kg"}};

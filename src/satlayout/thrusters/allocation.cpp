@@ -6,7 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "satlayout/core/vector_math.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace satlayout::thrusters {
@@ -48,17 +52,34 @@ Allocator::Allocator(AllocationMethod method, const Eigen::Matrix3Xd& A, const E
   double scale = 0;
   for (Eigen::Index i = 0; i < A.cols(); ++i) scale = std::max(scale, f_max[i] * A.col(i).norm());
   tol_ = 1e-10 * std::max(scale, 1e-300);
+  reach_ = 0;
+  for (Eigen::Index i = 0; i < A.cols(); ++i) reach_ += f_max[i] * A.col(i).norm();
+  far_demand_ = kFarDemand * reach_;
 }
 
 void Allocator::allocate(const Eigen::Vector3d& demand, AllocationResult& out) {
   out.status = AllocationStatus::exact;
   out.thrust.resize(f_max_.size());
   if (!demand.allFinite()) throw std::invalid_argument("allocator: the torque demand must be finite");
-  do_allocate(demand, out);
+  // A demand far beyond the largest torque the set can give (|A F| <= reach_)
+  // is unattainable whatever its size; the methods see it scaled down to
+  // kFarDemand * reach_ along the same direction, where their numbers stay
+  // well conditioned (Clp asserts from 1e100), and give the least-error
+  // answer for that direction. Only the error is taken against the true demand.
+  const double largest = demand.cwiseAbs().maxCoeff();
+  const bool far = largest > far_demand_;
+  if (reach_ == 0 && largest > 0) {
+    out.thrust.setZero();  // no thruster can act: zero thrust is the least-error answer
+    out.status = AllocationStatus::unattainable;
+  } else {
+    do_allocate(far ? Eigen::Vector3d(demand / largest * far_demand_) : demand, out);
+  }
   // Every method promises 0 <= F <= F_max; clamping here only removes round-off.
   out.thrust = out.thrust.cwiseMax(0.0).cwiseMin(f_max_);
   out.achieved = A_ * out.thrust;
-  out.error = (out.achieved - demand).norm();
+  // Scaled before squaring, so a finite demand up to ~1e308 N*m gives a finite error.
+  out.error = std::min(safe_norm(out.achieved - demand), std::numeric_limits<double>::max());
+  if (far) out.status = AllocationStatus::unattainable;
   if (out.error <= tol_)
     out.status = AllocationStatus::exact;
   else if (out.status == AllocationStatus::exact)

@@ -76,10 +76,16 @@ class Allocator {
   // Sets out.thrust; out.status may be set to unattainable (others are decided from the error).
   virtual void do_allocate(const Eigen::Vector3d& demand, AllocationResult& out) = 0;
 
+  // A demand whose largest component exceeds kFarDemand times reach_ is
+  // handed to the methods scaled down to that size (see allocate()).
+  static constexpr double kFarDemand = 1e3;
+
   AllocationMethod method_;
   TorqueMatrix A_;
   ThrustVector f_max_;
   double tol_ = 0;
+  double reach_ = 0;       //!< [N*m] sum of f_max_i |A_i|, a bound on |A F|
+  double far_demand_ = 0;  //!< [N*m] kFarDemand * reach_
 };
 
 std::unique_ptr<Allocator> make_allocator(AllocationMethod method, const Eigen::Matrix3Xd& A,

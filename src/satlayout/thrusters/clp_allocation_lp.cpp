@@ -3,10 +3,14 @@
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
 namespace satlayout::thrusters {
+namespace {
+constexpr double kMaxDemandScale = 1e6 * kMaxThrusters;
+}  // namespace
 
 struct ClpAllocationLp::Model {
   ClpSimplex simplex;
@@ -49,6 +53,10 @@ ClpAllocationLp::ClpAllocationLp(const TorqueMatrix& A, const ThrustVector& f_ma
 ClpAllocationLp::~ClpAllocationLp() = default;
 
 void ClpAllocationLp::solve(const Eigen::Vector3d& demand, ThrustVector& F) {
+  // Clp asserts on huge bounds (from ~1e100); Allocator::allocate hands it
+  // demands scaled to at most a few thousand times the set's reach.
+  if (!demand.allFinite() || !(demand.cwiseAbs().maxCoeff() <= kMaxDemandScale * std::max(scale_, 1e-300)))
+    throw std::invalid_argument("Clp allocation LP: the demand must be finite and within 1e6 of the set's reach");
   auto& m = model_->simplex;
   for (int k = 0; k < 3; ++k) {
     m.setRowLower(k, demand[k]);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,17 @@ struct ThrusterConfig {
   double control_period = 0.2;  //!< [s] t_s
   double gain = 600;            //!< [N*m/rad] controller proportional gain K
 };
+
+// How far a CoM may lie outside the body box [m]: the bus carries most of
+// the mass, so a CoM beyond this is an input mistake (a unit slip, a wrong
+// frame origin), not a design.
+inline constexpr double kMaxComOutsideBody = 1.0;
+
+// Distance from the point to the body box [m], 0 inside.
+double distance_outside_body(const ThrusterConfig& config, const Eigen::Vector3d& point_B);
+// The rule a CoM breaks (as a message), or nullopt when it lies within
+// kMaxComOutsideBody of the body box. The reader applies it to every CoM.
+std::optional<std::string> com_rule_violation(const ThrusterConfig& config, const Eigen::Vector3d& com_B);
 
 // A = [(r_i - c) x d_i], 3 x n, N*m per N.
 Eigen::Matrix3Xd torque_matrix(const ThrusterConfig& config, const Eigen::Vector3d& com_B);

@@ -1,5 +1,8 @@
 #include "satlayout/thrusters/thruster_reader.hpp"
 
+#include "satlayout/core/physical_limits.hpp"
+#include "satlayout/core/vector_math.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,10 +28,9 @@ Eigen::Vector3d read_direction(const SpecNode& t) {
   const auto beta = t.find("beta");
   if (dir) {
     if (alpha || beta) (alpha ? *alpha : *beta).fail("give either direction or alpha and beta, not both");
-    const Eigen::Vector3d d = dir->vec3(dim::none);
-    const double len = d.norm();
-    if (!(len > 1e-9)) dir->fail("the thrust direction must not be a zero-length vector");
-    return d / len;
+    const auto d = safe_normalized(dir->vec3(dim::none), 1e-9);
+    if (!d) dir->fail("the thrust direction must not be a zero-length vector");
+    return *d;
   }
   if (!alpha || !beta) {
     if (alpha || beta) (alpha ? *alpha : *beta).fail("alpha and beta must be given together");
@@ -40,7 +42,7 @@ Eigen::Vector3d read_direction(const SpecNode& t) {
 Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
   Thruster th;
-  th.name = t.at("name").string();
+  th.name = t.at("name").name();
   if (th.name.empty()) t.at("name").fail("must not be empty");
   th.position_B = t.at("position").vec3(dim::length);
   th.direction_B = read_direction(t);
@@ -61,6 +63,8 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
     const double m = mdot->quantity(dim::mass_flow);
     if (!(m > 0)) mdot->fail("must be positive (kg/s)");
     th.isp = th.max_thrust / m;  // mass flow at full thrust: mdot = F_max / Isp
+    if (!(th.isp <= kMaxOtherQuantity))
+      mdot->fail(fmt::format("gives an Isp of {:g} N*s/kg, beyond the bound of {:g}", th.isp, kMaxOtherQuantity));
   }
 
   const auto tmin = pick(t, "min_on_time", defaults.min_on_time);
@@ -73,7 +77,7 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
 Appendage read_appendage(const SpecNode& a) {
   a.allow_keys({"name", "center", "half_edge_u", "half_edge_v"});
   Appendage ap;
-  ap.name = a.at("name").string();
+  ap.name = a.at("name").name();
   ap.center_B = a.at("center").vec3(dim::length);
   ap.half_edge_u_B = a.at("half_edge_u").vec3(dim::length);
   ap.half_edge_v_B = a.at("half_edge_v").vec3(dim::length);
@@ -118,6 +122,11 @@ ThrusterConfig read_thruster_config(const SpecNode& root) {
                                                                 : Eigen::Vector3d(0, 0, 0.5 * c.body_size.z());
 
   c.com_B = read_coms(root.at("com"));
+  for (std::size_t k = 0; k < c.com_B.size(); ++k)
+    if (const auto rule = com_rule_violation(c, c.com_B[k])) {
+      const auto com_node = root.at("com");
+      (com_node.items().front().is_sequence() ? com_node.items()[k] : com_node).fail(*rule);
+    }
 
   if (const auto ctl = root.find("control")) {
     ctl->allow_keys({"period", "gain"});

@@ -1,0 +1,2 @@
+satlayout_add_test(bad_inputs_test bad_inputs_test.cpp)
+add_dependencies(bad_inputs_test satlayout_cli)

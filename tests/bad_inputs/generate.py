@@ -1,0 +1,424 @@
+#!/usr/bin/env python3
+"""Generates the bad-input corpus (tests/bad_inputs/): mutated copies of the
+bundled examples, one file per case, and manifest.tsv with, per case, the
+expected exit status, a fragment the message must contain and the command.
+Run from anywhere: python3 tests/bad_inputs/generate.py. The generated files
+are committed; the replay test (tests/bad_inputs/bad_inputs_test.cpp) reads
+the manifest. Columns: id, exit, fragment, arguments (shell words; {dir} is
+this folder, {src} the source tree, {tmp} a scratch folder, {fifo} a FIFO and
+{big} a 65 MiB sparse file the test creates), note ("pending: item 5" marks
+cases that wait for layout check's recomputation)."""
+import os, re, shutil
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SRC = os.path.dirname(os.path.dirname(HERE))
+cases = []
+
+def example(rel):
+    with open(os.path.join(SRC, "examples", rel), "rb") as f:
+        return f.read()
+
+def add(kind, name, content, code, fragment, args, note=""):
+    sub = os.path.join(HERE, kind)
+    os.makedirs(sub, exist_ok=True)
+    path = None
+    if content is not None:
+        if isinstance(content, str):
+            content = content.encode("utf-8")
+        fname = f"{len(cases):03d}-{name}.yaml"
+        path = os.path.join(sub, fname)
+        with open(path, "wb") as f:
+            f.write(content)
+        args = args.replace("FILE", "{dir}/" + kind + "/" + fname)
+    cases.append((f"{len(cases):03d}-{kind}-{name}", code, fragment, args, note))
+
+def sub1(text, old, new):
+    if isinstance(text, bytes):
+        assert old.encode() in text if isinstance(old, str) else old in text, old
+        return text.replace(old.encode() if isinstance(old, str) else old,
+                            new.encode() if isinstance(new, str) else new, 1)
+    assert old in text, old
+    return text.replace(old, new, 1)
+
+# ---------------------------------------------------------------- parts
+parts = example("parts/geo-bus.yaml")
+MP = "massprops FILE"
+P_MASS = "mass: 970 kg"
+for v, frag in [("1e308", "must not exceed"), ("1e7", "must not exceed"), ("-1", "must be positive"),
+                ("0", "must be positive"), (".nan", "not a number"), (".inf", "not a number"), ("1e400", "not finite"),
+                ("abc", "unit"), ("5 m", "dimension"), ("2e6 kg", "must not exceed"), ("1e-320", "ok"),
+                ("'970 kg kg'", "unit"), ("[1, 2]", "single value"), ("{a: 1}", "single value"), ("''", "number")]:
+    if frag == "ok":
+        add("parts", "mass-" + re.sub(r"\W", "_", v), sub1(parts, P_MASS, "mass: " + v), 0, "mass", MP)
+    else:
+        add("parts", "mass-" + re.sub(r"\W", "_", v), sub1(parts, P_MASS, "mass: " + v), 2, frag, MP)
+P_POS = "position: [0, 0, 800 mm]"
+for v, frag in [("[1e308, 0, 0]", "must not exceed"), ("[-1e308, 0, 0.3]", "must not exceed"),
+                ("[1e200, 1e200, 1e200]", "must not exceed"), ("[2000, 0, 0]", "must not exceed"),
+                ("[2 km, 0, 0]", "must not exceed"), ("[.nan, 0, 0]", "not a number"), ("[0, .inf, 0]", "not a number"),
+                ("[0, 0]", "list of 3"), ("[0, 0, 0, 0]", "list of 3"), ("[0, 0, 5 kg]", "dimension"),
+                ("0", "list of 3"), ("[a, b, c]", "unit"), ("[0, 0, 1e-400]", "ok"), ("[999, -999, 999]", "ok")]:
+    code = 0 if frag == "ok" else 2
+    add("parts", "position-" + re.sub(r"\W", "_", v), sub1(parts, P_POS, "position: " + v), code,
+        "mass" if code == 0 else frag, MP)
+P_SIZE = "size: [602 mm, 151 mm, 1005 mm]"
+for v, frag in [("[1e308, 1, 1]", "must not exceed"), ("[1e200, 1e200, 1e200]", "must not exceed"),
+                ("[0, 1, 1]", "positive"), ("[-1, 1, 1]", "positive"), ("[1, 1]", "list of 3"),
+                ("[1001, 1, 1]", "must not exceed"), ("[1e-300, 1e-300, 1e-300]", "ok")]:
+    code = 0 if frag == "ok" else 2
+    add("parts", "size-" + re.sub(r"\W", "_", v), sub1(parts, P_SIZE, "size: " + v), code,
+        "mass" if code == 0 else frag, MP)
+for key, old, vals in [("radius", "radius: 500 mm", ["1e308", "0", "-5", "2 km", ".nan"]),
+                       ("height", "height: 954 mm", ["1e308", "0", "1e5"]),
+                       ("inner_radius", "inner_radius: 585 mm", ["700 mm", "-1", "600 mm", "1e308"])]:
+    for v in vals:
+        frag = "must not exceed" if v in ("1e308", "2 km", "1e5") else "not a number" if v == ".nan" else \
+            "smaller than radius" if v in ("700 mm", "600 mm") else "negative" if key == "inner_radius" else "positive"
+        add("parts", f"{key}-" + re.sub(r"\W", "_", v), sub1(parts, old, f"{key}: {v}"), 2, frag, MP)
+P_IN = "inertia: {xx: 0.2 kg*m^2, yy: 0.2 kg*m^2, zz: 0.28 kg*m^2}"
+for v, frag in [("{xx: 1e308, yy: 1e308, zz: 1e308}", "must not exceed"),
+                ("{xx: 1e13, yy: 1e13, zz: 1e13}", "must not exceed"),
+                ("{xx: 1, yy: 1, zz: 3}", "triangle"), ("{xx: -1, yy: 1, zz: 1}", "semi-definite"),
+                ("{xx: 1, yy: 1}", "required key"), ("{xx: 1, yy: 1, zz: 1, xw: 0}", "unknown key"),
+                ("[[1, 0, 0], [0, 1, 0], [0, 0, 1e308]]", "must not exceed"),
+                ("[[1, 2, 0], [0, 1, 0], [0, 0, 1]]", "symmetric"), ("[[1, 0], [0, 1]]", "3x3"),
+                ("[[1, 0, 0], [0, 1, 0], [0, 0]]", "row must be"), ("{xx: 1 kg, yy: 1, zz: 1}", "dimension")]:
+    add("parts", "inertia-" + re.sub(r"\W", "_", v)[:30], sub1(parts, P_IN, "inertia: " + v), 2, frag, MP)
+P_ROT = "rotation: {axis: [1, 1, 0], angle: 45 deg}"
+for v, code, frag in [("{axis: [0, 0, 0], angle: 45 deg}", 2, "must not be zero"),
+                      ("{axis: [1e308, 1e308, 0], angle: 45 deg}", 0, "mass"),
+                      ("{axis: [1e-300, 0, 0], angle: 45 deg}", 2, "must not be zero"),
+                      ("{axis: [1, 0, 0], angle: 1e308 deg}", 2, "must not exceed"),
+                      ("{axis: [1, 0, 0], angle: 1e5}", 2, "must not exceed"),
+                      ("{axis: [.nan, 0, 0], angle: 1}", 2, "not a number"),
+                      ("{matrix: [[1e308, 0, 0], [0, 1e308, 0], [0, 0, 1e308]]}", 2, "proper rotation"),
+                      ("{matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}", 2, "proper rotation"),
+                      ("{matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], angle: 1}", 2, "either matrix"),
+                      ("{axis: [1, 0, 0]}", 2, "required key"), ("{axis: [1, 0, 0], angle: 1, spin: 2}", 2, "unknown key")]:
+    add("parts", "rotation-" + re.sub(r"\W", "_", v)[:30], sub1(parts, P_ROT, "rotation: " + v), code, frag, MP)
+for v, code, frag in [("rotation_deg: 1e308", 2, "must not exceed"), ("rotation_deg: .inf", 2, "not a number"),
+                      ("rotation_deg: 3601", 2, "must not exceed"), ("rotation_deg: 720", 0, "mass")]:
+    add("parts", "rotdeg-" + re.sub(r"\W", "_", v), sub1(parts, "rotation_deg: 90", v), code, frag, MP)
+# names
+NAME = "name: oxidiser"
+for label, v, frag in [("300-chars", "name: " + "x" * 300, "longer than"), ("65-chars", "name: " + "y" * 65, "longer than"),
+                       ("nul", 'name: "oxi\\0diser"', "NUL"), ("tab", 'name: "oxi\\tdiser"', "control"),
+                       ("newline", 'name: "oxi\\ndiser"', "control"), ("empty", "name: ''", "empty"),
+                       ("list", "name: [a, b]", "single value"), ("duplicate", "name: PLR", "duplicate part name"),
+                       ("bell", 'name: "\\a"', "control"), ("esc", 'name: "\\e[31m"', "control")]:
+    add("parts", "name-" + label, sub1(parts, NAME, v), 2, frag, MP)
+for label, raw in [("latin1", b"oxid\xe9ser"), ("lone-continuation", b"\x80abc"), ("overlong", b"\xc0\xafx"),
+                   ("surrogate", b"\xed\xa0\x80x"), ("truncated", b"ab\xe2\x82"), ("too-big", b"\xf5\x80\x80\x80"),
+                   ("ff", b"\xff\xfe")]:
+    add("parts", "name-utf8-" + label, sub1(parts, b"name: oxidiser", b"name: " + raw), 2, "UTF-8", MP)
+add("parts", "name-utf8-valid", sub1(parts, "name: oxidiser", "name: oxydant-é-中"), 0, "mass", MP)
+add("parts", "name-64-chars", sub1(parts, "name: oxidiser", "name: " + "z" * 64), 0, "mass", MP)
+# structure
+for label, text, frag in [
+        ("unknown-top", parts + b"\nextra: 1\n", "unknown key"), ("no-parts", b"description: x\n", "required key"),
+        ("empty-parts", b"parts: []\n", "at least one part"), ("parts-map", b"parts: {a: 1}\n", "must be a list"),
+        ("top-list", b"- 1\n- 2\n", "map at its top level"), ("empty-file", b"", "map at its top level"),
+        ("only-comment", b"# nothing\n", "map at its top level"), ("scalar", b"hello\n", "map at its top level"),
+        ("part-scalar", b"parts: [5]\n", "must be a map"),
+        ("shape-bad", sub1(parts, "shape: cylinder, mass: 970", "shape: sphere, mass: 970"), "must be one of"),
+        ("unknown-part-key", sub1(parts, "name: oxidiser,", "name: oxidiser, colour: red,"), "unknown key"),
+        ("dup-key", sub1(parts, "name: oxidiser,", "name: oxidiser, name: ox2,"), "duplicate"),
+        ("syntax-bracket", sub1(parts, "position: [0, 0, 800 mm]", "position: [0, 0, 800 mm"), "YAML syntax"),
+        ("syntax-indent", parts + b"\n  - bad: [\n", "YAML syntax"),
+        ("syntax-tab", b"parts:\n\t- {name: a}\n", "YAML"),
+        ("complex-key", b"? [a, b]\n: 1\nparts: []\n", "complex key"),
+        ("complex-key-map", b"? {a: 1}\n: 1\n", "complex key"),
+        ("complex-key-in-part", sub1(parts, "name: oxidiser,", "? [x, y] : 1, name: oxidiser,"), "complex key"),
+        ("null-key", b"~: 1\nparts: []\n", "not null"),
+        ("tag-str", sub1(parts, "mass: 970 kg", "mass: !!str 970 kg"), "tags"),
+        ("tag-custom", sub1(parts, "mass: 970 kg", "mass: !custom 970"), "tags"),
+        ("tag-map", b"parts: !!seq []\n", "tags"),
+        ("anchor", sub1(parts, "mass: 970 kg", "mass: &m 970 kg"), "anchors"),
+        ("alias", b"a: &x [1, 2]\nparts: *x\n", "anchors"),
+        ("alias-only", sub1(parts, "mass: 970 kg", "mass: *m"), "alias"),
+        ("billion-laughs", b"a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                           b"c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n", "anchors"),
+        ("two-documents", parts + b"\n---\nparts: []\n", "one YAML document"),
+        ("deep-nesting", b"parts: " + b"[" * 200 + b"]" * 200 + b"\n", "nest deeper"),
+        ("deep-maps", b"parts: " + b"{a: " * 100 + b"1" + b"}" * 100 + b"\n", "nest deeper"),
+        ("long-scalar", sub1(parts, "name: oxidiser", "name: " + "w" * 5000), "longer than"),
+        ("nul-raw", sub1(parts, b"name: oxidiser", b"name: oxi\x00diser"), "YAML"),
+        ("binary-junk", bytes(range(256)) * 4, "YAML"),
+        ("utf16-bom", "parts: []\n".encode("utf-16"), "at least one part"),
+        ("utf8-bom", b"\xef\xbb\xbfparts: []\n", "at least one part"),
+        ("merge-key", b"base: &b {mass: 1}\nparts: [{<<: *b, name: a}]\n", "anchors"),
+        ("non-utf8-key", b"parts: []\nk\xe9y: 1\n", "UTF-8"),
+        ("directive", b"%YAML 1.2\n---\nparts: []\n", "at least one part"),
+        ("flow-in-key", b"{a: 1}: 2\n", "complex key")]:
+    add("parts", label, text, 2, frag, MP)
+add("parts", "huge-part-count-ok", b"parts:\n" + b"".join(
+    f"  - {{name: p{i}, shape: point, mass: 1, position: [{i % 10}, 0, 0]}}\n".encode() for i in range(2000)), 0,
+    "mass", MP)
+# files and options
+for label, args, code, frag in [
+        ("dev-zero", "massprops /dev/zero", 2, "regular file"), ("dev-urandom", "massprops /dev/urandom", 2, "regular file"),
+        ("dev-null", "massprops /dev/null", 2, "regular file"), ("fifo", "massprops {fifo}", 2, "regular file"),
+        ("directory", "massprops {dir}", 2, "folder"), ("missing", "massprops {dir}/no-such-file.yaml", 2, "cannot open"),
+        ("big-file", "massprops {big}", 2, "larger than"), ("stdin-dash", "massprops -", 2, "cannot open"),
+        ("format-bad", "massprops {src}/examples/parts/geo-bus.yaml --format xml", 2, "format"),
+        ("out-in-missing-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}/no/such/dir/x.json", 1, "cannot write"),
+        ("out-is-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}", 1, "cannot write"),
+        ("no-file", "massprops", 2, "PARTS"), ("extra-arg", "massprops a.yaml b.yaml", 2, "not expected"),
+        ("format-table-ok", "massprops {src}/examples/parts/geo-bus.yaml --format table", 0, "inertia")]:
+    add("parts", label, None, code, frag, args)
+
+# ---------------------------------------------------------------- thrusters
+ref = example("thrusters/reference-6.yaml")
+geo = example("thrusters/geo-12.yaml")
+AN = "thrusters analyze FILE"
+for v, code, frag in [("[1e308, 0, 0]", 2, "must not exceed"), ("[1e100, 0, 0]", 2, "must not exceed"),
+                      ("[1e30, 0, 0]", 2, "must not exceed"), ("[100, 0, 0]", 2, "outside the 2 x 2 x 2 m body box"),
+                      ("[2.5, 0, 0]", 2, "outside"), ("[1.9, 0, 0]", 0, "e_min"), ("[0, 0, 1.5]", 0, "e_min"),
+                      ("[.nan, 0, 0]", 2, "not a number"), ("[0, 0]", 2, "list of 3"), ("[]", 2, "non-empty list"),
+                      ("[[0, 0, 0], [100, 0, 0]]", 2, "outside"), ("[[0, 0, 0], [0, 0]]", 2, "list of 3"),
+                      ("5", 2, "point"), ("[0, 0, 1 kg]", 2, "dimension")]:
+    add("thrusters", "com-" + re.sub(r"\W", "_", v), sub1(ref, "com: [0, 0, 0]", "com: " + v), code, frag, AN)
+T1 = "{name: T1, position: [-1, -1, 1], direction: [0, 1, 0]}"
+for v, code, frag in [("{name: T1, position: [1e200, -1, 1], direction: [0, 1, 0]}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1e308, -1, 1], direction: [0, 1, 0]}", 2, "must not exceed"),
+                      ("{name: T1, position: [-5, -1, 1], direction: [0, 1, 0]}", 2, "outside the"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1e308, 1e308]}", 0, "e_min"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1e-308, 0]}", 2, "zero-length"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 0, 0]}", 2, "zero-length"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, .nan, 0]}", 2, "not a number"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0, 0]}", 2, "list of 3"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1 m, 0]}", 2, "dimension"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], alpha: 1}", 2, "either direction"),
+                      ("{name: T1, position: [-1, -1, 1], alpha: 10 deg}", 2, "together"),
+                      ("{name: T1, position: [-1, -1, 1], alpha: 1e308, beta: 0}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1]}", 2, "needs `direction`"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: 1e308}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: 2e6}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: 0}", 2, "positive"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: -1}", 2, "positive"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: 1e-300}", 0, "e_min"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], max_thrust: 5 kg}", 2, "dimension"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], min_on_time: 1e308}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], min_on_time: -1 ms}", 2, "negative"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], mass_flow: 0}", 2, "positive"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], mass_flow: 1e308}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], isp: 1e308}", 2, "must not exceed"),
+                      ("{name: T1, position: [-1, -1, 1], direction: [0, 1, 0], colour: red}", 2, "unknown key"),
+                      ("{name: " + "T" * 300 + ", position: [-1, -1, 1], direction: [0, 1, 0]}", 2, "longer than"),
+                      ('{name: "T\\0", position: [-1, -1, 1], direction: [0, 1, 0]}', 2, "NUL"),
+                      ("{name: T2, position: [-1, -1, 1], direction: [0, 1, 0]}", 2, "duplicate thruster"),
+                      ("{name: '', position: [-1, -1, 1], direction: [0, 1, 0]}", 2, "empty"),
+                      ("{position: [-1, -1, 1], direction: [0, 1, 0]}", 2, "required key")]:
+    add("thrusters", "t1-" + re.sub(r"\W", "_", v[30:])[:40], sub1(ref, T1, v), code, frag, AN)
+add("thrusters", "name-latin1", sub1(ref, b"{name: T1,", b"{name: T\xe91,"), 2, "UTF-8", AN)
+add("thrusters", "name-nul-raw", sub1(ref, b"{name: T1,", b"{name: T\x001,"), 2, "YAML", AN)
+for old, v, code, frag in [("size: [2 m, 2 m, 2 m]", "size: [1e308, 2, 2]", 2, "must not exceed"),
+                           ("size: [2 m, 2 m, 2 m]", "size: [0, 2, 2]", 2, "positive"),
+                           ("size: [2 m, 2 m, 2 m]", "size: [2 km, 2 m, 2 m]", 2, "must not exceed"),
+                           ("frame_origin: body_centre", "frame_origin: corner", 2, "must be one of"),
+                           ("period: 0.2 s", "period: 1e308", 2, "must not exceed"),
+                           ("period: 0.2 s", "period: 0", 2, "positive"),
+                           ("gain: 600", "gain: 1e308", 2, "must not exceed"),
+                           ("gain: 600", "gain: -600", 2, "positive"),
+                           ("plume_half_angle: 15 deg", "plume_half_angle: 90 deg", 2, "[0, 90)"),
+                           ("plume_half_angle: 15 deg", "plume_half_angle: 1e308 deg", 2, "must not exceed"),
+                           ("plume_half_angle: 15 deg", "plume_half_angle: -1 deg", 2, "[0, 90)"),
+                           ("plume_half_angle: 15 deg", "plume_half_angle: 15 m", 2, "dimension"),
+                           ("max_thrust: 10 N", "max_thrust: 1e308 N", 2, "must not exceed"),
+                           ("max_thrust: 10 N", "max_thrust: 1e300 kN", 2, "must not exceed"),
+                           ("mass_flow: 3.5 g/s", "mass_flow: 1e-308 g/s", 2, "gives an Isp"),
+                           ("min_on_time: 3 ms", "min_on_time: .inf", 2, "not a number"),
+                           ("thruster_defaults:", "thruster_defaults:\n  isp: 2800\n", 2, "either isp"),
+                           ("center: [0, 3.5, 0]", "center: [0, 1e308, 0]", 2, "must not exceed"),
+                           ("half_edge_u: [0, 2.5, 0]", "half_edge_u: [0, 0, 0]", 2, "zero-length"),
+                           ("half_edge_u: [0, 2.5, 0]", "half_edge_u: [0, 0, 2]", 2, "parallel"),
+                           ("half_edge_u: [0, 2.5, 0]", "half_edge_u: [0, 1e-200, 0]", 2, "zero-length"),
+                           ("{name: south_array,", "{name: north_array,", 2, "duplicate appendage"),
+                           ("{name: south_array,", "{name: " + "s" * 100 + ",", 2, "longer than"),
+                           ("name: reference-6", "name: [a]", 2, "single value"),
+                           ("name: reference-6", "nam: x", 2, "unknown key"),
+                           ("com: [0, 0, 0]", "com: &c [0, 0, 0]", 2, "anchors"),
+                           ("com: [0, 0, 0]", "? [0, 0]\n: 1\ncom: [0, 0, 0]", 2, "complex key"),
+                           ("com: [0, 0, 0]", "com: !!seq [0, 0, 0]", 2, "tags")]:
+    add("thrusters", "cfg-" + re.sub(r"\W", "_", v)[:40], sub1(ref, old, v), code, frag, AN)
+many = sub1(ref, "appendages:", "  " + "\n  ".join(
+    f"- {{name: X{i}, position: [0, 0, 1], direction: [1, 0, 0]}}" for i in range(30)) + "\nappendages:")
+add("thrusters", "thirty-six-thrusters", many, 2, "at most 32 thrusters", AN)
+add("thrusters", "no-thrusters", sub1(ref, "thrusters:\n", "thrusters: []\nx_thrusters:\n"), 2, "unknown key", AN)
+add("thrusters", "geo12-com-far", sub1(geo, "com:", "com_x: 1\ncom:"), 2, "unknown key", AN)
+for label, args, code, frag in [
+        ("analyze-dev-zero", "thrusters analyze /dev/zero", 2, "regular file"),
+        ("analyze-dev-urandom", "thrusters analyze /dev/urandom", 2, "regular file"),
+        ("analyze-fifo", "thrusters analyze {fifo}", 2, "regular file"),
+        ("analyze-dir", "thrusters analyze {dir}", 2, "folder"),
+        ("analyze-big", "thrusters analyze {big}", 2, "larger than"),
+        ("analyze-missing", "thrusters analyze {dir}/none.yaml", 2, "cannot open"),
+        ("analyze-format", "thrusters analyze {src}/examples/thrusters/reference-6.yaml --format pdf", 2, "format"),
+        ("analyze-svg-bad-dir", "thrusters analyze {src}/examples/thrusters/reference-6.yaml --svg {tmp}/no/dir/x.svg", 1, "cannot write"),
+        ("analyze-table-ok", "thrusters analyze {src}/examples/thrusters/geo-12.yaml --format table", 0, "e_min"),
+        ("no-subcommand", "thrusters", 2, "subcommand")]:
+    add("thrusters", label, None, code, frag, args)
+R6 = "{src}/examples/thrusters/reference-6.yaml"
+AL = "thrusters allocate " + R6
+for method in ["pinv", "redistributed", "lp --lp-solver fast", "lp --lp-solver clp"]:
+    m = method.replace(" --lp-solver ", "-")
+    # Beyond the 1e9 N*m bound: refused where read. Within it: a defined answer.
+    for torque in ["1e300,-1e300,1e300", "1e155,0,0", "1e100,0,0", "1e30,1e30,1e30", "-1.7e308,1.7e308,-1.7e308",
+                   "1.000001e9,0,0"]:
+        add("allocate", f"{m}-{torque.replace(',', '_')}", None, 2, "must not exceed",
+            f"{AL} --torque={torque} --method {method}")
+    for torque, status in [("1e9,-1e9,1e9", "unattainable"), ("1e6,0,0", "unattainable"), ("100,0,0", "unattainable"),
+                           ("5e-324,0,0", "exact"), ("1e-300,-1e-300,0", "exact"), ("0,0,0", "exact"),
+                           ("1,0,0", "exact")]:
+        if method == "pinv" and torque in ("100,0,0", "1,0,0"):
+            status = "approximate"  # pinv does not decide attainability below the far-demand scale
+        add("allocate", f"{m}-{torque.replace(',', '_')}", None, 0, status, f"{AL} --torque={torque} --method {method}")
+for label, torque, frag in [("nan", "nan,0,0", "not a finite"), ("inf", "inf,0,0", "not a finite"),
+                            ("1e400", "1e400,0,0", "not a finite"), ("two", "1,2", "three numbers"),
+                            ("four", "1,2,3,4", "three numbers"), ("letters", "a,b,c", "not a finite"),
+                            ("empty", ",,", "not a finite"), ("unit", "'1 N*m,0,0'", "not a finite"), ("huge", "1e300,0,0", "must not exceed"),
+                            ("hex-ok", "0x10,0,0", "OK"), ("spaces", "' 1, 2, 3'", "OK")]:
+    code = 0 if frag == "OK" else 2
+    add("allocate", "torque-" + label, None, code, "exact" if code == 0 else frag,
+        f"{AL} --torque={torque}")
+for label, opt, frag in [("method", "--method magic", "method"), ("solver", "--lp-solver gurobi", "lp-solver"),
+                         ("policy", "--min-on-time never", "min-on-time"), ("com-5", "--com 5", "--com 5"),
+                         ("com-neg", "--com -1", "--com"), ("com-text", "--com x", "com"),
+                         ("com-huge", "--com 99999999999999", "com"), ("no-torque", "", "torque")]:
+    add("allocate", "opt-" + label, None, 2, frag, f"{AL} {opt}" + ("" if label == "no-torque" else " --torque 1,0,0")
+        if label != "no-torque" else f"{AL}")
+add("allocate", "config-dev-zero", None, 2, "regular file", "thrusters allocate /dev/zero --torque 1,0,0")
+add("allocate", "config-com-far", sub1(ref, "com: [0, 0, 0]", "com: [1e308, 0, 0]"), 2, "must not exceed",
+    "thrusters allocate FILE --torque 1,0,0 --method lp --lp-solver clp")
+add("allocate", "config-com-second-far", sub1(ref, "com: [0, 0, 0]", "com: [[0, 0, 0], [0, 0, 50]]"), 2, "outside",
+    "thrusters allocate FILE --torque 1,0,0 --com 1")
+for policy in ["drop", "round_up", "carry"]:
+    add("allocate", "policy-" + policy + "-at-bound", None, 0, "unattainable",
+        f"{AL} --torque=1e9,1e9,-1e9 --min-on-time {policy}")
+
+# ---------------------------------------------------------------- layout (optimize: rejected inputs only)
+deck = example("layout/small-deck.yaml")
+OPT = "layout optimize FILE --out {tmp}/opt --quiet --runs 1"
+for old, v, frag in [
+        ("face: deck\n", "face: " + "f" * 300 + "\n", "longer than"),
+        ("face: deck\n", 'face: "de\\0ck"\n', "NUL"),
+        ("face: deck\n", "face: de/ck\n", "slashes"),
+        ("face: deck\n", "face: 'de ck'\n", "without spaces"),
+        ("face: deck\n", 'face: "de\\tck"\n', "control"),
+        ("face: deck\n", "face: ''\n", "empty"),
+        ("position: [0, 0, 0.3]", "position: [-1e308, 0, 0.3]", "must not exceed"),
+        ("position: [0, 0, 0.3]", "position: [0, 0, 1e200]", "must not exceed"),
+        ("mass: 300,", "mass: 1e308,", "must not exceed"),
+        ("radius: 0.4,", "radius: 1e308,", "must not exceed"),
+        ("z: 0.9", "z: 1e308", "must not exceed"),
+        ("z: 0.9", "z: .nan", "not a number"),
+        ("size: [1200 mm, 1000 mm]", "size: [1e308, 1000 mm]", "must not exceed"),
+        ("size: [1200 mm, 1000 mm]", "size: [0, 1000 mm]", "positive"),
+        ("size: [1200 mm, 1000 mm]", "size: [1200 mm]", "list of 2"),
+        ("radius: 250 mm, center: [0, 0]", "radius: 1e308, center: [0, 0]", "must not exceed"),
+        ("radius: 250 mm, center: [0, 0]", "radius: 250 mm, center: [1e308, 0]", "must not exceed"),
+        ("mass: 17.5 kg", "mass: 1e308 kg", "must not exceed"),
+        ("mass: 17.5 kg", "mass: -17.5 kg", "positive"),
+        ("radius: 173 mm", "radius: 1e308 mm", "must not exceed"),
+        ("height: 125 mm", "height: 0", "positive"),
+        ("position: [450 mm, -380 mm]", "position: [1e308, -380 mm]", "must not exceed"),
+        ("position: [450 mm, -380 mm]", "position: [450 mm]", "list of 2"),
+        ("fixed: true", "fixed: maybe", "true or false"),
+        ("{name: OBC,", "{name: " + "o" * 300 + ",", "longer than"),
+        ("{name: OBC,", '{name: "O\\0BC",', "NUL"),
+        ("{name: OBC,", "{name: BAT1,", "duplicate component"),
+        ("{a: PCU, b: BAT1", "{a: PCU, b: PCU", "two different"),
+        ("{a: PCU, b: BAT1", "{a: PCU, b: NOPE", "no component"),
+        ("far: [{a: BAT1", "far: [{a: " + "b" * 300, "no component"),
+        ("tolerance: [5 mm, 5 mm]", "tolerance: [1e308, 5 mm]", "must not exceed"),
+        ("tolerance: [5 mm, 5 mm]", "tolerance: [-5 mm, 5 mm]", "negative"),
+        ("expected: [0, 0]", "expected: [1e308, 0]", "must not exceed"),
+        ("distance: 450 mm", "distance: 1e308", "must not exceed"),
+        ("distance: 450 mm", "distance: 0", "positive"),
+        ("objective: products", "objective: beauty", "must be one of"),
+        ("objective: products", "objective: {products: -1}", "negative"),
+        ("objective: products", "objective: {products: 0, moments: 0}", "at least one weight"),
+        ("objective: products", "objective: {products: .nan}", "must be a number"),
+        ("objective: products", "objectiv: products", "unknown key"),
+        ("seed: 1", "seed: -1", "negative"),
+        ("seed: 1", "seed: 1.5", "whole number"),
+        ("seed: 1", "seed: 1e300", "whole number"),
+        ("iterations: 200", "iterations: 1e12", "must lie in"),
+        ("patience: 40", "patience: 0", "must lie in"),
+        ("circle_accuracy: 10 mm", "circle_accuracy: 0", "positive"),
+        ("circle_accuracy: 10 mm", "circle_accuracy: 1e308", "must not exceed"),
+        ("circle_accuracy: 10 mm", "circle_accuracy: -1 mm", "positive"),
+        ("circle_accuracy: 10 mm", "circle_accuracy: 10 kg", "dimension"),
+        ("patience: 40", "patience: 40\n  penalty_growth: 0.5", "greater than 1"),
+        ("patience: 40", "patience: 40\n  penalty_start: 10\n  penalty_max: 1", "below penalty_start"),
+        ("patience: 40", "patience: 40\n  colour: red", "unknown key"),
+        ("near: [{a: PCU", "near: &n [{a: PCU", "anchors"),
+        ("objective: products", "? [objective]\n: products", "complex key"),
+        ("objective: products", "objective: !!str products", "tags"),
+        ("description: \"small deck, 5 components\"", "description: \"small deck\\0\"", "NUL"),
+        ("side: above", "side: sideways", "must be one of"),
+        ("outline: {shape: rectangle, size: [1200 mm, 1000 mm]}", "outline: {shape: hexagon}", "must be one of"),
+        ("outline: {shape: rectangle, size: [1200 mm, 1000 mm]}",
+         "outline: {shape: rectangle, size: [1200 mm, 1000 mm], rotation_deg: 1e308}", "must not exceed")]:
+    add("layout", "opt-" + re.sub(r"\W", "_", v)[:40], sub1(deck, old, v), 2, frag, OPT)
+add("layout", "opt-name-latin1", sub1(deck, b"{name: OBC,", b"{name: \xd6BC,"), 2, "UTF-8", OPT)
+add("layout", "opt-face-latin1", sub1(deck, b"face: deck\n", b"face: d\xe9ck\n"), 2, "UTF-8", OPT)
+for label, args, code, frag in [
+        ("opt-dev-zero", "layout optimize /dev/zero --out {tmp}/o", 2, "regular file"),
+        ("opt-dev-urandom", "layout optimize /dev/urandom --out {tmp}/o", 2, "regular file"),
+        ("opt-fifo", "layout optimize {fifo} --out {tmp}/o", 2, "regular file"),
+        ("opt-dir", "layout optimize {dir} --out {tmp}/o", 2, "folder"),
+        ("opt-big", "layout optimize {big} --out {tmp}/o", 2, "larger than"),
+        ("opt-runs-0", "layout optimize {src}/examples/layout/small-deck.yaml --runs 0", 2, "runs"),
+        ("opt-runs-huge", "layout optimize {src}/examples/layout/small-deck.yaml --runs 100000", 2, "runs"),
+        ("opt-seed-neg", "layout optimize {src}/examples/layout/small-deck.yaml --seed -1", 2, "seed"),
+        ("opt-seed-text", "layout optimize {src}/examples/layout/small-deck.yaml --seed abc", 2, "seed"),
+        ("check-dev-zero", "layout check /dev/zero", 2, "regular file"),
+        ("check-dev-urandom", "layout check /dev/urandom", 2, "regular file"),
+        ("check-fifo", "layout check {fifo}", 2, "regular file"),
+        ("check-dir", "layout check {dir}", 2, "folder"),
+        ("check-big", "layout check {big}", 2, "larger than"),
+        ("check-missing", "layout check {dir}/none.json", 2, "cannot open"),
+        ("no-subcommand", "layout", 2, "subcommand"), ("unknown-command", "frobnicate", 2, "subcommand")]:
+    add("layout", label, None, code, frag, args)
+
+# ---------------------------------------------------------------- result.json (layout check)
+base = open(os.path.join(HERE, "result-base.json"), "rb").read()
+CHK = "layout check FILE"
+def jsub(old, new, code, frag, label, note=""):
+    add("result", label, sub1(base, old, new), code, frag, CHK, note)
+jsub('"format": "satlayout-layout-result-1",', '', 3, "format", "format-removed", "pending: item 5")
+jsub('"feasible": true', '"feasible": "yes"', 2, "true or false", "feasible-yes", "pending: item 5")
+jsub('"feasible": true', '"feasible": 1', 2, "true or false", "feasible-number")
+jsub('"feasible": true', '"feasible": [true]', 2, "single value", "feasible-list")
+add("result", "mass-changed", re.sub(rb'("mass_properties": \{\s*"mass": )[0-9.e+-]+', rb'\g<1>1', base, count=1), 3,
+    "mass", CHK, "pending: item 5")
+add("result", "all-constraints-violated", base.replace(b'"satisfied": true', b'"satisfied": false'), 3, "satisfied",
+    CHK, "pending: item 5")
+add("result", "objective-changed", re.sub(rb'^(  "objective": )[0-9.e+-]+', rb'\g<1>123.0', base, count=1, flags=re.M),
+    3, "objective", CHK)
+for label, pat, new, code, frag in [
+        ("position-1e308", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>1e308', 2, "must not exceed"),
+        ("position-nan", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>.nan', 2, "not a number"),
+        ("position-string", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>"left"', 2, "unit"),
+        ("mass-component-1e308", rb'("mass": )[0-9.e+-]+(,\s*"face")', rb'\g<1>1e308\2', 2, "must not exceed"),
+        ("z-1e308", rb'("z": )[-0-9.e+]+', rb'\g<1>1e308', 2, "must not exceed")]:
+    new_text, n = re.subn(pat, new, base, count=1)
+    if n:
+        add("result", label, new_text, code, frag, CHK)
+for label, text, frag in [("truncated", base[: len(base) // 2], "YAML syntax"), ("empty", b"", "map at its top"),
+                          ("array", b"[1, 2, 3]", "map at its top"), ("null", b"null", "map at its top"),
+                          ("number", b"42", "map at its top"),
+                          ("non-utf8", sub1(base, b'"deck"', b'"d\xe9ck"'), "UTF-8"),
+                          ("nul-escape", sub1(base, b'"deck"', b'"de\\u0000ck"'), "NUL"),
+                          ("long-face", sub1(base, b'"deck"', b'"' + b"d" * 300 + b'"'), "no domain"),
+                          ("unknown-key", sub1(base, b'{', b'{"hacked": 1,'), "unknown key"),
+                          ("dup-key", sub1(base, b'{', b'{"format": "x",'), "duplicate"),
+                          ("deep", b'{"a": ' + b"[" * 300 + b"]" * 300 + b"}", "nest deeper")]:
+    add("result", label, text, 2, frag, CHK)
+
+with open(os.path.join(HERE, "manifest.tsv"), "w") as f:
+    f.write("# id\texit\tfragment\targuments\tnote  (generated by generate.py)\n")
+    for c in cases:
+        f.write("\t".join(str(x) for x in c) + "\n")
+print(len(cases), "cases")

@@ -1,0 +1,2 @@
+base: &b {mass: 1}
+parts: [{<<: *b, name: a}]

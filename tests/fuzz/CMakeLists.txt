@@ -1,0 +1,1 @@
+satlayout_add_test(fuzz_corpus_replay_test fuzz_corpus_replay_test.cpp LIBS satlayout_fuzz_entry)

@@ -1,0 +1,145 @@
+#include "satlayout/io/output_set.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+using namespace satlayout;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& tag) {
+  auto d = fs::temp_directory_path() / ("satlayout-output-set-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The visible files of the folder (not the manifest).
+std::set<std::string> listing(const fs::path& d) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(d)) out.insert(e.path().filename().string());
+  return out;
+}
+
+// A run's set: result.json naming the run, and one SVG per face, each
+// holding the run's tag so a mixed set is visible.
+void write_run(const fs::path& dir, const std::string& run, const std::vector<std::string>& faces,
+               const std::function<void(const std::string&)>& hook = {}) {
+  OutputSet set(dir, "result.json");
+  for (const auto& f : faces) set.add(f + ".svg", run);
+  set.add("result.json", run);
+  set.commit(hook);
+}
+
+}  // namespace
+
+TEST(OutputSet, SecondRunWithAnotherSpecLeavesNoFileOfTheFirst) {
+  const auto dir = fresh_dir("second");
+  write_run(dir, "run-1", {"deck", "floor2"});
+  EXPECT_EQ(listing(dir), (std::set<std::string>{"deck.svg", "floor2.svg", "result.json", kManifestName}));
+  write_run(dir, "run-2", {"panel"});
+  EXPECT_EQ(listing(dir), (std::set<std::string>{"panel.svg", "result.json", kManifestName}));
+  EXPECT_EQ(read(dir / "result.json"), "run-2");
+  EXPECT_EQ(read(dir / "panel.svg"), "run-2");
+  EXPECT_EQ(OutputSet::manifest(dir), (std::vector<std::string>{"panel.svg", "result.json"}));
+}
+
+TEST(OutputSet, NeverRemovesAFileItDidNotWrite) {
+  const auto dir = fresh_dir("foreign");
+  fs::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "mine";
+  std::ofstream(dir / "deck.svg") << "user's own picture";
+  write_run(dir, "run-1", {"floor"});
+  write_run(dir, "run-2", {"panel"});
+  EXPECT_EQ(read(dir / "notes.txt"), "mine");
+  EXPECT_EQ(read(dir / "deck.svg"), "user's own picture");
+  EXPECT_FALSE(fs::exists(dir / "floor.svg"));
+}
+
+TEST(OutputSet, InterruptionBetweenRenamesNeverLeavesAMixedSet) {
+  // Interrupt the second run before each of its renames in turn: the folder
+  // then has no result.json (the set reads as incomplete) or a complete set
+  // of one run, never result.json beside a file of another run.
+  const std::vector<std::string> first_faces{"deck", "floor2"}, second_faces{"deck", "panel", "tray"};
+  for (int stop = 0; stop < 4; ++stop) {
+    const auto dir = fresh_dir("interrupt" + std::to_string(stop));
+    write_run(dir, "run-1", first_faces);
+    int renames = 0;
+    EXPECT_THROW(write_run(dir, "run-2", second_faces,
+                           [&](const std::string&) {
+                             if (renames++ == stop) throw std::runtime_error("interrupted");
+                           }),
+                 std::runtime_error);
+    EXPECT_FALSE(fs::exists(dir / "result.json")) << stop;
+    for (const auto& name : listing(dir))
+      EXPECT_EQ(name.rfind(kStagingPrefix, 0), std::string::npos) << "staging folder left: " << name;
+    // The next run cleans up everything the interrupted runs wrote.
+    write_run(dir, "run-3", {"solo"});
+    EXPECT_EQ(listing(dir), (std::set<std::string>{"solo.svg", "result.json", kManifestName})) << stop;
+    for (const auto& name : listing(dir))
+      if (name != kManifestName) {
+        EXPECT_EQ(read(dir / name), "run-3");
+      }
+  }
+}
+
+TEST(OutputSet, NothingChangesUntilCommit) {
+  const auto dir = fresh_dir("uncommitted");
+  write_run(dir, "run-1", {"deck"});
+  {
+    OutputSet set(dir, "result.json");
+    set.add("deck.svg", "run-2");
+    set.add("result.json", "run-2");
+    // destroyed without commit: an error or a signal before the run succeeded
+  }
+  EXPECT_EQ(listing(dir), (std::set<std::string>{"deck.svg", "result.json", kManifestName}));
+  EXPECT_EQ(read(dir / "result.json"), "run-1");
+  EXPECT_EQ(read(dir / "deck.svg"), "run-1");
+}
+
+TEST(OutputSet, RefusesUnsafeNamesAndAMissingMainFile) {
+  const auto dir = fresh_dir("names");
+  OutputSet set(dir, "result.json");
+  EXPECT_THROW(set.add("../escape.svg", "x"), std::invalid_argument);
+  EXPECT_THROW(set.add(".hidden", "x"), std::invalid_argument);
+  EXPECT_THROW(set.add("", "x"), std::invalid_argument);
+  set.add("a.svg", "x");
+  EXPECT_THROW(set.add("a.svg", "y"), std::invalid_argument);
+  EXPECT_THROW(set.commit(), std::logic_error);
+  EXPECT_FALSE(fs::exists(dir / "a.svg"));
+}
+
+TEST(StagedFiles, RenamesOnlyWhenEveryFileWasStaged) {
+  const auto dir = fresh_dir("staged");
+  fs::create_directories(dir);
+  std::ofstream(dir / "report.json") << "old";
+  {
+    StagedFiles files;
+    files.stage((dir / "picture.svg").string(), "new");
+    EXPECT_THROW(files.stage((dir / "missing" / "report.json").string(), "new"), std::runtime_error);
+  }
+  EXPECT_EQ(listing(dir), (std::set<std::string>{"report.json"}));
+  EXPECT_EQ(read(dir / "report.json"), "old");
+  StagedFiles files;
+  files.stage((dir / "picture.svg").string(), "new");
+  files.stage((dir / "report.json").string(), "new");
+  files.commit();
+  EXPECT_EQ(read(dir / "picture.svg"), "new");
+  EXPECT_EQ(read(dir / "report.json"), "new");
+  EXPECT_EQ(listing(dir).size(), 2u);
+}

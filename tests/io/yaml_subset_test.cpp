@@ -1,0 +1,70 @@
+#include "satlayout/io/yaml_subset.hpp"
+
+#include <gtest/gtest.h>
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/io/spec_node.hpp"
+
+using namespace satlayout;
+
+namespace {
+
+// "line:column: rule" of the refusal, or "" when the text is accepted.
+std::string refusal(const std::string& text) {
+  try {
+    load_spec_text(text, "t.yaml");
+  } catch (const InputError& e) {
+    return std::to_string(e.where().line) + ":" + std::to_string(e.where().column) + ": " + e.rule();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(YamlSubset, AcceptsMapsListsScalarsAndQuotedText) {
+  EXPECT_EQ(refusal("a: 1\nb: [1, 2, {c: 'x'}]\nd: \"y\"\ne:\n  - f: g\n"), "");
+  EXPECT_EQ(refusal("# only a comment\n"), "");
+  EXPECT_EQ(refusal("name: \"caf\xc3\xa9 \xe4\xb8\xad\"\n"), "");
+}
+
+TEST(YamlSubset, RefusesComplexKeysWithTheirLocation) {
+  EXPECT_EQ(refusal("a: 1\n? [a, b]\n: 1\n"), "2:3: a map key must be a plain name, not a list or a map (complex key)");
+  EXPECT_NE(refusal("? {x: 1}\n: 2\n").find("complex key"), std::string::npos);
+  EXPECT_NE(refusal("~: 1\n").find("not null"), std::string::npos);
+}
+
+TEST(YamlSubset, RefusesTagsAnchorsAliasesAndSecondDocuments) {
+  EXPECT_EQ(refusal("a: !!str 5\n"), "1:4: YAML tags are not supported");
+  EXPECT_NE(refusal("a: !mine 5\n").find("tags"), std::string::npos);
+  EXPECT_NE(refusal("a: &x 5\n").find("anchors"), std::string::npos);
+  EXPECT_NE(refusal("a: [1]\nb: *x\n").find("YAML syntax"), std::string::npos);  // unknown alias: a syntax error
+  EXPECT_NE(refusal("a: &x [1]\nb: *x\n").find("anchors"), std::string::npos);
+  EXPECT_NE(refusal("a: 1\n---\nb: 2\n").find("one YAML document"), std::string::npos);
+}
+
+TEST(YamlSubset, RefusesBadTextAndDeepNesting) {
+  EXPECT_EQ(refusal("a: \"x\\0y\"\n"), "1:4: text must not contain a NUL character");
+  EXPECT_EQ(refusal("a: caf\xe9\n"), "1:4: text must be valid UTF-8");
+  EXPECT_NE(refusal("k\xff: 1\n").find("UTF-8"), std::string::npos);
+  EXPECT_NE(refusal("a: " + std::string(kMaxScalarBytes + 1, 'x') + "\n").find("longer than"), std::string::npos);
+  EXPECT_EQ(refusal("a: " + std::string(kMaxScalarBytes, 'x') + "\n"), "");
+  EXPECT_NE(refusal("a: " + std::string(100, '[') + std::string(100, ']') + "\n").find("nest deeper"),
+            std::string::npos);
+  EXPECT_EQ(refusal("a: " + std::string(kMaxYamlDepth - 1, '[') + std::string(kMaxYamlDepth - 1, ']') + "\n"), "");
+}
+
+TEST(YamlSubset, SyntaxErrorsWinOverSubsetViolationsTheyCause) {
+  // An unclosed '{' first reads as a complex key; the parser's error is the useful one.
+  EXPECT_NE(refusal("{\"a\": [1, 2], \"b\": {\"c\": [3").find("YAML syntax"), std::string::npos);
+}
+
+TEST(YamlSubset, Utf8Validator) {
+  EXPECT_TRUE(is_valid_utf8("plain ascii"));
+  EXPECT_TRUE(is_valid_utf8("\xc3\xa9\xe2\x82\xac\xf0\x9f\x9b\xb0"));  // e-acute, euro, satellite
+  EXPECT_FALSE(is_valid_utf8("\x80"));              // lone continuation byte
+  EXPECT_FALSE(is_valid_utf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(is_valid_utf8("\xed\xa0\x80"));      // UTF-16 surrogate
+  EXPECT_FALSE(is_valid_utf8("\xf4\x90\x80\x80"));  // above U+10FFFF
+  EXPECT_FALSE(is_valid_utf8("\xe2\x82"));          // truncated
+  EXPECT_FALSE(is_valid_utf8("\xff"));
+}
