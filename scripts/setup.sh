@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libpagmo-dev libnlopt-cxx-dev libnlopt-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libclp-dev libqhull-dev libboost-dev
+  clang libfuzzer-14-dev
 )
 
 missing=()

@@ -150,3 +150,22 @@ TEST(ThrustersCli, BadConfigFilesExitTwoWithLocation) {
     }
   }
 }
+
+TEST(ThrustersCli, AnalyzeWritesPictureAndReportTogetherOrNeither) {
+  const auto dir = temp_dir("analyze-set");
+  std::filesystem::remove(dir / "pic.svg");
+  // The report cannot be written: the picture must not appear either.
+  const auto bad = run_satlayout("thrusters analyze '" + source_path("examples/thrusters/reference-6.yaml") +
+                                 "' --svg '" + (dir / "pic.svg").string() + "' --out '" +
+                                 (dir / "no" / "such" / "report.json").string() + "'");
+  EXPECT_EQ(bad.exit_code, 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pic.svg"));
+  const auto good = run_satlayout("thrusters analyze '" + source_path("examples/thrusters/reference-6.yaml") +
+                                  "' --svg '" + (dir / "pic.svg").string() + "' --out '" +
+                                  (dir / "report.json").string() + "'");
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "pic.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "report.json"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
