@@ -32,5 +32,5 @@ fi
 mkdir -p "fuzz/corpus/$target" "$build_dir/findings/$target"
 # A dictionary of the readers' keys and units helps the mutator.
 exec nice -n 19 "$build_dir/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -max_len=8192 -dict=fuzz/yaml.dict -print_final_stats=1 \
+  -max_len=16384 -dict=fuzz/yaml.dict -print_final_stats=1 \
   -artifact_prefix="$build_dir/findings/$target/" "$@" "fuzz/corpus/$target" "${seeds[@]}"

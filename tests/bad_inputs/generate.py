@@ -142,14 +142,19 @@ for label, text, frag in [
         ("deep-nesting", b"parts: " + b"[" * 200 + b"]" * 200 + b"\n", "nest deeper"),
         ("deep-maps", b"parts: " + b"{a: " * 100 + b"1" + b"}" * 100 + b"\n", "nest deeper"),
         ("long-scalar", sub1(parts, "name: oxidiser", "name: " + "w" * 5000), "longer than"),
-        ("nul-raw", sub1(parts, b"name: oxidiser", b"name: oxi\x00diser"), "YAML"),
-        ("binary-junk", bytes(range(256)) * 4, "YAML"),
-        ("utf16-bom", "parts: []\n".encode("utf-16"), "at least one part"),
+        ("nul-raw", sub1(parts, b"name: oxidiser", b"name: oxi\x00diser"), "control characters"),
+        ("binary-junk", bytes(range(256)) * 4, "control characters"),
+        ("utf16-bom", "parts: []\n".encode("utf-16"), "control characters"),
         ("utf8-bom", b"\xef\xbb\xbfparts: []\n", "at least one part"),
         ("merge-key", b"base: &b {mass: 1}\nparts: [{<<: *b, name: a}]\n", "anchors"),
         ("non-utf8-key", b"parts: []\nk\xe9y: 1\n", "UTF-8"),
         ("directive", b"%YAML 1.2\n---\nparts: []\n", "at least one part"),
-        ("flow-in-key", b"{a: 1}: 2\n", "complex key")]:
+        ("flow-in-key", b"{a: 1}: 2\n", "complex key"),
+        # yaml-cpp 0.7 looped without end on these (found by fuzzing)
+        ("fuzz-nul-after-comment", b", #\x00\x86A", "control characters"), ("fuzz-stray-comma", b",arts:", "outside a flow"),
+        ("stray-comma-after-map", b"{parts: []} ,", "outside a flow"), ("stray-comma-after-list", b"[a]\n,", "outside a flow"),
+        ("stray-comma-second-doc", b"parts: []\n---\n,", "outside a flow"), ("tab-ok-in-comment", b"#\tx\nparts: []\n", "at least one part"),
+        ("del-byte", b"parts: [\x7f]\n", "control characters"), ("escape-byte", b"parts: []\n\x1b[31m\n", "control characters")]:
     add("parts", label, text, 2, frag, MP)
 add("parts", "huge-part-count-ok", b"parts:\n" + b"".join(
     f"  - {{name: p{i}, shape: point, mass: 1, position: [{i % 10}, 0, 0]}}\n".encode() for i in range(2000)), 0,
@@ -211,7 +216,7 @@ for v, code, frag in [("{name: T1, position: [1e200, -1, 1], direction: [0, 1, 0
                       ("{position: [-1, -1, 1], direction: [0, 1, 0]}", 2, "required key")]:
     add("thrusters", "t1-" + re.sub(r"\W", "_", v[30:])[:40], sub1(ref, T1, v), code, frag, AN)
 add("thrusters", "name-latin1", sub1(ref, b"{name: T1,", b"{name: T\xe91,"), 2, "UTF-8", AN)
-add("thrusters", "name-nul-raw", sub1(ref, b"{name: T1,", b"{name: T\x001,"), 2, "YAML", AN)
+add("thrusters", "name-nul-raw", sub1(ref, b"{name: T1,", b"{name: T\x001,"), 2, "control characters", AN)
 for old, v, code, frag in [("size: [2 m, 2 m, 2 m]", "size: [1e308, 2, 2]", 2, "must not exceed"),
                            ("size: [2 m, 2 m, 2 m]", "size: [0, 2, 2]", 2, "positive"),
                            ("size: [2 m, 2 m, 2 m]", "size: [2 km, 2 m, 2 m]", 2, "must not exceed"),

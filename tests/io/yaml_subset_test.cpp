@@ -68,3 +68,14 @@ TEST(YamlSubset, Utf8Validator) {
   EXPECT_FALSE(is_valid_utf8("\xe2\x82"));          // truncated
   EXPECT_FALSE(is_valid_utf8("\xff"));
 }
+
+TEST(YamlSubset, RefusesControlBytesAndStrayCommasBeforeTheParserLoopsOnThem) {
+  // Each of these made yaml-cpp 0.7 loop without end (found by fuzzing).
+  EXPECT_EQ(refusal(std::string(", #\0\x86" "A", 6)),
+            "1:4: the file must be UTF-8 text without control characters (found byte 0x00)");
+  for (const char* text : {",arts:", " ,", "\n,a", "# c\n,a", "[a, b]\n,", "{a: 1} ,", "[a],b", "'x'\n,", "\"x\"\n,",
+                           "a: 1\n---\n,", "&x a\n,"})
+    EXPECT_NE(refusal(text).find("',' outside a flow list or map"), std::string::npos) << text;
+  // Commas that are fine: in flow collections, quoted or plain text, comments.
+  EXPECT_EQ(refusal("a: [1, 2]\nb: {c: 1, d: 2}\ne: x, y\nf: 'p, q'\ng: \"r, s\" # t, u\nh: it's, fine\n"), "");
+}

@@ -102,6 +102,61 @@ class SubsetChecker : public YAML::EventHandler {
   std::optional<InputError> first_;
 };
 
+// yaml-cpp 0.7 loops without end on a ',' at document level (",a",
+// "{a: 1} ,", "[a]\n,", found by fuzzing). A ',' outside a flow list or map
+// is never valid YAML; the ones that reach the parser that way are refused
+// here: a ',' at bracket depth 0, outside quotes and comments, that starts
+// its line or follows a closing bracket or quote.
+void refuse_stray_commas(const std::string& text, const std::string& file) {
+  int line = 1, column = 0, depth = 0;
+  char quote = 0;     // the open quote, 0 outside quoted text
+  char previous = 0;  // previous non-space character on this line, 0 at line start
+  bool comment = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      previous = 0;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (quote == '"' && c == '\\') {
+        ++k, ++column;  // an escape: skip the next character
+      } else if (c == quote) {
+        if (quote == '\'' && k + 1 < text.size() && text[k + 1] == '\'') {
+          ++k, ++column;  // '' inside single quotes
+        } else {
+          quote = 0;
+          previous = c;
+        }
+      }
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    const bool token_start = previous == 0 || std::string_view("[{,:-?").find(previous) != std::string_view::npos ||
+                             (k > 0 && (text[k - 1] == ' ' || text[k - 1] == '\t'));
+    if (c == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+      comment = true;
+      continue;
+    }
+    if ((c == '"' || c == '\'') && token_start) {
+      quote = c;
+      continue;
+    }
+    if (c == '[' || c == '{') ++depth;
+    if ((c == ']' || c == '}') && depth > 0) --depth;
+    if (c == ',' && depth == 0 && (previous == 0 || previous == ']' || previous == '}' || previous == '"' ||
+                                   previous == '\''))
+      throw InputError(SourceLocation{file, line, column, ""}, "",
+                       "YAML syntax error: ',' outside a flow list or map");
+    previous = c;
+  }
+}
+
 }  // namespace
 
 bool is_valid_utf8(std::string_view s) {
@@ -137,6 +192,23 @@ bool is_valid_utf8(std::string_view s) {
 }
 
 void check_yaml_subset(const std::string& text, const std::string& file) {
+  // Control bytes first, before yaml-cpp sees them: YAML forbids them in a
+  // stream, and yaml-cpp 0.7 loops without end on some (a NUL after '#',
+  // found by fuzzing). This also refuses UTF-16/32 files (their NUL bytes).
+  int line = 1, column = 1;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+      throw InputError(SourceLocation{file, line, column, ""}, "",
+                       fmt::format("the file must be UTF-8 text without control characters (found byte 0x{:02x})", c));
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  refuse_stray_commas(text, file);
   std::istringstream in(text);
   SubsetChecker checker(file);
   try {

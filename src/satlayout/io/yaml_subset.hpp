@@ -1,5 +1,6 @@
 #pragma once
-// The YAML subset satlayout reads (docs/hardening.md): one document of maps,
+// The YAML subset satlayout reads (docs/hardening.md): UTF-8 text without
+// control bytes (tab, LF and CR aside), one document of maps,
 // lists and scalars. Refused, with file:line:column: complex (non-scalar) or
 // null map keys, tags (!!str, !custom), anchors and aliases (&a, *a), more
 // than one document, nesting deeper than kMaxYamlDepth, scalars that are not

@@ -147,7 +147,10 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Visit&& visit) const 
     active.clear();
     for (std::size_t i : face) order.emplace_back(q[3 * i] - bound_radius_[i], i);
     std::sort(order.begin(), order.end());
-    for (const auto& [start, i] : order) {
+    for (const auto& entry : order) {
+      // Named copies, not a structured binding: clang 14 (fuzzing build) cannot capture those.
+      const double start = entry.first;
+      const std::size_t i = entry.second;
       std::erase_if(active, [&](std::size_t j) { return q[3 * j] + bound_radius_[j] < start; });
       for (std::size_t j : active) {
         const double dx = q[3 * i] - q[3 * j], dy = q[3 * i + 1] - q[3 * j + 1];

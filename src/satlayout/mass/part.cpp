@@ -9,6 +9,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// Clang 14 (the fuzzing build) lacks C++20 aggregate deduction.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 Eigen::Matrix3d diag(double x, double y, double z) { return Eigen::Vector3d(x, y, z).asDiagonal(); }
 
