@@ -37,7 +37,7 @@ TEST(YamlSubset, RefusesTagsAnchorsAliasesAndSecondDocuments) {
   EXPECT_EQ(refusal("a: !!str 5\n"), "1:4: YAML tags are not supported");
   EXPECT_NE(refusal("a: !mine 5\n").find("tags"), std::string::npos);
   EXPECT_NE(refusal("a: &x 5\n").find("anchors"), std::string::npos);
-  EXPECT_NE(refusal("a: [1]\nb: *x\n").find("YAML syntax"), std::string::npos);  // unknown alias: a syntax error
+  EXPECT_NE(refusal("a: [1]\nb: *x\n").find("aliases"), std::string::npos);
   EXPECT_NE(refusal("a: &x [1]\nb: *x\n").find("anchors"), std::string::npos);
   EXPECT_NE(refusal("a: 1\n---\nb: 2\n").find("one YAML document"), std::string::npos);
 }
@@ -74,8 +74,12 @@ TEST(YamlSubset, RefusesControlBytesAndStrayCommasBeforeTheParserLoopsOnThem) {
   EXPECT_EQ(refusal(std::string(", #\0\x86" "A", 6)),
             "1:4: the file must be UTF-8 text without control characters (found byte 0x00)");
   for (const char* text : {",arts:", " ,", "\n,a", "# c\n,a", "[a, b]\n,", "{a: 1} ,", "[a],b", "'x'\n,", "\"x\"\n,",
-                           "a: 1\n---\n,", "&x a\n,"})
+                           "a: 1\n---\n,", "''''-''[a]\n,'", "  , 1, 0]}"})
     EXPECT_NE(refusal(text).find("',' outside a flow list or map"), std::string::npos) << text;
-  // Commas that are fine: in flow collections, quoted or plain text, comments.
-  EXPECT_EQ(refusal("a: [1, 2]\nb: {c: 1, d: 2}\ne: x, y\nf: 'p, q'\ng: \"r, s\" # t, u\nh: it's, fine\n"), "");
+  for (const char* text : {"&x a\n,", " !1,", "&\x9c" "c)rc,e", "a: *b", "- !!str x"})
+    EXPECT_NE(refusal(text).find("not supported"), std::string::npos) << text;
+  // Commas and marks that are fine: in flow collections, quoted or plain text, comments.
+  EXPECT_EQ(refusal("a: [1, 2]\nb: {c: 1, d: 2}\ne: x, y\nf: 'p, q'\ng: \"r, s\" # t, u\nh: it's, fine\n"
+                    "i: wow! & more * stars\n"),
+            "");
 }

@@ -103,15 +103,17 @@ class SubsetChecker : public YAML::EventHandler {
 };
 
 // yaml-cpp 0.7 loops without end on a ',' at document level (",a",
-// "{a: 1} ,", "[a]\n,", found by fuzzing). A ',' outside a flow list or map
-// is never valid YAML; the ones that reach the parser that way are refused
-// here: a ',' at bracket depth 0, outside quotes and comments, that starts
-// its line or follows a closing bracket or quote.
-void refuse_stray_commas(const std::string& text, const std::string& file) {
+// "{a: 1} ,", "[a]\n,", "&x a\n,", " !1,", found by fuzzing). A ',' outside
+// a flow list or map is never valid YAML, and tags and anchors are outside
+// the subset: refused here, before the parser sees them. A line may not
+// start with ','; a ',' may not follow a closing bracket or quote at bracket
+// depth 0; '&', '*' and '!' may not start a value.
+void refuse_what_hangs_the_parser(const std::string& text, const std::string& file) {
   int line = 1, column = 0, depth = 0;
   char quote = 0;     // the open quote, 0 outside quoted text
   char previous = 0;  // previous non-space character on this line, 0 at line start
   bool comment = false;
+  auto refuse = [&](const std::string& rule) { throw InputError(SourceLocation{file, line, column, ""}, "", rule); };
   for (std::size_t k = 0; k < text.size(); ++k) {
     const char c = text[k];
     ++column;
@@ -122,7 +124,10 @@ void refuse_stray_commas(const std::string& text, const std::string& file) {
       comment = false;
       continue;
     }
-    if (comment) continue;
+    if (comment || c == ' ' || c == '\t' || c == '\r') continue;
+    // Whatever the quoting: yaml-cpp may read the quotes differently.
+    if (c == ',' && previous == 0)
+      refuse("YAML syntax error: ',' outside a flow list or map (a line must not start with ',')");
     if (quote) {
       if (quote == '"' && c == '\\') {
         ++k, ++column;  // an escape: skip the next character
@@ -131,28 +136,27 @@ void refuse_stray_commas(const std::string& text, const std::string& file) {
           ++k, ++column;  // '' inside single quotes
         } else {
           quote = 0;
-          previous = c;
         }
       }
+      previous = c;
       continue;
     }
-    if (c == ' ' || c == '\t' || c == '\r') continue;
-    const bool token_start = previous == 0 || std::string_view("[{,:-?").find(previous) != std::string_view::npos ||
-                             (k > 0 && (text[k - 1] == ' ' || text[k - 1] == '\t'));
+    const bool value_start = previous == 0 || std::string_view("[{,:-?").find(previous) != std::string_view::npos;
     if (c == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
       comment = true;
       continue;
     }
-    if ((c == '"' || c == '\'') && token_start) {
+    if (value_start && (c == '&' || c == '*')) refuse("YAML anchors and aliases (&name, *name) are not supported");
+    if (value_start && c == '!') refuse("YAML tags are not supported");
+    if ((c == '"' || c == '\'') && value_start) {
       quote = c;
+      previous = c;
       continue;
     }
     if (c == '[' || c == '{') ++depth;
     if ((c == ']' || c == '}') && depth > 0) --depth;
-    if (c == ',' && depth == 0 && (previous == 0 || previous == ']' || previous == '}' || previous == '"' ||
-                                   previous == '\''))
-      throw InputError(SourceLocation{file, line, column, ""}, "",
-                       "YAML syntax error: ',' outside a flow list or map");
+    if (c == ',' && depth == 0 && (previous == ']' || previous == '}' || previous == '"' || previous == '\''))
+      refuse("YAML syntax error: ',' outside a flow list or map");
     previous = c;
   }
 }
@@ -208,7 +212,7 @@ void check_yaml_subset(const std::string& text, const std::string& file) {
       ++column;
     }
   }
-  refuse_stray_commas(text, file);
+  refuse_what_hangs_the_parser(text, file);
   std::istringstream in(text);
   SubsetChecker checker(file);
   try {
