@@ -76,7 +76,7 @@ TEST(YamlSubset, RefusesControlBytesAndStrayCommasBeforeTheParserLoopsOnThem) {
   for (const char* text : {",arts:", " ,", "\n,a", "# c\n,a", "[a, b]\n,", "{a: 1} ,", "[a],b", "'x'\n,", "\"x\"\n,",
                            "a: 1\n---\n,", "''''-''[a]\n,'", "  , 1, 0]}"})
     EXPECT_NE(refusal(text).find("',' outside a flow list or map"), std::string::npos) << text;
-  for (const char* text : {"&x a\n,", " !1,", "&\x9c" "c)rc,e", "a: *b", "- !!str x"})
+  for (const char* text : {"&x a\n,", " !1,", "&\x9c" "c)rc,e", "a: *b", "- !!str x", "' '!oboe9722,\n  s"})
     EXPECT_NE(refusal(text).find("not supported"), std::string::npos) << text;
   // Commas and marks that are fine: in flow collections, quoted or plain text, comments.
   EXPECT_EQ(refusal("a: [1, 2]\nb: {c: 1, d: 2}\ne: x, y\nf: 'p, q'\ng: \"r, s\" # t, u\nh: it's, fine\n"

@@ -105,15 +105,19 @@ class SubsetChecker : public YAML::EventHandler {
 // yaml-cpp 0.7 loops without end on a ',' at document level (",a",
 // "{a: 1} ,", "[a]\n,", "&x a\n,", " !1,", found by fuzzing). A ',' outside
 // a flow list or map is never valid YAML, and tags and anchors are outside
-// the subset: refused here, before the parser sees them. A line may not
-// start with ','; a ',' may not follow a closing bracket or quote at bracket
+// the subset: refused here, before the parser sees them, by a light scan
+// that knows quotes, comments, plain scalars and bracket depth. A line may
+// not start with ','; a ',' may not follow a closing bracket or quote at
 // depth 0; '&', '*' and '!' may not start a value.
 void refuse_what_hangs_the_parser(const std::string& text, const std::string& file) {
   int line = 1, column = 0, depth = 0;
-  char quote = 0;     // the open quote, 0 outside quoted text
-  char previous = 0;  // previous non-space character on this line, 0 at line start
+  char quote = 0;          // the open quote, 0 outside quoted text
+  bool plain = false;      // inside a plain scalar
+  bool value_start = true; // the next character starts a value (line start, after an indicator)
+  char previous = 0;       // previous non-space character on this line, 0 at line start
   bool comment = false;
   auto refuse = [&](const std::string& rule) { throw InputError(SourceLocation{file, line, column, ""}, "", rule); };
+  auto blank_at = [&](std::size_t k) { return k >= text.size() || std::string_view(" \t\r\n").find(text[k]) != std::string_view::npos; };
   for (std::size_t k = 0; k < text.size(); ++k) {
     const char c = text[k];
     ++column;
@@ -122,10 +126,12 @@ void refuse_what_hangs_the_parser(const std::string& text, const std::string& fi
       column = 0;
       previous = 0;
       comment = false;
+      plain = false;
+      value_start = true;
       continue;
     }
     if (comment || c == ' ' || c == '\t' || c == '\r') continue;
-    // Whatever the quoting: yaml-cpp may read the quotes differently.
+    // Whatever the state: yaml-cpp may read quotes and scalars differently.
     if (c == ',' && previous == 0)
       refuse("YAML syntax error: ',' outside a flow list or map (a line must not start with ',')");
     if (quote) {
@@ -141,23 +147,41 @@ void refuse_what_hangs_the_parser(const std::string& text, const std::string& fi
       previous = c;
       continue;
     }
-    const bool value_start = previous == 0 || std::string_view("[{,:-?").find(previous) != std::string_view::npos;
     if (c == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
       comment = true;
       continue;
     }
-    if (value_start && (c == '&' || c == '*')) refuse("YAML anchors and aliases (&name, *name) are not supported");
-    if (value_start && c == '!') refuse("YAML tags are not supported");
+    if (plain) {
+      // A plain scalar ends at ": ", and in a flow collection at , [ ] { }.
+      const bool ends = (c == ':' && blank_at(k + 1)) || (depth > 0 && std::string_view(",[]{}").find(c) != std::string_view::npos);
+      if (!ends) {
+        previous = c;
+        continue;
+      }
+      plain = false;
+    }
+    const bool after_node = previous == ']' || previous == '}' || previous == '"' || previous == '\'';
+    if ((value_start || after_node) && (c == '&' || c == '*')) refuse("YAML anchors and aliases (&name, *name) are not supported");
+    if ((value_start || after_node) && c == '!') refuse("YAML tags are not supported");
+    if (c == ',' && depth == 0 && after_node) refuse("YAML syntax error: ',' outside a flow list or map");
+    previous = c;
     if ((c == '"' || c == '\'') && value_start) {
       quote = c;
-      previous = c;
-      continue;
+      value_start = false;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+      value_start = true;
+    } else if (c == ']' || c == '}') {
+      if (depth > 0) --depth;
+      value_start = false;
+    } else if (c == ',' && depth > 0) {
+      value_start = true;
+    } else if ((c == ':' || c == '-' || c == '?') && blank_at(k + 1)) {
+      value_start = true;
+    } else {
+      plain = true;  // any other character starts (or continues) a plain scalar
+      value_start = false;
     }
-    if (c == '[' || c == '{') ++depth;
-    if ((c == ']' || c == '}') && depth > 0) --depth;
-    if (c == ',' && depth == 0 && (previous == ']' || previous == '}' || previous == '"' || previous == '\''))
-      refuse("YAML syntax error: ',' outside a flow list or map");
-    previous = c;
   }
 }
 
