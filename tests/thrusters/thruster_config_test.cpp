@@ -91,4 +91,15 @@ TEST(ValidateThrusterConfig, AcceptsAGoodConfigAndNamesTheBrokenField) {
   c = two_thrusters();
   c.appendages.push_back({"wing", {0, 3, 0}, {1, 0, 0}, {2, 0, 0}});
   expect_invalid(c, "appendages[0].half_edge_v", "parallel");
+
+TEST(ThrusterConfig, ComRuleAcceptsTheBodyAndAStatedMarginOnly) {
+  ThrusterConfig c;  // 2 m cube about the origin
+  EXPECT_EQ(distance_outside_body(c, Eigen::Vector3d(0.5, -0.9, 1.0)), 0);
+  EXPECT_DOUBLE_EQ(distance_outside_body(c, Eigen::Vector3d(4, 1, 0)), 3);
+  EXPECT_FALSE(com_rule_violation(c, Eigen::Vector3d(1 + kMaxComOutsideBody, 0, 0)));
+  const auto rule = com_rule_violation(c, Eigen::Vector3d(101, 0, 0));
+  ASSERT_TRUE(rule);
+  EXPECT_NE(rule->find("100 m outside the 2 x 2 x 2 m body box"), std::string::npos) << *rule;
+  c.body_center_B = Eigen::Vector3d(0, 0, 1);  // interface-centre origin
+  EXPECT_EQ(distance_outside_body(c, Eigen::Vector3d(0, 0, 1.9)), 0);
 }

@@ -15,8 +15,11 @@ void validate(const ThrusterConfig& c) {
   require_finite("body.size", c.body_size);
   if (!(c.body_size.minCoeff() > 0)) invalid_field("body.size", value_text(c.body_size), "every edge of the body box must be positive (m)");
   if (c.com_B.empty()) invalid_field("com", "[]", "must be a point [x, y, z] or a non-empty list of points");
-  for (std::size_t k = 0; k < c.com_B.size(); ++k)
-    require_finite(c.com_B.size() == 1 ? std::string("com") : fmt::format("com[{}]", k), c.com_B[k]);
+  for (std::size_t k = 0; k < c.com_B.size(); ++k) {
+    const std::string key = c.com_B.size() == 1 ? std::string("com") : fmt::format("com[{}]", k);
+    require_finite(key, c.com_B[k]);
+    if (const auto rule = com_rule_violation(c, c.com_B[k])) invalid_field(key, value_text(c.com_B[k]), *rule);
+  }
   if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
     invalid_field("plume_half_angle", value_text(c.plume_half_angle) + " rad", "must be in [0, 90) deg");
   require_positive("control.period", c.control_period, "s");
@@ -58,6 +61,19 @@ void validate(const ThrusterConfig& c) {
     if (!(a.half_edge_u_B.cross(a.half_edge_v_B).norm() > 1e-9 * a.half_edge_u_B.norm() * a.half_edge_v_B.norm()))
       invalid_field(at + ".half_edge_v", value_text(a.half_edge_v_B), "the two half edges must not be parallel");
   }
+}
+
+double distance_outside_body(const ThrusterConfig& config, const Eigen::Vector3d& point_B) {
+  const Eigen::Vector3d outside =
+      ((point_B - config.body_center_B).cwiseAbs() - 0.5 * config.body_size).cwiseMax(0.0);
+  return outside.norm();
+}
+
+std::optional<std::string> com_rule_violation(const ThrusterConfig& config, const Eigen::Vector3d& com_B) {
+  const double d = distance_outside_body(config, com_B);
+  if (d <= kMaxComOutsideBody) return std::nullopt;
+  return fmt::format("the CoM lies {:.6g} m outside the {} x {} x {} m body box (at most {} m is accepted)", d,
+                     config.body_size.x(), config.body_size.y(), config.body_size.z(), kMaxComOutsideBody);
 }
 
 Eigen::Matrix3Xd torque_matrix(const ThrusterConfig& config, const Eigen::Vector3d& com_B) {

@@ -1,6 +1,8 @@
 #include "satlayout/thrusters/thruster_reader.hpp"
 
 #include "satlayout/io/spec_locate.hpp"
+#include "satlayout/core/physical_limits.hpp"
+#include "satlayout/core/vector_math.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -30,10 +32,9 @@ Eigen::Vector3d read_direction(const SpecNode& t) {
   const auto beta = t.find("beta");
   if (dir) {
     if (alpha || beta) (alpha ? *alpha : *beta).fail("give either direction or alpha and beta, not both");
-    const Eigen::Vector3d d = dir->vec3(dim::none);
-    const double len = d.norm();
-    if (!(len > 1e-9)) dir->fail("the thrust direction must not be a zero-length vector");
-    return d / len;
+    const auto d = safe_normalized(dir->vec3(dim::none), 1e-9);
+    if (!d) dir->fail("the thrust direction must not be a zero-length vector");
+    return *d;
   }
   if (!alpha || !beta) {
     if (alpha || beta) (alpha ? *alpha : *beta).fail("alpha and beta must be given together");
@@ -59,6 +60,8 @@ Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& def
     const double m = mdot->quantity(dim::mass_flow);
     if (!(m > 0)) mdot->fail("must be positive (kg/s)");
     th.isp = th.max_thrust / m;  // mass flow at full thrust: mdot = F_max / Isp
+    if (!(th.isp <= kMaxOtherQuantity))
+      mdot->fail(fmt::format("gives an Isp of {:g} N*s/kg, beyond the bound of {:g}", th.isp, kMaxOtherQuantity));
   }
 
   const auto tmin = pick(t, "min_on_time", defaults.min_on_time);
@@ -70,7 +73,7 @@ Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& def
 Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
   t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
   Thruster th = read_thruster_properties(t, defaults);
-  th.name = t.at("name").string();
+  th.name = t.at("name").name();
   th.position_B = t.at("position").vec3(dim::length);
   th.direction_B = read_direction(t);
   return th;
@@ -79,7 +82,7 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
 Appendage read_appendage(const SpecNode& a) {
   a.allow_keys({"name", "center", "half_edge_u", "half_edge_v"});
   Appendage ap;
-  ap.name = a.at("name").string();
+  ap.name = a.at("name").name();
   ap.center_B = a.at("center").vec3(dim::length);
   ap.half_edge_u_B = a.at("half_edge_u").vec3(dim::length);
   ap.half_edge_v_B = a.at("half_edge_v").vec3(dim::length);
@@ -205,6 +208,11 @@ ThrusterConfig read_shared_blocks(const SpecNode& root) {
   } else {
     root.at("com");  // required without mass_properties: fails naming the key
   }
+
+  if (const auto com = root.find("com"))
+    for (std::size_t k = 0; k < c.com_B.size(); ++k)
+      if (const auto rule = com_rule_violation(c, c.com_B[k]))
+        (com->items().front().is_sequence() ? com->items()[k] : *com).fail(*rule);
 
 
   if (const auto ctl = root.find("control")) {
