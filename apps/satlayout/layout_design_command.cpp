@@ -3,7 +3,8 @@
 #include "satlayout/bus/bus_spec_reader.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/core/progress.hpp"
-#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
 #include "satlayout/optimize/bus_design.hpp"
 #include "satlayout/report/bus_result_json.hpp"
 #include "satlayout/report/bus_summary_md.hpp"
@@ -20,12 +21,6 @@ namespace satlayout::cli {
 namespace {
 
 constexpr int kExitInfeasible = 3;
-
-// One plan per floor of the best run (the layout-run writer's plans).
-void write_floor_plans(const bus::BusDesign& d, const std::filesystem::path& dir) {
-  const layout::LayoutProblem problem(d.layout);
-  layout::write_layout_plans(problem, d.best().pose, d.best().report, dir);
-}
 
 }  // namespace
 
@@ -59,11 +54,18 @@ int run_layout_design(const LayoutDesignOptions& options) {
   }
   progress.finish(fmt::format("{}/{} feasible", design.statistics.feasible, design.statistics.runs));
 
-  write_file_atomically((dir / "result.json").string(), bus::bus_result_json(spec, design).dump(2) + "\n");
-  write_file_atomically((dir / "timing.json").string(), bus::bus_timing_json(design).dump(2) + "\n");
-  write_file_atomically((dir / "bus.svg").string(), bus::bus_three_view_svg(spec, design));
-  write_file_atomically((dir / "summary.md").string(), bus::bus_summary_markdown(spec, design));
-  write_floor_plans(design, dir);
+  // One output set: plans, picture, summary, timing, then result.json last.
+  const std::string result = dump_checked_json(bus::bus_result_json(spec, design), "the bus design result");
+  const std::string timing = dump_checked_json(bus::bus_timing_json(design), "the bus design timing");
+  OutputSet out(dir, "result.json");
+  for (const auto& [name, svg] : layout::layout_plans(layout::LayoutProblem(design.layout), design.best().pose,
+                                                      design.best().report))
+    out.add(name, svg);
+  out.add("bus.svg", bus::bus_three_view_svg(spec, design));
+  out.add("summary.md", bus::bus_summary_markdown(spec, design));
+  out.add("timing.json", timing);
+  out.add("result.json", result);
+  out.commit();
 
   if (!options.quiet) {
     const auto& c = design.config;

@@ -91,6 +91,10 @@ TEST(ValidateThrusterConfig, AcceptsAGoodConfigAndNamesTheBrokenField) {
   c = two_thrusters();
   c.appendages.push_back({"wing", {0, 3, 0}, {1, 0, 0}, {2, 0, 0}});
   expect_invalid(c, "appendages[0].half_edge_v", "parallel");
+  c = two_thrusters();
+  c.com_B = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(50, 0, 0)};
+  expect_invalid(c, "com[1]", "outside");
+}
 
 TEST(ThrusterConfig, ComRuleAcceptsTheBodyAndAStatedMarginOnly) {
   ThrusterConfig c;  // 2 m cube about the origin

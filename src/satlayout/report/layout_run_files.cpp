@@ -1,12 +1,17 @@
 #include "satlayout/report/layout_run_files.hpp"
 
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
+
 #include "satlayout/core/error.hpp"
-#include "satlayout/io/atomic_file.hpp"
 #include "satlayout/io/text_table.hpp"
 #include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/report/layout_svg.hpp"
 
 #include <fmt/format.h>
+
+#include <memory>
+#include <stdexcept>
 
 #include <cmath>
 #include <set>
@@ -40,8 +45,10 @@ nlohmann::json layout_timing_json(const LayoutRunSet& set) {
           {"max_seconds", s.max_seconds}};
 }
 
-void write_layout_plans(const LayoutProblem& problem, const Pose& pose, const VerificationReport& report,
-                        const std::filesystem::path& dir, const LayoutFileOptions& options) {
+std::vector<std::pair<std::string, std::string>> layout_plans(const LayoutProblem& problem, const Pose& pose,
+                                                              const VerificationReport& report,
+                                                              const LayoutFileOptions& options) {
+  std::vector<std::pair<std::string, std::string>> plans;
   const LayoutSpec& spec = problem.spec();
   std::set<std::size_t> violated;
   for (const auto& c : report.constraints)
@@ -63,23 +70,28 @@ void write_layout_plans(const LayoutProblem& problem, const Pose& pose, const Ve
       plan.items.push_back(std::move(item));
     }
     plan.com_xy = report.mass_properties.com_B.head<2>();
-    write_file_atomically((dir / (plan.domain.face + ".svg")).string(), layout_plan_svg(plan, options.circles));
+    plans.emplace_back(plan.domain.face + ".svg", layout_plan_svg(plan, options.circles));
   }
+  return plans;
 }
 
 void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path& dir,
                             const LayoutFileOptions& options) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
   const LayoutRun& best = set.best();
   // Serialise first, so that a failure there writes nothing.
-  const std::string result = layout_run_set_json(set).dump(2) + "\n";
-  const std::string timing = layout_timing_json(set).dump(2) + "\n";
-  write_layout_plans(*set.problem, best.pose, best.report, dir, options);
-  write_file_atomically((dir / "timing.json").string(), timing);
-  write_file_atomically((dir / "result.json").string(), result);
+  const std::string result = dump_checked_json(layout_run_set_json(set), "the layout result");
+  const std::string timing = dump_checked_json(layout_timing_json(set), "the layout timing");
+  const auto plans = layout_plans(*set.problem, best.pose, best.report, options);
+  std::unique_ptr<OutputSet> out;
+  try {
+    out = std::make_unique<OutputSet>(dir, "result.json");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(fmt::format("{}: cannot create the output folder ({})", dir.string(), e.what()));
+  }
+  for (const auto& [name, svg] : plans) out->add(name, svg);
+  out->add("timing.json", timing);
+  out->add("result.json", result);
+  out->commit();
 }
 
 std::string layout_run_summary(const LayoutRunSet& set) {

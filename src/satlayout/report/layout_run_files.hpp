@@ -5,8 +5,9 @@
 //                 that differs between two runs with the same seed)
 //   result.json   the best layout, verification, runs, statistics;
 //                 written last, so its presence means the set is complete
-// Every file is written atomically. For the same spec and seed every file
-// but timing.json is byte-identical.
+// The files are written as one output set (io/output_set: staged, result.json
+// renamed last, a manifest so that a later run removes this run's stale plans).
+// For the same spec and seed every file but timing.json is byte-identical.
 
 #include "satlayout/optimize/layout_runs.hpp"
 
@@ -14,6 +15,8 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace satlayout::layout {
 
@@ -28,9 +31,10 @@ struct LayoutFileOptions {
 nlohmann::json layout_run_set_json(const LayoutRunSet& set);
 // timing.json: per run seconds and cpu_seconds, and their statistics.
 nlohmann::json layout_timing_json(const LayoutRunSet& set);
-// One SVG plan per face for `pose` with its verification.
-void write_layout_plans(const LayoutProblem& problem, const Pose& pose, const VerificationReport& report,
-                        const std::filesystem::path& dir, const LayoutFileOptions& options = {});
+// One SVG plan per face for `pose` with its verification: (file name, SVG).
+std::vector<std::pair<std::string, std::string>> layout_plans(const LayoutProblem& problem, const Pose& pose,
+                                                              const VerificationReport& report,
+                                                              const LayoutFileOptions& options = {});
 // All of the above into `dir` (created if missing); the set must not be empty.
 void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path& dir,
                             const LayoutFileOptions& options = {});
