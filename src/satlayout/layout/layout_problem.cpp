@@ -1,5 +1,9 @@
 #include "satlayout/layout/layout_problem.hpp"
 
+#include "satlayout/core/rotation.hpp"
+#include "satlayout/layout/exact_geometry.hpp"
+#include "satlayout/layout/layout_quantities.hpp"
+#include "satlayout/layout/penalty_terms.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 #include <algorithm>
@@ -12,81 +16,25 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Smooth |x| for the merit (the reported objective uses the exact |x|):
-// √(x² + η²) − η, differentiable at 0 where the products objective has its
-// minimum.
-double smooth_abs(double x, double eta) { return std::sqrt(x * x + eta * eta) - eta; }
-double smooth_abs_slope(double x, double eta) { return x / std::sqrt(x * x + eta * eta); }
-
-Eigen::Matrix2d rot2(double a) {
-  Eigen::Matrix2d R;
-  const double c = std::cos(a), s = std::sin(a);
-  R << c, -s, s, c;
-  return R;
-}
-
-std::pair<Eigen::Vector2d, Eigen::Vector2d> aabb(const Footprint& f) {
-  if (const auto* c = std::get_if<Circle>(&f)) {
-    const Eigen::Vector2d r(c->radius, c->radius);
-    return {c->center - r, c->center + r};
-  }
-  const auto& r = std::get<Rect>(f);
-  const Eigen::Matrix2d R = rot2(r.angle);
-  const Eigen::Vector2d ext = R.cwiseAbs() * r.half_size;
-  return {r.center - ext, r.center + ext};
-}
-
-double circumradius(const Footprint& f) {
-  if (const auto* c = std::get_if<Circle>(&f)) return c->radius;
-  return std::get<Rect>(f).half_size.norm();
-}
-
 bool contains_point(const Footprint& f, const Eigen::Vector2d& p) {
   if (const auto* c = std::get_if<Circle>(&f)) return (p - c->center).norm() < c->radius;
   const auto& r = std::get<Rect>(f);
-  const Eigen::Vector2d u = rot2(r.angle).transpose() * (p - r.center);
+  const Eigen::Vector2d u = rotation_2d(r.angle).transpose() * (p - r.center);
   return std::abs(u.x()) < r.half_size.x() && std::abs(u.y()) < r.half_size.y();
 }
-
-// Signed distance from a point to a rectangle (> 0 outside) and its gradient.
-double rect_signed_distance(const Rect& r, const Eigen::Vector2d& p, Eigen::Vector2d& grad) {
-  const Eigen::Matrix2d R = rot2(r.angle);
-  const Eigen::Vector2d u = R.transpose() * (p - r.center);
-  const Eigen::Vector2d sgn(u.x() >= 0 ? 1.0 : -1.0, u.y() >= 0 ? 1.0 : -1.0);
-  const Eigen::Vector2d q = u.cwiseAbs() - r.half_size;
-  if (q.x() > 0 || q.y() > 0) {
-    const Eigen::Vector2d out = q.cwiseMax(0.0);
-    const double d = out.norm();
-    grad = R * sgn.cwiseProduct(out) / d;
-    return d;
-  }
-  if (q.x() > q.y()) {
-    grad = R * Eigen::Vector2d(sgn.x(), 0);
-    return q.x();
-  }
-  grad = R * Eigen::Vector2d(0, sgn.y());
-  return q.y();
-}
-
-struct WorldCircle {
-  Eigen::Vector2d w;     // centre in the face plane
-  Eigen::Vector2d perp;  // ∂w/∂angle
-  double radius;
-};
 
 }  // namespace
 
 LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   const std::size_t n = spec_.components.size();
   if (n == 0) throw std::invalid_argument("a layout problem needs components");
-  length_ref_ = 0;
-  for (const auto& d : spec_.domains) length_ref_ = std::max(length_ref_, circumradius(d.outline));
+  length_ref_ = layout::length_scale(spec_);
   by_face_.assign(spec_.domains.size(), {});
   circles_.resize(n);
   bound_radius_.resize(n);
   own_inertia_P_.resize(n);
   z_.resize(n);
-  double component_mass = 0;
+  double placed_mass = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& c = spec_.components[i];
     by_face_[c.domain].push_back(i);
@@ -99,9 +47,9 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
     bound_radius_[i] = b;
     own_inertia_P_[i] = own_inertia_P(component_part(spec_, i, 0, 0, 0)).diagonal();
     z_[i] = component_z(spec_, i);
-    component_mass += c.mass;
+    placed_mass += c.mass;
 
-    const auto [lo, hi] = aabb(spec_.domains[c.domain].outline);
+    const auto [lo, hi] = bounding_box(spec_.domains[c.domain].outline);
     if (!c.position_fixed) {
       var_index_.push_back(3 * i);
       lower_.push_back(lo.x());
@@ -122,9 +70,9 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
     fixed_first_moment_ += p.mass * p.position_B;
     fixed_inertia_O_ += own_inertia_B(p) + point_inertia(p.mass, p.position_B);
   }
-  total_mass_ = component_mass + fixed_mass_;
-  inertia_ref_ = component_mass * length_ref_ * length_ref_;
-  moment_resolution_ = 2 * component_mass * length_ref_ * spec_.settings.tolerance;
+  total_mass_ = placed_mass + fixed_mass_;
+  inertia_ref_ = placed_mass * length_ref_ * length_ref_;
+  moment_resolution_base_ = layout::moment_resolution_base(spec_);
 }
 
 void LayoutProblem::to_variables(const Pose& q, std::vector<double>& x) const {
@@ -166,7 +114,7 @@ std::size_t LayoutProblem::candidate_pairs(const Pose& q) const {
 }
 
 std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) const {
-  const Eigen::Matrix2d R = rot2(q[3 * i + 2]);
+  const Eigen::Matrix2d R = rotation_2d(q[3 * i + 2]);
   const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
   std::vector<Circle> out;
   for (const auto& lc : circles_[i]) out.push_back({p + R * lc.offset, lc.radius});
@@ -177,158 +125,16 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
   const std::size_t n = spec_.components.size();
   const double L = length_ref_, Iref = inertia_ref_;
   Pose gq(3 * n, 0.0);
-  double sum = 0, max_g = 0, max_overlap = 0, max_other = 0;
-  // Records a normalised constraint value g; returns 2 r max(0, g), the
-  // factor of ∇g in the gradient of r max(0, g)².
-  auto penalise = [&](double g) -> double {
-    if (!(g > 0)) return 0.0;
-    sum += g * g;
-    max_g = std::max(max_g, g);
-    return 2 * r * g;
-  };
-  auto penalise_other = [&](double g) -> double {
-    g += margin;
-    if (g > 0) max_other = std::max(max_other, g);
-    return penalise(g);
-  };
+  ExteriorPenalty penalty(r, margin);
 
-  // World circles.
-  std::vector<std::size_t> first(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] = first[i] + circles_[i].size();
-  std::vector<WorldCircle> wc(first[n]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix2d R = rot2(q[3 * i + 2]);
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
-    for (std::size_t k = 0; k < circles_[i].size(); ++k) {
-      const Eigen::Vector2d o = R * circles_[i][k].offset;
-      wc[first[i] + k] = {p + o, Eigen::Vector2d(-o.y(), o.x()), circles_[i][k].radius};
-    }
-  }
-  auto push_circle = [&](std::size_t i, const WorldCircle& c, const Eigen::Vector2d& dw) {
-    gq[3 * i] += dw.x();
-    gq[3 * i + 1] += dw.y();
-    gq[3 * i + 2] += dw.dot(c.perp);
-  };
-
-  // g1: circle pairs of parts on the same face, penetration depth / L.
-  for_each_candidate_pair(q, [&](std::size_t i, std::size_t j) {
-    const Eigen::Vector2d pj(q[3 * j], q[3 * j + 1]);
-    for (std::size_t a = first[i]; a < first[i + 1]; ++a) {
-      // Skip circles of i that cannot reach j's bounding circle.
-      const double reach_j = wc[a].radius + bound_radius_[j];
-      if ((wc[a].w - pj).squaredNorm() >= reach_j * reach_j) continue;
-      for (std::size_t b = first[j]; b < first[j + 1]; ++b) {
-        Eigen::Vector2d d = wc[a].w - wc[b].w;
-        const double reach = wc[a].radius + wc[b].radius;
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= reach * reach) continue;
-        double dist = std::sqrt(dist2);
-        if (dist < 1e-15 * L) {  // coincident centres: push apart along x
-          d = Eigen::Vector2d(1, 0);
-          dist = 0;
-        } else {
-          d /= dist;
-        }
-        const double depth = reach - dist;
-        max_overlap = std::max(max_overlap, depth);
-        const double mu = penalise(depth / L);
-        if (mu == 0) continue;
-        const Eigen::Vector2d dw = (-mu / L) * d;  // ∂/∂w_a; the opposite for w_b
-        push_circle(i, wc[a], dw);
-        push_circle(j, wc[b], -dw);
-      }
-    }
-  });
-
-  // Containment in the outline and exclusion from keep-outs, per circle.
-  for (std::size_t i = 0; i < n; ++i) {
-    const Domain& dom = spec_.domains[spec_.components[i].domain];
-    for (std::size_t a = first[i]; a < first[i + 1]; ++a) {
-      const WorldCircle& c = wc[a];
-      if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-        const Eigen::Vector2d d = c.w - oc->center;
-        const double dist = d.norm();
-        const double excess = dist + c.radius - oc->radius;
-        max_overlap = std::max(max_overlap, excess);
-        const double mu = penalise(excess / L);
-        if (mu != 0 && dist > 0) push_circle(i, c, (mu / L / dist) * d);
-      } else {
-        const auto& rc = std::get<Rect>(dom.outline);
-        const Eigen::Matrix2d R = rot2(rc.angle);
-        const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
-        for (int axis = 0; axis < 2; ++axis)
-          for (int side : {+1, -1}) {
-            const double excess = side * u[axis] + c.radius - rc.half_size[axis];
-            max_overlap = std::max(max_overlap, excess);
-            const double mu = penalise(excess / L);
-            if (mu != 0) push_circle(i, c, (mu / L * side) * R.col(axis));
-          }
-      }
-      for (const auto& ko : dom.keep_outs) {
-        if (const auto* kc = std::get_if<Circle>(&ko)) {
-          const Eigen::Vector2d d = c.w - kc->center;
-          const double dist = d.norm();
-          const double depth = kc->radius + c.radius - dist;
-          max_overlap = std::max(max_overlap, depth);
-          const double mu = penalise(depth / L);
-          if (mu != 0) {
-            const Eigen::Vector2d dir = dist > 1e-15 * L ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
-            push_circle(i, c, (-mu / L) * dir);
-          }
-        } else {
-          Eigen::Vector2d grad;
-          const double sd = rect_signed_distance(std::get<Rect>(ko), c.w, grad);
-          const double depth = c.radius - sd;
-          max_overlap = std::max(max_overlap, depth);
-          const double mu = penalise(depth / L);
-          if (mu != 0) push_circle(i, c, (-mu / L) * grad);
-        }
-      }
-    }
-  }
-
-  // Near and far pairs (centre distance in the X-Y plane, eq. 13, 14, 18).
-  auto pair_rule = [&](const PairRule& rule, double sign) {
-    const Eigen::Vector2d d(q[3 * rule.a] - q[3 * rule.b], q[3 * rule.a + 1] - q[3 * rule.b + 1]);
-    const double dist = d.norm();
-    const double mu = penalise_other(sign * (dist - rule.distance) / L);
-    if (mu == 0 || dist == 0) return;
-    const Eigen::Vector2d g = (mu * sign / L / dist) * d;
-    gq[3 * rule.a] += g.x();
-    gq[3 * rule.a + 1] += g.y();
-    gq[3 * rule.b] -= g.x();
-    gq[3 * rule.b + 1] -= g.y();
-  };
-  for (const auto& rule : spec_.near) pair_rule(rule, +1);
-  for (const auto& rule : spec_.far) pair_rule(rule, -1);
-
-  // Near a wall: distance from the centre to the wall <= limit.
-  for (const auto& rule : spec_.near_wall) {
-    const std::size_t i = rule.component;
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
-    const Domain& dom = spec_.domains[spec_.components[i].domain];
-    double dist = 0;
-    Eigen::Vector2d ddist;
-    if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-      const Eigen::Vector2d d = p - oc->center;
-      const double nd = d.norm();
-      dist = oc->radius - nd;
-      ddist = nd > 0 ? Eigen::Vector2d(-d / nd) : Eigen::Vector2d::Zero();
-    } else {
-      const auto& rc = std::get<Rect>(dom.outline);
-      const Eigen::Matrix2d R = rot2(rc.angle);
-      const Eigen::Vector2d u = R.transpose() * (p - rc.center);
-      const int axis = (rule.wall == Wall::plus_x || rule.wall == Wall::minus_x) ? 0 : 1;
-      const double side = (rule.wall == Wall::plus_x || rule.wall == Wall::plus_y) ? 1.0 : -1.0;
-      dist = rc.half_size[axis] - side * u[axis];
-      ddist = -side * R.col(axis);
-    }
-    const double mu = penalise_other((dist - rule.distance) / L);
-    if (mu != 0) {
-      gq[3 * i] += mu / L * ddist.x();
-      gq[3 * i + 1] += mu / L * ddist.y();
-    }
-  }
+  // Geometric and placement terms, straight on the pose.
+  const CircleScene scene = make_circle_scene(circles_, q);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for_each_candidate_pair(q, [&](std::size_t i, std::size_t j) { pairs.emplace_back(i, j); });
+  add_overlap_term(scene, pairs, q, bound_radius_, L, penalty, gq);
+  add_domain_term(spec_, scene, L, penalty, gq);
+  add_pair_distance_term(spec_, q, L, penalty, gq);
+  add_near_wall_term(spec_, q, L, penalty, gq);
 
   // Mass properties: first moment and inertia about the origin, then about the CoM.
   Eigen::Vector3d F = fixed_first_moment_;
@@ -346,104 +152,23 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
   const Eigen::Vector3d c = F / M;
   const Eigen::Matrix3d IC = IO - point_inertia(M, c);
 
-  Eigen::Matrix3d G = Eigen::Matrix3d::Zero();  // ∂φ/∂I_C (symmetric)
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();  // ∂φ/∂c
+  // Terms of the mass properties, collecting ∂φ/∂I_C and ∂φ/∂c.
+  MassSensitivity sens;
   const double eta = 1e-6 * Iref;
-  const int plane[3][2] = {{0, 1}, {1, 2}, {0, 2}};
-  double f_merit = 0, f_exact = 0;
-  const auto& obj = spec_.objective;
-  for (const auto& pl : plane) {
-    const double P = -IC(pl[0], pl[1]);  // positive-sum product
-    f_merit += obj.w_products * smooth_abs(P, eta) / Iref;
-    f_exact += obj.w_products * std::abs(P);
-    const double dP = obj.w_products * smooth_abs_slope(P, eta) / Iref;
-    G(pl[0], pl[1]) -= 0.5 * dP;
-    G(pl[1], pl[0]) -= 0.5 * dP;
-  }
-  f_merit += obj.w_moments * IC.trace() / Iref;
-  f_exact += obj.w_moments * IC.trace();
-  G.diagonal().array() += obj.w_moments / Iref;
+  const ObjectiveTermValue f = add_objective_term(spec_.objective, IC, Iref, eta, sens);
+  add_com_box_term(spec_.com, c, L, penalty, sens);
+  add_inertia_angle_term(spec_.inertia_angle, IC, Iref, eta, moment_resolution_base_, penalty, sens);
+  add_stability_term(spec_.stability, IC, penalty, sens);
 
-  // g2, g3: the CoM box.
-  if (spec_.com.enabled) {
-    for (int k = 0; k < 2; ++k)
-      for (double side : {+1.0, -1.0}) {
-        const double mu = penalise_other((side * (c[k] - spec_.com.expected[k]) - spec_.com.tolerance[k]) / L);
-        h[k] += mu * side / L;
-      }
-  }
-
-  // Inertia angle in each body plane: the principal axes turn by
-  // θ = ½ atan2(2 P_ab, I_aa − I_bb), so θ <= θmax is 2|P_ab| <= tan 2θmax |I_aa − I_bb|,
-  // which stays meaningful when I_aa = I_bb. Moments closer than the
-  // resolution (gap √(Δ² + 4P²) <= ε) leave the axes undefined and count as
-  // satisfied, as in the exact check: g = min(angle form, gap − ε).
-  if (spec_.inertia_angle.enabled) {
-    const double t = std::tan(2 * spec_.inertia_angle.max_rad);
-    for (const auto& pl : plane) {
-      const int a = pl[0], b = pl[1];
-      const double P = -IC(a, b), D = IC(a, a) - IC(b, b);
-      const double g_angle = (2 * smooth_abs(P, eta) - t * smooth_abs(D, eta)) / Iref;
-      const double gap = std::sqrt(D * D + 4 * P * P);
-      const double g_gap = (gap - moment_resolution_) / Iref;
-      double dP = 0, dD = 0;  // ∂g/∂P, ∂g/∂D
-      double g = 0;
-      if (g_gap < g_angle) {
-        g = g_gap;
-        if (gap > 0) {
-          dP = 4 * P / gap / Iref;
-          dD = D / gap / Iref;
-        }
-      } else {
-        g = g_angle;
-        dP = 2 * smooth_abs_slope(P, eta) / Iref;
-        dD = -t * smooth_abs_slope(D, eta) / Iref;
-      }
-      const double mu = penalise_other(g);
-      if (mu == 0) continue;
-      G(a, b) -= 0.5 * mu * dP;
-      G(b, a) -= 0.5 * mu * dP;
-      G(a, a) += mu * dD;
-      G(b, b) -= mu * dD;
-    }
-  }
-
-  // g7 - g11, normalised as study L's Table 15 reports them.
-  if (spec_.stability.region != StabilityRegion::none) {
-    const double A = IC(0, 0), B = IC(1, 1), C = IC(2, 2);
-    const auto& inc = spec_.stability.include;
-    auto term = [&](double g, double dA, double dB, double dC) {
-      const double mu = penalise_other(g);
-      G(0, 0) += mu * dA;
-      G(1, 1) += mu * dB;
-      G(2, 2) += mu * dC;
-    };
-    if (inc[0]) term((C - A) / A, -C / (A * A), 0, 1 / A);
-    if (spec_.stability.region == StabilityRegion::a) {
-      if (inc[1]) term((C - B) / B, 0, -C / (B * B), 1 / B);
-      if (inc[2]) term((A - B) / B, 1 / B, -A / (B * B), 0);
-      if (inc[3]) term((B - A - C) / (A + C), -B / ((A + C) * (A + C)), 1 / (A + C), -B / ((A + C) * (A + C)));
-    } else {
-      if (inc[1]) term((B - C) / C, 0, 1 / C, -B / (C * C));
-      if (inc[2]) term((B - A) / A, -B / (A * A), 1 / A, 0);
-      if (inc[3]) term((A - B - C) / (B + C), 1 / (B + C), -A / ((B + C) * (B + C)), -A / ((B + C) * (B + C)));
-      if (inc[4]) {
-        const double sx = (B - C) / A, sz = (B - A) / C;
-        const double g = -(sx * sx * (9 + sz * sz + 6 * sz) + sx * (6 - 14 * sz) + 1);
-        const double gsx = -(2 * sx * (9 + sz * sz + 6 * sz) + 6 - 14 * sz);
-        const double gsz = -(sx * sx * (2 * sz + 6) - 14 * sx);
-        term(g, gsx * (-(B - C) / (A * A)) + gsz * (-1 / C), gsx / A + gsz / C,
-             gsx * (-1 / A) + gsz * (-(B - A) / (C * C)));
-      }
-    }
-  }
-
-  const double phi = f_merit + r * sum;
-  if (detail) *detail = {phi, f_exact, sum, max_g, std::max(0.0, max_overlap), max_other};
+  const double phi = f.merit + r * penalty.sum();
+  if (detail)
+    *detail = {phi, f.exact, penalty.sum(), penalty.max_violation(), std::max(0.0, penalty.max_overlap()),
+               penalty.max_other()};
   if (!grad_q) return phi;
 
   // Back through I_C = I_O − M(|c|²E − ccᵀ), c = F/M to every pose.
-  const Eigen::Vector3d dc = h - M * (2 * G.trace() * c - 2 * G * c);
+  const Eigen::Matrix3d& G = sens.d_inertia;
+  const Eigen::Vector3d dc = sens.d_com - M * (2 * G.trace() * c - 2 * G * c);
   const Eigen::Vector3d dF = dc / M;
   Eigen::Matrix3d Omega = Eigen::Matrix3d::Zero();
   Omega(0, 1) = -1;
@@ -476,7 +201,7 @@ void LayoutProblem::random_place(std::size_t i, Pose& q, Rng& rng) const {
   const auto& c = spec_.components[i];
   const Domain& dom = spec_.domains[c.domain];
   if (!c.position_fixed) {
-    const auto [lo, hi] = aabb(dom.outline);
+    const auto [lo, hi] = bounding_box(dom.outline);
     Eigen::Vector2d p;
     for (int attempt = 0; attempt < 64; ++attempt) {
       p = Eigen::Vector2d(uniform(rng, lo.x(), hi.x()), uniform(rng, lo.y(), hi.y()));

@@ -5,7 +5,9 @@
 // finite circle method (circle_cover.hpp); every constraint is normalised
 // (lengths by L_ref, inertias by I_ref, stability terms are dimensionless)
 // so that one penalty weight r fits all. Knows nothing of the algorithms
-// that minimise it (optimize/), nor of exact geometry (layout_verifier).
+// that minimise it (optimize/). Each constraint family is a term
+// (penalty_terms.hpp) summed here; the quantities the verifier checks are
+// defined once in layout_quantities.hpp.
 
 #include "satlayout/core/rng.hpp"
 #include "satlayout/layout/circle_cover.hpp"
@@ -84,7 +86,7 @@ class LayoutProblem {
   std::vector<Eigen::Vector3d> own_inertia_P_;  // diagonal of each component's own inertia
   std::vector<double> z_;                       // each component's CoM height
   double total_mass_ = 0;
-  double moment_resolution_ = 0;  //!< [kg*m^2] 2 m L tol: moments closer than this are equal
+  double moment_resolution_base_ = 0;  //!< [kg*m^2] 2 m L tol (layout_quantities.hpp)
 };
 
 }  // namespace satlayout::layout

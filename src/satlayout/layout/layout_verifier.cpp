@@ -28,17 +28,6 @@ double aabb_gap(const std::pair<Eigen::Vector2d, Eigen::Vector2d>& a,
   return std::max(gx, gy);  // > 0: the boxes are apart by at least this much
 }
 
-double length_scale(const LayoutSpec& spec) {
-  double L = 0;
-  for (const auto& d : spec.domains) {
-    if (const auto* c = std::get_if<Circle>(&d.outline))
-      L = std::max(L, c->radius);
-    else
-      L = std::max(L, std::get<Rect>(d.outline).half_size.norm());
-  }
-  return L;
-}
-
 }  // namespace
 
 double objective_value(const Objective& o, const MassProperties& mp) {
@@ -65,30 +54,6 @@ Eigen::Vector3d inertia_angles(const Eigen::Matrix3d& I, double degenerate) {
     angles[axis] = std::acos(std::clamp(best, 0.0, 1.0));
   }
   return angles;
-}
-
-double moment_resolution(const LayoutSpec& spec, const Eigen::Matrix3d& I) {
-  double m = 0;
-  for (const auto& c : spec.components) m += c.mass;
-  const double imax = I.diagonal().cwiseAbs().maxCoeff();
-  return 2 * m * length_scale(spec) * spec.settings.tolerance + 1e-12 * imax;
-}
-
-std::vector<double> stability_terms(StabilityRegion region, double A, double B, double C) {
-  std::vector<double> g;
-  g.push_back((C - A) / A);  // g7, eq. 15
-  if (region == StabilityRegion::a) {
-    g.push_back((C - B) / B);
-    g.push_back((A - B) / B);
-    g.push_back((B - A - C) / (A + C));
-  } else {
-    g.push_back((B - C) / C);
-    g.push_back((B - A) / A);
-    g.push_back((A - B - C) / (B + C));
-    const double sx = (B - C) / A, sz = (B - A) / C;
-    g.push_back(-(sx * sx * (9 + sz * sz + 6 * sz) + sx * (6 - 14 * sz) + 1));
-  }
-  return g;
 }
 
 VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
@@ -145,6 +110,10 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
 
   const auto parts = all_parts(spec, q);
   rep.mass_properties = compute_mass_properties(parts);
+  // One inertia-angle definition in the results: the verifier's, with the
+  // layout's moment resolution (degenerate moments form one eigenspace).
+  rep.mass_properties.inertia_angles_rad =
+      inertia_angles(rep.mass_properties.inertia_C, moment_resolution(spec, rep.mass_properties.inertia_C));
   const auto& mp = rep.mass_properties;
   rep.objective = objective_value(spec.objective, mp);
 
@@ -164,21 +133,12 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
   for (const auto& r : spec.near_wall) {
     const Eigen::Vector2d p = centre(r.component);
     const Domain& dom = spec.domains[spec.components[r.component].domain];
-    double dist = 0;
-    if (const auto* c = std::get_if<Circle>(&dom.outline)) {
-      dist = c->radius - (p - c->center).norm();
-    } else {
-      const auto& rc = std::get<Rect>(dom.outline);
-      const Eigen::Vector2d u = Eigen::Rotation2Dd(rc.angle).toRotationMatrix().transpose() * (p - rc.center);
-      const int axis = (r.wall == Wall::plus_x || r.wall == Wall::minus_x) ? 0 : 1;
-      const double side = (r.wall == Wall::plus_x || r.wall == Wall::plus_y) ? 1.0 : -1.0;
-      dist = rc.half_size[axis] - side * u[axis];
-    }
+    const double dist = near_wall_distance(dom, r.wall, p);
     rep.constraints.push_back(make(fmt::format("near wall {} {}", spec.components[r.component].name, wall_name(r.wall)),
                                    dist, r.distance, true, "m"));
   }
   if (spec.inertia_angle.enabled) {
-    const Eigen::Vector3d ang = inertia_angles(mp.inertia_C, moment_resolution(spec, mp.inertia_C));
+    const Eigen::Vector3d& ang = mp.inertia_angles_rad;
     const char* axes[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; ++k)
       rep.constraints.push_back(make(fmt::format("inertia angle {}", axes[k]), ang[k], spec.inertia_angle.max_rad,

@@ -6,6 +6,7 @@
 // properties — CoM box, near/far pairs, near-wall, inertia angles from the
 // eigenvectors of the inertia tensor, stability g7-g11.
 
+#include "satlayout/layout/layout_quantities.hpp"  // moment_resolution, stability_terms
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
@@ -45,13 +46,5 @@ double objective_value(const Objective& objective, const MassProperties& mp);
 // space. With distinct moments this is the angle to the eigenvector of
 // largest |cosine|.
 Eigen::Vector3d inertia_angles(const Eigen::Matrix3d& inertia_C, double degenerate);
-
-// The moment resolution a layout's geometric tolerance allows:
-// 2 m L tol + 1e-12 I_max (docs/layout.md).
-double moment_resolution(const LayoutSpec& spec, const Eigen::Matrix3d& inertia_C);
-
-// Stability terms g7..g11 (normalised, eq. 15-17 as in Table 15) for the
-// diagonal of the inertia tensor; region A has no g11 (returns 4 values).
-std::vector<double> stability_terms(StabilityRegion region, double Ixx, double Iyy, double Izz);
 
 }  // namespace satlayout::layout

@@ -59,8 +59,4 @@ Eigen::Matrix3d own_inertia_B(const Part& part) {
   return part.dcm_BP * own_inertia_P(part) * part.dcm_BP.transpose();
 }
 
-Eigen::Matrix3d rotation_about_z(double angle) {
-  return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
 }  // namespace satlayout

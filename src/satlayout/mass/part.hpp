@@ -2,6 +2,7 @@
 // Rigid parts of a satellite and their own inertia (SPEC §1).
 
 #include <Eigen/Dense>
+#include "satlayout/core/rotation.hpp"  // rotation_about_z, used with dcm_BP
 
 #include <string>
 #include <variant>
@@ -49,8 +50,5 @@ Eigen::Matrix3d own_inertia_P(const Part& part);
 
 // Inertia tensor about the part's CoM in body axes: R J Rᵀ.
 Eigen::Matrix3d own_inertia_B(const Part& part);
-
-// Rotation by angle [rad] about the body Z axis.
-Eigen::Matrix3d rotation_about_z(double angle);
 
 }  // namespace satlayout

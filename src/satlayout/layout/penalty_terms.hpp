@@ -1,0 +1,89 @@
+#pragma once
+// The constraint families and the objective of the smooth layout model, one
+// term each (value into the ExteriorPenalty, gradient into the pose or into
+// the inertia sensitivities), summed by LayoutProblem::evaluate. Formulas of
+// quantities the verifier also checks come from layout_quantities.hpp;
+// the terms add only smoothing and derivatives. Each term is in its own
+// <name>_term.cpp.
+
+#include "satlayout/layout/circle_cover.hpp"
+#include "satlayout/layout/exterior_penalty.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace satlayout::layout {
+
+// Smooth |x| for the merit (the reported objective uses the exact |x|):
+// √(x² + η²) − η, differentiable at 0 where the products objective has its
+// minimum.
+inline double smooth_abs(double x, double eta) { return std::sqrt(x * x + eta * eta) - eta; }
+inline double smooth_abs_slope(double x, double eta) { return x / std::sqrt(x * x + eta * eta); }
+
+// The finite circles of every component at a pose, in the face plane.
+struct WorldCircle {
+  Eigen::Vector2d w;     // centre
+  Eigen::Vector2d perp;  // ∂w/∂angle
+  double radius;
+};
+struct CircleScene {
+  std::vector<WorldCircle> circles;  // of component i: [first[i], first[i+1])
+  std::vector<std::size_t> first;
+};
+CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q);
+
+// Adds dw (∂φ/∂w of circle c of component i) to the pose gradient.
+inline void add_circle_gradient(Pose& grad, std::size_t i, const WorldCircle& c, const Eigen::Vector2d& dw) {
+  grad[3 * i] += dw.x();
+  grad[3 * i + 1] += dw.y();
+  grad[3 * i + 2] += dw.dot(c.perp);
+}
+
+// Sensitivities of φ to the mass properties, back-propagated to the pose by
+// the problem: ∂φ/∂I_C (symmetric) and ∂φ/∂c.
+struct MassSensitivity {
+  Eigen::Matrix3d d_inertia = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d d_com = Eigen::Vector3d::Zero();
+};
+
+// g1: penetration depth of circle pairs of the candidate part pairs (i < j,
+// same face); `bound_radius` of each part's circles about its centre.
+void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                      const Pose& q, const std::vector<double>& bound_radius, double length_ref,
+                      ExteriorPenalty& penalty, Pose& grad);
+// Containment of every circle in its face's outline, exclusion from keep-outs.
+void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, double length_ref, ExteriorPenalty& penalty,
+                     Pose& grad);
+// Near and far pairs: centre distance in the X-Y plane (eq. 13, 14, 18).
+void add_pair_distance_term(const LayoutSpec& spec, const Pose& q, double length_ref, ExteriorPenalty& penalty,
+                            Pose& grad);
+// Near a wall: near_wall_distance <= limit.
+void add_near_wall_term(const LayoutSpec& spec, const Pose& q, double length_ref, ExteriorPenalty& penalty,
+                        Pose& grad);
+// g2, g3: the CoM box, c the CoM in body axes.
+void add_com_box_term(const ComBox& rule, const Eigen::Vector3d& com, double length_ref, ExteriorPenalty& penalty,
+                      MassSensitivity& sens);
+
+struct ObjectiveTermValue {
+  double merit = 0;  // smoothed, normalised by I_ref
+  double exact = 0;  //!< [kg*m^2] f with exact absolute values
+};
+// f = w_p Σ|P| + w_m tr I_C (SPEC §3.3), smoothed by `eta` [kg*m^2].
+ObjectiveTermValue add_objective_term(const Objective& objective, const Eigen::Matrix3d& inertia_C, double inertia_ref,
+                                      double eta, MassSensitivity& sens);
+// Inertia angle in each body plane (angle form, or the moment gap below the
+// resolution of layout_quantities.hpp).
+void add_inertia_angle_term(const InertiaAngleRule& rule, const Eigen::Matrix3d& inertia_C, double inertia_ref,
+                            double eta, double resolution_base, ExteriorPenalty& penalty, MassSensitivity& sens);
+// g7 - g11 (stability_terms_with_derivatives).
+void add_stability_term(const StabilityRule& rule, const Eigen::Matrix3d& inertia_C, ExteriorPenalty& penalty,
+                        MassSensitivity& sens);
+
+// The body planes (a, b) of the products and inertia angles: xy, yz, xz.
+inline constexpr int kBodyPlanes[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+
+}  // namespace satlayout::layout

@@ -1,0 +1,213 @@
+// Each term of the smooth layout model on its own: analytic gradient against
+// central differences, and the exterior penalty's bookkeeping.
+#include <gtest/gtest.h>
+
+#include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/layout_quantities.hpp"
+#include "satlayout/layout/layout_spec_reader.hpp"
+#include "satlayout/layout/penalty_terms.hpp"
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+using namespace satlayout;
+using namespace satlayout::layout;
+
+namespace {
+
+using Eval = std::function<double(const std::vector<double>&, std::vector<double>*)>;
+
+// The gradient `eval` returns against central differences at x; the value
+// must not vanish (else the test would prove nothing).
+void expect_gradient(const Eval& eval, const std::vector<double>& x, double h = 1e-6) {
+  std::vector<double> g;
+  const double v = eval(x, &g);
+  ASSERT_GT(std::abs(v), 0) << "the test point must make the term non-zero";
+  ASSERT_EQ(g.size(), x.size());
+  double scale = 0;
+  for (double e : g) scale = std::max(scale, std::abs(e));
+  ASSERT_GT(scale, 0);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    std::vector<double> a = x, b = x;
+    a[k] += h;
+    b[k] -= h;
+    const double num = (eval(a, nullptr) - eval(b, nullptr)) / (2 * h);
+    EXPECT_NEAR(g[k], num, 1e-6 * scale + 1e-6 * std::abs(num)) << "entry " << k;
+  }
+}
+
+// A pose term: φ = r Σ max(0, g)² of the term alone.
+using PoseTerm = std::function<void(const Pose&, ExteriorPenalty&, Pose&)>;
+Eval pose_eval(PoseTerm term, double r) {
+  return [=](const std::vector<double>& q, std::vector<double>* grad) {
+    ExteriorPenalty pen(r, 0);
+    Pose g(q.size(), 0.0);
+    term(q, pen, g);
+    if (grad) *grad = g;
+    return r * pen.sum();
+  };
+}
+
+// A term of the inertia tensor: x = (Ixx, Iyy, Izz, Ixy, Iyz, Ixz), the
+// products entering both symmetric entries.
+using InertiaTerm = std::function<double(const Eigen::Matrix3d&, ExteriorPenalty&, MassSensitivity&)>;
+Eval inertia_eval(InertiaTerm term, double r) {
+  return [=](const std::vector<double>& x, std::vector<double>* grad) {
+    Eigen::Matrix3d I;
+    I << x[0], x[3], x[5], x[3], x[1], x[4], x[5], x[4], x[2];
+    ExteriorPenalty pen(r, 0);
+    MassSensitivity s;
+    const double extra = term(I, pen, s);
+    const Eigen::Matrix3d& G = s.d_inertia;
+    if (grad) *grad = {G(0, 0), G(1, 1), G(2, 2), G(0, 1) + G(1, 0), G(1, 2) + G(2, 1), G(0, 2) + G(2, 0)};
+    return extra + r * pen.sum();
+  };
+}
+
+LayoutSpec spec_from(const std::string& yaml) { return read_layout_spec(load_spec_text(yaml, "test.yaml")); }
+
+const char* kSpec = R"(
+domains:
+  - {face: top, z: 0.1, side: above, outline: {shape: rectangle, size: [1.0, 0.8], center: [0.05, 0], rotation_deg: 10},
+     keep_outs: [{shape: circle, radius: 0.1, center: [0, 0]}, {shape: rectangle, size: [0.2, 0.1], center: [0.3, 0.25], rotation_deg: 20}]}
+  - {face: bottom, z: -0.1, side: below, outline: {shape: circle, radius: 0.5}}
+components:
+  - {name: A, shape: box, size: [0.3, 0.12, 0.2], mass: 10, face: top, rotation: free}
+  - {name: B, shape: box, size: [0.25, 0.2, 0.1], mass: 6, face: top, rotation: free}
+  - {name: C, shape: cylinder, radius: 0.08, height: 0.3, mass: 4, face: top}
+  - {name: D, shape: box, size: [0.2, 0.1, 0.15], mass: 3, face: bottom, rotation: free}
+  - {name: E, shape: cylinder, radius: 0.1, height: 0.2, mass: 5, face: bottom}
+constraints:
+  near: [{a: A, b: C, distance: 0.05}]
+  far: [{a: A, b: B, distance: 0.6}, {a: D, b: E, distance: 0.5}]
+  near_wall: [{part: A, wall: +x, distance: 0.01}, {part: B, wall: -y, distance: 0.02}, {part: D, wall: outline, distance: 0.01}]
+objective: products
+)";
+
+// Two offset circles per part (rotation moves them).
+std::vector<std::vector<LocalCircle>> two_circles(std::size_t n) {
+  return std::vector<std::vector<LocalCircle>>(
+      n, {LocalCircle{Eigen::Vector2d(0.06, 0.01), 0.07}, LocalCircle{Eigen::Vector2d(-0.05, 0.02), 0.06}});
+}
+
+const Pose kCrowded = {0.02, 0.05, 0.3, 0.25, 0.1, -0.4, 0.3, 0.2, 0.0, 0.35, 0.1, 0.7, 0.2, 0.05, 0.0};
+const Pose kSpread = {-0.3, -0.2, 0.3, 0.2, -0.2, 1.0, -0.35, 0.25, 0, 0.2, 0.2, 0.4, -0.25, -0.2, 0};
+
+}  // namespace
+
+TEST(ExteriorPenalty, SumsSquaresOfViolationsOnlyAndTracksTheLargest) {
+  ExteriorPenalty pen(10, 0.01);
+  EXPECT_EQ(pen.geometric(-0.2, 2.0), 0.0);          // clear: no penalty
+  EXPECT_DOUBLE_EQ(pen.geometric(0.4, 2.0), 2 * 10 * 0.2);  // 2 r g with g = depth / L
+  EXPECT_DOUBLE_EQ(pen.other(0.02), 2 * 10 * 0.03);  // tightened by the margin
+  EXPECT_EQ(pen.other(-0.5), 0.0);
+  EXPECT_DOUBLE_EQ(pen.sum(), 0.2 * 0.2 + 0.03 * 0.03);
+  EXPECT_DOUBLE_EQ(pen.max_violation(), 0.2);
+  EXPECT_DOUBLE_EQ(pen.max_overlap(), 0.4);
+  EXPECT_DOUBLE_EQ(pen.max_other(), 0.03);
+}
+
+TEST(PenaltyTerms, OverlapGradient) {
+  const auto local = two_circles(5);
+  const std::vector<double> bound(5, 0.08 + 0.062);
+  // Every pair of a face: A, B, C on top; D, E at the bottom.
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
+  const Eval e = pose_eval(
+      [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
+        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, 0.6, pen, g);
+      },
+      100.0);
+  expect_gradient(e, kCrowded);
+}
+
+TEST(PenaltyTerms, DomainGradient) {
+  const LayoutSpec spec = spec_from(kSpec);
+  const auto local = two_circles(5);
+  const Eval e = pose_eval(
+      [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
+        add_domain_term(spec, make_circle_scene(local, q), 0.6, pen, g);
+      },
+      100.0);
+  expect_gradient(e, kCrowded);
+}
+
+TEST(PenaltyTerms, PairDistanceGradient) {
+  const LayoutSpec spec = spec_from(kSpec);
+  const Eval e = pose_eval([&](const Pose& q, ExteriorPenalty& pen, Pose& g) { add_pair_distance_term(spec, q, 0.6, pen, g); },
+                           10.0);
+  expect_gradient(e, kSpread);
+}
+
+TEST(PenaltyTerms, NearWallGradientAndTheVerifiersDistance) {
+  const LayoutSpec spec = spec_from(kSpec);
+  const Eval e = pose_eval([&](const Pose& q, ExteriorPenalty& pen, Pose& g) { add_near_wall_term(spec, q, 0.6, pen, g); },
+                           10.0);
+  expect_gradient(e, kSpread);
+  // Analytic: the circle of radius 0.5 at (0.2, 0.2): 0.5 − √0.08.
+  EXPECT_NEAR(near_wall_distance(spec.domains[1], Wall::outline, Eigen::Vector2d(0.2, 0.2)), 0.5 - std::sqrt(0.08),
+              1e-15);
+}
+
+TEST(PenaltyTerms, ComBoxGradient) {
+  ComBox box;
+  box.enabled = true;
+  box.expected = {0.1, -0.05};
+  box.tolerance = {0.001, 0.002};
+  const Eval e = [&](const std::vector<double>& x, std::vector<double>* grad) {
+    ExteriorPenalty pen(10, 0);
+    MassSensitivity s;
+    add_com_box_term(box, Eigen::Vector3d(x[0], x[1], x[2]), 0.6, pen, s);
+    if (grad) *grad = {s.d_com[0], s.d_com[1], s.d_com[2]};
+    return 10 * pen.sum();
+  };
+  expect_gradient(e, {0.13, -0.09, 0.4});
+  expect_gradient(e, {0.05, 0.01, -0.2});
+}
+
+TEST(PenaltyTerms, ObjectiveGradientAndExactValue) {
+  Objective obj;
+  obj.w_products = 1;
+  obj.w_moments = 0.3;
+  double exact = 0;
+  const Eval e = inertia_eval(
+      [&](const Eigen::Matrix3d& I, ExteriorPenalty&, MassSensitivity& s) {
+        const auto f = add_objective_term(obj, I, 2.0, 1e-6 * 2.0, s);
+        exact = f.exact;
+        return f.merit;
+      },
+      0.0);
+  expect_gradient(e, {3, 4, 5, 0.2, -0.1, 0.05});
+  e({3, 4, 5, 0.2, -0.1, 0.05}, nullptr);
+  EXPECT_NEAR(exact, 0.2 + 0.1 + 0.05 + 0.3 * 12, 1e-12);  // |products| + 0.3 trace
+}
+
+TEST(PenaltyTerms, InertiaAngleGradientOnBothBranches) {
+  InertiaAngleRule rule;
+  rule.enabled = true;
+  rule.max_rad = 0.01;
+  const Eval e = inertia_eval(
+      [&](const Eigen::Matrix3d& I, ExteriorPenalty& pen, MassSensitivity& s) {
+        add_inertia_angle_term(rule, I, 2.0, 2e-6, 1e-3, pen, s);
+        return 0.0;
+      },
+      10.0);
+  expect_gradient(e, {3, 4, 5, 0.2, -0.1, 0.05});       // distinct moments: the angle form
+  expect_gradient(e, {3, 3.002, 5, 0.001, 0.0, 0.0});  // gap above the resolution (the moment-gap form in xy)
+}
+
+TEST(PenaltyTerms, StabilityGradientAndTheVerifiersTerms) {
+  for (StabilityRegion region : {StabilityRegion::a, StabilityRegion::b}) {
+    StabilityRule rule;
+    rule.region = region;
+    const Eval e = inertia_eval(
+        [&](const Eigen::Matrix3d& I, ExteriorPenalty& pen, MassSensitivity& s) {
+          add_stability_term(rule, I, pen, s);
+          return 0.0;
+        },
+        10.0);
+    expect_gradient(e, {3, 4, 5, 0.2, -0.1, 0.05});
+    // The values are the verifier's: g7 = (C − A)/A.
+    EXPECT_DOUBLE_EQ(stability_terms(region, 3, 4, 5)[0], 2.0 / 3.0);
+  }
+}
