@@ -29,16 +29,16 @@ double moment_resolution_base(const LayoutSpec& spec) {
 }
 
 double moment_resolution(double base, const Eigen::Matrix3d& I, Eigen::Matrix3d* d_inertia) {
-  // The 1e-12 I_max part covers the eigen-solver's round-off when the
-  // tolerance is 0 (docs/layout.md).
+  // The 1e-12 I_max floor is the eigen-solver's round-off; it decides only
+  // when the tolerance is (nearly) 0 (docs/layout.md).
   constexpr double kRoundOff = 1e-12;
   Eigen::Index k = 0;
-  const double imax = I.diagonal().cwiseAbs().maxCoeff(&k);
+  const double floor = kRoundOff * I.diagonal().cwiseAbs().maxCoeff(&k);
   if (d_inertia) {
     d_inertia->setZero();
-    (*d_inertia)(k, k) = kRoundOff * (I(k, k) >= 0 ? 1.0 : -1.0);
+    if (floor > base) (*d_inertia)(k, k) = kRoundOff * (I(k, k) >= 0 ? 1.0 : -1.0);
   }
-  return base + kRoundOff * imax;
+  return std::max(base, floor);
 }
 
 double moment_resolution(const LayoutSpec& spec, const Eigen::Matrix3d& I) {

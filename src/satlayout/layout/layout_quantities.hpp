@@ -23,7 +23,7 @@ double length_scale(const LayoutSpec& spec);
 double component_mass(const LayoutSpec& spec);
 
 // The moment resolution a layout's geometric tolerance allows [kg*m^2]:
-// 2 m L tol + 1e-12 I_max, with m the component mass, L = L_ref, tol the
+// max(2 m L tol, 1e-12 I_max), with m the component mass, L = L_ref, tol the
 // geometric tolerance and I_max the largest |diagonal entry| of inertia_C
 // (docs/layout.md). Principal moments closer than this are equal.
 double moment_resolution(const LayoutSpec& spec, const Eigen::Matrix3d& inertia_C);
