@@ -10,3 +10,10 @@ satlayout_add_bench(bench_allocation bench_allocation.cpp)
 target_compile_definitions(bench_allocation PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satlayout_add_bench(bench_capability bench_capability.cpp)
 satlayout_add_bench(bench_layout bench_layout.cpp)
+
+# The layout benchmark family (issue 13): generator + runner.
+add_library(satlayout_layout_family STATIC family/layout_family.cpp)
+target_include_directories(satlayout_layout_family PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(satlayout_layout_family PUBLIC satlayout satlayout_flags)
+add_executable(layout_family layout_family.cpp)
+target_link_libraries(layout_family PRIVATE satlayout_layout_family)

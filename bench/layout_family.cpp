@@ -1,0 +1,220 @@
+// The layout benchmark family (bench/family/layout_family.hpp) as a program.
+//
+//   layout_family generate DIR [grid]   writes DIR/<name>.yaml (input of
+//                                       `satlayout layout optimize`) and
+//                                       DIR/<name>.known.txt (the packing)
+//   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
+//                                       solves each instance with the
+//                                       library (run_layouts, default
+//                                       settings but `iterations` and
+//                                       `patience` times K) and prints the
+//                                       table per (shape, N, fill)
+// grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 (seeds 1..5)
+//
+// Per instance: feasible (exact verifier), objective, the known packing's
+// objective, wall and processor time (the whole process, so every thread).
+// "rel" = objective / best known - 1, best known = the lower of the known
+// packing's and the run's (or a --reference CSV's best for that instance).
+#include "family/layout_family.hpp"
+
+#include "satlayout/layout/layout_verifier.hpp"
+#include "satlayout/optimize/layout_runs.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace satlayout;
+using namespace satlayout::bench;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Grid {
+  std::vector<FamilyShape> shapes{FamilyShape::circ, FamilyShape::rect};
+  std::vector<int> n{10, 20, 40};
+  std::vector<double> fill{0.5, 0.7, 0.75};
+  int seeds = 5;
+};
+
+struct Outcome {
+  std::string name;
+  FamilyShape shape{};
+  int n = 0;
+  double fill = 0;
+  bool feasible = false;
+  double objective = NAN, known_objective = NAN, wall = 0, cpu = 0;
+  std::string stop, most_violated;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size();
+  return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
+}
+
+std::string most_violated(const layout::VerificationReport& r) {
+  const layout::ConstraintCheck* worst = nullptr;
+  for (const auto& c : r.constraints)
+    if (!c.satisfied && (!worst || c.margin() < worst->margin())) worst = &c;
+  return worst ? fmt::format("{} ({:.3g} {})", worst->name, worst->margin(), worst->unit) : "";
+}
+
+int usage() {
+  fmt::print(stderr,
+             "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K]\n"
+             "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage();
+  const std::string mode = argv[1];
+  Grid grid;
+  std::string dir, csv, reference;
+  int runs = 1;
+  double budget_scale = 1;
+  int i = 2;
+  if (mode == "generate") {
+    if (argc < 3) return usage();
+    dir = argv[i++];
+  } else if (mode != "run") {
+    return usage();
+  }
+  for (; i < argc; ++i) {
+    const std::string key = argv[i];
+    if (i + 1 >= argc) return usage();
+    const std::string value = argv[++i];
+    if (key == "--shapes") {
+      grid.shapes.clear();
+      for (const auto& s : split(value)) grid.shapes.push_back(s == "rect" ? FamilyShape::rect : FamilyShape::circ);
+    } else if (key == "--n") {
+      grid.n.clear();
+      for (const auto& s : split(value)) grid.n.push_back(std::stoi(s));
+    } else if (key == "--fill") {
+      grid.fill.clear();
+      for (const auto& s : split(value)) grid.fill.push_back(std::stod(s));
+    } else if (key == "--seeds") {
+      grid.seeds = std::stoi(value);
+    } else if (key == "--runs") {
+      runs = std::stoi(value);
+    } else if (key == "--budget-scale") {
+      budget_scale = std::stod(value);
+    } else if (key == "--csv") {
+      csv = value;
+    } else if (key == "--reference") {
+      reference = value;
+    } else {
+      return usage();
+    }
+  }
+
+  // Best objective per instance from an earlier (e.g. 10x budget) CSV.
+  std::map<std::string, double> best_known;
+  if (!reference.empty()) {
+    std::ifstream in(reference);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const auto f = split(line);
+      if (f.size() >= 7 && f[4] == "1") best_known[f[0]] = std::stod(f[5]);
+    }
+  }
+
+  std::ofstream csv_out;
+  if (!csv.empty()) {
+    csv_out.open(csv);
+    csv_out << "name,shape,n,fill,feasible,objective,known_objective,wall_s,cpu_s,stop,most_violated\n";
+  }
+  std::vector<Outcome> outcomes;
+  for (const auto shape : grid.shapes)
+    for (const int n : grid.n)
+      for (const double fill : grid.fill)
+        for (int seed = 1; seed <= grid.seeds; ++seed) {
+          FamilyInstance inst;
+          try {
+            inst = make_family_instance(shape, n, fill, static_cast<std::uint64_t>(seed));
+          } catch (const std::exception& e) {
+            fmt::print(stderr, "{}\n", e.what());
+            continue;
+          }
+          if (mode == "generate") {
+            std::filesystem::create_directories(dir);
+            std::ofstream(std::filesystem::path(dir) / (inst.name + ".yaml")) << layout_spec_yaml(inst.spec);
+            std::ofstream(std::filesystem::path(dir) / (inst.name + ".known.txt")) << known_pose_text(inst);
+            continue;
+          }
+          layout::LayoutSpec spec = inst.spec;
+          spec.settings.runs = runs;
+          spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
+          spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
+          Outcome o;
+          o.name = inst.name;
+          o.shape = shape;
+          o.n = n;
+          o.fill = fill;
+          o.known_objective = layout::verify_layout(inst.spec, inst.known).objective;
+          const auto t0 = std::chrono::steady_clock::now();
+          const std::clock_t c0 = std::clock();
+          const layout::LayoutRunSet set = layout::run_layouts(spec);
+          o.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+          o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const auto& best = set.best();
+          o.feasible = best.report.feasible;
+          o.objective = best.report.objective;
+          o.most_violated = most_violated(best.report);
+          fmt::print(stderr, "{:28s} {:10s} f {:.6g} (known {:.6g}) {:.2f} s wall {:.2f} s cpu {}\n", o.name,
+                     o.feasible ? "feasible" : "INFEASIBLE", o.objective, o.known_objective, o.wall, o.cpu,
+                     o.most_violated);
+          if (csv_out)
+            csv_out << fmt::format("{},{},{},{:.2f},{},{:.17g},{:.17g},{:.3f},{:.3f},{},\"{}\"\n", o.name,
+                                   family_shape_name(shape), n, fill, o.feasible ? 1 : 0, o.objective,
+                                   o.known_objective, o.wall, o.cpu, o.stop, o.most_violated)
+                    << std::flush;
+          outcomes.push_back(o);
+        }
+  if (mode == "generate") return 0;
+
+  fmt::print("| shape | N | fill | solved | success | median rel. objective | median CPU [s] | median wall [s] |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|\n");
+  for (const auto shape : grid.shapes)
+    for (const int n : grid.n)
+      for (const double fill : grid.fill) {
+        int total = 0, solved = 0;
+        std::vector<double> rel, cpu, wall;
+        for (const auto& o : outcomes) {
+          if (o.shape != shape || o.n != n || o.fill != fill) continue;
+          ++total;
+          cpu.push_back(o.cpu);
+          wall.push_back(o.wall);
+          if (!o.feasible) continue;
+          ++solved;
+          double best = std::min(o.objective, o.known_objective);
+          if (const auto it = best_known.find(o.name); it != best_known.end()) best = std::min(best, it->second);
+          rel.push_back(best > 0 ? o.objective / best - 1 : 0);
+        }
+        if (total == 0) continue;
+        fmt::print("| {} | {} | {:.2f} | {}/{} | {:.0f} % | {:+.2f} % | {:.2f} | {:.2f} |\n", family_shape_name(shape), n,
+                   fill, solved, total, 100.0 * solved / total, 100 * median(rel), median(cpu), median(wall));
+      }
+  return 0;
+}
