@@ -50,6 +50,16 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
     if (*options.runs < 1 || *options.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
     spec.settings.runs = *options.runs;
   }
+  if (options.time_limit) spec.settings.time_limit = *options.time_limit;
+  if (options.max_evaluations) spec.settings.max_evaluations = *options.max_evaluations;
+  if (options.stall_window) spec.settings.stall_window = *options.stall_window;
+  if (options.stall_tolerance) spec.settings.stall_tolerance = *options.stall_tolerance;
+  if (options.threads < 0) throw UsageError("--threads must not be negative (0: all hardware threads)");
+  try {
+    validate(spec.settings);
+  } catch (const InputError& e) {
+    throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
+  }
   const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -63,6 +73,7 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: keep the finished runs (core/interrupt.hpp)
   LayoutRunOptions run_options;
   run_options.stop = interrupt_requested;
+  run_options.threads = options.threads;
   run_options.progress = [&](int k, int step, double merit) {
     progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
                     fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));

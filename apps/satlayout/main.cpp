@@ -51,6 +51,18 @@ int main(int argc, char** argv) {
                               ->check(CLI::Range(0LL, 9000000000000000LL));
   auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs, "Independent runs; the best is written")
                               ->check(CLI::Range(1, 10000));
+  double layout_time_limit = 0, layout_stall_tolerance = 0;
+  long long layout_max_evaluations = 0;
+  int layout_stall_window = 0;
+  auto* layout_time_opt = layout_opt_cmd->add_option("--time-limit", layout_time_limit,
+      "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent)");
+  auto* layout_evals_opt = layout_opt_cmd->add_option("--max-evaluations", layout_max_evaluations,
+      "L-BFGS evaluation budget of each run's annealing (0: none)");
+  auto* layout_stall_opt = layout_opt_cmd->add_option("--stall-window", layout_stall_window,
+      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off)");
+  auto* layout_stall_tol_opt = layout_opt_cmd->add_option("--stall-tolerance", layout_stall_tolerance,
+      "Relative fall of the best merit that counts as progress (default 1e-4)");
+  layout_opt_cmd->add_option("--threads", layout_opt.threads, "Worker threads for the runs (0: all; same results)");
   layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
   layout_opt_cmd->add_flag("--circles", layout_opt.circles, "Draw the finite circles in the SVG plans");
   layout_opt_cmd->add_flag("--quiet", layout_opt.quiet, "No progress and no summary table");
@@ -94,6 +106,10 @@ int main(int argc, char** argv) {
     if (*layout_opt_cmd) {
       if (*layout_seed_opt) layout_opt.seed = static_cast<std::uint64_t>(layout_seed);
       if (*layout_runs_opt) layout_opt.runs = layout_runs;
+      if (*layout_time_opt) layout_opt.time_limit = layout_time_limit;
+      if (*layout_evals_opt) layout_opt.max_evaluations = layout_max_evaluations;
+      if (*layout_stall_opt) layout_opt.stall_window = layout_stall_window;
+      if (*layout_stall_tol_opt) layout_opt.stall_tolerance = layout_stall_tolerance;
       layout_opt.quiet = layout_opt.quiet || quiet;
       return cli::run_layout_optimize(layout_opt);
     }

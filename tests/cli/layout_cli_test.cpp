@@ -89,6 +89,36 @@ TEST(LayoutCli, SameSeedGivesByteIdenticalFilesExceptTiming) {
   EXPECT_FALSE(nlohmann::json::parse(result)["interrupted"].get<bool>());
 }
 
+TEST(LayoutCli, EightRunsOnTwoThreadsWriteTheSameFilesAsOnOne) {
+  const auto dir = temp_dir("layout-threads");
+  std::filesystem::remove_all(dir);
+  for (const char* threads : {"1", "2"}) {
+    const auto r = run_satlayout("layout optimize '" + kExample + "' --seed 3 --runs 8 --threads " + threads +
+                                 " --quiet --out '" + (dir / threads).string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* f : {"deck.svg", "result.json"}) EXPECT_EQ(read_text(dir / "1" / f), read_text(dir / "2" / f)) << f;
+  const auto result = nlohmann::json::parse(read_text(dir / "2" / "result.json"));
+  ASSERT_EQ(result["runs"].size(), 8u);
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(result["runs"][k]["seed"].get<int>(), 3 + static_cast<int>(k));
+}
+
+TEST(LayoutCli, BudgetOptionsAreValidatedAndTheStopIsReported) {
+  const auto dir = temp_dir("layout-budget");
+  const auto r = run_satlayout("layout optimize '" + kExample + "' --max-evaluations 50 --quiet --out '" +
+                               (dir / "evals").string() + "'");
+  ASSERT_NE(r.exit_code, 2) << r.err;
+  const auto result = nlohmann::json::parse(read_text(dir / "evals" / "result.json"));
+  EXPECT_EQ(result["runs"][0]["stop"], "evaluation_limit");
+  EXPECT_EQ(result["optimizer"]["max_evaluations"], 50);
+  const auto bad = run_satlayout("layout optimize '" + kExample + "' --time-limit -1 --out '" + (dir / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("time_limit"), std::string::npos) << bad.err;
+  const auto bad_tol = run_satlayout("layout optimize '" + kExample + "' --stall-tolerance 2 --out '" + (dir / "bad").string() + "'");
+  EXPECT_EQ(bad_tol.exit_code, 2);
+  EXPECT_NE(bad_tol.err.find("stall_tolerance"), std::string::npos) << bad_tol.err;
+}
+
 TEST(LayoutCli, CheckFailsOnATamperedResult) {
   const auto dir = temp_dir("layout-tamper");
   const auto out = dir / "out";

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/layout_test_problems.hpp"
+#include "satlayout/core/error.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 
 using namespace satlayout;
@@ -45,4 +46,64 @@ TEST(LayoutRuns, StopKeepsTheFinishedRunsAndDropsTheCutOne) {
   EXPECT_EQ(set.runs[0].seed, spec.settings.seed);
   EXPECT_EQ(set.statistics.runs, 1);
   EXPECT_EQ(finished, 1);
+}
+
+TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.runs = 6;
+  LayoutRunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const LayoutRunSet a = run_layouts(spec, one);
+  const LayoutRunSet b = run_layouts(spec, two);
+  ASSERT_EQ(a.runs.size(), 6u);
+  ASSERT_EQ(b.runs.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(a.runs[k].seed, b.runs[k].seed);
+    EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
+    EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
+    EXPECT_EQ(a.runs[k].stop_reason, b.runs[k].stop_reason);
+  }
+  EXPECT_EQ(a.statistics.best_run, b.statistics.best_run);
+  LayoutRunOptions negative;
+  negative.threads = -1;
+  EXPECT_THROW(run_layouts(spec, negative), InputError);
+}
+
+TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.iterations = 400;
+  spec.settings.patience = 400;
+  const LayoutRun plain = run_layouts(spec).runs.at(0);
+  EXPECT_EQ(plain.stop_reason, "iterations");
+  EXPECT_EQ(plain.annealing_steps, 400);
+
+  auto evals = spec;
+  evals.settings.max_evaluations = 200;
+  const LayoutRun e = run_layouts(evals).runs.at(0);
+  EXPECT_EQ(e.stop_reason, "evaluation_limit");
+  EXPECT_LT(e.annealing_steps, 400);
+
+  // Three parts with room to spare: the best merit settles long before 400 steps.
+  auto stall = spec;
+  stall.settings.stall_window = 60;
+  stall.settings.stall_tolerance = 1e-3;
+  const LayoutRun s = run_layouts(stall).runs.at(0);
+  EXPECT_EQ(s.stop_reason, "stall");
+  EXPECT_LT(s.annealing_steps, 400);
+  EXPECT_GE(s.annealing_steps, 60);
+  EXPECT_TRUE(s.report.feasible);
+
+  auto timed = spec;
+  timed.settings.time_limit = 1e-9;
+  const LayoutRun t = run_layouts(timed).runs.at(0);
+  EXPECT_EQ(t.stop_reason, "time_limit");
+  EXPECT_EQ(t.annealing_steps, 1);
+
+  auto bad = spec;
+  bad.settings.max_evaluations = -1;
+  EXPECT_THROW(validate(bad.settings), InputError);
+  bad = spec;
+  bad.settings.stall_window = -3;
+  EXPECT_THROW(validate(bad.settings), InputError);
 }

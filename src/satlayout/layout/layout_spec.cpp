@@ -49,6 +49,12 @@ void validate(const OptimizerSettings& s) {
   require_non_negative(at + "polish_margin", s.polish_margin);
   if (!(s.polish_overlap > 0 && s.polish_overlap <= 1))
     invalid_field(at + "polish_overlap", value_text(s.polish_overlap), "must lie in (0, 1] (a share of tolerance)");
+  require_non_negative(at + "time_limit", s.time_limit, "s");
+  if (s.max_evaluations < 0)
+    invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
+  require_at_least(at + "stall_window", s.stall_window, 0);
+  if (!(s.stall_tolerance >= 0 && s.stall_tolerance < 1))
+    invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1)");
 }
 
 void validate(const LayoutSpec& spec) {

@@ -100,6 +100,13 @@ struct OptimizerSettings {
   int polish_evaluation_factor = 20;      // L-BFGS evaluations per polish round = this * local_evaluations
   double polish_margin = 0.1;             // non-geometric margin in the polish = this * tolerance / L_ref
   double polish_overlap = 0.5;            // polish ends when circle overlap <= this * tolerance
+  // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
+  // polish after it always runs. A time limit makes a run depend on the
+  // machine's speed: only the other budgets keep runs reproducible.
+  double time_limit = 0;           //!< [s] wall time since the run started
+  long long max_evaluations = 0;   // L-BFGS evaluations of the run
+  int stall_window = 0;            // steps: stop when the best merit, at a feasible-looking layout,
+  double stall_tolerance = 1e-4;   // has not fallen by this share over stall_window steps
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).

@@ -223,7 +223,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
-                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "note"});
+                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "time_limit",
+                "max_evaluations", "stall_window", "stall_tolerance", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -251,6 +252,16 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.polish_evaluation_factor = read_count(n, "polish_evaluation_factor", s.polish_evaluation_factor, 1, 100000);
   if (const auto v = n.find("polish_margin")) s.polish_margin = v->number();
   if (const auto v = n.find("polish_overlap")) s.polish_overlap = v->number();
+  if (const auto v = n.find("time_limit")) {
+    s.time_limit = v->quantity(dim::time);
+    if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");
+  }
+  if (const auto v = n.find("max_evaluations")) {
+    s.max_evaluations = v->integer();
+    if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
+  }
+  s.stall_window = read_count(n, "stall_window", s.stall_window, 0, 100000000);
+  if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
   return s;
 }
 

@@ -3,4 +3,4 @@
 satlayout_add_layer(optimize
   SOURCES lbfgs.cpp annealing.cpp layout_optimizer.cpp layout_runs.cpp
   DEPS satlayout_layout satlayout_thrusters
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET})
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} TBB::tbb)

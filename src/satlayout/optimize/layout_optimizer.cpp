@@ -9,8 +9,18 @@
 #include <cmath>
 #include <limits>
 
+#include <time.h>
+
 namespace satlayout::layout {
 namespace {
+
+// Processor time of the calling thread [s]: a run stays on one thread, and
+// std::clock would count the other runs' threads too.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -23,7 +33,7 @@ double median(std::vector<double> v) {
 
 LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
+  const double c0 = thread_cpu_seconds();
   const auto& settings = problem.spec().settings;
   validate(settings);
   LayoutRun run;
@@ -54,20 +64,51 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   hooks.move = [&](std::vector<double>& q, Rng& g) { problem.random_move(q, g); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
   hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
+  bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
     problem.evaluate(best, r, nullptr, &e);
-    if (e.max_violation <= settings.anneal_violation_target || r * settings.penalty_growth > r_anneal_max) return false;
+    settled = e.max_violation <= settings.anneal_violation_target;
+    if (settled || r * settings.penalty_growth > r_anneal_max) return false;
     r *= settings.penalty_growth;
     return true;
   };
-  if (progress) hooks.progress = progress;
+  // Budgets (OptimizerSettings): polled after every step.
+  std::string stop_reason;
+  double window_merit = std::numeric_limits<double>::infinity();
+  int window_start = 0;
+  double window_r = r;
+  auto stop = [&](const char* why) {
+    stop_reason = why;
+    return false;
+  };
+  hooks.progress = [&](int step, double best_merit) {
+    if (progress && !progress(step, best_merit)) return stop("stopped");
+    if (settings.max_evaluations > 0 && run.local_evaluations >= settings.max_evaluations)
+      return stop("evaluation_limit");
+    if (settings.time_limit > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit)
+      return stop("time_limit");
+    if (settings.stall_window > 0) {
+      // A new window when the best merit fell by stall_tolerance (relative)
+      // or the weight changed (merits of different r do not compare).
+      if (r != window_r || best_merit < window_merit - settings.stall_tolerance * std::abs(window_merit)) {
+        window_merit = best_merit;
+        window_start = step;
+        window_r = r;
+      } else if (settled && step - window_start >= settings.stall_window) {
+        return stop("stall");
+      }
+    }
+    return true;
+  };
   optimize::AnnealingOptions aopt;
   aopt.iterations = problem.has_moves() ? settings.iterations : 0;
   aopt.patience = settings.patience;
   optimize::validate(aopt);
   const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
+  run.stop_reason = !stop_reason.empty() ? stop_reason : result.steps >= aopt.iterations ? "iterations" : "patience";
 
   // Polish: grow r until the circles overlap by at most polish_overlap of
   // the tolerance and the other constraints hold with a small margin.
@@ -87,7 +128,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.pose = q;
   run.report = verify_layout(problem.spec(), q);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  run.cpu_seconds = thread_cpu_seconds() - c0;
   return run;
 }
 

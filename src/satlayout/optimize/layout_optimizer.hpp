@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace satlayout::layout {
@@ -25,6 +26,10 @@ struct LayoutRun {
   int annealing_steps = 0;
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
+  // Why the annealing ended: "iterations", "patience", "stall",
+  // "evaluation_limit", "time_limit" (the only machine-dependent one) or
+  // "stopped" (the caller's progress returned false).
+  std::string stop_reason;
 };
 
 // step, best merit -> false to stop the annealing early.

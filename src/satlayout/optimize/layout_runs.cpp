@@ -1,5 +1,16 @@
 #include "satlayout/optimize/layout_runs.hpp"
 
+#include "satlayout/core/validation.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <string>
+
 namespace satlayout::layout {
 
 LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options) {
@@ -8,22 +19,49 @@ LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options
 }
 
 LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutRunOptions& options) {
+  if (options.threads < 0)
+    invalid_field("threads", std::to_string(options.threads), "must not be negative (0: one a hardware thread)");
   LayoutRunSet set;
   set.problem = std::move(problem);
   const auto& settings = set.problem->spec().settings;
   set.requested_runs = settings.runs;
-  auto stopped = [&] { return options.stop && options.stop(); };
-  for (int k = 0; k < settings.runs; ++k) {
-    if (stopped()) break;
+  std::atomic<bool> stop_seen{false};
+  std::mutex progress_mutex;
+  auto stopped = [&] {
+    if (stop_seen.load()) return true;
+    if (options.stop && options.stop()) stop_seen.store(true);
+    return stop_seen.load();
+  };
+  // Slot k holds run k (seed + k) once it finished uninterrupted.
+  std::vector<std::optional<LayoutRun>> slots(static_cast<std::size_t>(settings.runs));
+  auto one_run = [&](int k) {
+    if (stopped()) return;
     const std::uint64_t seed = settings.seed + static_cast<std::uint64_t>(k);
+    bool cut = false;
     LayoutRun run = optimize_layout_run(*set.problem, seed, [&](int step, double merit) {
-      if (options.progress) options.progress(k, step, merit);
-      return !stopped();
+      if (options.progress) {
+        const std::lock_guard lock(progress_mutex);
+        options.progress(k, step, merit);
+      }
+      if (stopped()) cut = true;
+      return !cut;
     });
     // A stop during the run cut its annealing short: it is not a finished run.
-    if (stopped()) break;
-    set.runs.push_back(std::move(run));
+    if (!cut) slots[static_cast<std::size_t>(k)] = std::move(run);
+  };
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  if (threads == 1 || settings.runs == 1) {
+    for (int k = 0; k < settings.runs; ++k) one_run(k);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, settings.runs, 1), [&](const tbb::blocked_range<int>& range) {
+        for (int k = range.begin(); k != range.end(); ++k) one_run(k);
+      });
+    });
   }
+  for (auto& slot : slots)
+    if (slot) set.runs.push_back(std::move(*slot));
   set.interrupted = static_cast<int>(set.runs.size()) < set.requested_runs;
   set.statistics = run_statistics(set.runs);
   return set;

@@ -8,10 +8,12 @@
 //   const LayoutRun& best = set.best();    // feasible first, then lowest f
 //   write_layout_run_files(set, "out");    // report/layout_run_files.hpp
 //
-// Run k uses seed + k, so a set is reproducible run by run. The caller may
-// stop a set early (`stop` is polled between annealing steps and between
-// runs); a run cut short is dropped, the finished ones are kept and the set
-// is marked interrupted.
+// Run k uses seed + k, so a set is reproducible run by run. The runs go in
+// parallel on `threads` threads (TBB); each run is independent and the set
+// keeps them in seed order, so the result does not depend on the thread
+// count. The caller may stop a set early (`stop` is polled between annealing
+// steps and before each run); a run cut short is dropped, the finished ones
+// are kept (in seed order) and the set is marked interrupted.
 
 #include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
@@ -25,7 +27,12 @@ namespace satlayout::layout {
 
 struct LayoutRunOptions {
   // run (0-based), annealing step, best merit so far; for progress display.
+  // Called from the worker threads, one call at a time.
   std::function<void(int run, int step, double merit)> progress;
+  // Worker threads; 0: one a hardware thread. The results do not depend on
+  // it. One by default, so that a caller's progress and stop see the runs in
+  // seed order; `layout optimize --threads` sets it.
+  int threads = 1;
   // Polled at safe points; true stops the set (see above).
   std::function<bool()> stop;
 };

@@ -116,7 +116,11 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"polish_rounds", s.polish_rounds},
                     {"polish_evaluation_factor", s.polish_evaluation_factor},
                     {"polish_margin", s.polish_margin},
-                    {"polish_overlap", s.polish_overlap}};
+                    {"polish_overlap", s.polish_overlap},
+                    {"time_limit", s.time_limit},
+                    {"max_evaluations", s.max_evaluations},
+                    {"stall_window", s.stall_window},
+                    {"stall_tolerance", s.stall_tolerance}};
   return j;
 }
 
@@ -141,6 +145,7 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                    {"feasible", r.report.feasible},
                    {"objective", r.report.objective},
                    {"annealing_steps", r.annealing_steps},
+                   {"stop", r.stop_reason},
                    {"local_evaluations", r.local_evaluations},
                    {"final_penalty", r.final_penalty},
                    {"deepest_overlap", r.report.deepest_overlap}});
