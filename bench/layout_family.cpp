@@ -4,6 +4,7 @@
 //                                       `satlayout layout optimize`) and
 //                                       DIR/<name>.known.txt (the packing)
 //   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
+//                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations` and
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
   std::string dir, csv, reference;
   int runs = 1;
   double budget_scale = 1;
+  int stall_window = -1;         // -1: the default
+  double stall_tolerance = -1;
   int i = 2;
   if (mode == "generate") {
     if (argc < 3) return usage();
@@ -119,6 +122,10 @@ int main(int argc, char** argv) {
       runs = std::stoi(value);
     } else if (key == "--budget-scale") {
       budget_scale = std::stod(value);
+    } else if (key == "--stall-window") {
+      stall_window = std::stoi(value);
+    } else if (key == "--stall-tolerance") {
+      stall_tolerance = std::stod(value);
     } else if (key == "--csv") {
       csv = value;
     } else if (key == "--reference") {
@@ -167,6 +174,8 @@ int main(int argc, char** argv) {
           spec.settings.runs = runs;
           spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
           spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
+          if (stall_window >= 0) spec.settings.stall_window = stall_window;
+          if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
           Outcome o;
           o.name = inst.name;
           o.shape = shape;
@@ -175,13 +184,20 @@ int main(int argc, char** argv) {
           o.known_objective = layout::verify_layout(inst.spec, inst.known).objective;
           const auto t0 = std::chrono::steady_clock::now();
           const std::clock_t c0 = std::clock();
-          const layout::LayoutRunSet set = layout::run_layouts(spec);
+          layout::LayoutRunSet set;
+          try {
+            set = layout::run_layouts(spec);
+          } catch (const std::exception& e) {
+            fmt::print(stderr, "{}: {}\n", inst.name, e.what());
+            return 1;
+          }
           o.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
           o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const auto& best = set.best();
           o.feasible = best.report.feasible;
           o.objective = best.report.objective;
           o.most_violated = most_violated(best.report);
+          o.stop = best.stop_reason;
           fmt::print(stderr, "{:28s} {:10s} f {:.6g} (known {:.6g}) {:.2f} s wall {:.2f} s cpu {}\n", o.name,
                      o.feasible ? "feasible" : "INFEASIBLE", o.objective, o.known_objective, o.wall, o.cpu,
                      o.most_violated);

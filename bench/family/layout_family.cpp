@@ -48,9 +48,9 @@ struct PlacedPart {
 PlacedPart box_in_sector(double r1, double r2, double mid, double half) {
   PlacedPart best;
   double best_area = -1;
-  const double d_hi = r2 * std::cos(half);
-  for (int k = 0; k <= 400; ++k) {
-    const double d = std::max(r1, 1e-6) + (d_hi - std::max(r1, 1e-6)) * k / 400.0;
+  const double d_hi = r2 * std::cos(half), d_lo = std::max(r1, 1e-6);
+  for (int k = 0; k <= 400 && d_hi > d_lo; ++k) {
+    const double d = d_lo + (d_hi - d_lo) * k / 400.0;
     const double w = d * std::tan(half);
     if (w >= r2) continue;
     const double outer = std::sqrt(r2 * r2 - w * w);
@@ -283,7 +283,10 @@ FamilyInstance build(FamilyShape shape, int n, double fill, std::uint64_t seed, 
     spec.description = fmt::format("benchmark family: rectangular deck with keep-outs, N = {}, fill {:.2f}, seed {}", n, fill, seed);
   }
   double area = 0;
-  for (const auto& [p, dom] : placed) area += p.area();
+  for (const auto& [p, dom] : placed) {
+    if (!(p.a > 0) || (!p.cylinder && !(p.b > 0))) return inst;  // a cell too thin for a box: try again
+    area += p.area();
+  }
   inst.max_fill = area / available;
   if (inst.max_fill < fill / 0.98) return inst;  // the caller tries again
   // One shrink factor for every part's sides (area ~ factor^2).

@@ -2,7 +2,6 @@
 
 #include "satlayout/core/validation.hpp"
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -53,15 +52,21 @@ LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const Lay
   if (threads == 1 || settings.runs == 1) {
     for (int k = 0; k < settings.runs; ++k) one_run(k);
   } else {
+    // Each worker takes the next run in seed order, so runs start in order.
+    std::atomic<int> next{0};
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, settings.runs, 1), [&](const tbb::blocked_range<int>& range) {
-        for (int k = range.begin(); k != range.end(); ++k) one_run(k);
+      tbb::parallel_for(0, threads, [&](int) {
+        for (int k = next++; k < settings.runs; k = next++) one_run(k);
       });
     });
   }
-  for (auto& slot : slots)
-    if (slot) set.runs.push_back(std::move(*slot));
+  // The finished runs before the first one a stop cut or never started: the
+  // set stays "seeds seed .. seed + n - 1" whatever the threads did.
+  for (auto& slot : slots) {
+    if (!slot) break;
+    set.runs.push_back(std::move(*slot));
+  }
   set.interrupted = static_cast<int>(set.runs.size()) < set.requested_runs;
   set.statistics = run_statistics(set.runs);
   return set;

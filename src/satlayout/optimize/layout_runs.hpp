@@ -12,8 +12,8 @@
 // parallel on `threads` threads (TBB); each run is independent and the set
 // keeps them in seed order, so the result does not depend on the thread
 // count. The caller may stop a set early (`stop` is polled between annealing
-// steps and before each run); a run cut short is dropped, the finished ones
-// are kept (in seed order) and the set is marked interrupted.
+// steps and before each run); a run cut short is dropped, the finished runs
+// before the first dropped one are kept and the set is marked interrupted.
 
 #include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
