@@ -74,6 +74,7 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.iterations = 400;
   spec.settings.patience = 400;
+  spec.settings.stall_window = 0;
   const LayoutRun plain = run_layouts(spec).runs.at(0);
   EXPECT_EQ(plain.stop_reason, "iterations");
   EXPECT_EQ(plain.annealing_steps, 400);

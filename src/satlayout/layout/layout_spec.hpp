@@ -106,7 +106,8 @@ struct OptimizerSettings {
   double time_limit = 0;           //!< [s] wall time since the run started
   long long max_evaluations = 0;   // L-BFGS evaluations of the run
   int stall_window = 0;            // steps: stop when the best merit, at a feasible-looking layout,
-  double stall_tolerance = 1e-4;   // has not fallen by this share over stall_window steps
+  double stall_tolerance = 1e-3;   // has not fallen by this share over stall_window steps
+                                   // (off by default: see docs/benchmarks.md for the trade-off)
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
