@@ -13,4 +13,4 @@ satlayout_add_layer(optimize
     bus_assignment_pso.cpp
     bus_design.cpp
   DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design satlayout_bus
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo PkgConfig::CBC)
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo PkgConfig::CBC TBB::tbb)
