@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 
+#include "design_command.hpp"
 #include "layout_command.hpp"
 #include "layout_design_command.hpp"
 #include "massprops_command.hpp"
@@ -192,6 +193,22 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   thr_simulate_cmd->add_flag("--quiet", thr_simulate.quiet, "No progress and no summary line");
 
+  // --- design (the whole pipeline on one mission file, issue 12) ---
+  cli::DesignOptions mission_design;
+  long long mission_design_seed = 0;
+  auto* mission_design_cmd = app.add_subcommand(
+      "design", "The whole chain on one mission file: bus, layout, CoM path, thrusters, closed loop, one HTML report");
+  mission_design_cmd->add_option("MISSION", mission_design.mission_file, "Mission file (YAML)")->required();
+  auto* mission_design_seed_opt = mission_design_cmd->add_option("--seed", mission_design_seed, "Random seed (overrides the mission's)")
+                                      ->check(CLI::Range(0LL, 2000000000LL));
+  mission_design_cmd->add_option("--out", mission_design.out_dir, "Output folder; the stage cache lives here (default: out/design)");
+  mission_design_cmd->add_flag("--quiet", mission_design.quiet, "No progress and no summary; only where the report is");
+  const auto run_mission_design = [&]() {
+    if (*mission_design_seed_opt) mission_design.seed = static_cast<std::uint64_t>(mission_design_seed);
+    mission_design.quiet = mission_design.quiet || quiet;
+    return cli::run_design(mission_design);
+  };
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -200,6 +217,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*mission_design_cmd) return run_mission_design();
     if (*massprops_cmd) return cli::run_massprops(massprops);
     if (*layout_opt_cmd) {
       if (*layout_seed_opt) layout_opt.seed = static_cast<std::uint64_t>(layout_seed);

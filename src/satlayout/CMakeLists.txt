@@ -20,7 +20,8 @@ add_subdirectory(attitude)
 add_subdirectory(bus)
 add_subdirectory(optimize)
 add_subdirectory(report)
+add_subdirectory(design)
 
 # Everything, for the app, the tests and the benchmarks.
 add_library(satlayout INTERFACE)
-target_link_libraries(satlayout INTERFACE satlayout_report)
+target_link_libraries(satlayout INTERFACE satlayout_design)

@@ -17,6 +17,16 @@ std::vector<Part> launch_parts(const BusSpec& spec, const BusConfiguration& conf
   return parts;
 }
 
+std::vector<Part> parts_at_fill(const BusSpec& spec, const BusConfiguration& config, const layout::LayoutSpec& layout,
+                                const layout::Pose& pose, double fill, bool deployed) {
+  std::vector<Part> parts;
+  for (std::size_t i = 0; i < layout.components.size(); ++i)
+    parts.push_back(layout::component_part(layout, i, pose[3 * i], pose[3 * i + 1], pose[3 * i + 2]));
+  const auto fixed = fixed_parts_at_fill(spec, config, fill, deployed);
+  parts.insert(parts.end(), fixed.begin(), fixed.end());
+  return parts;
+}
+
 BeamModel launch_beam(const BusSpec& spec, const BusConfiguration& config, const std::vector<Part>& launch) {
   const double H = config.size.z();
   const auto& st = spec.structure;

@@ -34,6 +34,11 @@ struct Conditions {
 std::vector<Part> launch_parts(const BusSpec& spec, const BusConfiguration& config, const layout::LayoutSpec& layout,
                                const layout::Pose& pose);
 
+// The satellite's parts at a propellant fill fraction in [0, 1], arrays
+// stowed or deployed: launch_parts at (1, stowed), the nominal condition's at (0, deployed).
+std::vector<Part> parts_at_fill(const BusSpec& spec, const BusConfiguration& config, const layout::LayoutSpec& layout,
+                                const layout::Pose& pose, double fill, bool deployed);
+
 // Beam model of the launch condition: every part lumped at its CoM height
 // (clamped to the bus), the central cylinder as the beam.
 BeamModel launch_beam(const BusSpec& spec, const BusConfiguration& config, const std::vector<Part>& launch);

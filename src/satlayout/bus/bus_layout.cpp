@@ -37,6 +37,13 @@ std::vector<Part> nominal_fixed_parts(const BusSpec& spec, const BusConfiguratio
   return parts;
 }
 
+std::vector<Part> fixed_parts_at_fill(const BusSpec& spec, const BusConfiguration& config, double fill, bool deployed) {
+  auto parts = common_fixed_parts(spec, config);
+  append(parts, tank_parts(config, fill));
+  append(parts, array_parts(spec, config, deployed));
+  return parts;
+}
+
 AssignmentProblem assignment_problem(const BusSpec& spec, const BusConfiguration& config,
                                      const std::vector<double>& gamma) {
   if (gamma.size() != config.floors.size()) throw std::invalid_argument("one gamma per floor");

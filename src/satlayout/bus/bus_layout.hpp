@@ -25,6 +25,9 @@ std::vector<std::size_t> floor_unit_indices(const BusSpec& spec);
 std::vector<Part> launch_fixed_parts(const BusSpec& spec, const BusConfiguration& config);
 // The nominal condition's: tanks empty, arrays deployed.
 std::vector<Part> nominal_fixed_parts(const BusSpec& spec, const BusConfiguration& config);
+// The same at a propellant fill fraction in [0, 1], arrays stowed or deployed
+// (the CoM path of the design pipeline; fill 1 stowed = launch, 0 deployed = nominal).
+std::vector<Part> fixed_parts_at_fill(const BusSpec& spec, const BusConfiguration& config, double fill, bool deployed);
 
 // gamma[j] per floor. Objective in the launch condition (what the launcher sees).
 AssignmentProblem assignment_problem(const BusSpec& spec, const BusConfiguration& config,

@@ -238,6 +238,10 @@ BusConfiguration design_configuration(const BusSpec& spec) {
 }
 
 std::vector<Part> tank_parts(const BusConfiguration& config, bool with_propellant) {
+  return tank_parts(config, with_propellant ? 1.0 : 0.0);
+}
+
+std::vector<Part> tank_parts(const BusConfiguration& config, double fill) {
   std::vector<Part> parts;
   for (const auto& t : config.tanks) {
     // Shell: a thin cylinder of the tank's radius and length (ends smeared in).
@@ -247,13 +251,16 @@ std::vector<Part> tank_parts(const BusConfiguration& config, bool with_propellan
     shell.mass = t.tank.shell_mass;
     shell.position_B = Eigen::Vector3d(0, 0, t.center_z);
     parts.push_back(shell);
-    if (with_propellant && t.tank.propellant_mass > 0) {
-      // Full tank: a solid cylinder of the same volume and length.
+    if (fill > 0 && t.tank.propellant_mass > 0) {
+      // Full tank: a solid cylinder of the same volume and length. Part-full:
+      // the same radius, fill x the length, settled at the tank's -Z end
+      // (against the apogee engine's thrust along +Z).
+      const double length = fill * t.length;
       Part prop;
       prop.name = t.tank.name + "-propellant";
-      prop.shape = SolidCylinder{std::sqrt(t.tank.volume / (kPi * t.length)), t.length};
-      prop.mass = t.tank.propellant_mass;
-      prop.position_B = Eigen::Vector3d(0, 0, t.center_z);
+      prop.shape = SolidCylinder{std::sqrt(t.tank.volume / (kPi * t.length)), length};
+      prop.mass = fill * t.tank.propellant_mass;
+      prop.position_B = Eigen::Vector3d(0, 0, t.center_z - 0.5 * t.length + 0.5 * length);
       parts.push_back(prop);
     }
   }

@@ -72,6 +72,8 @@ BusConfiguration design_configuration(const BusSpec& spec);
 
 // Parts of the tanks: shells (always) and propellant (launch condition).
 std::vector<Part> tank_parts(const BusConfiguration& config, bool with_propellant);
+// At a propellant fill fraction in [0, 1] of every tank (1 = launch, 0 = empty).
+std::vector<Part> tank_parts(const BusConfiguration& config, double fill);
 
 // The two array wings in a condition.
 std::vector<Part> array_parts(const BusSpec& spec, const BusConfiguration& config, bool deployed);

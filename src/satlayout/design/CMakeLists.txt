@@ -1,0 +1,10 @@
+# The design pipeline (issue 12): one mission file through every stage, one report.
+# One source a line, so that parallel additions merge without conflict.
+satlayout_add_layer(design
+  SOURCES
+    mission.cpp
+    stage_cache.cpp
+    pipeline.cpp
+    design_report.cpp
+  DEPS satlayout_report
+  PRIVATE_DEPS yaml-cpp)

@@ -1,0 +1,30 @@
+#pragma once
+// The design pipeline's stage cache (docs/design-pipeline.md): each stage
+// writes its outputs into OUT/stages/<stage>/ and, last, a stage.json with
+// its key and the data later stages need. A stage is reused when its key
+// (stage name + the content of its generated input + seed + tool version +
+// the keys of the stages it reads) equals the stored one and every file it
+// listed is still there. Later stages read stage.json whether the stage ran
+// or was reused, so both feed them the same data.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace satlayout::design {
+
+std::string stage_key(const std::string& stage, const std::vector<std::string>& inputs, std::uint64_t seed,
+                      const std::string& tool_version, const std::vector<std::string>& upstream_keys);
+
+// The stored data of the stage in `dir` if its key is `key` and its files exist.
+std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key);
+
+// Writes dir/stage.json (atomically, after the outputs); `files` relative to dir.
+void record_stage(const std::filesystem::path& dir, const std::string& stage, const std::string& key,
+                  const std::vector<std::string>& files, const nlohmann::json& data);
+
+}  // namespace satlayout::design
