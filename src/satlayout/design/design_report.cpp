@@ -56,8 +56,8 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
       t["algorithm"].get<std::string>(), b["path"].size(), g(t["total_on_time"])));
   int n_reused = 0;
   for (bool r : reused) n_reused += r ? 1 : 0;
-  doc.note(fmt::format("{} of {} stages reused from the cache in {} (their inputs had not changed).", n_reused,
-                       reused.size(), out.string()));
+  doc.note(fmt::format("{} of {} stages reused from the cache of this out folder (their inputs had not changed).",
+                       n_reused, reused.size()));
   doc.end_section();
 
   doc.begin_section("requirements", "Requirements");
@@ -80,7 +80,7 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
     ct.rows.push_back({s["name"], r ? "reused (input unchanged)" : "computed", s["key"], s["input"], s["command"]});
     ct.verdicts.push_back(Verdict::info);
   }
-  doc.table(ct, "Paths relative to the out folder; the key hashes the stage input, seed, tool version and upstream keys.");
+  doc.table(ct, "Paths relative to the out folder, commands run from it; the key hashes the stage input, seed, tool version and upstream keys.");
   doc.end_section();
 
   doc.begin_section("bus", "Bus configuration and layout");

@@ -9,6 +9,7 @@
 #include "satlayout/design/design_report.hpp"
 #include "satlayout/design/stage_cache.hpp"
 #include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/spec_node.hpp"
 #include "satlayout/optimize/bus_design.hpp"
 #include "satlayout/optimize/thruster_optimizer.hpp"
 #include "satlayout/report/attitude_report.hpp"
@@ -187,7 +188,8 @@ class Pipeline {
   }
 
   std::pair<std::vector<std::string>, json> compute_bus(const fs::path& input, const fs::path& dir) {
-    const bus::BusSpec spec = bus::read_bus_spec_file(input.string());
+    // Named by its path in the out folder: the outputs quote it, and must not depend on where the out folder is.
+    const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(read_text(input), rel(input)));
     bus::BusDesignOptions opt;
     opt.seed = spec.settings.seed;
     opt.runs = spec.settings.runs;
@@ -287,7 +289,7 @@ class Pipeline {
 
   std::pair<std::vector<std::string>, json> compute_thrusters(const fs::path& input, const fs::path& dir) {
     namespace td = thruster_design;
-    const td::DesignSpec spec = td::read_design_spec_file(input.string());
+    const td::DesignSpec spec = td::read_design_spec(load_spec_text(read_text(input), rel(input)));
     td::validate(spec);
     if (spec.objective != td::Objective::fuel)
       throw InputError(SourceLocation{input.string(), 0, 0, "design.objective"}, std::string(to_string(spec.objective)),

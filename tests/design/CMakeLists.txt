@@ -1,0 +1,2 @@
+satlayout_add_test(design_pipeline_test design_pipeline_test.cpp)
+add_dependencies(design_pipeline_test satlayout_cli)
