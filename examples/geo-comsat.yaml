@@ -12,7 +12,7 @@ description: "study L's satellite (Table 4) with a 12-thruster attitude set"
 seed: 1
 bus: layout/geo-comsat.yaml             # the bus design file (docs/bus-design.md), relative to this file
 budget:
-  bus_runs: 1                           # detail-layout runs (the budget of the 3-minute main job)
+  bus_runs: 4                           # detail-layout runs, seeds seed .. seed + 3 (the budget of the 3-minute main job)
 com_points: 4                           # orbit points on the CoM path, fill 1 .. 0 (plus the launch point)
 thrusters:                              # a thruster design file without body and com (the bus gives them)
   name: geo-comsat-12
@@ -44,7 +44,7 @@ thrusters:                              # a thruster design file without body an
     com_aggregate: worst
     allocation: redistributed
     min_on_time: drop
-    optimizer: {algorithm: de, population: 30, generations: 80, threads: 1}
+    optimizer: {algorithm: de, population: 50, generations: 300, threads: 1}
 maneuvers:                              # simulated at launch and at end of life
   - maneuvers/slew-5deg.yaml
 requirements:

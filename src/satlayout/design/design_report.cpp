@@ -29,14 +29,9 @@ std::string deg(double rad) { return fmt::format("{:.4g} deg", rad * 180 / 3.141
 
 }  // namespace
 
-const std::vector<std::string>& design_report_sections() {
-  static const std::vector<std::string> ids{"summary",   "requirements", "stages",     "bus",
-                                            "mass",      "thrusters",    "capability", "simulation"};
-  return ids;
-}
-
 std::string design_report_html(const json& d, const std::vector<bool>& reused, const fs::path& out) {
   const fs::path st = out / "stages";
+  // Sections: summary, requirements, stages, bus, mass, thrusters, capability, simulation.
   HtmlDocument doc(fmt::format("satlayout design: {}", d["mission"].get<std::string>()));
   const int failed = d["failed_requirements"];
   const auto& req = d["requirements"];

@@ -11,9 +11,6 @@
 
 namespace satlayout::design {
 
-// The section ids, in order (a test checks each is shown).
-const std::vector<std::string>& design_report_sections();
-
 // reused[k]: whether stage k of design["stages"] was reused from the cache.
 std::string design_report_html(const nlohmann::json& design, const std::vector<bool>& reused,
                                const std::filesystem::path& out_dir);

@@ -61,7 +61,7 @@ Mission read_mission_file(const std::string& path) {
   m.file = path;
   m.name = root.string_or("name", fs::path(path).stem().string());
   if (auto s = root.find("seed")) {
-    if (s->integer() < 0) s->fail("a seed must be >= 0");
+    if (s->integer() < 0 || s->integer() > 2000000000) s->fail("a seed must lie in [0, 2000000000]");
     m.seed = static_cast<std::uint64_t>(s->integer());
   }
   m.bus = stage_source(root.at("bus"), raw["bus"], path);
