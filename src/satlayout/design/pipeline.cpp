@@ -209,11 +209,12 @@ class Pipeline {
     write_file_atomically((dir / "summary.md").string(), bus::bus_summary_markdown(spec, d));
     const fs::path plans = dir / "plans";
     make_dir(plans);
-    layout::write_layout_plans(layout::LayoutProblem(d.layout), d.best().pose, d.best().report, plans);
-    json plan_files = json::array();
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(plans))
-      if (e.path().extension() == ".svg") names.push_back(e.path().filename().string());
+    for (const auto& [name, svg] : layout::layout_plans(layout::LayoutProblem(d.layout), d.best().pose, d.best().report)) {
+      write_file_atomically((plans / name).string(), svg);
+      names.push_back(name);
+    }
+    json plan_files = json::array();
     std::sort(names.begin(), names.end());
     for (const auto& n : names) {
       files.push_back("plans/" + n);
