@@ -392,19 +392,19 @@ base = open(os.path.join(HERE, "result-base.json"), "rb").read()
 CHK = "layout check FILE"
 def jsub(old, new, code, frag, label, note=""):
     add("result", label, sub1(base, old, new), code, frag, CHK, note)
-jsub('"format": "satlayout-layout-result-1",', '', 3, "format", "format-removed", "pending: item 5")
-jsub('"feasible": true', '"feasible": "yes"', 2, "true or false", "feasible-yes", "pending: item 5")
+jsub('"format": "satlayout-layout-result-1",', '', 2, "format", "format-removed")
+jsub('"feasible": true', '"feasible": "yes"', 2, "true or false", "feasible-yes")
 jsub('"feasible": true', '"feasible": 1', 2, "true or false", "feasible-number")
-jsub('"feasible": true', '"feasible": [true]', 2, "single value", "feasible-list")
-add("result", "mass-changed", re.sub(rb'("mass_properties": \{\s*"mass": )[0-9.e+-]+', rb'\g<1>1', base, count=1), 3,
-    "mass", CHK, "pending: item 5")
+jsub('"feasible": true', '"feasible": [true]', 2, "true or false", "feasible-list")
+add("result", "mass-changed", re.sub(rb'("mass_properties": \{(?:[^{}]|\[[^\]]*\])*?"mass": )[0-9.e+-]+', rb'\g<1>1.0', base, count=1), 3,
+    "mass", CHK)
 add("result", "all-constraints-violated", base.replace(b'"satisfied": true', b'"satisfied": false'), 3, "satisfied",
-    CHK, "pending: item 5")
+    CHK)
 add("result", "objective-changed", re.sub(rb'^(  "objective": )[0-9.e+-]+', rb'\g<1>123.0', base, count=1, flags=re.M),
     3, "objective", CHK)
 for label, pat, new, code, frag in [
         ("position-1e308", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>1e308', 2, "must not exceed"),
-        ("position-nan", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>.nan', 2, "not a number"),
+        ("position-nan", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>.nan', 2, "must be JSON"),
         ("position-string", rb'("position": \[\s*)[-0-9.e+]+', rb'\g<1>"left"', 2, "unit"),
         ("mass-component-1e308", rb'("mass": )[0-9.e+-]+(,\s*"face")', rb'\g<1>1e308\2', 2, "must not exceed"),
         ("z-1e308", rb'("z": )[-0-9.e+]+', rb'\g<1>1e308', 2, "must not exceed")]:
