@@ -114,29 +114,13 @@ TEST(BadInputs, CorpusHasAtLeast300CasesOverEveryReader) {
 }
 
 TEST(BadInputs, EveryCaseGivesItsExitStatusAndMessage) {
-  std::vector<Case> cases;
-  for (auto& c : read_manifest())
-    if (c.note.rfind("pending", 0) != 0) cases.push_back(c);
+  const std::vector<Case> cases = read_manifest();
   const Scratch scratch;
   const auto problems = run_all(cases, scratch);
   for (std::size_t k = 0; k < cases.size(); ++k)
     EXPECT_TRUE(problems[k].empty()) << cases[k].id << ": " << problems[k] << "\n  args: " << cases[k].args;
 }
 
-// Cases that wait for another part of issue 11 (layout check recomputing
-// every claim, item 5): skipped with the list while they fail.
-TEST(BadInputs, PendingCases) {
-  std::vector<Case> cases;
-  for (auto& c : read_manifest())
-    if (c.note.rfind("pending", 0) == 0) cases.push_back(c);
-  if (cases.empty()) GTEST_SKIP() << "no pending cases";
-  const Scratch scratch;
-  const auto problems = run_all(cases, scratch);
-  std::string failing;
-  for (std::size_t k = 0; k < cases.size(); ++k)
-    if (!problems[k].empty()) failing += "\n  " + cases[k].id + " (" + cases[k].note + "): " + problems[k];
-  if (!failing.empty()) GTEST_SKIP() << "pending cases not yet passing:" << failing;
-}
 
 }  // namespace
 }  // namespace satlayout::testing

@@ -6,8 +6,7 @@ Run from anywhere: python3 tests/bad_inputs/generate.py. The generated files
 are committed; the replay test (tests/bad_inputs/bad_inputs_test.cpp) reads
 the manifest. Columns: id, exit, fragment, arguments (shell words; {dir} is
 this folder, {src} the source tree, {tmp} a scratch folder, {fifo} a FIFO and
-{big} a 65 MiB sparse file the test creates), note ("pending: item 5" marks
-cases that wait for layout check's recomputation)."""
+{big} a 65 MiB sparse file the test creates), note (free text)."""
 import os, re, shutil
 
 HERE = os.path.dirname(os.path.abspath(__file__))

@@ -1,5 +1,7 @@
 #include "satlayout/io/html_document.hpp"
 
+#include "satlayout/io/svg_document.hpp"
+
 #include <stdexcept>
 
 namespace satlayout {
@@ -46,20 +48,8 @@ p.verdict.info{background:#eef1f5}
 
 }  // namespace
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// HTML text needs the same four escapes as SVG text.
+std::string html_escape(const std::string& s) { return svg_escape(s); }
 
 std::string verdict_word(Verdict v) {
   switch (v) {
