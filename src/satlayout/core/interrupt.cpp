@@ -29,6 +29,10 @@ InterruptGuard::InterruptGuard() {
 }
 
 InterruptGuard::~InterruptGuard() {
+  // After a first signal the program is on its way out with 130: a second
+  // signal arriving after the guard must still exit 130 at once, not take
+  // the default action (which would report death by signal).
+  if (g_signal != 0) return;
   sigaction(SIGINT, &g_old_int, nullptr);
   sigaction(SIGTERM, &g_old_term, nullptr);
 }
