@@ -124,6 +124,46 @@ TEST(OutputSet, RefusesUnsafeNamesAndAMissingMainFile) {
   EXPECT_FALSE(fs::exists(dir / "a.svg"));
 }
 
+TEST(OutputSet, SubfoldersAreOneSetWithTheirStaleFilesRemoved) {
+  const auto dir = fresh_dir("subfolders");
+  {
+    OutputSet set(dir, "summary.json");
+    set.add("compare/summary.json", "run-1");
+    set.add("compare/deep/plot.svg", "run-1");
+    set.add("summary.json", "run-1");
+    set.commit();
+  }
+  EXPECT_EQ(read(dir / "compare/deep/plot.svg"), "run-1");
+  fs::create_directories(dir / "notes");
+  { std::ofstream(dir / "notes" / "mine.txt") << "the user's"; }
+  {
+    OutputSet set(dir, "summary.json");
+    set.add("other/summary.json", "run-2");
+    set.add("summary.json", "run-2");
+    set.commit();
+  }
+  // The first run's subfolders went with their files; the user's stayed.
+  EXPECT_FALSE(fs::exists(dir / "compare"));
+  EXPECT_EQ(read(dir / "other/summary.json"), "run-2");
+  EXPECT_EQ(read(dir / "notes/mine.txt"), "the user's");
+  EXPECT_EQ(OutputSet::manifest(dir), (std::vector<std::string>{"other/summary.json", "summary.json"}));
+  OutputSet set(dir, "summary.json");
+  for (const char* bad : {"a//b.svg", "/abs.svg", "sub/", "sub/../x.svg", "sub/.hidden", "a/./b"})
+    EXPECT_THROW(set.add(bad, "x"), std::invalid_argument) << bad;
+}
+
+TEST(OutputSet, DiscardRemovesOnlyTheToolsSet) {
+  const auto dir = fresh_dir("discard");
+  write_run(dir, "run-1", {"deck", "wall"});
+  { std::ofstream(dir / "mine.txt") << "the user's"; }
+  OutputSet::discard(dir, "result.json");
+  EXPECT_EQ(listing(dir), (std::set<std::string>{"mine.txt"}));
+  fs::remove(dir / "mine.txt");
+  write_run(dir, "run-1", {"deck"});
+  OutputSet::discard(dir, "result.json");
+  EXPECT_FALSE(fs::exists(dir));  // left empty: removed
+}
+
 TEST(StagedFiles, RenamesOnlyWhenEveryFileWasStaged) {
   const auto dir = fresh_dir("staged");
   fs::create_directories(dir);

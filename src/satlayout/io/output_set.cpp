@@ -66,6 +66,30 @@ bool is_plain_name(const std::string& name) {
          name.find('\0') == std::string::npos && name.size() <= 255;
 }
 
+// A file of a set: a plain name, or a relative path of plain names
+// ("compare/summary.json") for sets with subfolders; never "..", never hidden.
+bool is_set_name(const std::string& name) {
+  if (name.empty() || name.size() > 1024 || name.back() == '/') return false;
+  std::size_t start = 0;
+  int depth = 0;
+  for (;;) {
+    const std::size_t slash = name.find('/', start);
+    if (!is_plain_name(name.substr(start, slash == std::string::npos ? std::string::npos : slash - start)))
+      return false;
+    if (slash == std::string::npos) return true;
+    if (++depth > 8) return false;
+    start = slash + 1;
+  }
+}
+
+// After removing `name` from `dir`: its subfolders that are now empty (the
+// tool made them for its files); a folder holding anything else stays.
+void remove_empty_parents(const fs::path& dir, const std::string& name) {
+  std::error_code ec;
+  for (fs::path p = fs::path(name).parent_path(); !p.empty(); p = p.parent_path())
+    if (!fs::remove(dir / p, ec)) break;  // fails (and stops) unless empty
+}
+
 std::string manifest_text(const std::set<std::string>& names) {
   std::string text = "# files written by satlayout into this folder; a later run removes only these\n";
   for (const auto& n : names) text += n + "\n";
@@ -96,10 +120,15 @@ OutputSet::~OutputSet() {
 
 void OutputSet::add(const std::string& name, const std::string& contents) {
   if (committed_) throw std::logic_error("OutputSet: add() after commit()");
-  if (!is_plain_name(name) || name == kManifestName)
-    throw std::invalid_argument(fmt::format("OutputSet: '{}' is not a plain file name", name));
+  if (!is_set_name(name) || name == kManifestName)
+    throw std::invalid_argument(fmt::format("OutputSet: '{}' is not a plain file name or relative path", name));
   if (std::find(names_.begin(), names_.end(), name) != names_.end())
     throw std::invalid_argument(fmt::format("OutputSet: '{}' added twice", name));
+  if (name.find('/') != std::string::npos) {
+    std::error_code ec;
+    fs::create_directories((staging_ / name).parent_path(), ec);
+    if (ec) io_failure("create a folder in", staging_, ec.value());
+  }
   write_new_file(staging_ / name, contents);
   names_.push_back(name);
 }
@@ -109,10 +138,22 @@ std::vector<std::string> OutputSet::manifest(const fs::path& dir) {
   std::ifstream in(dir / kManifestName);
   std::string line;
   while (std::getline(in, line))
-    if (is_plain_name(line) && line.front() != '#') names.push_back(line);
+    if (is_set_name(line) && line.front() != '#') names.push_back(line);
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
+}
+
+void OutputSet::discard(const fs::path& dir, const std::string& main_file) {
+  std::error_code ec;
+  const std::vector<std::string> ours = manifest(dir);
+  if (std::find(ours.begin(), ours.end(), main_file) != ours.end()) fs::remove(dir / main_file, ec);
+  for (const auto& name : ours) {
+    fs::remove(dir / name, ec);
+    remove_empty_parents(dir, name);
+  }
+  fs::remove(dir / kManifestName, ec);
+  fs::remove(dir, ec);  // only when empty
 }
 
 void OutputSet::commit(const std::function<void(const std::string&)>& before_rename) {
@@ -133,7 +174,10 @@ void OutputSet::commit(const std::function<void(const std::string&)>& before_ren
   write_file_atomically((dir_ / kManifestName).string(), manifest_text(both));
   // 3. Stale files of the previous set (never files we did not write).
   for (const auto& old : previous)
-    if (!fresh.count(old) && old != main_file_) fs::remove(dir_ / old, ec);
+    if (!fresh.count(old) && old != main_file_) {
+      fs::remove(dir_ / old, ec);
+      remove_empty_parents(dir_, old);
+    }
   // 4. The new files, the main one last.
   std::vector<std::string> order;
   for (const auto& n : names_)
@@ -145,6 +189,10 @@ void OutputSet::commit(const std::function<void(const std::string&)>& before_ren
       sync_dir(dir_);
     }
     if (before_rename) before_rename(n);
+    if (n.find('/') != std::string::npos) {
+      fs::create_directories((dir_ / n).parent_path(), ec);
+      if (ec) io_failure("create a folder in", dir_, ec.value());
+    }
     if (std::rename((staging_ / n).c_str(), (dir_ / n).c_str()) != 0) io_failure("move into place", dir_ / n, errno);
   }
   sync_dir(dir_);

@@ -38,7 +38,9 @@ class OutputSet {
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
 
-  // Stages one file; `name` is a plain file name (no folder, not hidden).
+  // Stages one file; `name` is a plain file name (not hidden) or a relative
+  // path of such names ("compare/summary.json"): subfolders are made as
+  // needed, and removed again with the last stale file in them.
   // Throws std::invalid_argument for a bad name, std::runtime_error on I/O.
   void add(const std::string& name, const std::string& contents);
 
@@ -50,6 +52,10 @@ class OutputSet {
   const std::filesystem::path& dir() const { return dir_; }
   // The names the tool last committed to `dir` (the manifest), sorted.
   static std::vector<std::string> manifest(const std::filesystem::path& dir);
+  // Removes the set last committed to `dir`: the main file first, then the
+  // files its manifest lists, the manifest, and the subfolders (and `dir`)
+  // left empty. Files the tool did not write stay.
+  static void discard(const std::filesystem::path& dir, const std::string& main_file);
 
  private:
   std::filesystem::path dir_;
