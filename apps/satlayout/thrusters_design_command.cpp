@@ -1,8 +1,11 @@
 #include "thrusters_design_command.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/interrupt.hpp"
 #include "satlayout/core/progress.hpp"
-#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
+#include "satlayout/io/spec_node.hpp"
 #include "satlayout/optimize/thruster_optimizer.hpp"
 #include "satlayout/optimize/thruster_study.hpp"
 #include "satlayout/report/thruster_design_report.hpp"
@@ -29,6 +32,8 @@ constexpr int kExitInfeasible = 3;
 std::string in_dir(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
+
+std::string json_text(const nlohmann::json& j, const std::string& what) { return dump_checked_json(j, what); }
 
 void make_dir(const std::string& dir) {
   std::error_code ec;
@@ -84,18 +89,24 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
   opts.on_generation = [&](int gen, double best) {
     progress.update(static_cast<std::size_t>(gen), fmt::format("best {:.6g}", best));
   };
+  // SIGINT/SIGTERM: stop before the next generation, keep the best so far (core/interrupt.hpp).
+  const InterruptGuard interrupt_guard;
+  opts.stop = interrupt_requested;
   const auto run = optimize::optimize_thrusters(problem, opts);
   progress.finish(fmt::format("best {:.6g}", run.best.objectives.front()));
 
+  // One output set (io/output_set): staged, result.json renamed last.
+  OutputSet out(options.out_dir, "result.json");
   thrusters::ThrusterConfig best = problem.encoding().decode(run.best_x);
   best.name = spec.base.name.empty() ? "optimised" : spec.base.name + "-optimised";
   best.source = fmt::format("satlayout thrusters optimize, algorithm {}, seed {}", run.algorithm, run.seed);
   const std::string best_file = in_dir(options.out_dir, "best.yaml");
-  write_file_atomically(best_file,
-                        thruster_config_yaml(best, {"Best thruster configuration found by satlayout thrusters optimize.",
-                                                    "A thruster file: satlayout thrusters analyze|allocate read it unchanged."}));
-  // Re-check from the written file: what a reviewer gets is what was optimised.
-  const auto reread = thrusters::read_thruster_config_file(best_file);
+  const std::string best_text =
+      thruster_config_yaml(best, {"Best thruster configuration found by satlayout thrusters optimize.",
+                                  "A thruster file: satlayout thrusters analyze|allocate read it unchanged."});
+  out.add("best.yaml", best_text);
+  // Re-check from the text of the file: what a reviewer gets is what was optimised.
+  const auto reread = thrusters::read_thruster_config(load_spec_text(best_text, best_file));
   const auto recheck = td::evaluate_design(spec, reread, true);
 
   std::optional<thrusters::ThrusterConfig> ref_config;
@@ -107,13 +118,13 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
   auto j = optimization_result_json(spec, problem, run, best, ref_config ? &*ref_config : nullptr,
                                     ref_eval ? &*ref_eval : nullptr);
   j["recheck_from_file"] = {{"file", "best.yaml"}, {"feasible", recheck.feasible}, {"objective_value", recheck.objectives}};
-  write_file_atomically(in_dir(options.out_dir, "convergence.svg"), convergence_svg(run));
-  write_file_atomically(in_dir(options.out_dir, "config.svg"), thruster_config_svg(best, thrusters::analyze_about(best, best.com_B.front())));
+  out.add("convergence.svg", convergence_svg(run));
+  out.add("config.svg", thruster_config_svg(best, thrusters::analyze_about(best, best.com_B.front())));
   if (spec.objective == td::Objective::pareto) {
     const td::DesignEvaluation* ref = ref_eval ? &*ref_eval : nullptr;
-    write_file_atomically(in_dir(options.out_dir, "front.json"), pareto_front_json(run, ref).dump(2) + "\n");
-    write_file_atomically(in_dir(options.out_dir, "front.csv"), pareto_front_csv(run));
-    write_file_atomically(in_dir(options.out_dir, "front.svg"), pareto_front_svg(run, ref));
+    out.add("front.json", json_text(pareto_front_json(run, ref), "the Pareto front"));
+    out.add("front.csv", pareto_front_csv(run));
+    out.add("front.svg", pareto_front_svg(run, ref));
   }
   if (ref_eval) {
     OnTimeComparison cmp;
@@ -125,17 +136,23 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
     };
     cmp.thrusters = {names(*ref_config), names(best)};
     cmp.evaluations = {*ref_eval, run.best};
-    write_file_atomically(in_dir(options.out_dir, "compare.json"), on_time_comparison_json(spec, cmp).dump(2) + "\n");
-    write_file_atomically(in_dir(options.out_dir, "fig5-on-time.svg"), on_time_comparison_svg(cmp));
+    out.add("compare.json", json_text(on_time_comparison_json(spec, cmp), "the on-time comparison"));
+    out.add("fig5-on-time.svg", on_time_comparison_svg(cmp));
   }
-  write_file_atomically(in_dir(options.out_dir, "result.json"), j.dump(2) + "\n");
   const nlohmann::json timing{{"wall_seconds", run.wall_seconds},
                               {"cpu_seconds", run.cpu_seconds},
                               {"evaluations", run.evaluations},
                               {"evaluations_per_cpu_second", run.cpu_seconds > 0 ? run.evaluations / run.cpu_seconds : 0.0},
                               {"threads", spec.optimizer.threads}};
-  write_file_atomically(in_dir(options.out_dir, "timing.json"), timing.dump(2) + "\n");
+  out.add("timing.json", json_text(timing, "the timing"));
+  out.add("result.json", json_text(j, "the optimisation result"));
+  out.commit();
 
+  if (run.interrupted) {
+    fmt::print(stderr, "satlayout: interrupted: wrote the best of the {} of {} generations that finished to {}\n",
+               run.generations_completed, run.generations, in_dir(options.out_dir, "result.json"));
+    return kExitInterrupted;
+  }
   if (!options.quiet) {
     fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
                to_string(spec.objective), run.best.objectives.front(), run.best.total_on_time, run.best.e_min,
@@ -186,25 +203,51 @@ int run_thrusters_study(const ThrustersStudyOptions& options) {
   make_dir(options.out_dir);
   Progress progress("thrusters study", 0, progress_wanted(options.quiet));
   so.on_run = [&](std::size_t done, std::size_t total) { progress.update(done, fmt::format("{}/{} runs", done, total)); };
+  // SIGINT/SIGTERM: stop the runs under way, keep the finished ones (core/interrupt.hpp).
+  const InterruptGuard interrupt_guard;
+  so.stop = interrupt_requested;
   const auto wall0 = std::chrono::steady_clock::now();
   const auto cells = optimize::run_thruster_study(spec, so);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   progress.finish();
+  std::size_t finished = 0;
+  for (const auto& c : cells) finished += c.runs.size();
+  const std::size_t requested = so.counts.size() * so.algorithms.size() * static_cast<std::size_t>(so.runs);
+  const bool interrupted = finished < requested;  // a signal after the last run loses nothing
+  if (cells.empty()) {
+    fmt::print(stderr, "satlayout: interrupted before the first run finished; nothing written\n");
+    return kExitInterrupted;
+  }
 
-  write_file_atomically(in_dir(options.out_dir, "study.json"), study_json(spec, so, cells).dump(2) + "\n");
-  const std::string md = study_markdown(spec, so, cells);
-  write_file_atomically(in_dir(options.out_dir, "study.md"), md);
-  write_file_atomically(in_dir(options.out_dir, "fig4-fitness.svg"), study_fitness_svg(cells));
+  // One output set (io/output_set): staged, study.json renamed last.
+  auto study = study_json(spec, so, cells);
+  study["interrupted"] = interrupted;
+  study["runs_completed"] = finished;
+  study["runs_requested"] = requested;
+  std::string md = study_markdown(spec, so, cells);
+  if (interrupted)
+    md += fmt::format("\n**Interrupted**: {} of {} runs finished; the table holds the finished runs only.\n", finished,
+                      requested);
+  OutputSet out(options.out_dir, "study.json");
+  out.add("study.md", md);
+  out.add("fig4-fitness.svg", study_fitness_svg(cells));
   // Fig. 3 plots CPU time: like timing.json it differs from run to run.
-  write_file_atomically(in_dir(options.out_dir, "fig3-time.svg"), study_time_svg(cells));
+  out.add("fig3-time.svg", study_time_svg(cells));
   nlohmann::json timing{{"wall_seconds", wall}, {"threads", so.threads}, {"cells", nlohmann::json::array()}};
   for (const auto& c : cells)
     timing["cells"].push_back({{"count", c.count},
                                {"algorithm", c.algorithm},
                                {"cpu_seconds_median", c.cpu_seconds_median},
                                {"cpu_seconds_total", c.cpu_seconds_total}});
-  write_file_atomically(in_dir(options.out_dir, "timing.json"), timing.dump(2) + "\n");
+  out.add("timing.json", json_text(timing, "the timing"));
+  out.add("study.json", json_text(study, "the study"));
+  out.commit();
   if (!options.quiet) fmt::print("{}", md);
+  if (interrupted) {
+    fmt::print(stderr, "satlayout: interrupted: wrote the {} of {} runs that finished to {}\n", finished, requested,
+               in_dir(options.out_dir, "study.json"));
+    return kExitInterrupted;
+  }
   return 0;
 }
 
@@ -221,8 +264,10 @@ int run_thrusters_compare(const ThrustersCompareOptions& options) {
   }
   make_dir(options.out_dir);
   const auto j = on_time_comparison_json(spec, cmp);
-  write_file_atomically(in_dir(options.out_dir, "fig5-on-time.svg"), on_time_comparison_svg(cmp));
-  write_file_atomically(in_dir(options.out_dir, "compare.json"), j.dump(2) + "\n");
+  OutputSet out(options.out_dir, "compare.json");
+  out.add("fig5-on-time.svg", on_time_comparison_svg(cmp));
+  out.add("compare.json", json_text(j, "the on-time comparison"));
+  out.commit();
   for (std::size_t k = 0; k < cmp.labels.size(); ++k)
     fmt::print("{}: total on-time {:.6g} s, error {:.3g} N*m\n", cmp.labels[k],
                cmp.evaluations[k].per_com.front().total_on_time, cmp.evaluations[k].per_com.front().error);

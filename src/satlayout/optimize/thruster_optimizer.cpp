@@ -126,10 +126,16 @@ struct PolishData {
   std::vector<double> full;
   std::vector<int> free_index;
   int evaluations = 0;
+  const std::function<bool()>* stop = nullptr;
+  bool stopped = false;
 };
 
 double polish_objective(const std::vector<double>& y, std::vector<double>& /*grad*/, void* data) {
   auto* d = static_cast<PolishData*>(data);
+  if (d->stop && *d->stop && (*d->stop)()) {
+    d->stopped = true;
+    throw nlopt::forced_stop();  // NLopt keeps the best point seen in y
+  }
   for (std::size_t k = 0; k < y.size(); ++k) d->full[static_cast<std::size_t>(d->free_index[k])] = y[k];
   ++d->evaluations;
   return d->problem->fitness(d->full).front();
@@ -217,10 +223,15 @@ ThrusterOptimization optimize_thrusters(const ThrusterDesignProblem& problem, co
   };
   remember_best();
   for (int g = 1; g <= options.generations; ++g) {
+    if (options.stop && options.stop()) {
+      run.interrupted = true;
+      break;
+    }
     pop = algo.evolve(pop);
     remember_best();
     record(g);
   }
+  run.generations_completed = run.history.back().generation;
   run.evaluations = static_cast<long long>(pop.get_problem().get_fevals());
 
   if (multi) {
@@ -253,8 +264,8 @@ ThrusterOptimization optimize_thrusters(const ThrusterDesignProblem& problem, co
     best_x = pick->x;
   }
 
-  if (options.polish && !multi) {
-    PolishData data{&problem, best_x, {}, 0};
+  if (options.polish && !multi && !run.interrupted) {
+    PolishData data{&problem, best_x, {}, 0, &options.stop};
     const auto& face_genes = problem.encoding().face_genes();
     for (int k = 0; k < problem.encoding().dimension(); ++k)
       if (std::find(face_genes.begin(), face_genes.end(), k) == face_genes.end()) data.free_index.push_back(k);
@@ -281,6 +292,7 @@ ThrusterOptimization optimize_thrusters(const ThrusterDesignProblem& problem, co
       const double polished = problem.fitness(data.full).front();
       ++data.evaluations;
       run.polished = true;
+      run.interrupted = data.stopped;
       run.polish_evaluations = data.evaluations;
       run.evaluations += data.evaluations;
       if (polished < best_f) {

@@ -31,6 +31,9 @@ struct ThrusterOptimizerOptions {
   int polish_evaluations = 2000;
   // Called after every generation with (generation, best objective so far).
   std::function<void(int, double)> on_generation;
+  // Checked before every generation and every polish evaluation: true ends
+  // the run there with the best found so far (ThrusterOptimization::interrupted).
+  std::function<bool()> stop;
 };
 
 ThrusterOptimizerOptions optimizer_options_from(const thruster_design::DesignSpec& spec);
@@ -62,6 +65,8 @@ struct ThrusterOptimization {
   int polish_evaluations = 0;
   double polish_gain = 0;                  //!< objective before - after the polish (>= 0)
   std::vector<FrontPoint> front;           //!< pareto only: the first non-dominated front, by on-time
+  bool interrupted = false;                //!< `stop` ended the run early
+  int generations_completed = 0;           //!< generations evolved (= generations unless interrupted)
   // Timing (never written to the reproducible outputs).
   double wall_seconds = 0;
   double cpu_seconds = 0;

@@ -61,8 +61,16 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
   std::mutex m;
   std::condition_variable cv;
   std::exception_ptr error;
+  std::vector<char> finished(jobs.size(), 0);  // by job; written by its worker only
+  std::atomic<bool> stopped{false};
+  // Called from the workers: a stop seen once holds for all of them.
+  const auto stop_requested = [&] {
+    if (!stopped.load() && options.stop && options.stop()) stopped = true;
+    return stopped.load();
+  };
   auto worker = [&] {
     for (;;) {
+      if (stop_requested()) break;
       const std::size_t j = next.fetch_add(1);
       if (j >= jobs.size()) break;
       try {
@@ -72,7 +80,9 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
         o.algorithm = cells[job.cell].algorithm;
         o.seed = problem.spec().optimizer.seed + job.run;
         o.threads = 1;
+        if (options.stop) o.stop = stop_requested;
         const auto r = optimize_thrusters(problem, o);
+        finished[j] = r.interrupted ? 0 : 1;
         StudyRun& s = cells[job.cell].runs[job.run];
         s.seed = o.seed;
         s.fitness = r.best.objectives.front();
@@ -99,12 +109,23 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
     for (;;) {
       const std::size_t d = done.load();
       if (options.on_run) options.on_run(d, jobs.size());
-      if (d >= jobs.size()) break;
+      if (d >= jobs.size() || (stopped.load() && d >= next.load())) break;
       cv.wait_for(lock, std::chrono::milliseconds(200));
     }
   }
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  if (stopped.load()) {
+    // Keep the finished runs only; a cell without any is left out.
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      std::vector<StudyRun> kept;
+      for (std::size_t j = 0; j < jobs.size(); ++j)
+        if (jobs[j].cell == c && finished[j]) kept.push_back(cells[c].runs[jobs[j].run]);
+      cells[c].runs = std::move(kept);
+    }
+    cells.erase(std::remove_if(cells.begin(), cells.end(), [](const StudyCell& c) { return c.runs.empty(); }),
+                cells.end());
+  }
 
   for (auto& c : cells) {
     std::vector<double> f, cpu;

@@ -39,6 +39,11 @@ struct StudyOptions {
   int runs = 10;
   int threads = 1;
   std::function<void(std::size_t done, std::size_t total)> on_run;  //!< progress, called from the calling thread
+  // Checked before each run and inside every run (ThrusterOptimizerOptions::stop):
+  // true ends the study; runs that had not finished are dropped, so every
+  // cell returned holds only finished runs (fewer than `runs` after a stop,
+  // and a cell without any is left out).
+  std::function<bool()> stop;
 };
 
 // The spec for `count` thrusters: faces replicated from the spec's single

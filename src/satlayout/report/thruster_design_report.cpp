@@ -90,6 +90,9 @@ json optimization_result_json(const td::DesignSpec& spec, const td::ThrusterDesi
   j["seed"] = run.seed;
   j["population"] = run.population;
   j["generations"] = run.generations;
+  // An interrupted run (SIGINT/SIGTERM) reports the best of the generations it completed.
+  j["interrupted"] = run.interrupted;
+  j["generations_completed"] = run.generations_completed;
   j["evaluations"] = run.evaluations;
   j["polish"] = {{"done", run.polished}, {"evaluations", run.polish_evaluations}, {"gain", run.polish_gain}};
   j["design_space"] = {{"thrusters", spec.count},
