@@ -4,8 +4,10 @@
 #include "satlayout/attitude/monte_carlo.hpp"
 #include "satlayout/attitude/simulation.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/interrupt.hpp"
 #include "satlayout/core/progress.hpp"
-#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
 #include "satlayout/report/attitude_report.hpp"
 #include "satlayout/report/attitude_svg.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -41,6 +44,7 @@ Run simulate_one(const std::string& config_file, const Maneuver& maneuver, bool 
                     progress_wanted(quiet));
   SimulationOptions o;
   o.on_progress = [&](double t) { progress.update(static_cast<std::size_t>(t)); };
+  o.should_stop = interrupt_requested;  // SIGINT/SIGTERM: keep the simulated time reached
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
   run.result = simulate(run.config, maneuver, plant, o);
@@ -50,15 +54,19 @@ Run simulate_one(const std::string& config_file, const Maneuver& maneuver, bool 
   return run;
 }
 
-// The files of one run, rendered before anything is written.
+// The files of one run (names in the output set, under `prefix`), rendered
+// before anything is written. `interrupted`: the mark of the command's main summary.
 std::vector<std::pair<std::string, std::string>> run_files(const Run& run, const Maneuver& m, const RunLabel& label,
-                                                           const fs::path& dir) {
+                                                           const std::string& prefix,
+                                                           std::optional<bool> interrupted = std::nullopt) {
   const std::string what = fmt::format("{} on {}", m.name.empty() ? "manoeuvre" : m.name, run.config.name);
-  return {{(dir / "summary.json").string(), summary_to_json(run.config, m, run.result, label).dump(2) + "\n"},
-          {(dir / "timeseries.csv").string(), timeseries_csv(run.config, run.result)},
-          {(dir / "error.svg").string(), error_svg(run.config, run.result, "Pointing error: " + what)},
-          {(dir / "rates.svg").string(), rates_svg(run.result, "Body rates: " + what)},
-          {(dir / "firing.svg").string(), firing_svg(run.config, run.result, "Firing timeline: " + what)}};
+  auto summary = summary_to_json(run.config, m, run.result, label);
+  if (interrupted) summary["interrupted"] = *interrupted;
+  return {{prefix + "summary.json", dump_checked_json(summary, "the simulation summary")},
+          {prefix + "timeseries.csv", timeseries_csv(run.config, run.result)},
+          {prefix + "error.svg", error_svg(run.config, run.result, "Pointing error: " + what)},
+          {prefix + "rates.svg", rates_svg(run.result, "Body rates: " + what)},
+          {prefix + "firing.svg", firing_svg(run.config, run.result, "Firing timeline: " + what)}};
 }
 
 }  // namespace
@@ -82,8 +90,11 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
   std::vector<std::pair<std::string, std::string>> files;
   nlohmann::json timing;
 
+  // SIGINT/SIGTERM: the run under way stops at its next control period and
+  // is written as far as it got; later runs are skipped (core/interrupt.hpp).
+  const InterruptGuard interrupt_guard;
   const Run main_run = simulate_one(options.config_file, maneuver, options.quiet);
-  files = run_files(main_run, maneuver, {options.config_file, options.maneuver_file}, out);
+  bool interrupted = main_run.result.stopped;
   const auto timing_of = [](const Run& r) {
     return nlohmann::json{{"config", r.config.name},
                           {"simulated_time", r.result.simulated_time},
@@ -94,59 +105,83 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
   timing["runs"] = nlohmann::json::array({timing_of(main_run)});
 
   std::string table;
-  if (!options.compare_file.empty()) {
+  if (!options.compare_file.empty() && !interrupted) {
     const Run other = simulate_one(options.compare_file, maneuver, options.quiet);
-    for (auto& f : run_files(other, maneuver, {options.compare_file, options.maneuver_file}, out / "compare"))
+    for (auto& f : run_files(other, maneuver, {options.compare_file, options.maneuver_file}, "compare/"))
       files.push_back(std::move(f));
-    table = comparison_table(main_run.config, main_run.result, other.config, other.result);
-    files.emplace_back((out / "compare.txt").string(), table);
-    files.emplace_back((out / "compare.json").string(),
-                       comparison_to_json(main_run.config, main_run.result, other.config, other.result).dump(2) + "\n");
-    files.emplace_back((out / "compare_error.svg").string(),
-                       error_comparison_svg(main_run.config.name, main_run.result, other.config.name, other.result,
-                                            fmt::format("Pointing error, {}: {} vs {}", maneuver.name,
-                                                        main_run.config.name, other.config.name)));
+    interrupted = other.result.stopped;
+    if (!interrupted) {  // no comparison against a run cut short
+      table = comparison_table(main_run.config, main_run.result, other.config, other.result);
+      files.emplace_back("compare.txt", table);
+      files.emplace_back("compare.json", dump_checked_json(comparison_to_json(main_run.config, main_run.result,
+                                                                              other.config, other.result),
+                                                           "the comparison"));
+      files.emplace_back("compare_error.svg",
+                         error_comparison_svg(main_run.config.name, main_run.result, other.config.name, other.result,
+                                              fmt::format("Pointing error, {}: {} vs {}", maneuver.name,
+                                                          main_run.config.name, other.config.name)));
+    }
     timing["runs"].push_back(timing_of(other));
   }
 
-  if (options.monte_carlo > 0) {
+  std::size_t mc_cases = 0;
+  if (options.monte_carlo > 0 && !interrupted) {
     Progress progress(fmt::format("monte carlo {}", main_run.config.name), static_cast<std::size_t>(options.monte_carlo),
                       progress_wanted(options.quiet));
     MonteCarloOptions mo;
     mo.cases = options.monte_carlo;
     mo.seed = options.seed;
     mo.threads = options.threads;
+    mo.should_stop = interrupt_requested;  // keeps the finished cases
     mo.on_progress = [&](int done) { progress.update(static_cast<std::size_t>(done)); };
     const auto w0 = std::chrono::steady_clock::now();
     const auto mc = run_monte_carlo(main_run.config, maneuver, mo);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     progress.finish();
-    const RunLabel label{options.config_file, options.maneuver_file};
-    files.emplace_back((out / "monte_carlo.json").string(),
-                       monte_carlo_to_json(main_run.config, maneuver, mc, label).dump(2) + "\n");
-    files.emplace_back((out / "monte_carlo.csv").string(), monte_carlo_csv(mc));
-    std::vector<double> fuel_g, max_deg;
-    for (const auto& c : mc.cases) {
-      fuel_g.push_back(c.fuel * 1e3);
-      max_deg.push_back(c.max_error_run * 180 / 3.141592653589793);
+    interrupted = mc.stopped;
+    mc_cases = mc.cases.size();
+    if (!mc.cases.empty()) {
+      const RunLabel label{options.config_file, options.maneuver_file};
+      auto mc_json = monte_carlo_to_json(main_run.config, maneuver, mc, label);
+      mc_json["interrupted"] = mc.stopped;
+      files.emplace_back("monte_carlo.json", dump_checked_json(mc_json, "the Monte Carlo summary"));
+      files.emplace_back("monte_carlo.csv", monte_carlo_csv(mc));
+      std::vector<double> fuel_g, max_deg;
+      for (const auto& c : mc.cases) {
+        fuel_g.push_back(c.fuel * 1e3);
+        max_deg.push_back(c.max_error_run * 180 / 3.141592653589793);
+      }
+      files.emplace_back("monte_carlo_fuel.svg",
+                         histogram_svg(fuel_g, mc.fuel.p99 * 1e3,
+                                       fmt::format("Fuel, {} cases, seed {}: {} on {}", mc.cases.size(), mc.seed,
+                                                   maneuver.name, main_run.config.name),
+                                       "fuel [g]"));
+      files.emplace_back("monte_carlo_pointing.svg",
+                         histogram_svg(max_deg, mc.max_error_run.p99 * 180 / 3.141592653589793,
+                                       fmt::format("Max pointing error over the run, {} cases: {} on {}",
+                                                   mc.cases.size(), maneuver.name, main_run.config.name),
+                                       "max error over the run [deg]"));
     }
-    files.emplace_back((out / "monte_carlo_fuel.svg").string(),
-                       histogram_svg(fuel_g, mc.fuel.p99 * 1e3,
-                                     fmt::format("Fuel, {} cases, seed {}: {} on {}", mc.cases.size(), mc.seed,
-                                                 maneuver.name, main_run.config.name),
-                                     "fuel [g]"));
-    files.emplace_back((out / "monte_carlo_pointing.svg").string(),
-                       histogram_svg(max_deg, mc.max_error_run.p99 * 180 / 3.141592653589793,
-                                     fmt::format("Max pointing error over the run, {} cases: {} on {}",
-                                                 mc.cases.size(), maneuver.name, main_run.config.name),
-                                     "max error over the run [deg]"));
     timing["monte_carlo"] = {{"cases", mc.cases.size()}, {"threads", options.threads}, {"wall_time", wall}};
   }
-  files.emplace_back((out / "timing.json").string(), timing.dump(2) + "\n");
+  // The main summary carries the mark for the whole command.
+  for (auto& f : run_files(main_run, maneuver, {options.config_file, options.maneuver_file}, "", interrupted))
+    files.push_back(std::move(f));
+  files.emplace_back("timing.json", dump_checked_json(timing, "the timing"));
 
-  fs::create_directories(out);
-  if (!options.compare_file.empty()) fs::create_directories(out / "compare");
-  for (const auto& [path, text] : files) write_file_atomically(path, text);
+  // One output set (io/output_set): staged, summary.json renamed last.
+  OutputSet set(out, "summary.json");
+  for (const auto& [name, text] : files) set.add(name, text);
+  set.commit();
+  if (interrupted) {
+    fmt::print(stderr, "satlayout: interrupted at t = {:.6g} s of {:.6g} s{}; wrote what finished to {}\n",
+               main_run.result.simulated_time, maneuver.duration(),
+               options.monte_carlo > 0 && !main_run.result.stopped
+                   ? fmt::format(", {} of {} Monte Carlo cases", mc_cases, options.monte_carlo)
+                   : std::string(),
+               (out / "summary.json").string());
+    return kExitInterrupted;
+  }
   if (!options.quiet) {
     const auto& r = main_run.result;
     fmt::print("{}: fuel {:.4g} g, on-time {:.4g} s, {} pulses, final error {:.4g} deg -> {}\n", main_run.config.name,

@@ -22,6 +22,9 @@ struct Series {
 
 // Round step (1, 2, 5 × 10^k) giving about n ticks over span.
 double nice_step(double span, int n) {
+  // A zero span (a run interrupted at t = 0, a flat series) still needs a
+  // positive step: the tick loops advance by it.
+  if (!(span > 0) || !std::isfinite(span)) return 1;
   const double raw = span / n;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 5.0, 10.0})
