@@ -1,6 +1,7 @@
 #include "design_command.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/interrupt.hpp"
 #include "satlayout/design/mission.hpp"
 #include "satlayout/design/pipeline.hpp"
 
@@ -22,12 +23,22 @@ int run_design(const DesignOptions& options) {
   o.seed = options.seed;
   o.quiet = options.quiet;
   o.tool_version = SATLAYOUT_VERSION;
+  // SIGINT/SIGTERM: keep the finished stages, mark design.json (core/interrupt.hpp).
+  const InterruptGuard interrupt_guard;
+  o.stop = interrupt_requested;
   design::DesignOutcome outcome;
   try {
     outcome = design::run_design(mission, o);
   } catch (const design::StageError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
     return kExitBadInput;
+  }
+  if (outcome.interrupted) {
+    std::string done;
+    for (const auto& s : outcome.stages) done += (done.empty() ? "" : ", ") + s.name;
+    fmt::print(stderr, "satlayout: interrupted: {} of 4 stages finished ({}); wrote {} marked interrupted\n",
+               outcome.stages.size(), done.empty() ? "none" : done, outcome.design_file);
+    return kExitInterrupted;
   }
   if (!options.quiet) {
     int reused = 0;

@@ -8,7 +8,8 @@
 #include "satlayout/core/progress.hpp"
 #include "satlayout/design/design_report.hpp"
 #include "satlayout/design/stage_cache.hpp"
-#include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_set.hpp"
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/optimize/bus_design.hpp"
 #include "satlayout/optimize/thruster_optimizer.hpp"
@@ -43,13 +44,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr const char* kInput = "input.yaml";
+constexpr const char* kStageRecord = "stage.json";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// Thrown at a safe point inside a stage when DesignOptions::stop asks to
+// stop: the stage is not recorded (its outputs are not complete).
+struct StageInterrupted {};
 
 void make_dir(const fs::path& dir) {
   std::error_code ec;
@@ -94,6 +93,8 @@ auto in_stage(const std::string& stage, const fs::path& input, F&& f) {
     return f();
   } catch (const StageError&) {
     throw;
+  } catch (const StageInterrupted&) {
+    throw;
   } catch (const std::exception& e) {
     throw StageError(stage, input.string(), e.what());
   }
@@ -114,10 +115,22 @@ class Pipeline {
 
   DesignOutcome run() {
     make_dir(out_ / "stages");
-    bus_stage();
-    thruster_stage();
-    analyze_stage();
-    simulate_stage();
+    try {
+      for (const auto& stage : {&Pipeline::bus_stage, &Pipeline::thruster_stage, &Pipeline::analyze_stage,
+                                &Pipeline::simulate_stage}) {
+        if (stop_requested()) throw StageInterrupted{};
+        (this->*stage)();
+      }
+    } catch (const StageInterrupted&) {
+      outcome_.interrupted = true;
+      // The stages not finished by this run: their folders (another run's
+      // outputs, keyed on inputs this run has changed) would sit beside this
+      // run's design.json, a mixed set; remove them (only files the tool wrote).
+      for (const char* stage : {"bus", "thrusters", "analyze", "simulate"})
+        if (std::none_of(outcome_.stages.begin(), outcome_.stages.end(),
+                         [&](const StageRun& s) { return s.name == stage; }))
+          OutputSet::discard(stage_dir(stage), kStageRecord);
+    }
     return finish();
   }
 
@@ -131,12 +144,31 @@ class Pipeline {
   json timing_ = json::object();
   json detail_timing_ = json::object();  // only for timing.json: never in a reproducible file
 
+  bool report_invalidated_ = false;
+
   fs::path stage_dir(const std::string& stage) const { return out_ / "stages" / stage; }
+  bool stop_requested() const { return options_.stop && options_.stop(); }
+
+  // Before the first stage folder changes: no design.json, so the folder
+  // reads as incomplete until this run's set is in place (io/output_set).
+  void invalidate_report() {
+    if (report_invalidated_) return;
+    report_invalidated_ = true;
+    const auto ours = OutputSet::manifest(out_);
+    if (std::find(ours.begin(), ours.end(), "design.json") != ours.end()) {
+      std::error_code ec;
+      fs::remove(out_ / "design.json", ec);
+    }
+  }
   std::string rel(const fs::path& p) const { return fs::relative(p, out_).generic_string(); }
 
-  // Reuse or compute; compute returns (files relative to the stage folder, data).
+  // Reuse or compute. A computed stage is one output set of its folder
+  // (io/output_set): compute adds its outputs to `set` and returns their
+  // names and its data; the inputs (`inputs`: name -> text) are added too,
+  // and stage.json, renamed last, records them all.
   json cached(const std::string& stage, int index, const std::string& key, const std::string& command,
-              const std::function<std::pair<std::vector<std::string>, json>()>& compute) {
+              const std::vector<std::pair<std::string, std::string>>& inputs,
+              const std::function<std::pair<std::vector<std::string>, json>(OutputSet&)>& compute) {
     const fs::path dir = stage_dir(stage);
     const auto t0 = std::chrono::steady_clock::now();
     StageRun run{stage, key, false, rel(dir / kInput), command, 0};
@@ -147,8 +179,29 @@ class Pipeline {
       Progress p(fmt::format("stage {}/4 {}", index, stage), 0, progress_wanted(options_.quiet));
       p.finish("unchanged, reused");
     } else {
-      auto [files, computed] = compute();
-      record_stage(dir, stage, key, files, computed);
+      OutputSet set(dir, kStageRecord);
+      std::pair<std::vector<std::string>, json> result;
+      try {
+        result = compute(set);
+      } catch (const StageError&) {
+        // The error names the stage's input file: leave the inputs there to
+        // read and re-run, without a stage.json (never a cache entry), in
+        // place of the folder's old set; the out folder reads as incomplete.
+        invalidate_report();
+        OutputSet::discard(dir, kStageRecord);
+        OutputSet inputs_only(dir, kInput);  // a set too, so the next run removes these
+        for (const auto& [name, text] : inputs) inputs_only.add(name, text);
+        inputs_only.commit();
+        throw;
+      }
+      auto& [files, computed] = result;
+      for (const auto& [name, text] : inputs) {
+        set.add(name, text);
+        files.push_back(name);
+      }
+      set.add(kStageRecord, stage_record_text(stage, key, files, computed));
+      invalidate_report();
+      set.commit();
       // Read back what was recorded: a reused and a recomputed stage feed the same data.
       data = *reusable_stage(dir, key);
     }
@@ -158,12 +211,6 @@ class Pipeline {
     return data;
   }
 
-  std::string write_input(const std::string& stage, const std::string& text) {
-    const fs::path dir = stage_dir(stage);
-    make_dir(dir);
-    write_file_atomically((dir / kInput).string(), text);
-    return text;
-  }
 
   // --- stage 1: bus configuration, layout, mass properties along the CoM path
   void bus_stage() {
@@ -173,23 +220,24 @@ class Pipeline {
     opt["seed"] = std::to_string(seed_);
     opt["runs"] = std::to_string(mission_.bus_runs);
     if (mission_.bus_iterations > 0) opt["iterations"] = std::to_string(mission_.bus_iterations);
-    const std::string text = write_input(
-        stage, emit(spec_yaml, fmt::format("# Bus design input generated by satlayout design from {} (seed, runs and "
+    const std::string text = (
+        emit(spec_yaml, fmt::format("# Bus design input generated by satlayout design from {} (seed, runs and "
                                            "budget from the mission).\n# Re-run alone: satlayout layout design {} --out .\n",
                                            mission_.bus.origin, kInput)));
     const fs::path dir = stage_dir(stage);
     const fs::path input = dir / kInput;
     const std::string key =
         stage_key(stage, {text, fmt::format("com_points {}", mission_.com_points)}, seed_, options_.tool_version, {});
-    bus_ = cached(stage, 1, key, fmt::format("satlayout layout design {} --out {}", rel(input), rel(dir)), [&] {
-      return in_stage(stage, input, [&] { return compute_bus(input, dir); });
-    });
+    bus_ = cached(stage, 1, key, fmt::format("satlayout layout design {} --out {}", rel(input), rel(dir)),
+                  {{kInput, text}}, [&](OutputSet& set) {
+                    return in_stage(stage, input, [&] { return compute_bus(text, input, set); });
+                  });
     bus_["key"] = key;
   }
 
-  std::pair<std::vector<std::string>, json> compute_bus(const fs::path& input, const fs::path& dir) {
+  std::pair<std::vector<std::string>, json> compute_bus(const std::string& text, const fs::path& input, OutputSet& set) {
     // Named by its path in the out folder: the outputs quote it, and must not depend on where the out folder is.
-    const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(read_text(input), rel(input)));
+    const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(text, rel(input)));
     bus::BusDesignOptions opt;
     opt.seed = spec.settings.seed;
     opt.runs = spec.settings.runs;
@@ -198,20 +246,19 @@ class Pipeline {
     opt.progress = [&](int attempt, int run, int step, double merit) {
       progress.update(static_cast<std::size_t>(run) * per_run + static_cast<std::size_t>(step),
                       fmt::format("attempt {}, run {}/{}, merit {:.6g}", attempt + 1, run + 1, opt.runs, merit));
-      return true;
+      return !stop_requested();  // false ends the layout run at this annealing step
     };
     const bus::BusDesign d = bus::design_bus(spec, opt);
+    if (stop_requested()) throw StageInterrupted{};  // runs cut short: not a result to keep
     progress.finish(fmt::format("{}/{} runs feasible", d.statistics.feasible, d.statistics.runs));
 
     std::vector<std::string> files{"result.json", "bus.svg", "summary.md"};
-    write_file_atomically((dir / "result.json").string(), bus::bus_result_json(spec, d).dump(2) + "\n");
-    write_file_atomically((dir / "bus.svg").string(), bus::bus_three_view_svg(spec, d));
-    write_file_atomically((dir / "summary.md").string(), bus::bus_summary_markdown(spec, d));
-    const fs::path plans = dir / "plans";
-    make_dir(plans);
+    set.add("result.json", dump_checked_json(bus::bus_result_json(spec, d), "the bus result"));
+    set.add("bus.svg", bus::bus_three_view_svg(spec, d));
+    set.add("summary.md", bus::bus_summary_markdown(spec, d));
     std::vector<std::string> names;
     for (const auto& [name, svg] : layout::layout_plans(layout::LayoutProblem(d.layout), d.best().pose, d.best().report)) {
-      write_file_atomically((plans / name).string(), svg);
+      set.add("plans/" + name, svg);
       names.push_back(name);
     }
     json plan_files = json::array();
@@ -275,8 +322,8 @@ class Pipeline {
     for (const auto& p : bus_["path"]) coms.push_back(vec_node(json_vec(p["com"])));
     t["com"] = coms;
     t["design"]["optimizer"]["seed"] = std::to_string(seed_);
-    const std::string text = write_input(
-        stage, emit(t, fmt::format("# Thruster design input generated by satlayout design: the mission's thruster block "
+    const std::string text = (
+        emit(t, fmt::format("# Thruster design input generated by satlayout design: the mission's thruster block "
                                    "({}),\n# the body box of the bus and every CoM of its CoM path (bus frame).\n"
                                    "# Re-run alone: satlayout thrusters optimize {} --out .\n",
                                    mission_.thrusters.origin, kInput)));
@@ -284,13 +331,16 @@ class Pipeline {
     const fs::path input = dir / kInput;
     const std::string key = stage_key(stage, {text}, seed_, options_.tool_version, {bus_["key"]});
     thrusters_ = cached(stage, 2, key, fmt::format("satlayout thrusters optimize {} --out {}", rel(input), rel(dir)),
-                        [&] { return in_stage(stage, input, [&] { return compute_thrusters(input, dir); }); });
+                        {{kInput, text}}, [&](OutputSet& set) {
+                          return in_stage(stage, input, [&] { return compute_thrusters(text, input, dir, set); });
+                        });
     thrusters_["key"] = key;
   }
 
-  std::pair<std::vector<std::string>, json> compute_thrusters(const fs::path& input, const fs::path& dir) {
+  std::pair<std::vector<std::string>, json> compute_thrusters(const std::string& text, const fs::path& input,
+                                                              const fs::path& dir, OutputSet& set) {
     namespace td = thruster_design;
-    const td::DesignSpec spec = td::read_design_spec(load_spec_text(read_text(input), rel(input)));
+    const td::DesignSpec spec = td::read_design_spec(load_spec_text(text, rel(input)));
     td::validate(spec);
     if (spec.objective != td::Objective::fuel)
       throw InputError(SourceLocation{input.string(), 0, 0, "design.objective"}, std::string(to_string(spec.objective)),
@@ -302,20 +352,23 @@ class Pipeline {
     opts.on_generation = [&](int gen, double best) {
       progress.update(static_cast<std::size_t>(gen), fmt::format("best {:.6g}", best));
     };
+    opts.stop = [this] { return stop_requested(); };  // checked between generations
     const auto run = optimize::optimize_thrusters(problem, opts);
     progress.finish(fmt::format("best {:.6g}", run.best.objectives.front()));
+    if (run.interrupted) throw StageInterrupted{};
     thrusters::ThrusterConfig best = problem.encoding().decode(run.best_x);
     best.name = mission_.name + "-thrusters";
     best.source = fmt::format("satlayout design, algorithm {}, seed {}", run.algorithm, run.seed);
-    write_file_atomically((dir / "best.yaml").string(),
-                          thruster_config_yaml(best, {"Thruster configuration designed by satlayout design.",
-                                                      "A thruster file: satlayout thrusters analyze reads it unchanged."}));
-    // Judge what was written, as a reviewer re-reading the file would.
-    const auto reread = thrusters::read_thruster_config_file((dir / "best.yaml").string());
+    const std::string best_text =
+        thruster_config_yaml(best, {"Thruster configuration designed by satlayout design.",
+                                    "A thruster file: satlayout thrusters analyze reads it unchanged."});
+    set.add("best.yaml", best_text);
+    // Judge what is written, as a reviewer re-reading the file would.
+    const auto reread = thrusters::read_thruster_config(load_spec_text(best_text, (dir / "best.yaml").string()));
     const auto check = td::evaluate_design(spec, reread, true);
-    write_file_atomically((dir / "result.json").string(),
-                          optimization_result_json(spec, problem, run, best, nullptr, nullptr).dump(2) + "\n");
-    write_file_atomically((dir / "convergence.svg").string(), convergence_svg(run));
+    set.add("result.json", dump_checked_json(optimization_result_json(spec, problem, run, best, nullptr, nullptr),
+                                             "the thruster design result"));
+    set.add("convergence.svg", convergence_svg(run));
     json constraints = json::array();
     for (const auto& c : check.constraints)
       constraints.push_back({{"name", c.name},
@@ -355,18 +408,19 @@ class Pipeline {
     const auto& path = bus_["path"];
     config.com_B = {json_vec(path.front()["com"]), json_vec(path.back()["com"])};
     config.mass_properties.reset();
-    const std::string text = write_input(
-        stage, thruster_config_yaml(config, {"The designed thrusters about both ends of the CoM path (launch, end of life).",
-                                             "Re-run alone: satlayout thrusters analyze input.yaml --format table"}));
+    const std::string text =
+        thruster_config_yaml(config, {"The designed thrusters about both ends of the CoM path (launch, end of life).",
+                                      "Re-run alone: satlayout thrusters analyze input.yaml --format table"});
     const std::string key = stage_key(stage, {text}, seed_, options_.tool_version, {thrusters_["key"]});
-    analyze_ = cached(stage, 3, key, fmt::format("satlayout thrusters analyze {} --format table", rel(input)), [&] {
+    analyze_ = cached(stage, 3, key, fmt::format("satlayout thrusters analyze {} --format table", rel(input)),
+                      {{kInput, text}}, [&](OutputSet& set) {
       return in_stage(stage, input, [&] {
-        const auto c = thrusters::read_thruster_config_file(input.string());
+        const auto c = thrusters::read_thruster_config(load_spec_text(text, input.string()));
         const auto analyses = thrusters::analyze(c);
-        write_file_atomically((dir / "analysis.json").string(), analysis_to_json(c, analyses).dump(2) + "\n");
-        write_file_atomically((dir / "analysis.txt").string(), analysis_table(c, analyses));
-        write_file_atomically((dir / "launch.svg").string(), thruster_config_svg(c, analyses.front()));
-        write_file_atomically((dir / "end-of-life.svg").string(), thruster_config_svg(c, analyses.back()));
+        set.add("analysis.json", dump_checked_json(analysis_to_json(c, analyses), "the analysis"));
+        set.add("analysis.txt", analysis_table(c, analyses));
+        set.add("launch.svg", thruster_config_svg(c, analyses.front()));
+        set.add("end-of-life.svg", thruster_config_svg(c, analyses.back()));
         json ends = json::array();
         for (std::size_t k = 0; k < analyses.size(); ++k) {
           const auto& a = analyses[k];
@@ -391,7 +445,6 @@ class Pipeline {
   void simulate_stage() {
     const std::string stage = "simulate";
     const fs::path dir = stage_dir(stage);
-    make_dir(dir);
     const auto base = in_stage(stage, stage_dir("thrusters") / "best.yaml", [&] { return best_config(); });
     struct Case {
       std::string name, end, maneuver;
@@ -399,7 +452,7 @@ class Pipeline {
     };
     std::vector<Case> cases;
     std::vector<std::string> texts;
-    std::string index;
+    std::vector<std::pair<std::string, std::string>> inputs;  // the stage folder's input files: name -> text
     const auto& path = bus_["path"];
     for (const auto* end : {&path.front(), &path.back()}) {
       const std::string end_name = (*end)["label"] == "launch" ? "launch" : "end-of-life";
@@ -417,11 +470,11 @@ class Pipeline {
       block["mass_properties"] = mp;
       cfg += emit(block, "");
       const fs::path cfg_file = dir / fmt::format("{}.yaml", end_name);
-      write_file_atomically(cfg_file.string(), cfg);
+      inputs.emplace_back(cfg_file.filename().string(), cfg);
       texts.push_back(cfg);
       for (const auto& m : mission_.maneuvers) {
         const fs::path man_file = dir / fmt::format("maneuver-{}.yaml", m.name);
-        write_file_atomically(man_file.string(), m.source.yaml);
+        if (end == &path.front()) inputs.emplace_back(man_file.filename().string(), m.source.yaml);
         cases.push_back({end_name + "-" + m.name, end_name, m.name, cfg_file, man_file});
       }
     }
@@ -439,12 +492,18 @@ class Pipeline {
     }
     YAML::Node in;
     in["runs"] = runs;
-    const std::string text = write_input(
-        stage, emit(in, "# The closed-loop runs of satlayout design; each re-runs alone with its command (in this folder).\n"));
+    const std::string text =
+        emit(in, "# The closed-loop runs of satlayout design; each re-runs alone with its command (in this folder).\n");
     texts.push_back(text);
+    inputs.emplace_back(kInput, text);
+    const auto input_text = [&](const fs::path& file) -> const std::string& {
+      for (const auto& [name, t] : inputs)
+        if (name == file.filename().string()) return t;
+      throw std::logic_error("simulate stage: no input " + file.string());
+    };
     const std::string key = stage_key(stage, texts, seed_, options_.tool_version, {thrusters_["key"]});
     const std::string command = cases.empty() ? "" : fmt::format("cd {} && {}", rel(dir), runs[0]["command"].as<std::string>());
-    simulate_ = cached(stage, 4, key, command, [&] {
+    simulate_ = cached(stage, 4, key, command, inputs, [&](OutputSet& set) {
       std::vector<std::string> files;
       json results = json::array();
       Progress progress("stage 4/4 simulate", cases.size(), progress_wanted(options_.quiet));
@@ -452,19 +511,24 @@ class Pipeline {
         const auto& c = cases[k];
         progress.update(k, c.name);
         in_stage("simulate", c.config_file, [&] {
-          const auto config = thrusters::read_thruster_config_file(c.config_file.string());
-          const auto maneuver = attitude::read_maneuver_file(c.maneuver_file.string());
+          const auto config =
+              thrusters::read_thruster_config(load_spec_text(input_text(c.config_file), c.config_file.string()));
+          const auto maneuver =
+              attitude::read_maneuver(load_spec_text(input_text(c.maneuver_file), c.maneuver_file.string()));
           maneuver.validate(config);
           const auto plant = attitude::nominal_plant(config, maneuver);
-          const auto r = attitude::simulate(config, maneuver, plant, {});
-          const fs::path run_dir = dir / c.name;
-          make_dir(run_dir);
+          attitude::SimulationOptions so;
+          so.should_stop = [this] { return stop_requested(); };  // checked every control period
+          const auto r = attitude::simulate(config, maneuver, plant, so);
+          if (r.stopped) throw StageInterrupted{};
           const std::string what = fmt::format("{} at {}", c.maneuver, c.end);
           const attitude::RunLabel label{c.config_file.filename().string(), c.maneuver_file.filename().string()};
-          write_file_atomically((run_dir / "summary.json").string(), attitude::summary_to_json(config, maneuver, r, label).dump(2) + "\n");
-          write_file_atomically((run_dir / "error.svg").string(), attitude::error_svg(config, r, "Pointing error: " + what));
-          write_file_atomically((run_dir / "rates.svg").string(), attitude::rates_svg(r, "Body rates: " + what));
-          write_file_atomically((run_dir / "firing.svg").string(), attitude::firing_svg(config, r, "Firing timeline: " + what));
+          const std::string run_dir = c.name + "/";
+          set.add(run_dir + "summary.json",
+                  dump_checked_json(attitude::summary_to_json(config, maneuver, r, label), "the simulation summary"));
+          set.add(run_dir + "error.svg", attitude::error_svg(config, r, "Pointing error: " + what));
+          set.add(run_dir + "rates.svg", attitude::rates_svg(r, "Body rates: " + what));
+          set.add(run_dir + "firing.svg", attitude::firing_svg(config, r, "Firing timeline: " + what));
           for (const char* f : {"summary.json", "error.svg", "rates.svg", "firing.svg"}) files.push_back(c.name + "/" + f);
           results.push_back({{"name", c.name},
                              {"end", c.end},
@@ -519,7 +583,8 @@ class Pipeline {
   }
 
   DesignOutcome finish() {
-    collect_requirements();
+    // The requirements span every stage: judged only when all ran.
+    if (!outcome_.interrupted) collect_requirements();
     json req = json::array();
     for (const auto& r : outcome_.requirements)
       req.push_back({{"stage", r.stage},
@@ -544,15 +609,23 @@ class Pipeline {
            {"simulate", simulate_},
            {"pointing_requirement", mission_.pointing_requirement},
            {"requirements", req},
-           {"failed_requirements", outcome_.failed}};
-    write_file_atomically((out_ / "design.json").string(), d.dump(2) + "\n");
-    std::vector<bool> reused;
-    for (const auto& s : outcome_.stages) reused.push_back(s.reused);
-    outcome_.report_file = (out_ / "report.html").string();
-    write_file_atomically(outcome_.report_file, design_report_html(d, reused, out_));
+           {"failed_requirements", outcome_.interrupted ? json() : json(outcome_.failed)},
+           // SIGINT/SIGTERM: `stages` lists the stages finished (and kept); requirements are not judged.
+           {"interrupted", outcome_.interrupted}};
+    // One output set of the out folder (io/output_set): design.json renamed last.
+    OutputSet set(out_, "design.json");
+    if (!outcome_.interrupted) {  // the report shows every stage: only for a finished design
+      std::vector<bool> reused;
+      for (const auto& s : outcome_.stages) reused.push_back(s.reused);
+      set.add("report.html", design_report_html(d, reused, out_));
+      outcome_.report_file = (out_ / "report.html").string();
+    }
     json t{{"stages", timing_}};
     t["computed"] = detail_timing_;
-    write_file_atomically((out_ / "timing.json").string(), t.dump(2) + "\n");
+    set.add("timing.json", dump_checked_json(t, "the timing"));
+    set.add("design.json", dump_checked_json(d, "the design"));
+    set.commit();
+    outcome_.design_file = (out_ / "design.json").string();
     return outcome_;
   }
 };

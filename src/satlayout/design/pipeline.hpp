@@ -10,6 +10,7 @@
 #include "satlayout/design/mission.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,11 @@ struct DesignOptions {
   std::optional<std::uint64_t> seed;  //!< overrides the mission's
   bool quiet = false;
   std::string tool_version;           //!< part of every stage key
+  // Polled at safe points (before each stage; inside: between annealing
+  // steps, generations, control periods). True ends the design: finished
+  // stages are kept, the stage under way is dropped, design.json is written
+  // marked "interrupted" (DesignOutcome::interrupted), without report.html.
+  std::function<bool()> stop;
 };
 
 struct StageRun {
@@ -54,8 +60,10 @@ struct Requirement {
 struct DesignOutcome {
   std::vector<StageRun> stages;
   std::vector<Requirement> requirements;
-  std::string report_file;
-  int failed = 0;  //!< requirements not met
+  std::string report_file;  //!< empty when interrupted
+  std::string design_file;
+  int failed = 0;  //!< requirements not met (not judged when interrupted)
+  bool interrupted = false;
 };
 
 DesignOutcome run_design(const Mission& mission, const DesignOptions& options);

@@ -36,10 +36,15 @@ std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, c
   return j["data"];
 }
 
+std::string stage_record_text(const std::string& stage, const std::string& key, const std::vector<std::string>& files,
+                              const nlohmann::json& data) {
+  const nlohmann::json j{{"stage", stage}, {"key", key}, {"files", files}, {"data", data}};
+  return j.dump(2) + "\n";
+}
+
 void record_stage(const std::filesystem::path& dir, const std::string& stage, const std::string& key,
                   const std::vector<std::string>& files, const nlohmann::json& data) {
-  const nlohmann::json j{{"stage", stage}, {"key", key}, {"files", files}, {"data", data}};
-  write_file_atomically((dir / "stage.json").string(), j.dump(2) + "\n");
+  write_file_atomically((dir / "stage.json").string(), stage_record_text(stage, key, files, data));
 }
 
 }  // namespace satlayout::design

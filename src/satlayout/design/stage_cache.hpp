@@ -23,6 +23,10 @@ std::string stage_key(const std::string& stage, const std::vector<std::string>& 
 // The stored data of the stage in `dir` if its key is `key` and its files exist.
 std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key);
 
+// The text of stage.json: the main file of the stage folder's output set,
+// renamed after the outputs (`files`, relative to the folder).
+std::string stage_record_text(const std::string& stage, const std::string& key, const std::vector<std::string>& files,
+                              const nlohmann::json& data);
 // Writes dir/stage.json (atomically, after the outputs); `files` relative to dir.
 void record_stage(const std::filesystem::path& dir, const std::string& stage, const std::string& key,
                   const std::vector<std::string>& files, const nlohmann::json& data);
