@@ -1,6 +1,7 @@
 #include "satlayout/thrusters/thruster_reader.hpp"
 
 #include "satlayout/io/spec_locate.hpp"
+#include "satlayout/core/input_file.hpp"
 #include "satlayout/core/physical_limits.hpp"
 #include "satlayout/core/vector_math.hpp"
 
@@ -140,9 +141,14 @@ MassProperties read_mass_properties(const SpecNode& n) {
       if (n.has(k)) n.at(k).fail("give either `file` or mass, com and inertia, not both");
     std::filesystem::path path = file->string();
     if (path.is_relative()) path = std::filesystem::path(n.file()).parent_path() / path;
-    std::ifstream in(path);
-    if (!in) file->fail(fmt::format("cannot open the mass-properties file '{}'", path.string()));
-    const auto j = nlohmann::json::parse(in, nullptr, false);
+    // Through core/input_file: a regular file of bounded size (never /dev/zero, a FIFO or a folder).
+    std::string text;
+    try {
+      text = read_input_file(path.string());
+    } catch (const InputError& e) {
+      file->fail(fmt::format("the mass-properties file '{}': {}", path.string(), e.rule()));
+    }
+    const auto j = nlohmann::json::parse(text, nullptr, false);
     const auto bad = [&](const std::string& key, const std::string& rule) -> InputError {
       return InputError(SourceLocation{path.string(), 0, 0, key}, j.is_object() && j.contains(key) ? j[key].dump() : "",
                         rule);
@@ -163,7 +169,11 @@ MassProperties read_mass_properties(const SpecNode& n) {
       throw bad("", fmt::format("needs numbers `mass`, `com` [x, y, z] and `inertia` (3x3): {}", e.what()));
     }
     if (!(mass > 0) || !std::isfinite(mass)) throw bad("mass", "must be positive (kg)");
+    if (mass > kMaxMass) throw bad("mass", fmt::format("must not exceed {:g} kg", kMaxMass));
     if (!com.allFinite()) throw bad("com", "must be finite (m)");
+    if (com.cwiseAbs().maxCoeff() > kMaxLength) throw bad("com", fmt::format("must not exceed {:g} m", kMaxLength));
+    if (!inertia.allFinite() || inertia.cwiseAbs().maxCoeff() > kMaxInertia)
+      throw bad("inertia", fmt::format("must be finite and not exceed {:g} kg*m^2", kMaxInertia));
     if (const auto rule = inertia_rule_broken(inertia); !rule.empty()) throw bad("inertia", rule);
   } else {
     mass = n.positive("mass", dim::mass);
