@@ -74,9 +74,11 @@ TEST(YamlSubset, RefusesControlBytesAndStrayCommasBeforeTheParserLoopsOnThem) {
   EXPECT_EQ(refusal(std::string(", #\0\x86" "A", 6)),
             "1:4: the file must be UTF-8 text without control characters (found byte 0x00)");
   for (const char* text : {",arts:", " ,", "\n,a", "# c\n,a", "[a, b]\n,", "{a: 1} ,", "[a],b", "'x'\n,", "\"x\"\n,",
-                           "a: 1\n---\n,", "''''-''[a]\n,'", "  , 1, 0]}"})
+                           "a: 1\n---\n,", "''''-''[a]\n,'", "  , 1, 0]}",
+                           "[a]',', a", "a: ,b"})
     EXPECT_NE(refusal(text).find("',' outside a flow list or map"), std::string::npos) << text;
-  for (const char* text : {"&x a\n,", " !1,", "&\x9c" "c)rc,e", "a: *b", "- !!str x", "' '!oboe9722,\n  s"})
+  for (const char* text : {"&x a\n,", " !1,", "&\x9c" "c)rc,e", "a: *b", "- !!str x", "' '!oboe9722,\n  s",
+                           "\"^0\" \" 46 \"!!scylin,der!!sNUhac"})
     EXPECT_NE(refusal(text).find("not supported"), std::string::npos) << text;
   // Commas and marks that are fine: in flow collections, quoted or plain text, comments.
   EXPECT_EQ(refusal("a: [1, 2]\nb: {c: 1, d: 2}\ne: x, y\nf: 'p, q'\ng: \"r, s\" # t, u\nh: it's, fine\n"

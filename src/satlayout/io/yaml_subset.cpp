@@ -107,13 +107,13 @@ class SubsetChecker : public YAML::EventHandler {
 // a flow list or map is never valid YAML, and tags and anchors are outside
 // the subset: refused here, before the parser sees them, by a light scan
 // that knows quotes, comments, plain scalars and bracket depth. A line may
-// not start with ','; a ',' may not follow a closing bracket or quote at
-// depth 0; '&', '*' and '!' may not start a value.
+// not start with ','; at every token start (where yaml-cpp's scanner
+// looks), ',' is refused at depth 0 and '&', '*', '!' anywhere, and a quote
+// opens a quoted scalar (fuzzing: "[a]',', a", "\"x\" \"y\"!!t,u").
 void refuse_what_hangs_the_parser(const std::string& text, const std::string& file) {
   int line = 1, column = 0, depth = 0;
   char quote = 0;          // the open quote, 0 outside quoted text
   bool plain = false;      // inside a plain scalar
-  bool value_start = true; // the next character starts a value (line start, after an indicator)
   char previous = 0;       // previous non-space character on this line, 0 at line start
   bool comment = false;
   auto refuse = [&](const std::string& rule) { throw InputError(SourceLocation{file, line, column, ""}, "", rule); };
@@ -127,7 +127,6 @@ void refuse_what_hangs_the_parser(const std::string& text, const std::string& fi
       previous = 0;
       comment = false;
       plain = false;
-      value_start = true;
       continue;
     }
     if (comment || c == ' ' || c == '\t' || c == '\r') continue;
@@ -160,27 +159,23 @@ void refuse_what_hangs_the_parser(const std::string& text, const std::string& fi
       }
       plain = false;
     }
-    const bool after_node = previous == ']' || previous == '}' || previous == '"' || previous == '\'';
-    if ((value_start || after_node) && (c == '&' || c == '*')) refuse("YAML anchors and aliases (&name, *name) are not supported");
-    if ((value_start || after_node) && c == '!') refuse("YAML tags are not supported");
-    if (c == ',' && depth == 0 && after_node) refuse("YAML syntax error: ',' outside a flow list or map");
+    // Here a token starts, and yaml-cpp's scanner decides by its first
+    // character whatever came before: ',' is a flow entry even at depth 0
+    // (it hangs the parser there), '&', '*', '!' an anchor, alias or tag, a
+    // quote a quoted scalar (also right after ']' or another quoted scalar).
+    if (c == '&' || c == '*') refuse("YAML anchors and aliases (&name, *name) are not supported");
+    if (c == '!') refuse("YAML tags are not supported");
+    if (c == ',' && depth == 0) refuse("YAML syntax error: ',' outside a flow list or map");
     previous = c;
-    if ((c == '"' || c == '\'') && value_start) {
+    const bool indicator = c == ',' || ((c == ':' || c == '-' || c == '?') && blank_at(k + 1));
+    if (c == '"' || c == '\'') {
       quote = c;
-      value_start = false;
     } else if (c == '[' || c == '{') {
       ++depth;
-      value_start = true;
     } else if (c == ']' || c == '}') {
       if (depth > 0) --depth;
-      value_start = false;
-    } else if (c == ',' && depth > 0) {
-      value_start = true;
-    } else if ((c == ':' || c == '-' || c == '?') && blank_at(k + 1)) {
-      value_start = true;
-    } else {
-      plain = true;  // any other character starts (or continues) a plain scalar
-      value_start = false;
+    } else if (!indicator) {
+      plain = true;  // any other character starts a plain scalar
     }
   }
 }
