@@ -1,3 +1,4 @@
+satlayout_add_test(attitude_error_test attitude_error_test.cpp)
 satlayout_add_test(rigid_body_test rigid_body_test.cpp)
 satlayout_add_test(environment_test environment_test.cpp)
 satlayout_add_test(maneuver_reader_test maneuver_reader_test.cpp)

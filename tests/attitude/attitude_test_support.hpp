@@ -30,7 +30,7 @@ inline attitude::Maneuver slew_about_x(double angle, double wn, double zeta, dou
   m.controller.damping_ratio = zeta;
   m.controller.min_on_time_policy = thrusters::MinOnTimePolicy::carry;
   m.segments.push_back(
-      {attitude::SegmentType::slew, duration, attitude::axis_angle(Eigen::Vector3d::UnitX(), angle), "slew"});
+      {attitude::SegmentType::slew, duration, axis_angle(Eigen::Vector3d::UnitX(), angle), "slew"});
   return m;
 }
 

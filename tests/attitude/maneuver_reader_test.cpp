@@ -1,6 +1,8 @@
 // Manoeuvre files: every example reads and validates; bad input names file, line, key and rule.
 #include "satlayout/attitude/maneuver_reader.hpp"
 
+#include "satlayout/attitude/attitude_error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,13 +1,12 @@
-// Rigid body and quaternions: conventions, torque-free invariants, the
-// analytic angle under a constant torque.
+// Rigid body: RK4 against Odeint, torque-free invariants, the analytic angle
+// under a constant torque.
+#include "satlayout/attitude/attitude_error.hpp"
 #include "satlayout/attitude/rigid_body.hpp"
 #include "satlayout/attitude/simulation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-
-#include <numbers>
 
 #include "attitude_test_support.hpp"
 
@@ -16,34 +15,6 @@ using namespace satlayout::attitude;
 
 namespace {
 const Eigen::Matrix3d kStudyTInertia = Eigen::Vector3d(1218.6, 442.2, 1429.4).asDiagonal();
-}
-
-TEST(Quaternion, RotationMatrixTurnsBodyIntoInertial) {
-  // 90 deg about Z: body X points along inertial Y.
-  const Quaternion q = axis_angle(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2);
-  EXPECT_LE((rotation_matrix(q) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
-  EXPECT_LE((rotation_matrix(multiply(q, conjugate(q))) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
-}
-
-TEST(Quaternion, EulerSequenceIsIntrinsic) {
-  // ZYX (yaw, pitch, roll) = rotations about Z, then the new Y, then the new X.
-  const Eigen::Vector3d a(0.3, -0.2, 0.1);
-  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
-  EXPECT_LE((rotation_matrix(from_euler("ZYX", a)) - expected).norm(), 1e-14);
-  EXPECT_LE((rotation_matrix(from_euler("321", a)) - expected).norm(), 1e-14);
-  EXPECT_FALSE(valid_euler_sequence("ZZX"));
-  EXPECT_THROW(from_euler("XY", a), std::invalid_argument);
-}
-
-TEST(Quaternion, ErrorIsTheRotationVectorTheShortWay) {
-  const Quaternion t = axis_angle(Eigen::Vector3d(1, 2, 3), 0.4);
-  const Quaternion q = multiply(t, axis_angle(Eigen::Vector3d::UnitY(), 0.05));
-  EXPECT_LE((attitude_error(t, q) - Eigen::Vector3d(0, 0.05, 0)).norm(), 1e-14);
-  EXPECT_LE((attitude_error(t, -q) - Eigen::Vector3d(0, 0.05, 0)).norm(), 1e-14);  // q and -q: one attitude
-  EXPECT_NEAR(error_angle(identity_quaternion(), axis_angle(Eigen::Vector3d::UnitZ(), 3.0)), 3.0, 1e-14);
 }
 
 TEST(RigidBody, StepMatchesOdeintOnTheRawDerivative) {

@@ -4,6 +4,6 @@
 # GLOBAL: the static library passes TBB::tbb on to every program that links it.
 find_package(TBB REQUIRED GLOBAL)
 satlayout_add_layer(attitude
-  SOURCES quaternion.cpp rigid_body.cpp environment.cpp maneuver.cpp maneuver_reader.cpp simulation.cpp monte_carlo.cpp
+  SOURCES attitude_error.cpp rigid_body.cpp environment.cpp maneuver.cpp maneuver_reader.cpp simulation.cpp monte_carlo.cpp
   DEPS satlayout_thrusters
   PRIVATE_DEPS TBB::tbb)

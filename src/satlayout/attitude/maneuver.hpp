@@ -6,7 +6,7 @@
 // value and rule, whoever built the model.
 
 #include "satlayout/attitude/environment.hpp"
-#include "satlayout/attitude/quaternion.hpp"
+#include "satlayout/core/quaternion.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
 

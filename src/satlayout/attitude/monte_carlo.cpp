@@ -1,6 +1,7 @@
 #include "satlayout/attitude/monte_carlo.hpp"
 
 #include "satlayout/core/rng.hpp"
+#include "satlayout/core/rotation.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -69,7 +70,7 @@ Plant dispersed_plant(const thrusters::ThrusterConfig& config, const Plant& nomi
     const auto [u, v] = normals_of(p.thrust_dir_B[i]);
     const Eigen::Vector3d tilt = s.misalignment * (normal(rng) * u + normal(rng) * v);
     drawn.max_misalignment = std::max(drawn.max_misalignment, tilt.norm());
-    if (tilt.norm() > 0) p.thrust_dir_B[i] = Eigen::AngleAxisd(tilt.norm(), tilt.normalized()) * p.thrust_dir_B[i];
+    p.thrust_dir_B[i] = rotate_by_rotation_vector(p.thrust_dir_B[i], tilt);
     p.thrust[i] = std::max(0.0, p.thrust[i] * (1 + s.thrust * normal(rng)));
   }
   return p;

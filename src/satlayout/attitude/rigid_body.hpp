@@ -4,7 +4,7 @@
 // classical fixed-step RK4 on a flat 7-array (no heap), the quaternion
 // renormalised after every step.
 
-#include "satlayout/attitude/quaternion.hpp"
+#include "satlayout/core/quaternion.hpp"
 
 #include <Eigen/Dense>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>

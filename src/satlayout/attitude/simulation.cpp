@@ -1,6 +1,8 @@
 #include "satlayout/attitude/simulation.hpp"
 
+#include "satlayout/attitude/attitude_error.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/rotation.hpp"
 
 #include <fmt/format.h>
 
@@ -13,13 +15,6 @@ namespace {
 
 InputError config_error(const thrusters::ThrusterConfig& config, const std::string& key, const std::string& rule) {
   return InputError(SourceLocation{config.name, 0, 0, key}, "", rule);
-}
-
-// Rodrigues: the direction d turned by the small rotation vector `tilt`.
-Eigen::Vector3d tilted(const Eigen::Vector3d& d, const Eigen::Vector3d& tilt) {
-  const double a = tilt.norm();
-  if (a == 0) return d;
-  return Eigen::AngleAxisd(a, tilt / a) * d;
 }
 
 long periods_in(double duration, double period) {
@@ -46,7 +41,7 @@ Plant nominal_plant(const thrusters::ThrusterConfig& config, const Maneuver& man
     if (it == config.thrusters.end())
       throw config_error(config, "thrusters", fmt::format("the manoeuvre names thruster '{}', which it lacks", e.name));
     const auto i = static_cast<std::size_t>(it - config.thrusters.begin());
-    p.thrust_dir_B[i] = tilted(p.thrust_dir_B[i], e.tilt);
+    p.thrust_dir_B[i] = rotate_by_rotation_vector(p.thrust_dir_B[i], e.tilt);
     p.thrust[i] *= 1 + e.thrust_error;
   }
   return p;

@@ -1,5 +1,6 @@
 #include "satlayout/mass/parts_reader.hpp"
 
+#include "satlayout/core/rotation.hpp"
 #include "satlayout/core/vector_math.hpp"
 
 #include <fmt/format.h>
@@ -68,7 +69,7 @@ Eigen::Matrix3d read_rotation(const SpecNode& map) {
   const auto axis_node = rot->at("axis");
   const auto axis = safe_normalized(axis_node.vec3(dim::none), 1e-12);
   if (!axis) axis_node.fail("the rotation axis must not be zero");
-  return Eigen::AngleAxisd(rot->quantity("angle", dim::angle), *axis).toRotationMatrix();
+  return rotation_about_axis(*axis, rot->quantity("angle", dim::angle));
 }
 
 Part read_part(const SpecNode& node) {

@@ -1,9 +1,9 @@
-#include "satlayout/attitude/quaternion.hpp"
+#include "satlayout/core/quaternion.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace satlayout::attitude {
+namespace satlayout {
 
 Quaternion multiply(const Quaternion& a, const Quaternion& b) {
   return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
@@ -53,15 +53,12 @@ Quaternion from_euler(const std::string& sequence, const Eigen::Vector3d& angles
   return q;
 }
 
-Eigen::Vector3d attitude_error(const Quaternion& target, const Quaternion& q) {
-  Quaternion e = multiply(conjugate(target), q);
-  if (e[0] < 0) e = -e;  // the shortest way round
+Eigen::Vector3d rotation_vector(const Quaternion& q) {
+  const Quaternion e = q[0] < 0 ? Quaternion(-q) : q;  // the shortest way round
   const Eigen::Vector3d v = e.tail<3>();
   const double s = v.norm();
   if (s < 1e-300) return Eigen::Vector3d::Zero();
   return (2 * std::atan2(s, e[0]) / s) * v;
 }
 
-double error_angle(const Quaternion& target, const Quaternion& q) { return attitude_error(target, q).norm(); }
-
-}  // namespace satlayout::attitude
+}  // namespace satlayout
