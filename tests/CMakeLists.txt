@@ -1,3 +1,8 @@
+# Replaces the global operator new to count its calls (support/heap_counter.hpp),
+# once per program: linked only into the tests that prove a loop does not allocate.
+add_library(satlayout_test_heap_counter OBJECT support/heap_counter.cpp)
+target_link_libraries(satlayout_test_heap_counter PRIVATE satlayout_flags)
+
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(mass)

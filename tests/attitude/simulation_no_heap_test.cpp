@@ -4,29 +4,9 @@
 // often as a short one: only the set-up allocates.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "attitude_test_support.hpp"
 #include "satlayout/attitude/simulation.hpp"
-
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-
-// The replacements pair malloc with free, which GCC cannot see through
-// (a false -Wmismatched-new-delete).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "../support/heap_counter.hpp"
 
 using namespace satlayout;
 using namespace satlayout::attitude;
@@ -48,12 +28,13 @@ TEST(SimulationNoHeap, RunLoopDoesNotAllocate) {
     o.record_timeseries = false;
     const auto count = [&](double duration) {
       m.segments = {{SegmentType::hold, duration, std::nullopt, "hold"}};
-      const long before = g_news.load();
+      const long before = satlayout::testing::heap_allocations();
       const auto r = simulate(config, m, plant, o);
       EXPECT_GT(r.pulses, 10);
-      return g_news.load() - before;
+      return satlayout::testing::heap_allocations() - before;
     };
     const long short_run = count(60);
+    EXPECT_GT(short_run, 0) << "the counter must see the set-up's allocations";
     EXPECT_EQ(count(600), short_run) << thrusters::to_string(method);
   }
 }

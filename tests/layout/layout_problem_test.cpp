@@ -9,6 +9,8 @@
 #include <cmath>
 #include <string>
 
+#include "two_face_layout.hpp"
+
 using namespace satlayout;
 using namespace satlayout::layout;
 
@@ -35,18 +37,7 @@ void expect_gradient_matches(const LayoutProblem& p, const Pose& q, double r, do
   }
 }
 
-const char* kBoxes = R"(
-domains:
-  - {face: top, z: 0.1, side: above, outline: {shape: rectangle, size: [1.0, 0.8], center: [0.05, 0], rotation_deg: 10},
-     keep_outs: [{shape: circle, radius: 0.1, center: [0, 0]}, {shape: rectangle, size: [0.2, 0.1], center: [0.3, 0.25], rotation_deg: 20}]}
-  - {face: bottom, z: -0.1, side: below, outline: {shape: circle, radius: 0.5}}
-components:
-  - {name: A, shape: box, size: [0.3, 0.12, 0.2], mass: 10, face: top, rotation: free}
-  - {name: B, shape: box, size: [0.25, 0.2, 0.1], mass: 6, face: top, rotation: free}
-  - {name: C, shape: cylinder, radius: 0.08, height: 0.3, mass: 4, face: top}
-  - {name: D, shape: box, size: [0.2, 0.1, 0.15], mass: 3, face: bottom, rotation: free}
-  - {name: E, shape: cylinder, radius: 0.1, height: 0.2, mass: 5, face: bottom}
-fixed_parts:
+const std::string kBoxes = std::string(layout_testing::kTwoFaceDomainsAndParts) + R"(fixed_parts:
   - {name: S, shape: box, size: [1, 1, 0.02], mass: 20, position: [0.01, -0.02, 0], rotation_deg: 5}
 objective: {products: 1, moments: 0.3}
 optimizer: {circle_accuracy: 0.01}
@@ -54,9 +45,7 @@ optimizer: {circle_accuracy: 0.01}
 
 // A pose where A, B, C overlap each other, A sticks out of the outline and
 // into both keep-outs, D overlaps E and leaves the circle.
-Pose crowded_pose() {
-  return {0.02, 0.05, 0.3,  0.25, 0.1, -0.4,  0.3, 0.2, 0.0,  0.35, 0.1, 0.7,  0.2, 0.05, 0.0};
-}
+Pose crowded_pose() { return layout_testing::kCrowdedPose; }
 
 }  // namespace
 
@@ -72,7 +61,7 @@ TEST(LayoutProblem, GradientOfOverlapContainmentKeepOutsAndObjective) {
 TEST(LayoutProblem, GradientOfObjectiveAlone) {
   const LayoutProblem p(spec_from(kBoxes));
   // Spread out: no constraint active, only f (products and moments).
-  const Pose q = {-0.3, -0.2, 0.3, 0.2, -0.2, 1.0, -0.35, 0.25, 0, 0.2, 0.2, 0.4, -0.25, -0.2, 0};
+  const Pose& q = layout_testing::kSpreadPose;
   // r = 0: the merit is f/I_ref alone.
   Evaluation e;
   const double phi = p.evaluate(q, 0.0, nullptr, &e);
@@ -90,7 +79,7 @@ TEST(LayoutProblem, GradientOfEveryOtherConstraint) {
   inertia_angle: {max: 0.001 rad}
 )";
   const LayoutProblem p(spec_from(yaml));
-  const Pose q = {-0.3, -0.2, 0.3, 0.2, -0.2, 1.0, -0.35, 0.25, 0, 0.2, 0.2, 0.4, -0.25, -0.2, 0};
+  const Pose& q = layout_testing::kSpreadPose;
   Evaluation e;
   p.evaluate(q, 10.0, nullptr, &e);
   EXPECT_GT(e.max_other, 0);
@@ -103,7 +92,7 @@ TEST(LayoutProblem, GradientOfStabilityRegions) {
     std::string yaml = kBoxes;
     yaml += std::string("constraints:\n  stability: {region: ") + region + "}\n";
     const LayoutProblem p(spec_from(yaml));
-    const Pose q = {-0.3, -0.2, 0.3, 0.2, -0.2, 1.0, -0.35, 0.25, 0, 0.2, 0.2, 0.4, -0.25, -0.2, 0};
+    const Pose& q = layout_testing::kSpreadPose;
     Evaluation e;
     p.evaluate(q, 10.0, nullptr, &e);
     EXPECT_GT(e.max_other, 0) << region;  // a flat plate layout is not passively stable

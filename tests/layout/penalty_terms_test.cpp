@@ -11,6 +11,8 @@
 #include <functional>
 #include <string>
 
+#include "two_face_layout.hpp"
+
 using namespace satlayout;
 using namespace satlayout::layout;
 
@@ -67,18 +69,7 @@ Eval inertia_eval(InertiaTerm term, double r) {
 
 LayoutSpec spec_from(const std::string& yaml) { return read_layout_spec(load_spec_text(yaml, "test.yaml")); }
 
-const char* kSpec = R"(
-domains:
-  - {face: top, z: 0.1, side: above, outline: {shape: rectangle, size: [1.0, 0.8], center: [0.05, 0], rotation_deg: 10},
-     keep_outs: [{shape: circle, radius: 0.1, center: [0, 0]}, {shape: rectangle, size: [0.2, 0.1], center: [0.3, 0.25], rotation_deg: 20}]}
-  - {face: bottom, z: -0.1, side: below, outline: {shape: circle, radius: 0.5}}
-components:
-  - {name: A, shape: box, size: [0.3, 0.12, 0.2], mass: 10, face: top, rotation: free}
-  - {name: B, shape: box, size: [0.25, 0.2, 0.1], mass: 6, face: top, rotation: free}
-  - {name: C, shape: cylinder, radius: 0.08, height: 0.3, mass: 4, face: top}
-  - {name: D, shape: box, size: [0.2, 0.1, 0.15], mass: 3, face: bottom, rotation: free}
-  - {name: E, shape: cylinder, radius: 0.1, height: 0.2, mass: 5, face: bottom}
-constraints:
+const std::string kSpec = std::string(layout_testing::kTwoFaceDomainsAndParts) + R"(constraints:
   near: [{a: A, b: C, distance: 0.05}]
   far: [{a: A, b: B, distance: 0.6}, {a: D, b: E, distance: 0.5}]
   near_wall: [{part: A, wall: +x, distance: 0.01}, {part: B, wall: -y, distance: 0.02}, {part: D, wall: outline, distance: 0.01}]
@@ -91,8 +82,8 @@ std::vector<std::vector<LocalCircle>> two_circles(std::size_t n) {
       n, {LocalCircle{Eigen::Vector2d(0.06, 0.01), 0.07}, LocalCircle{Eigen::Vector2d(-0.05, 0.02), 0.06}});
 }
 
-const Pose kCrowded = {0.02, 0.05, 0.3, 0.25, 0.1, -0.4, 0.3, 0.2, 0.0, 0.35, 0.1, 0.7, 0.2, 0.05, 0.0};
-const Pose kSpread = {-0.3, -0.2, 0.3, 0.2, -0.2, 1.0, -0.35, 0.25, 0, 0.2, 0.2, 0.4, -0.25, -0.2, 0};
+const Pose& kCrowded = layout_testing::kCrowdedPose;
+const Pose& kSpread = layout_testing::kSpreadPose;
 
 }  // namespace
 

@@ -3,29 +3,9 @@
 // (lp on its fast path) over random demands.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "allocation_test_support.hpp"
 #include "satlayout/thrusters/firing.hpp"
-
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-
-// The replacements pair malloc with free, which GCC cannot see through
-// (a false -Wmismatched-new-delete).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "../support/heap_counter.hpp"
 
 using namespace satlayout;
 using namespace satlayout::thrusters;
@@ -38,18 +18,20 @@ TEST(AllocationNoHeap, AllocateAndFireDoNotAllocate) {
   for (auto& m : demands) m = random_demand(rng, c);
   const Eigen::VectorXd mdot = Eigen::VectorXd::Constant(12, 3.5e-3), tmin = Eigen::VectorXd::Constant(12, 3e-3);
   for (auto method : {AllocationMethod::pinv, AllocationMethod::redistributed, AllocationMethod::lp}) {
+    const long at_start = satlayout::testing::heap_allocations();
     const auto alloc = make_allocator(method, c.A, c.f_max);
+    EXPECT_GT(satlayout::testing::heap_allocations(), at_start) << "the counter must see the set-up's allocation";
     Firing firing(c.A, c.f_max, mdot, tmin, 0.2, MinOnTimePolicy::carry);
     AllocationResult r;
     FiringResult f;
     int exact = 0;
-    const long before = g_news.load();
+    const long before = satlayout::testing::heap_allocations();
     for (const auto& m : demands) {
       alloc->allocate(m, r);
       firing.fire(r.thrust, f);
       exact += r.status == AllocationStatus::exact;
     }
-    EXPECT_EQ(g_news.load() - before, 0) << to_string(method);
+    EXPECT_EQ(satlayout::testing::heap_allocations() - before, 0) << to_string(method);
     if (method != AllocationMethod::pinv) {
       EXPECT_GT(exact, 0);  // the loop did real work, not only early exits
     }

@@ -10,6 +10,7 @@ satlayout_add_layer(report
     layout_run_files.cpp
     layout_result_check.cpp
     chart_svg.cpp
+    chart_axes.cpp
     thruster_yaml.cpp
     thruster_design_report.cpp
     thruster_design_svg.cpp

@@ -1,6 +1,7 @@
 #include "satlayout/report/attitude_svg.hpp"
 
 #include "satlayout/io/svg_document.hpp"
+#include "satlayout/report/chart_axes.hpp"
 
 #include <fmt/format.h>
 
@@ -20,15 +21,6 @@ struct Series {
   std::vector<double> x, y;
 };
 
-// Round step (1, 2, 5 × 10^k) giving about n ticks over span.
-double nice_step(double span, int n) {
-  const double raw = span / n;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (raw <= m * mag) return m * mag;
-  return 10 * mag;
-}
-
 // Time axis in s, min or h as the span suggests.
 std::pair<double, std::string> time_unit(double span) {
   if (span > 4 * 3600) return {3600, "h"};
@@ -37,11 +29,7 @@ std::pair<double, std::string> time_unit(double span) {
 }
 
 SvgStyle stroke(const std::string& color, double w, const std::string& dash = "") {
-  SvgStyle s;
-  s.stroke = color;
-  s.stroke_width = w;
-  s.dash = dash;
-  return s;
+  return chart_style(color, w, "none", dash);
 }
 
 // Long series are drawn as the min/max envelope of about 1500 buckets, so peaks survive.
@@ -86,18 +74,9 @@ std::string plot(const std::string& title, const std::string& y_label, double t_
   const double sx = pw / (t_span > 0 ? t_span : 1), sy = ph / (ymax - ymin);
   const double x0 = kLeft, y0 = kTop + ph;
   svg.rect(kLeft, kTop, pw, ph, stroke("#444", 1));
-  const double ystep = nice_step(ymax - ymin, 6);
-  for (double v = std::ceil(ymin / ystep) * ystep; v <= ymax + 1e-12 * ystep; v += ystep) {
-    const double y = y0 - (v - ymin) * sy;
-    svg.line(kLeft, y, kLeft + pw, y, stroke("#ddd", 0.7));
-    svg.text(kLeft - 6, y + 4, fmt::format("{:.4g}", v), 11, "end");
-  }
-  const double tstep = nice_step(t_span / tu, 8);
-  for (double v = 0; v <= t_span / tu + 1e-9; v += tstep) {
-    const double x = x0 + v * tu * sx;
-    svg.line(x, kTop, x, y0, stroke("#eee", 0.7));
-    svg.text(x, y0 + 16, fmt::format("{:.4g}", v), 11, "middle");
-  }
+  const PlotArea area{kLeft, kTop, pw, ph};
+  draw_y_ticks(svg, area, ymin, ymax, 6);
+  draw_x_ticks(svg, area, 0, (t_span > 0 ? t_span : 1) / tu, 8, true);
   svg.text(kLeft + pw / 2, kH - 18, fmt::format("time [{}]", tname), 12, "middle");
   svg.text(kLeft, kTop - 8, y_label, 12, "start");  // above the axis: SvgDocument has no rotated text
   if (band > 0) {
@@ -148,12 +127,7 @@ std::string firing_svg(const thrusters::ThrusterConfig& config, const Simulation
   const double sx = pw / span;
   const auto [tu, tname] = time_unit(span);
   const double y_end = kTop + row * static_cast<double>(n);
-  const double tstep = nice_step(span / tu, 8);
-  for (double v = 0; v <= span / tu + 1e-9; v += tstep) {
-    const double x = kLeft + v * tu * sx;
-    svg.line(x, kTop, x, y_end, stroke("#eee", 0.7));
-    svg.text(x, y_end + 16, fmt::format("{:.4g}", v), 11, "middle");
-  }
+  draw_x_ticks(svg, PlotArea{kLeft, kTop, pw, y_end - kTop}, 0, span / tu, 8, true);
   svg.text(kLeft + pw / 2, h - 18, fmt::format("time [{}]; bar height = on-time share of the interval", tname), 12,
            "middle");
   for (std::size_t i = 0; i < n; ++i) {
