@@ -9,6 +9,7 @@
 #include "satlayout/thrusters/allocation_simplex.hpp"
 #include "satlayout/thrusters/clp_allocation_lp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -112,8 +113,15 @@ void compare_with_clp(const AllocationCase& c, Rng& rng, int demands, double rea
     EXPECT_TRUE((r.thrust.array() >= 0).all() && (r.thrust.array() <= c.f_max.array()).all());
     const double l1_fast = (c.A * r.thrust - M).lpNorm<1>();
     EXPECT_NEAR(l1_fast, clp.last_l1_error(), 1e-9 * scale) << c.name;
+    // Fuel at equal error. Clp's stage 2 may spend its error budget's slack
+    // (1e-12 relative, and its primal tolerance) on fuel: its answer has a
+    // slightly larger error than the exact lexicographic optimum and less fuel,
+    // by the budget's dual times the extra error (up to ~2400 N per N*m on
+    // these layouts, i.e. up to 0.66 of the tolerance below when compared raw).
+    const double extra_error = std::max(0.0, (c.A * F - M).lpNorm<1>() - l1_fast);
+    const double clp_fuel_at_fast_error = F.sum() + clp.last_fuel_per_error() * extra_error;
     // 1e-9 relative, plus Clp's absolute primal tolerance (1e-10) for the tiniest demands.
-    EXPECT_NEAR(r.thrust.sum(), F.sum(), 1e-9 * F.sum() + 1e-10) << c.name << " M=" << M.transpose();
+    EXPECT_NEAR(r.thrust.sum(), clp_fuel_at_fast_error, 1e-9 * F.sum() + 1e-10) << c.name << " M=" << M.transpose();
     (clp.last_l1_error() <= 1e-9 * scale ? attainable : unattainable)++;
   }
   EXPECT_EQ(fast.fallbacks(), 0);

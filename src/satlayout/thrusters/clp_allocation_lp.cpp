@@ -4,6 +4,7 @@
 #include <CoinPackedMatrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -73,6 +74,7 @@ void ClpAllocationLp::solve(const Eigen::Vector3d& demand, ThrustVector& F) {
   for (int j = 0; j < n_ + 6; ++j) m.setObjectiveCoefficient(j, j < n_ ? 1.0 : 0.0);
   m.primal();
   if (!m.isProvenOptimal()) throw std::runtime_error("Clp: allocation LP stage 2 not solved to optimality");
+  fuel_per_error_ = std::abs(m.dualRowSolution()[3]);
   const double* x = m.primalColumnSolution();
   F.resize(n_);
   for (int j = 0; j < n_; ++j) F[j] = x[j];

@@ -23,6 +23,11 @@ class ClpAllocationLp {
   // does not prove optimality.
   void solve(const Eigen::Vector3d& demand, ThrustVector& F);
   double last_l1_error() const { return l1_error_; }  //!< [N*m] stage-1 optimum
+  // [N/(N*m)] fuel saved per unit of extra L1 error at the stage-2 optimum
+  // (|dual| of the error budget row). Stage 2 may use the budget's slack and
+  // Clp's primal tolerance, so its fuel is below the exact lexicographic
+  // optimum by up to this rate times the extra error it used.
+  double last_fuel_per_error() const { return fuel_per_error_; }
 
  private:
   struct Model;
@@ -30,6 +35,7 @@ class ClpAllocationLp {
   int n_;
   double scale_;
   double l1_error_ = 0;
+  double fuel_per_error_ = 0;
 };
 
 }  // namespace satlayout::thrusters
