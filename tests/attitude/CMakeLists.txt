@@ -1,6 +1,7 @@
+satlayout_add_test(attitude_error_test attitude_error_test.cpp)
 satlayout_add_test(rigid_body_test rigid_body_test.cpp)
 satlayout_add_test(environment_test environment_test.cpp)
 satlayout_add_test(maneuver_reader_test maneuver_reader_test.cpp)
 satlayout_add_test(simulation_test simulation_test.cpp)
 satlayout_add_test(monte_carlo_test monte_carlo_test.cpp)
-satlayout_add_test(simulation_no_heap_test simulation_no_heap_test.cpp)
+satlayout_add_test(simulation_no_heap_test simulation_no_heap_test.cpp LIBS satlayout_test_heap_counter)
