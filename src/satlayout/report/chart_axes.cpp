@@ -30,7 +30,8 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
       break;
     }
   std::vector<double> ticks;
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(std::abs(t) < 1e-12 * step ? 0 : t);
+  // The cap ends the loop when step is below the resolution of t (a range far from 0).
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step && ticks.size() < 100; t += step) ticks.push_back(std::abs(t) < 1e-12 * step ? 0 : t);
   return ticks;
 }
 
