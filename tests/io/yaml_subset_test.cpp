@@ -85,3 +85,10 @@ TEST(YamlSubset, RefusesControlBytesAndStrayCommasBeforeTheParserLoopsOnThem) {
                     "i: wow! & more * stars\n"),
             "");
 }
+
+TEST(YamlSubset, StopsAParserThatEmitsNodesWithoutEnd) {
+  // yaml-cpp 0.7 emitted null nodes without end on this text (found by fuzzing).
+  const std::string text = "''<p\xfe" "\xff" "aleages*m/sad).\nnamceap\xff" "\xe2" "&a ns*m/rad).\nnamceap\xff" "\xe2" "&a nazleag\xd5" "\x8c" "\x92" "\x91" "\nnamppedages d).\n? m\xff" "es*m/rad).\nnamce\x9f" "\x85" "\xff" "\xff" "&a  \n\nr\nr\xff" "\xfe" "\xff" "'";
+  // The refusal is the first violation seen before the guard stopped the parser.
+  EXPECT_EQ(refusal(text), "1:3: a file must hold one YAML document (found a second '---')");
+}

@@ -16,7 +16,11 @@ namespace {
 
 class SubsetChecker : public YAML::EventHandler {
  public:
-  explicit SubsetChecker(const std::string& file) : file_(file) {}
+  // A document of n bytes holds at most about n nodes (each needs a character
+  // or an indicator); yaml-cpp 0.7 can emit null nodes without end on some
+  // malformed text (fuzzing: "''<p..." with a "? " key), so the checker
+  // stops it by throwing once the count passes that bound.
+  SubsetChecker(const std::string& file, std::size_t text_bytes) : file_(file), max_nodes_(2 * text_bytes + 64) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1) refuse(mark, "", "a file must hold one YAML document (found a second '---')");
@@ -78,6 +82,10 @@ class SubsetChecker : public YAML::EventHandler {
   bool in_key_position() const { return !stack_.empty() && stack_.back().is_map && stack_.back().expect_key; }
   // Checks common to every node, before it is counted.
   void node(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor, bool collection) {
+    if (++nodes_ > max_nodes_) {
+      refuse(mark, "", "YAML syntax error: the parser found more nodes than the text can hold (malformed structure)");
+      throw *first_;
+    }
     // yaml-cpp gives "?" to plain and "!" to quoted untagged nodes.
     if (!tag.empty() && tag != "?" && tag != "!") refuse(mark, tag, "YAML tags are not supported");
     if (anchor != YAML::NullAnchor) refuse(mark, "", "YAML anchors (&name) are not supported");
@@ -97,6 +105,8 @@ class SubsetChecker : public YAML::EventHandler {
   }
 
   const std::string& file_;
+  std::size_t max_nodes_;
+  std::size_t nodes_ = 0;
   std::vector<Level> stack_;
   int documents_ = 0;
   std::optional<InputError> first_;
@@ -233,7 +243,7 @@ void check_yaml_subset(const std::string& text, const std::string& file) {
   }
   refuse_what_hangs_the_parser(text, file);
   std::istringstream in(text);
-  SubsetChecker checker(file);
+  SubsetChecker checker(file, text.size());
   try {
     YAML::Parser parser(in);
     while (parser.HandleNextDocument(checker)) {
