@@ -9,7 +9,6 @@ satlayout_add_bench(bench_mass_properties bench_mass_properties.cpp)
 satlayout_add_bench(bench_allocation bench_allocation.cpp)
 target_compile_definitions(bench_allocation PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satlayout_add_bench(bench_capability bench_capability.cpp)
-satlayout_add_bench(bench_layout bench_layout.cpp)
 satlayout_add_bench(bench_thruster_design bench_thruster_design.cpp)
 target_compile_definitions(bench_thruster_design PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satlayout_add_bench(bench_attitude bench_attitude.cpp)
@@ -21,3 +20,5 @@ target_include_directories(satlayout_layout_family PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(satlayout_layout_family PUBLIC satlayout satlayout_flags)
 add_executable(layout_family layout_family.cpp)
 target_link_libraries(layout_family PRIVATE satlayout_layout_family)
+
+satlayout_add_bench(bench_layout bench_layout.cpp LIBS satlayout_layout_family)

@@ -4,6 +4,7 @@
 // objective). Counters: feasible (1/0), deepest overlap [m], f [kg m^2].
 #include <benchmark/benchmark.h>
 
+#include "family/layout_family.hpp"
 #include "satlayout/core/rng.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
 
@@ -64,6 +65,33 @@ void BM_LayoutEvaluation(benchmark::State& state) {
   state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
 }
 BENCHMARK(BM_LayoutEvaluation)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+
+// One evaluation with gradient on a family instance (bench/family): range(0)
+// = 0 circ / 1 rect, range(1) = N, fill 0.65, seed 1. Two poses: the known
+// packing jittered by 2 mm and 0.02 rad (dense, near contact: what a local
+// solve sees late) and a random start (parts piled up: what it sees first).
+void family_evaluation(benchmark::State& state, bool dense) {
+  const auto shape = state.range(0) == 0 ? bench::FamilyShape::circ : bench::FamilyShape::rect;
+  const auto inst = bench::make_family_instance(shape, static_cast<int>(state.range(1)), 0.65, 1);
+  const LayoutProblem p(inst.spec);
+  Rng rng(2);
+  Pose q = p.random_pose(rng);
+  if (dense) {
+    q = inst.known;
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] += uniform(rng, -1, 1) * (i % 3 == 2 ? 0.02 : 0.002);
+  }
+  Pose g;
+  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(q, 100.0, &g));
+  state.SetItemsProcessed(state.iterations() * state.range(1));
+  state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
+  std::size_t circles = 0;
+  for (std::size_t i = 0; i < inst.spec.components.size(); ++i) circles += p.world_circles(i, q).size();
+  state.counters["circles"] = static_cast<double>(circles);
+}
+void BM_FamilyEvaluationDense(benchmark::State& state) { family_evaluation(state, true); }
+void BM_FamilyEvaluationRandom(benchmark::State& state) { family_evaluation(state, false); }
+BENCHMARK(BM_FamilyEvaluationDense)->ArgsProduct({{0, 1}, {10, 40, 160, 320}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FamilyEvaluationRandom)->ArgsProduct({{0, 1}, {10, 40, 160, 320}})->Unit(benchmark::kMicrosecond);
 
 // range(1) = annealing steps: 0 = one local solve + the penalty polish.
 void BM_LayoutTimeToFeasible(benchmark::State& state) {

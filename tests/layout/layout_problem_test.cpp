@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <thread>
 
 using namespace satlayout;
 using namespace satlayout::layout;
@@ -208,4 +209,136 @@ optimizer: {tolerance: 1 mm}
   const Pose close = {0.1, 0.1005, 0, 0.1005, 0.1, 0};
   p.evaluate(close, 1.0, nullptr, &e);
   EXPECT_EQ(e.max_other, 0);
+}
+
+namespace {
+
+// n parts over two faces: a round plate with a round and a rotated
+// rectangular keep-out, and a rotated rectangular deck with both kinds of
+// keep-out; boxes (free, 90-degree steps, aspect up to 1:5) and cylinders.
+// `size` scales the parts: large ones pile up (dense), small ones spread
+// (sparse, most parts clear of every boundary and of each other).
+LayoutSpec mixed_spec(int n, double size, std::uint64_t seed) {
+  Rng rng(seed);
+  std::string y = R"(domains:
+  - {face: plate, z: 0.1, side: above, outline: {shape: circle, radius: 0.5, center: [0.02, -0.01]},
+     keep_outs: [{shape: circle, radius: 0.12}, {shape: rectangle, size: [0.2, 0.06], center: [0.3, 0.1], rotation_deg: 25}]}
+  - {face: deck, z: -0.1, side: below, outline: {shape: rectangle, size: [1.2, 0.9], center: [0.05, 0], rotation_deg: 8},
+     keep_outs: [{shape: rectangle, size: [0.3, 0.2], center: [-0.2, 0.1], rotation_deg: -15}, {shape: circle, radius: 0.1, center: [0.3, -0.2]}]}
+components:
+)";
+  for (int i = 0; i < n; ++i) {
+    const std::string face = i % 2 ? "deck" : "plate";
+    const std::string name = "P" + std::to_string(i);
+    const double mass = uniform(rng, 0.5, 8);
+    if (i % 3 == 2) {
+      y += "  - {name: " + name + ", shape: cylinder, radius: " + std::to_string(size * uniform(rng, 0.3, 0.6)) +
+           ", height: 0.1, mass: " + std::to_string(mass) + ", face: " + face + "}\n";
+    } else {
+      const double a = size * uniform(rng, 0.4, 1.0), b = a / uniform(rng, 1, 5);
+      y += "  - {name: " + name + ", shape: box, size: [" + std::to_string(a) + ", " + std::to_string(b) +
+           ", 0.1], mass: " + std::to_string(mass) + ", face: " + face +
+           ", rotation: " + (i % 3 == 0 ? "free" : "steps90") + "}\n";
+    }
+  }
+  y += R"(constraints:
+  com: {expected: [0.01, 0], tolerance: [0.003, 0.003]}
+  near: [{a: P0, b: P2, distance: 0.1}]
+  far: [{a: P1, b: P3, distance: 0.5}]
+  near_wall: [{part: P1, wall: +x, distance: 0.02}, {part: P0, wall: outline, distance: 0.01}]
+  inertia_angle: {max: 0.05 rad}
+objective: {products: 1, moments: 0.2}
+optimizer: {circle_accuracy: 0.005}
+)";
+  return spec_from(y);
+}
+
+// The pruned evaluation against the straightforward one: φ, every summary
+// and every gradient entry to 1e-12 relative (of the largest entry).
+void expect_same_as_reference(const LayoutProblem& p, const Pose& q, double r, double margin, const char* what) {
+  Pose g, g_ref;
+  Evaluation e, e_ref;
+  const double phi = p.evaluate(q, r, &g, &e, margin);
+  const double phi_ref = p.evaluate_reference(q, r, &g_ref, &e_ref, margin);
+  ASSERT_GT(e_ref.penalty_sum, 0) << what << ": the pose must violate something";
+  EXPECT_NEAR(phi, phi_ref, 1e-12 * std::abs(phi_ref)) << what;
+  EXPECT_NEAR(e.penalty_sum, e_ref.penalty_sum, 1e-12 * e_ref.penalty_sum) << what;
+  EXPECT_NEAR(e.objective, e_ref.objective, 1e-12 * std::abs(e_ref.objective)) << what;
+  EXPECT_EQ(e.max_overlap, e_ref.max_overlap) << what;
+  EXPECT_EQ(e.max_violation, e_ref.max_violation) << what;
+  EXPECT_EQ(e.max_other, e_ref.max_other) << what;
+  ASSERT_EQ(g.size(), g_ref.size());
+  double scale = 0;
+  for (double v : g_ref) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 0);
+  for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * scale) << what << ", entry " << k;
+  // merit (the optimiser's entry point) agrees with evaluate
+  std::vector<double> x, gx;
+  p.to_variables(q, x);
+  EXPECT_EQ(p.merit(x, q, r, &gx, margin), phi) << what;
+}
+
+}  // namespace
+
+TEST(LayoutProblem, PrunedEvaluationEqualsTheStraightforwardOne) {
+  struct Case {
+    const char* name;
+    int n;
+    double size;
+  };
+  for (const Case c : {Case{"dense", 40, 0.2}, Case{"sparse", 60, 0.06}, Case{"crowded", 120, 0.12}}) {
+    const LayoutProblem p(mixed_spec(c.n, c.size, 11));
+    Rng rng(5);
+    for (int trial = 0; trial < 4; ++trial) {
+      Pose q = p.random_pose(rng);
+      // Half the trials near contact: parts pulled towards their face centre
+      // so that many bounding circles just touch, and some sit on a boundary.
+      if (trial % 2) {
+        for (std::size_t i = 0; i < q.size(); i += 3) {
+          q[i] *= 0.8;
+          q[i + 1] *= 0.8;
+        }
+      }
+      const std::string what = std::string(c.name) + " trial " + std::to_string(trial);
+      expect_same_as_reference(p, q, 100.0, 0, what.c_str());
+      expect_same_as_reference(p, q, 1e4, 1e-3, what.c_str());
+    }
+  }
+}
+
+TEST(LayoutProblem, PrunedEvaluationIsExactWithoutOverlap) {
+  // Four parts clear of each other and of every boundary: no circle is
+  // in contact, so the pruned form skips every circle; same φ and gradient.
+  const LayoutProblem p(mixed_spec(4, 0.05, 3));
+  const Pose q = {-0.25, 0.25, 0.3, -0.3, -0.3, 0, -0.1, -0.3, 0, 0.2, 0.2, 0};
+  Pose g, g_ref;
+  Evaluation e, e_ref;
+  const double phi = p.evaluate(q, 100.0, &g, &e);
+  EXPECT_EQ(phi, p.evaluate_reference(q, 100.0, &g_ref, &e_ref));
+  EXPECT_EQ(e.max_overlap, 0);
+  EXPECT_EQ(e_ref.max_overlap, 0);
+  for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * std::abs(g_ref[k]) + 1e-300) << k;
+}
+
+TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
+  // Per-thread scratch: two threads evaluating different poses of one
+  // problem at once get what one thread gets alone.
+  const LayoutProblem p(mixed_spec(60, 0.12, 4));
+  Rng rng(9);
+  std::vector<Pose> poses;
+  for (int k = 0; k < 8; ++k) poses.push_back(p.random_pose(rng));
+  std::vector<double> alone(poses.size()), together(poses.size());
+  std::vector<Pose> g_alone(poses.size()), g_together(poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) alone[k] = p.evaluate(poses[k], 10.0, &g_alone[k]);
+  auto work = [&](std::size_t start) {
+    for (int rep = 0; rep < 20; ++rep)
+      for (std::size_t k = start; k < poses.size(); k += 2) together[k] = p.evaluate(poses[k], 10.0, &g_together[k]);
+  };
+  std::thread t0(work, 0), t1(work, 1);
+  t0.join();
+  t1.join();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_EQ(together[k], alone[k]) << k;
+    EXPECT_EQ(g_together[k], g_alone[k]) << k;
+  }
 }

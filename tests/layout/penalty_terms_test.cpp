@@ -115,7 +115,7 @@ TEST(PenaltyTerms, OverlapGradient) {
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
   const Eval e = pose_eval(
       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, 0.6, pen, g);
+        add_overlap_term_reference(make_circle_scene(local, q), pairs, 0.6, pen, g);
       },
       100.0);
   expect_gradient(e, kCrowded);
@@ -126,7 +126,7 @@ TEST(PenaltyTerms, DomainGradient) {
   const auto local = two_circles(5);
   const Eval e = pose_eval(
       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-        add_domain_term(spec, make_circle_scene(local, q), 0.6, pen, g);
+        add_domain_term_reference(spec, make_circle_scene(local, q), 0.6, pen, g);
       },
       100.0);
   expect_gradient(e, kCrowded);

@@ -3,6 +3,8 @@
 #include "satlayout/core/rotation.hpp"
 #include "satlayout/layout/exact_geometry.hpp"
 
+#include <cstdint>
+
 namespace satlayout::layout {
 namespace {
 
@@ -22,47 +24,104 @@ Eigen::Vector2d point_rect_distance_gradient(const Rect& r, const Eigen::Vector2
   return R * Eigen::Vector2d(0, sgn.y());
 }
 
+// Circle c of component i inside the outline; `R` the rotation of a
+// rectangular outline (unused for a round one).
+void add_outline(const Footprint& outline, const Eigen::Matrix2d& R, std::size_t i, const WorldCircle& c, double L,
+                 ExteriorPenalty& penalty, Pose& grad) {
+  if (const auto* oc = std::get_if<Circle>(&outline)) {
+    const Eigen::Vector2d d = c.w - oc->center;
+    const double dist = d.norm();
+    const double mu = penalty.geometric(dist + c.radius - oc->radius, L);
+    if (mu != 0 && dist > 0) add_circle_gradient(grad, i, c, (mu / L / dist) * d);
+    return;
+  }
+  const auto& rc = std::get<Rect>(outline);
+  const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
+  for (int axis = 0; axis < 2; ++axis)
+    for (int side : {+1, -1}) {
+      const double mu = penalty.geometric(side * u[axis] + c.radius - rc.half_size[axis], L);
+      if (mu != 0) add_circle_gradient(grad, i, c, (mu / L * side) * R.col(axis));
+    }
+}
+
+// Circle c of component i outside the keep-out.
+void add_keep_out(const Footprint& ko, std::size_t i, const WorldCircle& c, double L, ExteriorPenalty& penalty,
+                  Pose& grad) {
+  if (const auto* kc = std::get_if<Circle>(&ko)) {
+    const Eigen::Vector2d d = c.w - kc->center;
+    const double dist = d.norm();
+    const double mu = penalty.geometric(kc->radius + c.radius - dist, L);
+    if (mu != 0) {
+      const Eigen::Vector2d dir = dist > 1e-15 * L ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
+      add_circle_gradient(grad, i, c, (-mu / L) * dir);
+    }
+    return;
+  }
+  // The exact signed distance of the centre (a circle of radius 0).
+  const Rect& rk = std::get<Rect>(ko);
+  const double sd = signed_separation(rk, Circle{c.w, 0.0});
+  const double mu = penalty.geometric(c.radius - sd, L);
+  if (mu != 0) add_circle_gradient(grad, i, c, (-mu / L) * point_rect_distance_gradient(rk, c.w));
+}
+
+// Signed distance of the point p from the keep-out (> 0 outside).
+double centre_separation(const Footprint& ko, const Eigen::Vector2d& p) {
+  if (const auto* kc = std::get_if<Circle>(&ko)) return (p - kc->center).norm() - kc->radius;
+  return signed_separation(std::get<Rect>(ko), Circle{p, 0.0});
+}
+
+Eigen::Matrix2d outline_rotation(const Footprint& outline) {
+  const auto* rc = std::get_if<Rect>(&outline);
+  return rc ? rotation_2d(rc->angle) : Eigen::Matrix2d::Identity();
+}
+
 }  // namespace
 
-void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, double L, ExteriorPenalty& penalty,
-                     Pose& grad) {
+void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,
+                     const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty, Pose& grad) {
+  // A circle lies within bound_radius of its part's centre p, and every
+  // boundary measure below is 1-Lipschitz in the circle centre, so the
+  // depth of any circle is <= the depth of the part's bounding circle. A
+  // part clear of a boundary by more than rounding (`slack`) skips that
+  // boundary: its circles would add nothing.
+  const double slack = 1e-9 * L;
+  const std::size_t n = spec.components.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Domain& dom = spec.domains[spec.components[i].domain];
+    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
+    const double b = bound_radius[i];
+    bool outline_near = true;
+    Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
+    if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
+      outline_near = (p - oc->center).norm() + b - oc->radius > -slack;
+    } else {
+      const auto& rc = std::get<Rect>(dom.outline);
+      R = rotation_2d(rc.angle);
+      const Eigen::Vector2d u = R.transpose() * (p - rc.center);
+      outline_near = (u.cwiseAbs().array() + b - rc.half_size.array() > -slack).any();
+    }
+    // Keep-outs the part is near, as bits (beyond 64 keep-outs: always near).
+    std::uint64_t near_keep_outs = 0;
+    for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
+      if (b - centre_separation(dom.keep_outs[k], p) > -slack) near_keep_outs |= std::uint64_t{1} << k;
+    if (!outline_near && near_keep_outs == 0 && dom.keep_outs.size() <= 64) continue;
+    // Per circle, outline then keep-outs: the order of the reference sum.
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
+      if (outline_near) add_outline(dom.outline, R, i, scene.circles[a], L, penalty, grad);
+      for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
+        if (k >= 64 || (near_keep_outs >> k & 1)) add_keep_out(dom.keep_outs[k], i, scene.circles[a], L, penalty, grad);
+    }
+  }
+}
+
+void add_domain_term_reference(const LayoutSpec& spec, const CircleScene& scene, double L, ExteriorPenalty& penalty,
+                               Pose& grad) {
   const std::size_t n = spec.components.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Domain& dom = spec.domains[spec.components[i].domain];
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      const WorldCircle& c = scene.circles[a];
-      if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-        const Eigen::Vector2d d = c.w - oc->center;
-        const double dist = d.norm();
-        const double mu = penalty.geometric(dist + c.radius - oc->radius, L);
-        if (mu != 0 && dist > 0) add_circle_gradient(grad, i, c, (mu / L / dist) * d);
-      } else {
-        const auto& rc = std::get<Rect>(dom.outline);
-        const Eigen::Matrix2d R = rotation_2d(rc.angle);
-        const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
-        for (int axis = 0; axis < 2; ++axis)
-          for (int side : {+1, -1}) {
-            const double mu = penalty.geometric(side * u[axis] + c.radius - rc.half_size[axis], L);
-            if (mu != 0) add_circle_gradient(grad, i, c, (mu / L * side) * R.col(axis));
-          }
-      }
-      for (const auto& ko : dom.keep_outs) {
-        if (const auto* kc = std::get_if<Circle>(&ko)) {
-          const Eigen::Vector2d d = c.w - kc->center;
-          const double dist = d.norm();
-          const double mu = penalty.geometric(kc->radius + c.radius - dist, L);
-          if (mu != 0) {
-            const Eigen::Vector2d dir = dist > 1e-15 * L ? Eigen::Vector2d(d / dist) : Eigen::Vector2d(1, 0);
-            add_circle_gradient(grad, i, c, (-mu / L) * dir);
-          }
-        } else {
-          // The exact signed distance of the centre (a circle of radius 0).
-          const Rect& rk = std::get<Rect>(ko);
-          const double sd = signed_separation(rk, Circle{c.w, 0.0});
-          const double mu = penalty.geometric(c.radius - sd, L);
-          if (mu != 0) add_circle_gradient(grad, i, c, (-mu / L) * point_rect_distance_gradient(rk, c.w));
-        }
-      }
+      add_outline(dom.outline, outline_rotation(dom.outline), i, scene.circles[a], L, penalty, grad);
+      for (const auto& ko : dom.keep_outs) add_keep_out(ko, i, scene.circles[a], L, penalty, grad);
     }
   }
 }

@@ -23,7 +23,31 @@ bool contains_point(const Footprint& f, const Eigen::Vector2d& p) {
   return std::abs(u.x()) < r.half_size.x() && std::abs(u.y()) < r.half_size.y();
 }
 
+// rotation_about_z(angle) from the angle's cosine and sine, entry for entry
+// as Eigen's AngleAxis builds it (so bitwise the same matrix): the
+// evaluation computes each part's sine and cosine once, for its circles.
+Eigen::Matrix3d rotation_about_z_of(const Eigen::Vector2d& cos_sin) {
+  const double c = cos_sin.x(), s = cos_sin.y();
+  Eigen::Matrix3d R;
+  R << c, -s, 0, s, c, 0, 0, 0, (1 - c) + c;
+  return R;
+}
+
 }  // namespace
+
+// Buffers of one evaluation, kept per thread so that an evaluation allocates
+// nothing once they have grown (runs of `--runs` share the problem across
+// threads). Only scratch: every field is overwritten before it is read.
+struct LayoutProblem::Workspace {
+  CircleScene scene;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::vector<std::pair<double, std::size_t>> order;  // sweep and prune
+  std::vector<std::size_t> active;
+  std::vector<std::size_t> near_circles;  // overlap term
+  std::vector<Eigen::Matrix3d> own_inertia_B;
+  Pose grad;
+  Pose q, grad_q;  // of merit
+};
 
 LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   const std::size_t n = spec_.components.size();
@@ -85,11 +109,11 @@ void LayoutProblem::from_variables(const std::vector<double>& x, Pose& q) const 
 }
 
 template <class Visit>
-void LayoutProblem::for_each_candidate_pair(const Pose& q, Visit&& visit) const {
+void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const {
   // Sweep and prune on x over the bounding circles of the parts of each face:
   // O(n log n + pairs whose x-intervals overlap).
-  std::vector<std::pair<double, std::size_t>> order;
-  std::vector<std::size_t> active;
+  auto& order = ws.order;
+  auto& active = ws.active;
   for (const auto& face : by_face_) {
     order.clear();
     active.clear();
@@ -112,7 +136,7 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Visit&& visit) const 
 
 std::size_t LayoutProblem::candidate_pairs(const Pose& q) const {
   std::size_t count = 0;
-  for_each_candidate_pair(q, [&](std::size_t, std::size_t) { ++count; });
+  for_each_candidate_pair(q, thread_workspace(), [&](std::size_t, std::size_t) { ++count; });
   return count;
 }
 
@@ -125,28 +149,50 @@ std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) c
 }
 
 double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin) const {
+  return evaluate_with(q, r, grad_q, detail, margin, thread_workspace(), false);
+}
+
+double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, Evaluation* detail,
+                                         double margin) const {
+  Workspace fresh;
+  return evaluate_with(q, r, grad_q, detail, margin, fresh, true);
+}
+
+double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                                    Workspace& ws, bool reference) const {
   const std::size_t n = spec_.components.size();
   const double L = length_ref_, Iref = inertia_ref_;
-  Pose gq(3 * n, 0.0);
+  Pose& gq = ws.grad;
+  gq.assign(3 * n, 0.0);
   ExteriorPenalty penalty(r, margin);
 
   // Geometric and placement terms, straight on the pose.
-  const CircleScene scene = make_circle_scene(circles_, q);
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for_each_candidate_pair(q, [&](std::size_t i, std::size_t j) { pairs.emplace_back(i, j); });
-  add_overlap_term(scene, pairs, q, bound_radius_, L, penalty, gq);
-  add_domain_term(spec_, scene, L, penalty, gq);
+  fill_circle_scene(circles_, q, ws.scene);
+  const CircleScene& scene = ws.scene;
+  ws.pairs.clear();
+  if (reference) {
+    for (const auto& face : by_face_)
+      for (std::size_t a = 0; a < face.size(); ++a)
+        for (std::size_t b = a + 1; b < face.size(); ++b) ws.pairs.emplace_back(face[a], face[b]);
+    add_overlap_term_reference(scene, ws.pairs, L, penalty, gq);
+    add_domain_term_reference(spec_, scene, L, penalty, gq);
+  } else {
+    for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); });
+    add_overlap_term(scene, ws.pairs, q, bound_radius_, L, penalty, gq, ws.near_circles);
+    add_domain_term(spec_, scene, q, bound_radius_, L, penalty, gq);
+  }
   add_pair_distance_term(spec_, q, L, penalty, gq);
   add_near_wall_term(spec_, q, L, penalty, gq);
 
   // Mass properties: first moment and inertia about the origin, then about the CoM.
   Eigen::Vector3d F = fixed_first_moment_;
   Eigen::Matrix3d IO = fixed_inertia_O_;
-  std::vector<Eigen::Matrix3d> JB(n);
+  std::vector<Eigen::Matrix3d>& JB = ws.own_inertia_B;
+  JB.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double m = spec_.components[i].mass;
     const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
-    const Eigen::Matrix3d R = rotation_about_z(q[3 * i + 2]);
+    const Eigen::Matrix3d R = rotation_about_z_of(scene.turn[i]);
     JB[i] = R * own_inertia_P_[i].asDiagonal() * R.transpose();
     F += m * p;
     IO += JB[i] + point_inertia(m, p);
@@ -184,19 +230,22 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
     gq[3 * i + 1] += dp.y();
     gq[3 * i + 2] += (G.cwiseProduct(Omega * JB[i] - JB[i] * Omega)).sum();
   }
-  *grad_q = std::move(gq);
+  grad_q->assign(gq.begin(), gq.end());
   return phi;
 }
 
 double LayoutProblem::merit(const std::vector<double>& x, const Pose& base, double penalty,
                             std::vector<double>* grad, double margin) const {
-  Pose q = base;
+  // The pose and its gradient in per-thread buffers: evaluate's own scratch
+  // is a different field, so the two do not alias.
+  Workspace& ws = thread_workspace();
+  Pose& q = ws.q;
+  q.assign(base.begin(), base.end());
   from_variables(x, q);
   if (!grad) return evaluate(q, penalty, nullptr, nullptr, margin);
-  Pose gq;
-  const double phi = evaluate(q, penalty, &gq, nullptr, margin);
+  const double phi = evaluate(q, penalty, &ws.grad_q, nullptr, margin);
   grad->resize(var_index_.size());
-  for (std::size_t k = 0; k < var_index_.size(); ++k) (*grad)[k] = gq[var_index_[k]];
+  for (std::size_t k = 0; k < var_index_.size(); ++k) (*grad)[k] = ws.grad_q[var_index_[k]];
   return phi;
 }
 
@@ -272,6 +321,11 @@ void LayoutProblem::random_move(Pose& q, Rng& rng) const {
     q[3 * i + 2] += uniform(rng, -0.25 * kPi, 0.25 * kPi);
   else if (c.rotation == RotationMode::steps90)
     q[3 * i + 2] += (uniform01(rng) < 0.5 ? -0.5 : 0.5) * kPi;
+}
+
+LayoutProblem::Workspace& LayoutProblem::thread_workspace() {
+  thread_local Workspace ws;
+  return ws;
 }
 
 }  // namespace satlayout::layout

@@ -46,8 +46,15 @@ class LayoutProblem {
   // (normalised) tightens the non-geometric constraints (g + margin <= 0):
   // the exact check has no tolerance on them, and a penalty minimum sits
   // just outside an active constraint.
+  // Safe to call from several threads at once: scratch buffers are per
+  // thread (layout_problem.cpp), and results do not depend on them.
   double evaluate(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
                   double margin = 0) const;
+  // The same φ computed the straightforward way (every part pair of a face,
+  // every circle against every boundary, fresh buffers): what the pruned
+  // evaluate is tested and benchmarked against.
+  double evaluate_reference(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
+                            double margin = 0) const;
   // φ over the continuous variables, the rest of the pose taken from `base`.
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
                double margin = 0) const;
@@ -67,8 +74,12 @@ class LayoutProblem {
 
  private:
   void random_place(std::size_t i, Pose& q, Rng& rng) const;
+  struct Workspace;                       // per-thread scratch of evaluate (layout_problem.cpp)
+  static Workspace& thread_workspace();
   template <class Visit>
-  void for_each_candidate_pair(const Pose& q, Visit&& visit) const;
+  void for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const;
+  double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
+                       Workspace& ws, bool reference) const;
 
   LayoutSpec spec_;
   double length_ref_ = 1;

@@ -1,55 +1,93 @@
 #include "satlayout/layout/penalty_terms.hpp"
 
-#include "satlayout/core/rotation.hpp"
+#include <cmath>
 
 namespace satlayout::layout {
-CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q) {
+namespace {
+
+// One circle pair of parts i and j: the penetration depth into the penalty,
+// its gradient into both parts.
+inline void add_circle_pair(std::size_t i, const WorldCircle& ca, std::size_t j, const WorldCircle& cb, double L,
+                            ExteriorPenalty& penalty, Pose& grad) {
+  Eigen::Vector2d d = ca.w - cb.w;
+  const double reach = ca.radius + cb.radius;
+  const double dist2 = d.squaredNorm();
+  if (dist2 >= reach * reach) return;
+  double dist = std::sqrt(dist2);
+  if (dist < 1e-15 * L) {  // coincident centres: push apart along x
+    d = Eigen::Vector2d(1, 0);
+    dist = 0;
+  } else {
+    d /= dist;
+  }
+  const double mu = penalty.geometric(reach - dist, L);
+  if (mu == 0) return;
+  const Eigen::Vector2d dw = (-mu / L) * d;  // ∂/∂w_a; the opposite for w_b
+  add_circle_gradient(grad, i, ca, dw);
+  add_circle_gradient(grad, j, cb, -dw);
+}
+
+}  // namespace
+
+void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q, CircleScene& s) {
   const std::size_t n = local.size();
-  CircleScene s;
-  s.first.assign(n + 1, 0);
+  s.first.resize(n + 1);
+  s.first[0] = 0;
   for (std::size_t i = 0; i < n; ++i) s.first[i + 1] = s.first[i] + local[i].size();
   s.circles.resize(s.first[n]);
+  s.turn.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix2d R = rotation_2d(q[3 * i + 2]);
+    const double c = std::cos(q[3 * i + 2]), sn = std::sin(q[3 * i + 2]);
+    s.turn[i] = {c, sn};
+    Eigen::Matrix2d R;  // rotation_2d, from the cosine and sine kept for the mass properties
+    R << c, -sn, sn, c;
     const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
     for (std::size_t k = 0; k < local[i].size(); ++k) {
       const Eigen::Vector2d o = R * local[i][k].offset;
       s.circles[s.first[i] + k] = {p + o, Eigen::Vector2d(-o.y(), o.x()), local[i][k].radius};
     }
   }
+}
+
+CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q) {
+  CircleScene s;
+  fill_circle_scene(local, q, s);
   return s;
 }
 
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                       const Pose& q, const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty,
-                      Pose& grad) {
+                      Pose& grad, std::vector<std::size_t>& near_j) {
+  // Only circles of i that reach j's bounding circle can touch a circle of
+  // j, and the other way round; the rest are left out before the circle
+  // pair loop (with `slack` for rounding, so no touching pair is lost). The
+  // pairs that remain are visited in the reference's order.
+  const double slack = 1e-9 * L;
   const auto& wc = scene.circles;
   for (const auto& [i, j] : pairs) {
-    const Eigen::Vector2d pj(q[3 * j], q[3 * j + 1]);
+    const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
+    near_j.clear();
+    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b) {
+      const double reach_i = wc[b].radius + bound_radius[i] + slack;
+      if ((wc[b].w - pi).squaredNorm() < reach_i * reach_i) near_j.push_back(b);
+    }
+    if (near_j.empty()) continue;
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      // Skip circles of i that cannot reach j's bounding circle.
       const double reach_j = wc[a].radius + bound_radius[j];
       if ((wc[a].w - pj).squaredNorm() >= reach_j * reach_j) continue;
-      for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b) {
-        Eigen::Vector2d d = wc[a].w - wc[b].w;
-        const double reach = wc[a].radius + wc[b].radius;
-        const double dist2 = d.squaredNorm();
-        if (dist2 >= reach * reach) continue;
-        double dist = std::sqrt(dist2);
-        if (dist < 1e-15 * L) {  // coincident centres: push apart along x
-          d = Eigen::Vector2d(1, 0);
-          dist = 0;
-        } else {
-          d /= dist;
-        }
-        const double mu = penalty.geometric(reach - dist, L);
-        if (mu == 0) continue;
-        const Eigen::Vector2d dw = (-mu / L) * d;  // ∂/∂w_a; the opposite for w_b
-        add_circle_gradient(grad, i, wc[a], dw);
-        add_circle_gradient(grad, j, wc[b], -dw);
-      }
+      for (std::size_t b : near_j) add_circle_pair(i, wc[a], j, wc[b], L, penalty, grad);
     }
   }
+}
+
+void add_overlap_term_reference(const CircleScene& scene,
+                                const std::vector<std::pair<std::size_t, std::size_t>>& pairs, double L,
+                                ExteriorPenalty& penalty, Pose& grad) {
+  const auto& wc = scene.circles;
+  for (const auto& [i, j] : pairs)
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
+      for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
+        add_circle_pair(i, wc[a], j, wc[b], L, penalty, grad);
 }
 
 }  // namespace satlayout::layout

@@ -33,8 +33,11 @@ struct WorldCircle {
 struct CircleScene {
   std::vector<WorldCircle> circles;  // of component i: [first[i], first[i+1])
   std::vector<std::size_t> first;
+  std::vector<Eigen::Vector2d> turn;  // (cos, sin) of each component's angle
 };
 CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q);
+// The same into `scene`, reusing its storage (no allocation once sized).
+void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q, CircleScene& scene);
 
 // Adds dw (∂φ/∂w of circle c of component i) to the pose gradient.
 inline void add_circle_gradient(Pose& grad, std::size_t i, const WorldCircle& c, const Eigen::Vector2d& dw) {
@@ -51,13 +54,23 @@ struct MassSensitivity {
 };
 
 // g1: penetration depth of circle pairs of the candidate part pairs (i < j,
-// same face); `bound_radius` of each part's circles about its centre.
+// same face); `bound_radius` of each part's circles about its centre;
+// `scratch` a buffer reused between calls.
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                       const Pose& q, const std::vector<double>& bound_radius, double length_ref,
-                      ExteriorPenalty& penalty, Pose& grad);
-// Containment of every circle in its face's outline, exclusion from keep-outs.
-void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, double length_ref, ExteriorPenalty& penalty,
-                     Pose& grad);
+                      ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch);
+// Containment of every circle in its face's outline, exclusion from keep-outs;
+// parts whose bounding circle clears a boundary skip it.
+void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,
+                     const std::vector<double>& bound_radius, double length_ref, ExteriorPenalty& penalty, Pose& grad);
+// The straightforward forms the two above are tested against (same value
+// and gradient, same order of summation): every circle pair of each given
+// part pair, every circle against every boundary.
+void add_overlap_term_reference(const CircleScene& scene,
+                                const std::vector<std::pair<std::size_t, std::size_t>>& pairs, double length_ref,
+                                ExteriorPenalty& penalty, Pose& grad);
+void add_domain_term_reference(const LayoutSpec& spec, const CircleScene& scene, double length_ref,
+                               ExteriorPenalty& penalty, Pose& grad);
 // Near and far pairs: centre distance in the X-Y plane (eq. 13, 14, 18).
 void add_pair_distance_term(const LayoutSpec& spec, const Pose& q, double length_ref, ExteriorPenalty& penalty,
                             Pose& grad);
