@@ -132,6 +132,28 @@ TEST(PenaltyTerms, DomainGradient) {
   expect_gradient(e, kCrowded);
 }
 
+TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
+  // The forms LayoutProblem::evaluate uses (circles pruned against the
+  // parts' bounding circles) on their own.
+  const LayoutSpec spec = spec_from(kSpec);
+  const auto local = two_circles(5);
+  const std::vector<double> bound(5, 0.08 + 0.062);
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
+  std::vector<std::size_t> scratch;
+  expect_gradient(pose_eval(
+                      [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
+                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, 0.6, pen, g, scratch);
+                      },
+                      100.0),
+                  kCrowded);
+  expect_gradient(pose_eval(
+                      [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
+                        add_domain_term(spec, make_circle_scene(local, q), q, bound, 0.6, pen, g);
+                      },
+                      100.0),
+                  kCrowded);
+}
+
 TEST(PenaltyTerms, PairDistanceGradient) {
   const LayoutSpec spec = spec_from(kSpec);
   const Eval e = pose_eval([&](const Pose& q, ExteriorPenalty& pen, Pose& g) { add_pair_distance_term(spec, q, 0.6, pen, g); },
