@@ -57,26 +57,30 @@ CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local
 
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                       const Pose& q, const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty,
-                      Pose& grad, std::vector<std::size_t>& near_j) {
+                      Pose& grad, std::vector<std::size_t>& scratch) {
   // Only circles of i that reach j's bounding circle can touch a circle of
   // j, and the other way round; the rest are left out before the circle
   // pair loop (with `slack` for rounding, so no touching pair is lost). The
   // pairs that remain are visited in the reference's order.
   const double slack = 1e-9 * L;
   const auto& wc = scene.circles;
+  auto& near = scratch;  // circles of i near j, then circles of j near i
   for (const auto& [i, j] : pairs) {
     const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
-    near_j.clear();
-    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b) {
-      const double reach_i = wc[b].radius + bound_radius[i] + slack;
-      if ((wc[b].w - pi).squaredNorm() < reach_i * reach_i) near_j.push_back(b);
-    }
-    if (near_j.empty()) continue;
+    near.clear();
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
       const double reach_j = wc[a].radius + bound_radius[j];
-      if ((wc[a].w - pj).squaredNorm() >= reach_j * reach_j) continue;
-      for (std::size_t b : near_j) add_circle_pair(i, wc[a], j, wc[b], L, penalty, grad);
+      if ((wc[a].w - pj).squaredNorm() < reach_j * reach_j) near.push_back(a);
     }
+    const std::size_t near_i = near.size();
+    if (near_i == 0) continue;
+    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b) {
+      const double reach_i = wc[b].radius + bound_radius[i] + slack;
+      if ((wc[b].w - pi).squaredNorm() < reach_i * reach_i) near.push_back(b);
+    }
+    for (std::size_t ka = 0; ka < near_i; ++ka)
+      for (std::size_t kb = near_i; kb < near.size(); ++kb)
+        add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);
   }
 }
 
