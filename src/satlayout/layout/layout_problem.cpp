@@ -123,12 +123,17 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&
       // Named copies, not a structured binding: clang 14 (fuzzing build) cannot capture those.
       const double start = entry.first;
       const std::size_t i = entry.second;
-      std::erase_if(active, [&](std::size_t j) { return q[3 * j] + bound_radius_[j] < start; });
+      // One pass: drop the parts whose interval ended (keeping the order of
+      // the others), test the rest against i.
+      std::size_t kept = 0;
       for (std::size_t j : active) {
+        if (q[3 * j] + bound_radius_[j] < start) continue;
+        active[kept++] = j;
         const double dx = q[3 * i] - q[3 * j], dy = q[3 * i + 1] - q[3 * j + 1];
         const double reach = bound_radius_[i] + bound_radius_[j];
         if (dx * dx + dy * dy < reach * reach) visit(std::min(i, j), std::max(i, j));
       }
+      active.resize(kept);
       active.push_back(i);
     }
   }
