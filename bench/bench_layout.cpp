@@ -2,6 +2,8 @@
 // time to an exactly feasible layout, for n random parts on one face
 // (boxes and cylinders, 35 % of the face covered, CoM box 5 mm, products
 // objective). Counters: feasible (1/0), deepest overlap [m], f [kg m^2].
+// Also one evaluation on instances of the layout benchmark family
+// (bench/family, issue 13), N = 10-320, round plates and rectangular decks.
 #include <benchmark/benchmark.h>
 
 #include "family/layout_family.hpp"

@@ -272,6 +272,12 @@ void expect_same_as_reference(const LayoutProblem& p, const Pose& q, double r, d
   for (double v : g_ref) scale = std::max(scale, std::abs(v));
   ASSERT_GT(scale, 0);
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * scale) << what << ", entry " << k;
+  // the constraints alone (objective weight 0) agree as well
+  Pose g0, g0_ref;
+  EXPECT_NEAR(p.evaluate(q, r, &g0, nullptr, margin, 0.0), p.evaluate_reference(q, r, &g0_ref, nullptr, margin, 0.0),
+              1e-12 * std::abs(phi_ref))
+      << what;
+  for (std::size_t k = 0; k < g0.size(); ++k) EXPECT_NEAR(g0[k], g0_ref[k], 1e-12 * scale) << what << ", entry " << k;
   // merit (the optimiser's entry point) agrees with evaluate
   std::vector<double> x, gx;
   p.to_variables(q, x);

@@ -153,18 +153,19 @@ std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) c
   return out;
 }
 
-double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin) const {
-  return evaluate_with(q, r, grad_q, detail, margin, thread_workspace(), false);
+double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                               double objective_weight) const {
+  return evaluate_with(q, r, grad_q, detail, margin, objective_weight, thread_workspace(), false);
 }
 
-double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, Evaluation* detail,
-                                         double margin) const {
+double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                                         double objective_weight) const {
   Workspace fresh;
-  return evaluate_with(q, r, grad_q, detail, margin, fresh, true);
+  return evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
 }
 
 double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
-                                    Workspace& ws, bool reference) const {
+                                    double objective_weight, Workspace& ws, bool reference) const {
   const std::size_t n = spec_.components.size();
   const double L = length_ref_, Iref = inertia_ref_;
   Pose& gq = ws.grad;
@@ -210,11 +211,13 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   MassSensitivity sens;
   const double eta = 1e-6 * Iref;
   const ObjectiveTermValue f = add_objective_term(spec_.objective, IC, Iref, eta, sens);
+  sens.d_inertia *= objective_weight;  // the objective is the only term so far
+  sens.d_com *= objective_weight;
   add_com_box_term(spec_.com, c, L, penalty, sens);
   add_inertia_angle_term(spec_.inertia_angle, IC, Iref, eta, moment_resolution_base_, penalty, sens);
   add_stability_term(spec_.stability, IC, penalty, sens);
 
-  const double phi = f.merit + r * penalty.sum();
+  const double phi = objective_weight * f.merit + r * penalty.sum();
   if (detail)
     *detail = {phi, f.exact, penalty.sum(), penalty.max_violation(), std::max(0.0, penalty.max_overlap()),
                penalty.max_other()};
@@ -240,15 +243,15 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
 }
 
 double LayoutProblem::merit(const std::vector<double>& x, const Pose& base, double penalty,
-                            std::vector<double>* grad, double margin) const {
+                            std::vector<double>* grad, double margin, double objective_weight) const {
   // The pose and its gradient in per-thread buffers: evaluate's own scratch
   // is a different field, so the two do not alias.
   Workspace& ws = thread_workspace();
   Pose& q = ws.q;
   q.assign(base.begin(), base.end());
   from_variables(x, q);
-  if (!grad) return evaluate(q, penalty, nullptr, nullptr, margin);
-  const double phi = evaluate(q, penalty, &ws.grad_q, nullptr, margin);
+  if (!grad) return evaluate(q, penalty, nullptr, nullptr, margin, objective_weight);
+  const double phi = evaluate(q, penalty, &ws.grad_q, nullptr, margin, objective_weight);
   grad->resize(var_index_.size());
   for (std::size_t k = 0; k < var_index_.size(); ++k) (*grad)[k] = ws.grad_q[var_index_[k]];
   return phi;
