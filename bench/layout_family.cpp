@@ -5,6 +5,7 @@
 //                                       DIR/<name>.known.txt (the packing)
 //   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
+//                     [--dense-move-share S] [--repair-iterations K]
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations` and
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
   double budget_scale = 1;
   int stall_window = -1;         // -1: the default
   double stall_tolerance = -1;
+  double dense_move_share = -1;  // -1: the default
+  int repair_iterations = -1;
   int i = 2;
   if (mode == "generate") {
     if (argc < 3) return usage();
@@ -126,6 +129,10 @@ int main(int argc, char** argv) {
       stall_window = std::stoi(value);
     } else if (key == "--stall-tolerance") {
       stall_tolerance = std::stod(value);
+    } else if (key == "--dense-move-share") {
+      dense_move_share = std::stod(value);
+    } else if (key == "--repair-iterations") {
+      repair_iterations = std::stoi(value);
     } else if (key == "--csv") {
       csv = value;
     } else if (key == "--reference") {
@@ -176,6 +183,8 @@ int main(int argc, char** argv) {
           spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
           if (stall_window >= 0) spec.settings.stall_window = stall_window;
           if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
+          if (dense_move_share >= 0) spec.settings.dense_move_share = dense_move_share;
+          if (repair_iterations >= 0) spec.settings.repair_iterations = repair_iterations;
           Outcome o;
           o.name = inst.name;
           o.shape = shape;

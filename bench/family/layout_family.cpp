@@ -17,19 +17,22 @@ using namespace satlayout::layout;
 constexpr double kPi = std::numbers::pi;
 
 // splitmix64: the same stream on every platform (std distributions are not).
+// The key is mixed first: a state of key * golden would make the streams of
+// neighbouring keys copies shifted by one draw (seeds 2 and 3 gave the same
+// instance).
 class Stream {
  public:
-  explicit Stream(std::uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 0x1234567ull) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  explicit Stream(std::uint64_t key) : state_(mix(key + 0x1234567ull)) {}
+  std::uint64_t next() { return mix(state_ += 0x9E3779B97F4A7C15ull); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
   bool chance(double p) { return uniform(0, 1) < p; }
 
  private:
+  static std::uint64_t mix(std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
   std::uint64_t state_;
 };
 

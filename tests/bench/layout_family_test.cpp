@@ -78,6 +78,11 @@ TEST(LayoutFamily, SameSeedSameInstanceOtherSeedOther) {
   EXPECT_EQ(bench::layout_spec_yaml(a.spec), bench::layout_spec_yaml(b.spec));
   EXPECT_EQ(a.known, b.known);
   EXPECT_NE(bench::layout_spec_yaml(a.spec), bench::layout_spec_yaml(c.spec));
+  // Neighbouring seeds are not shifted copies of one stream (they once gave
+  // the same round-plate instance).
+  const auto d = make_family_instance(FamilyShape::circ, 20, 0.7, 2);
+  const auto e = make_family_instance(FamilyShape::circ, 20, 0.7, 3);
+  EXPECT_NE(d.known, e.known);
 }
 
 TEST(LayoutFamily, OutOfRangeRequestsAreRefused) {

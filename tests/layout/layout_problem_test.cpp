@@ -80,6 +80,41 @@ TEST(LayoutProblem, GradientOfObjectiveAlone) {
   expect_gradient_matches(p, q, 0.0);
 }
 
+TEST(LayoutProblem, ObjectiveWeightScalesOnlyTheObjective) {
+  // The repair phase of the optimiser evaluates the constraints alone
+  // (objective_weight 0): merit and gradient are then r * Σ max(0, g)² and
+  // its gradient; a weight w gives w f/I_ref + r Σ max(0, g)².
+  const LayoutProblem p(spec_from(kBoxes));
+  const Pose q = crowded_pose();
+  const double r = 7.0;
+  Evaluation full, none;
+  Pose g_full, g_none, g_half;
+  p.evaluate(q, r, &g_full, &full);
+  p.evaluate(q, r, &g_none, &none, 0, 0.0);
+  EXPECT_DOUBLE_EQ(none.merit, r * none.penalty_sum);
+  EXPECT_DOUBLE_EQ(none.penalty_sum, full.penalty_sum);
+  EXPECT_DOUBLE_EQ(none.objective, full.objective);  // still the exact f
+  const double half = p.evaluate(q, r, &g_half, nullptr, 0, 0.5);
+  EXPECT_NEAR(half, 0.5 * (full.merit + none.merit), 1e-12 * full.merit);
+  double scale = 0;
+  for (std::size_t k = 0; k < q.size(); ++k) scale = std::max(scale, std::abs(g_full[k]));
+  bool objective_moves_gradient = false;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    EXPECT_NEAR(g_half[k], 0.5 * (g_full[k] + g_none[k]), 1e-12 * scale) << "pose entry " << k;
+    objective_moves_gradient |= std::abs(g_full[k] - g_none[k]) > 1e-9 * scale;
+  }
+  EXPECT_TRUE(objective_moves_gradient);
+  // Gradient of the constraints alone against central differences.
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const double h = 1e-6;
+    Pose a = q, b = q;
+    a[k] += h;
+    b[k] -= h;
+    const double num = (p.evaluate(a, r, nullptr, nullptr, 0, 0.0) - p.evaluate(b, r, nullptr, nullptr, 0, 0.0)) / (2 * h);
+    EXPECT_NEAR(g_none[k], num, 1e-6 * scale + 1e-6 * std::abs(num)) << "pose entry " << k;
+  }
+}
+
 TEST(LayoutProblem, GradientOfEveryOtherConstraint) {
   std::string yaml = kBoxes;
   yaml += R"(constraints:

@@ -2,6 +2,8 @@
 // driver on small layouts with known optima and on one Teng run.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "satlayout/core/error.hpp"
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
@@ -107,4 +109,36 @@ TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
   EXPECT_EQ(stats.feasible, 2);
   EXPECT_EQ(stats.success_rate, 1.0);
   EXPECT_EQ(stats.best_objective, a.report.objective);
+}
+
+// Four cylinders of radius 0.124 m in a 0.5 m square: only the 2 x 2 grid
+// fits (1 mm of slack), and the moments objective pulls them together. With
+// the weight held at r = 10 (no growth, no annealing) the polish ends with
+// centimetres of overlap; the repair (objective off) must then find the grid.
+TEST(LayoutOptimizer, RepairMakesATightPackingFeasibleThatThePolishLeftViolated) {
+  auto spec = layout::read_layout_spec(load_spec_text(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: rectangle, size: [0.5, 0.5]}}]
+components:
+  - {name: A, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
+  - {name: B, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
+  - {name: C, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
+  - {name: D, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
+objective: moments
+optimizer: {iterations: 0, penalty_start: 10, penalty_max: 10, polish_rounds: 1, repair_iterations: 0}
+)", "four.yaml"));
+  const LayoutRun without = optimize_layout_run(LayoutProblem(spec), 2);
+  EXPECT_FALSE(without.report.feasible);
+  EXPECT_EQ(without.repair_steps, 0);
+  EXPECT_GT(without.report.deepest_overlap, 1e-3);  // the objective's pull at a small weight
+
+  spec.settings.repair_iterations = 300;
+  const LayoutRun with = optimize_layout_run(LayoutProblem(spec), 2);
+  EXPECT_TRUE(with.report.feasible);
+  EXPECT_LE(with.report.deepest_overlap, spec.settings.tolerance);
+  // Every centre in its own quadrant: the grid, the only packing that fits.
+  std::set<int> quadrants;
+  for (int i = 0; i < 4; ++i) quadrants.insert((with.pose[3 * i] > 0 ? 1 : 0) + (with.pose[3 * i + 1] > 0 ? 2 : 0));
+  EXPECT_EQ(quadrants.size(), 4u);
+  // Same seed, same repaired layout.
+  EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 2).pose, with.pose);
 }

@@ -124,7 +124,8 @@ std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) c
   return out;
 }
 
-double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin) const {
+double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                               double objective_weight) const {
   const std::size_t n = spec_.components.size();
   const double L = length_ref_, Iref = inertia_ref_;
   Pose gq(3 * n, 0.0);
@@ -159,11 +160,13 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
   MassSensitivity sens;
   const double eta = 1e-6 * Iref;
   const ObjectiveTermValue f = add_objective_term(spec_.objective, IC, Iref, eta, sens);
+  sens.d_inertia *= objective_weight;  // the objective is the only term so far
+  sens.d_com *= objective_weight;
   add_com_box_term(spec_.com, c, L, penalty, sens);
   add_inertia_angle_term(spec_.inertia_angle, IC, Iref, eta, moment_resolution_base_, penalty, sens);
   add_stability_term(spec_.stability, IC, penalty, sens);
 
-  const double phi = f.merit + r * penalty.sum();
+  const double phi = objective_weight * f.merit + r * penalty.sum();
   if (detail)
     *detail = {phi, f.exact, penalty.sum(), penalty.max_violation(), std::max(0.0, penalty.max_overlap()),
                penalty.max_other()};
@@ -189,12 +192,12 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
 }
 
 double LayoutProblem::merit(const std::vector<double>& x, const Pose& base, double penalty,
-                            std::vector<double>* grad, double margin) const {
+                            std::vector<double>* grad, double margin, double objective_weight) const {
   Pose q = base;
   from_variables(x, q);
-  if (!grad) return evaluate(q, penalty, nullptr, nullptr, margin);
+  if (!grad) return evaluate(q, penalty, nullptr, nullptr, margin, objective_weight);
   Pose gq;
-  const double phi = evaluate(q, penalty, &gq, nullptr, margin);
+  const double phi = evaluate(q, penalty, &gq, nullptr, margin, objective_weight);
   grad->resize(var_index_.size());
   for (std::size_t k = 0; k < var_index_.size(); ++k) (*grad)[k] = gq[var_index_[k]];
   return phi;

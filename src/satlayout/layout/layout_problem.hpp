@@ -45,12 +45,14 @@ class LayoutProblem {
   // φ and, when grad_q is given, ∂φ/∂q for every pose entry. `margin`
   // (normalised) tightens the non-geometric constraints (g + margin <= 0):
   // the exact check has no tolerance on them, and a penalty minimum sits
-  // just outside an active constraint.
+  // just outside an active constraint. `objective_weight` scales the
+  // objective's share of φ (0: the constraints alone, the feasibility phase
+  // of optimize/layout_optimizer); Evaluation::objective stays the exact f.
   double evaluate(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
-                  double margin = 0) const;
+                  double margin = 0, double objective_weight = 1) const;
   // φ over the continuous variables, the rest of the pose taken from `base`.
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
-               double margin = 0) const;
+               double margin = 0, double objective_weight = 1) const;
 
   // Circles of component i in the face plane at pose q.
   std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;

@@ -49,6 +49,13 @@ void validate(const OptimizerSettings& s) {
   require_non_negative(at + "polish_margin", s.polish_margin);
   if (!(s.polish_overlap > 0 && s.polish_overlap <= 1))
     invalid_field(at + "polish_overlap", value_text(s.polish_overlap), "must lie in (0, 1] (a share of tolerance)");
+  if (!(s.dense_move_share >= 0 && s.dense_move_share <= 1))
+    invalid_field(at + "dense_move_share", value_text(s.dense_move_share), "must lie in [0, 1] (a share of the moves)");
+  if (!(s.similar_area >= 0 && s.similar_area < 1))
+    invalid_field(at + "similar_area", value_text(s.similar_area), "must lie in [0, 1) (a share of the larger area)");
+  require_at_least(at + "repair_iterations", s.repair_iterations, 0);
+  require_at_least(at + "repair_patience", s.repair_patience, 1);
+  require_at_least(at + "repair_relocations", s.repair_relocations, 0);
   require_non_negative(at + "time_limit", s.time_limit, "s");
   if (s.max_evaluations < 0)
     invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");

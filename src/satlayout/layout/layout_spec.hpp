@@ -100,14 +100,26 @@ struct OptimizerSettings {
   int polish_evaluation_factor = 20;      // L-BFGS evaluations per polish round = this * local_evaluations
   double polish_margin = 0.1;             // non-geometric margin in the polish = this * tolerance / L_ref
   double polish_overlap = 0.5;            // polish ends when circle overlap <= this * tolerance
+  // Annealing moves: this share of them swaps two parts of similar
+  // footprint (areas within similar_area of the larger) or turns a box by
+  // 90 deg; the rest relocate, swap or jitter (LayoutProblem::random_move).
+  double dense_move_share = 0.25;
+  double similar_area = 0.2;
+  // Feasibility repair after a polish that ended violated: annealing on the
+  // constraints alone (objective off), at most repair_iterations steps;
+  // a chain that found nothing better in repair_patience steps restarts from
+  // the best layout with repair_relocations random moves. 0 turns it off.
+  int repair_iterations = 2000;
+  int repair_patience = 100;
+  int repair_relocations = 3;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
   // machine's speed: only the other budgets keep runs reproducible.
   double time_limit = 0;           //!< [s] wall time since the run started
   long long max_evaluations = 0;   // L-BFGS evaluations of the run
-  int stall_window = 0;            // steps: stop when the best merit, at a feasible-looking layout,
+  int stall_window = 100;          // steps: stop when the best merit, at a feasible-looking layout,
   double stall_tolerance = 1e-3;   // has not fallen by this share over stall_window steps
-                                   // (off by default: see docs/benchmarks.md for the trade-off)
+                                   // (0: off; the choice in docs/layout.md, the table in docs/benchmarks.md)
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).

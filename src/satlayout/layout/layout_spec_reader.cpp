@@ -223,8 +223,9 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
-                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "time_limit",
-                "max_evaluations", "stall_window", "stall_tolerance", "note"});
+                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "repair_iterations",
+                "repair_patience", "repair_relocations", "time_limit", "max_evaluations", "stall_window",
+                "stall_tolerance", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -252,6 +253,11 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.polish_evaluation_factor = read_count(n, "polish_evaluation_factor", s.polish_evaluation_factor, 1, 100000);
   if (const auto v = n.find("polish_margin")) s.polish_margin = v->number();
   if (const auto v = n.find("polish_overlap")) s.polish_overlap = v->number();
+  if (const auto v = n.find("dense_move_share")) s.dense_move_share = v->number();
+  if (const auto v = n.find("similar_area")) s.similar_area = v->number();
+  s.repair_iterations = read_count(n, "repair_iterations", s.repair_iterations, 0, 100000000);
+  s.repair_patience = read_count(n, "repair_patience", s.repair_patience, 1, 100000000);
+  s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);
   if (const auto v = n.find("time_limit")) {
     s.time_limit = v->quantity(dim::time);
     if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");

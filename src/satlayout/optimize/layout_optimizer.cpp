@@ -8,6 +8,7 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <time.h>
 
@@ -29,6 +30,55 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// Moves that keep a dense layout dense, added to the problem's own
+// (relocate anywhere, swap any two, jitter): a swap of two parts of similar
+// footprint (area within `similar_area`) and a quarter turn of a part that
+// may rotate. A swap of a large and a small part, or a relocation, opens a
+// hole and a conflict at once; these do neither.
+class DenseMoves {
+ public:
+  DenseMoves(const LayoutProblem& problem, double similar_area, double share)
+      : problem_(problem), share_(share), partners_(problem.spec().components.size()) {
+    const auto& parts = problem.spec().components;
+    auto area = [](const Component& c) {
+      return c.shape == ComponentShape::box ? c.size.x() * c.size.y() : std::numbers::pi * c.radius * c.radius;
+    };
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (parts[i].position_fixed) continue;
+      for (std::size_t j = 0; j < parts.size(); ++j) {
+        if (j == i || parts[j].position_fixed || parts[j].domain != parts[i].domain) continue;
+        const double ai = area(parts[i]), aj = area(parts[j]);
+        if (std::abs(ai - aj) <= similar_area * std::max(ai, aj)) partners_[i].push_back(j);
+      }
+      if (!partners_[i].empty()) swappable_.push_back(i);
+      if (parts[i].rotation != RotationMode::fixed && parts[i].shape == ComponentShape::box) turnable_.push_back(i);
+    }
+  }
+
+  void operator()(Pose& q, Rng& rng) const {
+    const double u = share_ > 0 ? uniform01(rng) : 1;
+    if (u < 0.5 * share_ && !swappable_.empty()) {
+      const std::size_t i = swappable_[uniform_index(rng, swappable_.size())];
+      const std::size_t j = partners_[i][uniform_index(rng, partners_[i].size())];
+      std::swap(q[3 * i], q[3 * j]);
+      std::swap(q[3 * i + 1], q[3 * j + 1]);
+      return;
+    }
+    if (u < share_ && !turnable_.empty()) {
+      const std::size_t i = turnable_[uniform_index(rng, turnable_.size())];
+      q[3 * i + 2] += (uniform01(rng) < 0.5 ? -0.5 : 0.5) * std::numbers::pi;
+      return;
+    }
+    problem_.random_move(q, rng);
+  }
+
+ private:
+  const LayoutProblem& problem_;
+  double share_;
+  std::vector<std::vector<std::size_t>> partners_;
+  std::vector<std::size_t> swappable_, turnable_;
+};
+
 }  // namespace
 
 LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress) {
@@ -41,7 +91,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   Rng rng(seed);
 
   // Local search at weight r: L-BFGS over the continuous variables.
-  auto local = [&](Pose& q, double r, int evaluations, double margin) {
+  // objective_weight 0: the constraints alone (the repair below).
+  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
     std::vector<double> x;
     problem.to_variables(q, x);
     const Pose base = q;
@@ -49,7 +100,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     opt.max_evaluations = evaluations;
     optimize::validate(opt);
     const auto res = optimize::lbfgs_minimize(
-        [&](const std::vector<double>& xv, std::vector<double>& g) { return problem.merit(xv, base, r, &g, margin); },
+        [&](const std::vector<double>& xv, std::vector<double>& g) {
+          return problem.merit(xv, base, r, &g, margin, objective_weight);
+        },
         x, problem.lower_bounds(), problem.upper_bounds(), opt);
     run.local_evaluations += res.evaluations;
     problem.from_variables(x, q);
@@ -61,7 +114,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   double r = settings.penalty_start;
   const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * settings.anneal_penalty_span);
   optimize::AnnealingHooks hooks;
-  hooks.move = [&](std::vector<double>& q, Rng& g) { problem.random_move(q, g); };
+  const DenseMoves moves(problem, settings.similar_area, settings.dense_move_share);
+  hooks.move = [&](std::vector<double>& q, Rng& g) { moves(q, g); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
   hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
@@ -116,12 +170,68 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   const double L = problem.length_scale();
   const double margin = settings.polish_margin * settings.tolerance / L;
   Evaluation e;
+  auto circle_feasible = [&](const Evaluation& ev) {
+    return ev.max_overlap <= settings.polish_overlap * settings.tolerance && ev.max_other <= 0;
+  };
   for (int round = 0; round < settings.polish_rounds; ++round) {
     local(q, r, settings.polish_evaluation_factor * settings.local_evaluations, margin);
     problem.evaluate(q, r, nullptr, &e, margin);
-    if (e.max_overlap <= settings.polish_overlap * settings.tolerance && e.max_other <= 0) break;
+    if (circle_feasible(e)) break;
     if (r * settings.penalty_growth > settings.penalty_max) break;
     r *= settings.penalty_growth;
+  }
+
+  // Repair: the polish ended with a violation (a dense layout whose
+  // objective pulls parts into each other, or a wrong arrangement). Anneal on
+  // the constraints alone (objective off, the polish margin on) from the
+  // best layout until it is circle-feasible, restarting from the best with a
+  // few parts relocated when a chain stalls; a final L-BFGS on the
+  // constraints alone settles it. The exact check still decides.
+  if (!circle_feasible(e) && settings.repair_iterations > 0 && problem.has_moves()) {
+    // Σ max(0, g)² below which only sub-tolerance overlaps can remain.
+    const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
+    optimize::AnnealingHooks rh;
+    rh.move = hooks.move;
+    rh.settle = [&](std::vector<double>& p) { return local(p, 1, settings.local_evaluations, margin, 0); };
+    rh.score = [&](const std::vector<double>& p) { return problem.evaluate(p, 1, nullptr, nullptr, margin, 0); };
+    int used = 0;
+    bool cut = false;  // the caller's progress asked to stop
+    auto out_of_time = [&] {
+      return settings.time_limit > 0 &&
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit;
+    };
+    rh.progress = [&](int, double best_merit) {
+      ++used;
+      if (progress && !progress(aopt.iterations + used, best_merit)) cut = true;
+      if (cut || out_of_time()) return false;
+      return best_merit > done && used < settings.repair_iterations;
+    };
+    Pose start = q;
+    Pose best = q;
+    double best_merit = rh.score(best);
+    while (best_merit > done && used < settings.repair_iterations && !cut && !out_of_time()) {
+      optimize::AnnealingOptions ropt;
+      ropt.iterations = settings.repair_iterations - used;
+      ropt.patience = settings.repair_patience;
+      const auto rr = optimize::anneal(start, rh, ropt, rng);
+      run.repair_steps += rr.steps;
+      if (rr.best_merit < best_merit) {
+        best = rr.best;
+        best_merit = rr.best_merit;
+      }
+      if (rr.steps == 0) break;
+      // Restart from the best with a few parts moved elsewhere.
+      start = best;
+      for (int k = 0; k < settings.repair_relocations; ++k) problem.random_move(start, rng);
+    }
+    Pose fixed_q = best;
+    local(fixed_q, 1, settings.polish_evaluation_factor * settings.local_evaluations, margin, 0);
+    Evaluation fe;
+    problem.evaluate(fixed_q, r, nullptr, &fe, margin);
+    if (circle_feasible(fe) || fe.penalty_sum < e.penalty_sum) {
+      q = fixed_q;
+      e = fe;
+    }
   }
   run.circles = e;
   run.final_penalty = r;
