@@ -113,7 +113,7 @@ TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
 
 // Four cylinders of radius 0.124 m in a 0.5 m square: only the 2 x 2 grid
 // fits (1 mm of slack), and the moments objective pulls them together. With
-// the weight held at r = 10 (no growth, no annealing) the polish ends with
+// the weight held at r = 10 (no growth, one annealing step) the polish ends with
 // centimetres of overlap; the repair (objective off) must then find the grid.
 TEST(LayoutOptimizer, RepairMakesATightPackingFeasibleThatThePolishLeftViolated) {
   auto spec = layout::read_layout_spec(load_spec_text(R"(
@@ -124,7 +124,7 @@ components:
   - {name: C, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
   - {name: D, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
 objective: moments
-optimizer: {iterations: 0, penalty_start: 10, penalty_max: 10, polish_rounds: 1, repair_iterations: 0}
+optimizer: {iterations: 1, patience: 1, penalty_start: 10, penalty_max: 10, polish_rounds: 1, repair_iterations: 0}
 )", "four.yaml"));
   const LayoutRun without = optimize_layout_run(LayoutProblem(spec), 2);
   EXPECT_FALSE(without.report.feasible);

@@ -187,7 +187,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   // best layout until it is circle-feasible, restarting from the best with a
   // few parts relocated when a chain stalls; a final L-BFGS on the
   // constraints alone settles it. The exact check still decides.
-  if (!circle_feasible(e) && settings.repair_iterations > 0 && problem.has_moves()) {
+  // `iterations: 0` (no annealing: the start layout polished only) turns
+  // it off too.
+  if (!circle_feasible(e) && settings.repair_iterations > 0 && aopt.iterations > 0) {
     // Σ max(0, g)² below which only sub-tolerance overlaps can remain.
     const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
     optimize::AnnealingHooks rh;
