@@ -120,7 +120,12 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"time_limit", s.time_limit},
                     {"max_evaluations", s.max_evaluations},
                     {"stall_window", s.stall_window},
-                    {"stall_tolerance", s.stall_tolerance}};
+                    {"stall_tolerance", s.stall_tolerance},
+                    {"dense_move_share", s.dense_move_share},
+                    {"similar_area", s.similar_area},
+                    {"repair_iterations", s.repair_iterations},
+                    {"repair_patience", s.repair_patience},
+                    {"repair_relocations", s.repair_relocations}};
   return j;
 }
 
@@ -145,6 +150,7 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                    {"feasible", r.report.feasible},
                    {"objective", r.report.objective},
                    {"annealing_steps", r.annealing_steps},
+                   {"repair_steps", r.repair_steps},
                    {"stop", r.stop_reason},
                    {"local_evaluations", r.local_evaluations},
                    {"final_penalty", r.final_penalty},
