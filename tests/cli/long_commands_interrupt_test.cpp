@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../support/run_command.hpp"
+#include "../support/small_mission.hpp"
 #include "../support/signal_child.hpp"
 
 using namespace satlayout::testing;
@@ -200,27 +201,7 @@ TEST(LongCommandInterrupt, MonteCarloKeepsTheFinishedCasesAndSecondSignalWritesN
 namespace {
 
 std::string mission_text(const std::string& maneuver, int generations) {
-  return "name: interrupt-mission\nseed: 2\n"
-         "bus: " + example("layout/geo-comsat.yaml") + "\n"
-         "budget: {bus_runs: 1, bus_iterations: 100}\n"
-         "com_points: 3\n"
-         "thrusters:\n"
-         "  name: small-8\n"
-         "  control: {period: 0.2 s, gain: 600}\n"
-         "  plume_half_angle: 15 deg\n"
-         "  thruster_defaults: {max_thrust: 10 N, mass_flow: 3.5 g/s, min_on_time: 3 ms}\n"
-         "  design:\n"
-         "    thrusters: 8\n"
-         "    faces: ['+x', '-x', '+z', '-z']\n"
-         "    edge_margin: 0.1 m\n"
-         "    max_exhaust_angle: 60 deg\n"
-         "    demands: {axes_and_diagonals: 2 N*m}\n"
-         "    objective: fuel\n"
-         "    constraints: {demand_tolerance: 1e-6 N*m, positive_spanning: true}\n"
-         "    optimizer: {algorithm: de, population: 12, generations: " + std::to_string(generations) + "}\n"
-         "maneuvers:\n"
-         "  - " + example("maneuvers/" + maneuver) + "\n"
-         "requirements: {pointing_after_settling: 0.2 deg}\n";
+  return small_mission_text("interrupt-mission", 100, generations, maneuver);
 }
 
 void expect_complete_design(const fs::path& out, bool killed = false) {

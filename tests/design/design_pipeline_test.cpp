@@ -12,6 +12,7 @@
 
 #include "../support/headless_browser.hpp"
 #include "../support/run_command.hpp"
+#include "../support/small_mission.hpp"
 
 using namespace satlayout::testing;
 namespace fs = std::filesystem;
@@ -20,27 +21,7 @@ using nlohmann::json;
 namespace {
 
 std::string mission_text(int generations = 12, const std::string& pointing = "0.2 deg") {
-  return "name: small-mission\nseed: 2\n"
-         "bus: " + source_path("examples/layout/geo-comsat.yaml") + "\n"
-         "budget: {bus_runs: 1, bus_iterations: 150}\n"
-         "com_points: 3\n"
-         "thrusters:\n"
-         "  name: small-8\n"
-         "  control: {period: 0.2 s, gain: 600}\n"
-         "  plume_half_angle: 15 deg\n"
-         "  thruster_defaults: {max_thrust: 10 N, mass_flow: 3.5 g/s, min_on_time: 3 ms}\n"
-         "  design:\n"
-         "    thrusters: 8\n"
-         "    faces: ['+x', '-x', '+z', '-z']\n"
-         "    edge_margin: 0.1 m\n"
-         "    max_exhaust_angle: 60 deg\n"
-         "    demands: {axes_and_diagonals: 2 N*m}\n"
-         "    objective: fuel\n"
-         "    constraints: {demand_tolerance: 1e-6 N*m, positive_spanning: true}\n"
-         "    optimizer: {algorithm: de, population: 12, generations: " + std::to_string(generations) + "}\n"
-         "maneuvers:\n"
-         "  - " + source_path("examples/maneuvers/slew-5deg.yaml") + "\n"
-         "requirements: {pointing_after_settling: " + pointing + "}\n";
+  return small_mission_text("small-mission", 150, generations, "slew-5deg.yaml", pointing);
 }
 
 fs::path write_mission(const std::string& name, const std::string& text) { return write_temp_file(name, text); }
