@@ -33,6 +33,11 @@ if(SATLAYOUT_SANITIZE)
   target_compile_options(satlayout_flags INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(satlayout_flags INTERFACE -fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under
+  # __SANITIZE_ADDRESS__ and then frees with its own offset scheme; Debian's
+  # uninstrumented libpagmo allocates Eigen storage with plain malloc, which
+  # our sanitized code would free (pagmo::cmaes). One scheme on both sides.
+  target_compile_definitions(satlayout_flags INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   # GCC 12 with -fsanitize=address reports copies of a std::variant as reading
   # the inactive alternative's members uninitialised (false positive).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

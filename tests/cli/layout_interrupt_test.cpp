@@ -65,13 +65,27 @@ const std::string kTeng = source_path("examples/layout/teng-2010.yaml");
 }  // namespace
 
 TEST(LayoutInterrupt, SigintKeepsTheFinishedRunsAndExits130) {
+  // How long a run takes depends on the build (a sanitized one is ~15x
+  // slower), so the wait is measured on this build: the mean processor time of
+  // the first two runs, which the 20-run job also makes.
+  const auto calibration = temp_dir("interrupt-calibration") / "out";
+  const auto two = run_satlayout("layout optimize '" + kTeng + "' --seed 1 --runs 2 --quiet --out '" +
+                                 calibration.string() + "'");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const auto timing = nlohmann::json::parse(read_text(calibration / "timing.json"));
+  double mean_run_cpu = 0;
+  for (const auto& run : timing["runs"]) mean_run_cpu += run["cpu_seconds"].get<double>() / 2;
+  ASSERT_GT(mean_run_cpu, 0);
+
   const auto out = temp_dir("interrupt") / "out";
   std::filesystem::remove_all(out);
   const pid_t pid = start_optimize(kTeng, out);
   ASSERT_GT(pid, 0);
-  // A Teng run takes about 0.4-1 s of processor time: after 3 s some have
-  // finished and (20 runs) most have not.
-  while (cpu_seconds(pid) < 3.0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // Five mean runs of processor time: on two threads each has finished two or
+  // so (Teng's runs differ by at most ~2x), and 20 runs are far from done.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (cpu_seconds(pid) < 5 * mean_run_cpu && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   EXPECT_EQ(wait_exit_code(pid), 130);
   ASSERT_TRUE(std::filesystem::exists(out / "result.json"));
