@@ -195,7 +195,11 @@ int main(int argc, char** argv) {
           const std::clock_t c0 = std::clock();
           layout::LayoutRunSet set;
           try {
-            set = layout::run_layouts(spec);
+            // As `satlayout layout optimize` does by default: every hardware
+            // thread (a run settles its annealing candidates in parallel).
+            layout::LayoutRunOptions options;
+            options.threads = 0;
+            set = layout::run_layouts(spec, options);
           } catch (const std::exception& e) {
             fmt::print(stderr, "{}: {}\n", inst.name, e.what());
             return 1;

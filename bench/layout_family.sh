@@ -2,8 +2,9 @@
 # The layout benchmark family (issue 13): solves each generated instance with
 # one default run and prints the table of success rate, objective relative
 # to the best known, and median CPU and wall time per (shape, N, fill);
-# per-instance rows go to OUT.csv. Pinned to one core (taskset -c 0) so that
-# the times are those of one run on one core.
+# per-instance rows go to OUT.csv. A run uses every core, as a default
+# `satlayout layout optimize` run does (its annealing settles two candidate
+# moves at once); the CPU column sums the threads.
 # Usage: bench/layout_family.sh [BUILD_DIR] [OUT] [grid options of layout_family run]
 #   e.g. bench/layout_family.sh build /tmp/family --n 10,20,40 --fill 0.5,0.7,0.75 --seeds 5
 # Instances as files for `satlayout layout optimize`:
@@ -13,6 +14,4 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 out=${2:-"$here/build/layout-family"}
 shift 2 2>/dev/null || shift $#
-pin=""
-command -v taskset >/dev/null && pin="taskset -c 0"
-$pin "$build/bench/layout_family" run --csv "$out.csv" "$@" | tee "$out.md"
+"$build/bench/layout_family" run --csv "$out.csv" "$@" | tee "$out.md"

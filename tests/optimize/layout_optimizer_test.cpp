@@ -11,7 +11,13 @@
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
+
+#include <tbb/task_arena.h>
 
 #include "../support/layout_test_problems.hpp"
 
@@ -68,6 +74,61 @@ TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
   EXPECT_EQ(ra.accepted, rb.accepted);
   opt.patience = 0;
   EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), InputError);
+}
+
+TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
+  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
+  std::atomic<int> settles{0};
+  std::mutex seen_mutex;
+  std::set<std::thread::id> threads_seen;
+  optimize::AnnealingHooks hooks;
+  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
+  hooks.settle = [&](std::vector<double>& x) {
+    ++settles;
+    {
+      const std::lock_guard lock(seen_mutex);
+      threads_seen.insert(std::this_thread::get_id());
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));  // long enough for both threads to take one
+    x[0] = std::round(x[0]);
+    return fx(x[0]);
+  };
+  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  optimize::AnnealingOptions opt;
+  opt.iterations = 300;
+  opt.patience = 300;
+  opt.candidates = 3;
+  auto run_on = [&](int threads) {
+    tbb::task_arena arena(threads);
+    optimize::AnnealingResult r;
+    Rng rng(11);
+    settles = 0;
+    arena.execute([&] { r = optimize::anneal({17.0}, hooks, opt, rng); });
+    return std::pair{r, settles.load()};
+  };
+  const auto [one, settles_one] = run_on(1);
+  threads_seen.clear();
+  const auto [two, settles_two] = run_on(2);
+  EXPECT_EQ(one.best, two.best);
+  EXPECT_EQ(one.accepted, two.accepted);
+  EXPECT_EQ(one.steps, two.steps);
+  EXPECT_EQ(one.dropped, two.dropped);
+  EXPECT_EQ(settles_one, settles_two);
+  EXPECT_GE(threads_seen.size(), 2u) << "the candidates of a round were not settled in parallel";
+  EXPECT_EQ(one.best[0], 0.0);
+  // Every settle is either an examined step, a dropped candidate or the start.
+  EXPECT_EQ(settles_one, 1 + one.steps + one.dropped);
+  EXPECT_EQ(one.steps, opt.iterations);
+  EXPECT_GT(one.dropped, 0);  // some rounds were won by an earlier candidate
+  // One candidate a round is the plain annealing: nothing is dropped.
+  opt.candidates = 1;
+  const auto [plain, settles_plain] = run_on(2);
+  EXPECT_EQ(plain.dropped, 0);
+  EXPECT_EQ(settles_plain, 1 + plain.steps);
+  opt.candidates = 0;
+  EXPECT_THROW(run_on(1), InputError);
+  opt.candidates = 65;
+  EXPECT_THROW(run_on(1), InputError);
 }
 
 TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {

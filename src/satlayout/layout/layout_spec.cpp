@@ -56,6 +56,8 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "repair_iterations", s.repair_iterations, 0);
   require_at_least(at + "repair_patience", s.repair_patience, 1);
   require_at_least(at + "repair_relocations", s.repair_relocations, 0);
+  if (s.candidates < 1 || s.candidates > 64)
+    invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64]");
   require_non_negative(at + "time_limit", s.time_limit, "s");
   if (s.max_evaluations < 0)
     invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");

@@ -112,6 +112,10 @@ struct OptimizerSettings {
   int repair_iterations = 2000;
   int repair_patience = 100;
   int repair_relocations = 3;
+  // Moves settled at once per annealing round (speculative parallel
+  // annealing, optimize/annealing.hpp): on two cores two candidates cost
+  // about the wall time of one. Results depend on it, never on the threads.
+  int candidates = 2;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
   // machine's speed: only the other budgets keep runs reproducible.

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
 namespace satlayout::optimize {
 
 void validate(const AnnealingOptions& o) {
@@ -18,6 +20,8 @@ void validate(const AnnealingOptions& o) {
     invalid_field("annealing.initial_temperature", value_text(o.initial_temperature),
                   "must be finite (<= 0: set from the first moves)");
   require_non_negative("annealing.improvement", o.improvement);
+  if (o.candidates < 1 || o.candidates > 64)
+    invalid_field("annealing.candidates", value_text(o.candidates), "must lie in [1, 64]");
 }
 
 AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,
@@ -35,51 +39,77 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
   std::vector<double> uphill;  // merit rises of the first moves, to set the temperature
   const int calibration = 10;
   int since_best = 0;
-  for (int step = 0; step < options.iterations; ++step) {
-    std::vector<double> candidate = current;
-    hooks.move(candidate, rng);
-    const double merit = hooks.settle(candidate);
-    const double delta = merit - current_merit;
-    bool accept = delta <= 0;
-    if (!accept) {
-      if (temperature <= 0) {
-        uphill.push_back(delta);
-        if (static_cast<int>(uphill.size()) >= calibration) {
-          // Accept a median uphill step with probability ½ at the start.
-          std::nth_element(uphill.begin(), uphill.begin() + uphill.size() / 2, uphill.end());
-          temperature = uphill[uphill.size() / 2] / std::log(2.0);
-        }
-      } else {
-        const double progress = static_cast<double>(step) / std::max(1, options.iterations);
-        const double t = temperature * std::pow(options.final_temperature_ratio, progress);
-        accept = uniform01(rng) < std::exp(-delta / t);
-      }
+  const auto k_max = static_cast<std::size_t>(options.candidates);
+  std::vector<std::vector<double>> candidates(k_max);
+  std::vector<double> merits(k_max);
+  int step = 0;
+  bool stop = false;
+  while (step < options.iterations && !stop) {
+    // One round: k moves from the current point (drawn in order from rng),
+    // settled at once; no more than the steps left.
+    const std::size_t k_round = std::min<std::size_t>(k_max, static_cast<std::size_t>(options.iterations - step));
+    for (std::size_t k = 0; k < k_round; ++k) {
+      candidates[k] = current;
+      hooks.move(candidates[k], rng);
     }
-    if (accept) {
-      current = std::move(candidate);
-      current_merit = merit;
-      ++out.accepted;
-    }
-    if (current_merit < out.best_merit - options.improvement * std::abs(out.best_merit)) {
-      out.best = current;
-      out.best_merit = current_merit;
-      ++out.improvements;
-      since_best = 0;
+    if (k_round == 1) {
+      merits[0] = hooks.settle(candidates[0]);
     } else {
-      ++since_best;
+      tbb::parallel_for(std::size_t{0}, k_round, [&](std::size_t k) { merits[k] = hooks.settle(candidates[k]); });
     }
-    out.steps = step + 1;
-    if ((step + 1) % options.epoch == 0 && hooks.rescale && hooks.rescale(out.best)) {
-      out.best_merit = hooks.score(out.best);
-      current_merit = hooks.score(current);
-      if (current_merit < out.best_merit) {
+    for (std::size_t k = 0; k < k_round; ++k, ++step) {
+      const double merit = merits[k];
+      const double delta = merit - current_merit;
+      bool accept = delta <= 0;
+      if (!accept) {
+        if (temperature <= 0) {
+          uphill.push_back(delta);
+          if (static_cast<int>(uphill.size()) >= calibration) {
+            // Accept a median uphill step with probability ½ at the start.
+            std::nth_element(uphill.begin(), uphill.begin() + uphill.size() / 2, uphill.end());
+            temperature = uphill[uphill.size() / 2] / std::log(2.0);
+          }
+        } else {
+          const double progress = static_cast<double>(step) / std::max(1, options.iterations);
+          const double t = temperature * std::pow(options.final_temperature_ratio, progress);
+          accept = uniform01(rng) < std::exp(-delta / t);
+        }
+      }
+      if (accept) {
+        current = std::move(candidates[k]);
+        current_merit = merit;
+        ++out.accepted;
+      }
+      if (current_merit < out.best_merit - options.improvement * std::abs(out.best_merit)) {
         out.best = current;
         out.best_merit = current_merit;
+        ++out.improvements;
+        since_best = 0;
+      } else {
+        ++since_best;
       }
-      since_best = 0;
+      out.steps = step + 1;
+      bool rescaled = false;
+      if ((step + 1) % options.epoch == 0 && hooks.rescale && hooks.rescale(out.best)) {
+        out.best_merit = hooks.score(out.best);
+        current_merit = hooks.score(current);
+        if (current_merit < out.best_merit) {
+          out.best = current;
+          out.best_merit = current_merit;
+        }
+        since_best = 0;
+        rescaled = true;
+      }
+      if (hooks.progress && !hooks.progress(out.steps, out.best_merit)) stop = true;
+      if (since_best >= options.patience) stop = true;
+      // The round's later candidates came from the old point (accepted) or
+      // were scored with the old merit (rescaled).
+      if (stop || accept || rescaled) {
+        out.dropped += static_cast<int>(k_round - k - 1);
+        ++step;
+        break;
+      }
     }
-    if (hooks.progress && !hooks.progress(out.steps, out.best_merit)) break;
-    if (since_best >= options.patience) break;
   }
   return out;
 }

@@ -26,9 +26,18 @@ struct AnnealingOptions {
   double final_temperature_ratio = 1e-3;
   int epoch = 50;                 // steps between calls of `rescale`
   double improvement = 1e-9;      // relative decrease that counts as a new best
+  // Speculative parallel annealing: each round draws this many moves from
+  // the current point and settles them at once (TBB, on the threads the
+  // caller's arena has), then examines them in order as consecutive steps;
+  // the first accepted one wins and the rest, drawn from a point that is no
+  // longer current, are dropped. Late in a run, when most moves are
+  // rejected, little is dropped, so two candidates on two cores halve the
+  // wall time. The result depends on `candidates`, never on the thread
+  // count; with candidates > 1 `settle` must be safe to call concurrently.
+  int candidates = 1;
 };
 
-// iterations >= 0, patience >= 1, epoch >= 1, 0 < final_temperature_ratio
+// iterations >= 0, patience >= 1, epoch >= 1, 1 <= candidates <= 64, 0 < final_temperature_ratio
 // <= 1, initial_temperature and improvement finite and >= 0 (InputError
 // naming "annealing.<field>"). anneal() calls it.
 void validate(const AnnealingOptions& options);
@@ -50,7 +59,8 @@ struct AnnealingHooks {
 struct AnnealingResult {
   std::vector<double> best;
   double best_merit = 0;
-  int steps = 0;
+  int steps = 0;                 // candidates examined
+  int dropped = 0;               // candidates settled but not examined (an earlier one of their round won)
   int accepted = 0;
   int improvements = 0;
 };

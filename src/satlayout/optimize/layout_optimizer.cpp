@@ -8,7 +8,9 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
+#include <thread>
 
 #include <time.h>
 
@@ -89,10 +91,16 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   LayoutRun run;
   run.seed = seed;
   Rng rng(seed);
+  // Settles may run on other threads (settings.candidates > 1): their
+  // evaluations and processor time are summed here.
+  std::mutex work_mutex;
+  const auto run_thread = std::this_thread::get_id();
+  double helper_cpu = 0;
 
   // Local search at weight r: L-BFGS over the continuous variables.
   // objective_weight 0: the constraints alone (the repair below).
   auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
+    const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     problem.to_variables(q, x);
     const Pose base = q;
@@ -104,8 +112,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
           return problem.merit(xv, base, r, &g, margin, objective_weight);
         },
         x, problem.lower_bounds(), problem.upper_bounds(), opt);
-    run.local_evaluations += res.evaluations;
     problem.from_variables(x, q);
+    const std::lock_guard lock(work_mutex);
+    run.local_evaluations += res.evaluations;
+    if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
     return res.value;
   };
 
@@ -159,6 +169,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   optimize::AnnealingOptions aopt;
   aopt.iterations = problem.has_moves() ? settings.iterations : 0;
   aopt.patience = settings.patience;
+  aopt.candidates = settings.candidates;
   optimize::validate(aopt);
   const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
@@ -215,6 +226,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       optimize::AnnealingOptions ropt;
       ropt.iterations = settings.repair_iterations - used;
       ropt.patience = settings.repair_patience;
+      ropt.candidates = settings.candidates;
       const auto rr = optimize::anneal(start, rh, ropt, rng);
       run.repair_steps += rr.steps;
       if (rr.best_merit < best_merit) {
@@ -240,7 +252,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.pose = q;
   run.report = verify_layout(problem.spec(), q);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.cpu_seconds = thread_cpu_seconds() - c0;
+  run.cpu_seconds = thread_cpu_seconds() - c0 + helper_cpu;
   return run;
 }
 

@@ -22,7 +22,7 @@ struct LayoutRun {
   VerificationReport report;  // exact
   Evaluation circles;         // the penalised circle model at the end
   double seconds = 0;         //!< [s] wall time of the run
-  double cpu_seconds = 0;     //!< [s] processor time of the run (one thread)
+  double cpu_seconds = 0;     //!< [s] processor time of the run (its thread + its settles on other threads)
   int annealing_steps = 0;
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls

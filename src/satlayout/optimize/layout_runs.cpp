@@ -49,12 +49,16 @@ LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const Lay
     if (!cut) slots[static_cast<std::size_t>(k)] = std::move(run);
   };
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  // The arena bounds every thread the runs use, the parallel candidates of a
+  // run's annealing included.
+  tbb::task_arena arena(threads);
   if (threads == 1 || settings.runs == 1) {
-    for (int k = 0; k < settings.runs; ++k) one_run(k);
+    arena.execute([&] {
+      for (int k = 0; k < settings.runs; ++k) one_run(k);
+    });
   } else {
     // Each worker takes the next run in seed order, so runs start in order.
     std::atomic<int> next{0};
-    tbb::task_arena arena(threads);
     arena.execute([&] {
       tbb::parallel_for(0, threads, [&](int) {
         for (int k = next++; k < settings.runs; k = next++) one_run(k);

@@ -125,7 +125,8 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"similar_area", s.similar_area},
                     {"repair_iterations", s.repair_iterations},
                     {"repair_patience", s.repair_patience},
-                    {"repair_relocations", s.repair_relocations}};
+                    {"repair_relocations", s.repair_relocations},
+                    {"candidates", s.candidates}};
   return j;
 }
 
