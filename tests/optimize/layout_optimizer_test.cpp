@@ -203,3 +203,32 @@ optimizer: {iterations: 1, patience: 1, penalty_start: 10, penalty_max: 10, poli
   // Same seed, same repaired layout.
   EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 2).pose, with.pose);
 }
+
+TEST(LayoutOptimizer, FinerCirclesFitBoxesTheCoarseCoverCannot) {
+  // Two 0.40 x 0.20 m boxes end to end in a 0.805 x 0.205 m deck: 5 mm of
+  // room in all. Circles that bulge up to 20 mm beyond each box overlap
+  // wherever the boxes go; circles 4x finer fit, and the exact check agrees.
+  auto spec = layout::read_layout_spec(load_spec_text(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: rectangle, size: [0.805, 0.205]}}]
+components:
+  - {name: A, shape: box, size: [0.4, 0.2, 0.1], mass: 1, face: f, rotation: fixed}
+  - {name: B, shape: box, size: [0.4, 0.2, 0.1], mass: 1, face: f, rotation: fixed}
+objective: moments
+optimizer: {iterations: 5, patience: 5, circle_accuracy: 0.02, repair_iterations: 0, refine_circles: 1}
+)", "snug.yaml"));
+  const LayoutRun coarse = optimize_layout_run(LayoutProblem(spec), 3);
+  EXPECT_FALSE(coarse.report.feasible);
+  EXPECT_GT(coarse.report.deepest_overlap, 1e-3);
+
+  spec.settings.refine_circles = 4;
+  const LayoutRun fine = optimize_layout_run(LayoutProblem(spec), 3);
+  EXPECT_TRUE(fine.report.feasible);
+  EXPECT_LE(fine.report.deepest_overlap, spec.settings.tolerance);
+  // End to end: centres 0.2 m either side of the middle, within the room.
+  EXPECT_NEAR(std::abs(fine.pose[0] - fine.pose[3]), 0.4, 5e-3 + 1e-9);
+  EXPECT_NEAR(fine.pose[1], fine.pose[4], 5e-3 + 1e-9);
+  EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 3).pose, fine.pose);
+
+  spec.settings.refine_circles = 17;
+  EXPECT_THROW(validate(spec.settings), InputError);
+}

@@ -56,6 +56,8 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "repair_iterations", s.repair_iterations, 0);
   require_at_least(at + "repair_patience", s.repair_patience, 1);
   require_at_least(at + "repair_relocations", s.repair_relocations, 0);
+  if (s.refine_circles < 1 || s.refine_circles > 16)
+    invalid_field(at + "refine_circles", std::to_string(s.refine_circles), "must lie in [1, 16] (1: off)");
   if (s.candidates < 1 || s.candidates > 64)
     invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64]");
   require_non_negative(at + "time_limit", s.time_limit, "s");

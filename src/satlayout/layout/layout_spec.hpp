@@ -112,6 +112,10 @@ struct OptimizerSettings {
   int repair_iterations = 2000;
   int repair_patience = 100;
   int repair_relocations = 3;
+  // A polish that ends violated is repeated on a circle cover this many
+  // times finer (circle_accuracy / refine_circles) before any repair: the
+  // coarse cover's bulge is room a dense layout may need. 1 turns it off.
+  int refine_circles = 4;
   // Moves settled at once per annealing round (speculative parallel
   // annealing, optimize/annealing.hpp): on two cores two candidates cost
   // about the wall time of one. Results depend on it, never on the threads.

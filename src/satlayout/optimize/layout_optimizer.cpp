@@ -10,6 +10,7 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include <time.h>
@@ -99,7 +100,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
 
   // Local search at weight r: L-BFGS over the continuous variables.
   // objective_weight 0: the constraints alone (the repair below).
-  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
+  auto local_on = [&](const LayoutProblem& problem, Pose& q, double r, int evaluations, double margin,
+                      double objective_weight) {
     const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     problem.to_variables(q, x);
@@ -117,6 +119,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     run.local_evaluations += res.evaluations;
     if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
     return res.value;
+  };
+  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
+    return local_on(problem, q, r, evaluations, margin, objective_weight);
   };
 
   // Global phase. The weight grows (eq. 21) each epoch while the best
@@ -184,12 +189,37 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   auto circle_feasible = [&](const Evaluation& ev) {
     return ev.max_overlap <= settings.polish_overlap * settings.tolerance && ev.max_other <= 0;
   };
-  for (int round = 0; round < settings.polish_rounds; ++round) {
-    local(q, r, settings.polish_evaluation_factor * settings.local_evaluations, margin);
-    problem.evaluate(q, r, nullptr, &e, margin);
-    if (circle_feasible(e)) break;
-    if (r * settings.penalty_growth > settings.penalty_max) break;
-    r *= settings.penalty_growth;
+  auto polish = [&](const LayoutProblem& p, Pose& pose, double& weight, Evaluation& ev) {
+    for (int round = 0; round < settings.polish_rounds; ++round) {
+      local_on(p, pose, weight, settings.polish_evaluation_factor * settings.local_evaluations, margin, 1);
+      p.evaluate(pose, weight, nullptr, &ev, margin);
+      if (circle_feasible(ev)) break;
+      if (weight * settings.penalty_growth > settings.penalty_max) break;
+      weight *= settings.penalty_growth;
+    }
+  };
+  polish(problem, q, r, e);
+
+  // Finer circles: the cover bulges up to circle_accuracy beyond each box,
+  // room a dense layout may need. When the polish ends violated, polish
+  // again on a cover refine_circles times finer (from the same weight); the
+  // result replaces the coarse one if it is circle-feasible there. The
+  // repair below then works on the finer model.
+  std::optional<LayoutProblem> fine;
+  const LayoutProblem* model = &problem;
+  if (!circle_feasible(e) && settings.refine_circles > 1) {
+    LayoutSpec fine_spec = problem.spec();
+    fine_spec.settings.circle_accuracy /= settings.refine_circles;
+    fine.emplace(std::move(fine_spec));
+    Pose fq = q;
+    double fr = r;
+    Evaluation fe;
+    fine->evaluate(fq, fr, nullptr, &fe, margin);
+    if (!circle_feasible(fe)) polish(*fine, fq, fr, fe);
+    q = fq;
+    r = fr;
+    e = fe;
+    model = &*fine;
   }
 
   // Repair: the polish ended with a violation (a dense layout whose
@@ -205,8 +235,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
     optimize::AnnealingHooks rh;
     rh.move = hooks.move;
-    rh.settle = [&](std::vector<double>& p) { return local(p, 1, settings.local_evaluations, margin, 0); };
-    rh.score = [&](const std::vector<double>& p) { return problem.evaluate(p, 1, nullptr, nullptr, margin, 0); };
+    rh.settle = [&](std::vector<double>& p) { return local_on(*model, p, 1, settings.local_evaluations, margin, 0); };
+    rh.score = [&](const std::vector<double>& p) { return model->evaluate(p, 1, nullptr, nullptr, margin, 0); };
     int used = 0;
     bool cut = false;  // the caller's progress asked to stop
     auto out_of_time = [&] {
@@ -239,9 +269,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       for (int k = 0; k < settings.repair_relocations; ++k) problem.random_move(start, rng);
     }
     Pose fixed_q = best;
-    local(fixed_q, 1, settings.polish_evaluation_factor * settings.local_evaluations, margin, 0);
+    local_on(*model, fixed_q, 1, settings.polish_evaluation_factor * settings.local_evaluations, margin, 0);
     Evaluation fe;
-    problem.evaluate(fixed_q, r, nullptr, &fe, margin);
+    model->evaluate(fixed_q, r, nullptr, &fe, margin);
     if (circle_feasible(fe) || fe.penalty_sum < e.penalty_sum) {
       q = fixed_q;
       e = fe;

@@ -126,6 +126,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"repair_iterations", s.repair_iterations},
                     {"repair_patience", s.repair_patience},
                     {"repair_relocations", s.repair_relocations},
+                    {"refine_circles", s.refine_circles},
                     {"candidates", s.candidates}};
   return j;
 }
