@@ -8,10 +8,11 @@
 //                     [--dense-move-share S] [--repair-iterations K]
 //                                       solves each instance with the
 //                                       library (run_layouts, default
-//                                       settings but `iterations` and
-//                                       `patience` times K) and prints the
+//                                       settings but `iterations`,
+//                                       `patience` and `stall_window` times K)
+//                                       and prints the
 //                                       table per (shape, N, fill)
-// grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 (seeds 1..5)
+// grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 [--first-seed 1] (seeds 1..5)
 //
 // Per instance: feasible (exact verifier), objective, the known packing's
 // objective, wall and processor time (the whole process, so every thread).
@@ -53,6 +54,7 @@ struct Grid {
   std::vector<int> n{10, 20, 40};
   std::vector<double> fill{0.5, 0.7, 0.75};
   int seeds = 5;
+  int first_seed = 1;  // seeds first_seed .. first_seed + seeds - 1
 };
 
 struct Outcome {
@@ -81,7 +83,7 @@ std::string most_violated(const layout::VerificationReport& r) {
 
 int usage() {
   fmt::print(stderr,
-             "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K]\n"
+             "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
              "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n");
   return 2;
 }
@@ -121,6 +123,8 @@ int main(int argc, char** argv) {
       for (const auto& s : split(value)) grid.fill.push_back(std::stod(s));
     } else if (key == "--seeds") {
       grid.seeds = std::stoi(value);
+    } else if (key == "--first-seed") {
+      grid.first_seed = std::stoi(value);
     } else if (key == "--runs") {
       runs = std::stoi(value);
     } else if (key == "--budget-scale") {
@@ -163,7 +167,7 @@ int main(int argc, char** argv) {
   for (const auto shape : grid.shapes)
     for (const int n : grid.n)
       for (const double fill : grid.fill)
-        for (int seed = 1; seed <= grid.seeds; ++seed) {
+        for (int seed = grid.first_seed; seed < grid.first_seed + grid.seeds; ++seed) {
           FamilyInstance inst;
           try {
             inst = make_family_instance(shape, n, fill, static_cast<std::uint64_t>(seed));
@@ -181,6 +185,7 @@ int main(int argc, char** argv) {
           spec.settings.runs = runs;
           spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
           spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
+          spec.settings.stall_window = static_cast<int>(std::lround(spec.settings.stall_window * budget_scale));
           if (stall_window >= 0) spec.settings.stall_window = stall_window;
           if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
           if (dense_move_share >= 0) spec.settings.dense_move_share = dense_move_share;
