@@ -11,7 +11,13 @@
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <mutex>
+#include <thread>
+
+#include <tbb/task_arena.h>
 
 #include "../support/layout_test_problems.hpp"
 
@@ -68,6 +74,61 @@ TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
   EXPECT_EQ(ra.accepted, rb.accepted);
   opt.patience = 0;
   EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), InputError);
+}
+
+TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
+  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
+  std::atomic<int> settles{0};
+  std::mutex seen_mutex;
+  std::set<std::thread::id> threads_seen;
+  optimize::AnnealingHooks hooks;
+  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
+  hooks.settle = [&](std::vector<double>& x) {
+    ++settles;
+    {
+      const std::lock_guard lock(seen_mutex);
+      threads_seen.insert(std::this_thread::get_id());
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));  // long enough for both threads to take one
+    x[0] = std::round(x[0]);
+    return fx(x[0]);
+  };
+  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  optimize::AnnealingOptions opt;
+  opt.iterations = 300;
+  opt.patience = 300;
+  opt.candidates = 3;
+  auto run_on = [&](int threads) {
+    tbb::task_arena arena(threads);
+    optimize::AnnealingResult r;
+    Rng rng(11);
+    settles = 0;
+    arena.execute([&] { r = optimize::anneal({17.0}, hooks, opt, rng); });
+    return std::pair{r, settles.load()};
+  };
+  const auto [one, settles_one] = run_on(1);
+  threads_seen.clear();
+  const auto [two, settles_two] = run_on(2);
+  EXPECT_EQ(one.best, two.best);
+  EXPECT_EQ(one.accepted, two.accepted);
+  EXPECT_EQ(one.steps, two.steps);
+  EXPECT_EQ(one.dropped, two.dropped);
+  EXPECT_EQ(settles_one, settles_two);
+  EXPECT_GE(threads_seen.size(), 2u) << "the candidates of a round were not settled in parallel";
+  EXPECT_EQ(one.best[0], 0.0);
+  // Every settle is either an examined step, a dropped candidate or the start.
+  EXPECT_EQ(settles_one, 1 + one.steps + one.dropped);
+  EXPECT_EQ(one.steps, opt.iterations);
+  EXPECT_GT(one.dropped, 0);  // some rounds were won by an earlier candidate
+  // One candidate a round is the plain annealing: nothing is dropped.
+  opt.candidates = 1;
+  const auto [plain, settles_plain] = run_on(2);
+  EXPECT_EQ(plain.dropped, 0);
+  EXPECT_EQ(settles_plain, 1 + plain.steps);
+  opt.candidates = 0;
+  EXPECT_THROW(run_on(1), InputError);
+  opt.candidates = 65;
+  EXPECT_THROW(run_on(1), InputError);
 }
 
 TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
@@ -141,4 +202,33 @@ optimizer: {iterations: 1, patience: 1, penalty_start: 10, penalty_max: 10, poli
   EXPECT_EQ(quadrants.size(), 4u);
   // Same seed, same repaired layout.
   EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 2).pose, with.pose);
+}
+
+TEST(LayoutOptimizer, FinerCirclesFitBoxesTheCoarseCoverCannot) {
+  // Two 0.40 x 0.20 m boxes end to end in a 0.805 x 0.205 m deck: 5 mm of
+  // room in all. Circles that bulge up to 20 mm beyond each box overlap
+  // wherever the boxes go; circles 4x finer fit, and the exact check agrees.
+  auto spec = layout::read_layout_spec(load_spec_text(R"(
+domains: [{face: f, z: 0, side: above, outline: {shape: rectangle, size: [0.805, 0.205]}}]
+components:
+  - {name: A, shape: box, size: [0.4, 0.2, 0.1], mass: 1, face: f, rotation: fixed}
+  - {name: B, shape: box, size: [0.4, 0.2, 0.1], mass: 1, face: f, rotation: fixed}
+objective: moments
+optimizer: {iterations: 5, patience: 5, circle_accuracy: 0.02, repair_iterations: 0, refine_circles: 1}
+)", "snug.yaml"));
+  const LayoutRun coarse = optimize_layout_run(LayoutProblem(spec), 3);
+  EXPECT_FALSE(coarse.report.feasible);
+  EXPECT_GT(coarse.report.deepest_overlap, 1e-3);
+
+  spec.settings.refine_circles = 4;
+  const LayoutRun fine = optimize_layout_run(LayoutProblem(spec), 3);
+  EXPECT_TRUE(fine.report.feasible);
+  EXPECT_LE(fine.report.deepest_overlap, spec.settings.tolerance);
+  // End to end: centres 0.2 m either side of the middle, within the room.
+  EXPECT_NEAR(std::abs(fine.pose[0] - fine.pose[3]), 0.4, 5e-3 + 1e-9);
+  EXPECT_NEAR(fine.pose[1], fine.pose[4], 5e-3 + 1e-9);
+  EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 3).pose, fine.pose);
+
+  spec.settings.refine_circles = 17;
+  EXPECT_THROW(validate(spec.settings), InputError);
 }

@@ -8,7 +8,10 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
+#include <optional>
+#include <thread>
 
 #include <time.h>
 
@@ -89,10 +92,17 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   LayoutRun run;
   run.seed = seed;
   Rng rng(seed);
+  // Settles may run on other threads (settings.candidates > 1): their
+  // evaluations and processor time are summed here.
+  std::mutex work_mutex;
+  const auto run_thread = std::this_thread::get_id();
+  double helper_cpu = 0;
 
   // Local search at weight r: L-BFGS over the continuous variables.
   // objective_weight 0: the constraints alone (the repair below).
-  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
+  auto local_on = [&](const LayoutProblem& problem, Pose& q, double r, int evaluations, double margin,
+                      double objective_weight) {
+    const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     problem.to_variables(q, x);
     const Pose base = q;
@@ -104,9 +114,14 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
           return problem.merit(xv, base, r, &g, margin, objective_weight);
         },
         x, problem.lower_bounds(), problem.upper_bounds(), opt);
-    run.local_evaluations += res.evaluations;
     problem.from_variables(x, q);
+    const std::lock_guard lock(work_mutex);
+    run.local_evaluations += res.evaluations;
+    if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
     return res.value;
+  };
+  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
+    return local_on(problem, q, r, evaluations, margin, objective_weight);
   };
 
   // Global phase. The weight grows (eq. 21) each epoch while the best
@@ -159,6 +174,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   optimize::AnnealingOptions aopt;
   aopt.iterations = problem.has_moves() ? settings.iterations : 0;
   aopt.patience = settings.patience;
+  aopt.candidates = settings.candidates;
   optimize::validate(aopt);
   const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
@@ -173,12 +189,37 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   auto circle_feasible = [&](const Evaluation& ev) {
     return ev.max_overlap <= settings.polish_overlap * settings.tolerance && ev.max_other <= 0;
   };
-  for (int round = 0; round < settings.polish_rounds; ++round) {
-    local(q, r, settings.polish_evaluation_factor * settings.local_evaluations, margin);
-    problem.evaluate(q, r, nullptr, &e, margin);
-    if (circle_feasible(e)) break;
-    if (r * settings.penalty_growth > settings.penalty_max) break;
-    r *= settings.penalty_growth;
+  auto polish = [&](const LayoutProblem& p, Pose& pose, double& weight, Evaluation& ev) {
+    for (int round = 0; round < settings.polish_rounds; ++round) {
+      local_on(p, pose, weight, settings.polish_evaluation_factor * settings.local_evaluations, margin, 1);
+      p.evaluate(pose, weight, nullptr, &ev, margin);
+      if (circle_feasible(ev)) break;
+      if (weight * settings.penalty_growth > settings.penalty_max) break;
+      weight *= settings.penalty_growth;
+    }
+  };
+  polish(problem, q, r, e);
+
+  // Finer circles: the cover bulges up to circle_accuracy beyond each box,
+  // room a dense layout may need. When the polish ends violated, polish
+  // again on a cover refine_circles times finer (from the same weight); the
+  // result replaces the coarse one if it is circle-feasible there. The
+  // repair below then works on the finer model.
+  std::optional<LayoutProblem> fine;
+  const LayoutProblem* model = &problem;
+  if (!circle_feasible(e) && settings.refine_circles > 1) {
+    LayoutSpec fine_spec = problem.spec();
+    fine_spec.settings.circle_accuracy /= settings.refine_circles;
+    fine.emplace(std::move(fine_spec));
+    Pose fq = q;
+    double fr = r;
+    Evaluation fe;
+    fine->evaluate(fq, fr, nullptr, &fe, margin);
+    if (!circle_feasible(fe)) polish(*fine, fq, fr, fe);
+    q = fq;
+    r = fr;
+    e = fe;
+    model = &*fine;
   }
 
   // Repair: the polish ended with a violation (a dense layout whose
@@ -194,8 +235,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
     optimize::AnnealingHooks rh;
     rh.move = hooks.move;
-    rh.settle = [&](std::vector<double>& p) { return local(p, 1, settings.local_evaluations, margin, 0); };
-    rh.score = [&](const std::vector<double>& p) { return problem.evaluate(p, 1, nullptr, nullptr, margin, 0); };
+    rh.settle = [&](std::vector<double>& p) { return local_on(*model, p, 1, settings.local_evaluations, margin, 0); };
+    rh.score = [&](const std::vector<double>& p) { return model->evaluate(p, 1, nullptr, nullptr, margin, 0); };
     int used = 0;
     bool cut = false;  // the caller's progress asked to stop
     auto out_of_time = [&] {
@@ -215,6 +256,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       optimize::AnnealingOptions ropt;
       ropt.iterations = settings.repair_iterations - used;
       ropt.patience = settings.repair_patience;
+      ropt.candidates = settings.candidates;
       const auto rr = optimize::anneal(start, rh, ropt, rng);
       run.repair_steps += rr.steps;
       if (rr.best_merit < best_merit) {
@@ -227,9 +269,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       for (int k = 0; k < settings.repair_relocations; ++k) problem.random_move(start, rng);
     }
     Pose fixed_q = best;
-    local(fixed_q, 1, settings.polish_evaluation_factor * settings.local_evaluations, margin, 0);
+    local_on(*model, fixed_q, 1, settings.polish_evaluation_factor * settings.local_evaluations, margin, 0);
     Evaluation fe;
-    problem.evaluate(fixed_q, r, nullptr, &fe, margin);
+    model->evaluate(fixed_q, r, nullptr, &fe, margin);
     if (circle_feasible(fe) || fe.penalty_sum < e.penalty_sum) {
       q = fixed_q;
       e = fe;
@@ -240,7 +282,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.pose = q;
   run.report = verify_layout(problem.spec(), q);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.cpu_seconds = thread_cpu_seconds() - c0;
+  run.cpu_seconds = thread_cpu_seconds() - c0 + helper_cpu;
   return run;
 }
 
