@@ -114,7 +114,10 @@ TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
   EXPECT_EQ(one.steps, two.steps);
   EXPECT_EQ(one.dropped, two.dropped);
   EXPECT_EQ(settles_one, settles_two);
-  EXPECT_GE(threads_seen.size(), 2u) << "the candidates of a round were not settled in parallel";
+  // An arena of two has a second thread only where the machine has two.
+  if (std::thread::hardware_concurrency() >= 2) {
+    EXPECT_GE(threads_seen.size(), 2u) << "the candidates of a round were not settled in parallel";
+  }
   EXPECT_EQ(one.best[0], 0.0);
   // Every settle is either an examined step, a dropped candidate or the start.
   EXPECT_EQ(settles_one, 1 + one.steps + one.dropped);

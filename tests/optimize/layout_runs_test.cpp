@@ -63,7 +63,14 @@ TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
     EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
     EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
     EXPECT_EQ(a.runs[k].stop_reason, b.runs[k].stop_reason);
+    EXPECT_EQ(a.runs[k].dropped_candidates, b.runs[k].dropped_candidates);
   }
+  // Two candidates a round (the default) drop some; one drops none.
+  int dropped = 0;
+  for (const auto& run : a.runs) dropped += run.dropped_candidates;
+  EXPECT_GT(dropped, 0);
+  spec.settings.candidates = 1;
+  for (const auto& run : run_layouts(spec, two).runs) EXPECT_EQ(run.dropped_candidates, 0);
   EXPECT_EQ(a.statistics.best_run, b.statistics.best_run);
   LayoutRunOptions negative;
   negative.threads = -1;

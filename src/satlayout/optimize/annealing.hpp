@@ -31,8 +31,8 @@ struct AnnealingOptions {
   // caller's arena has), then examines them in order as consecutive steps;
   // the first accepted one wins and the rest, drawn from a point that is no
   // longer current, are dropped. Late in a run, when most moves are
-  // rejected, little is dropped, so two candidates on two cores halve the
-  // wall time. The result depends on `candidates`, never on the thread
+  // rejected, little is dropped, so on two cores a round of two costs about
+  // the wall time of one step. The result depends on `candidates`, never on the thread
   // count; with candidates > 1 `settle` must be safe to call concurrently.
   int candidates = 1;
 };

@@ -100,21 +100,21 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
 
   // Local search at weight r: L-BFGS over the continuous variables.
   // objective_weight 0: the constraints alone (the repair below).
-  auto local_on = [&](const LayoutProblem& problem, Pose& q, double r, int evaluations, double margin,
+  auto local_on = [&](const LayoutProblem& model, Pose& q, double r, int evaluations, double margin,
                       double objective_weight) {
     const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
-    problem.to_variables(q, x);
+    model.to_variables(q, x);
     const Pose base = q;
     optimize::LbfgsOptions opt;
     opt.max_evaluations = evaluations;
     optimize::validate(opt);
     const auto res = optimize::lbfgs_minimize(
         [&](const std::vector<double>& xv, std::vector<double>& g) {
-          return problem.merit(xv, base, r, &g, margin, objective_weight);
+          return model.merit(xv, base, r, &g, margin, objective_weight);
         },
-        x, problem.lower_bounds(), problem.upper_bounds(), opt);
-    problem.from_variables(x, q);
+        x, model.lower_bounds(), model.upper_bounds(), opt);
+    model.from_variables(x, q);
     const std::lock_guard lock(work_mutex);
     run.local_evaluations += res.evaluations;
     if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
@@ -178,6 +178,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   optimize::validate(aopt);
   const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
+  run.dropped_candidates = result.dropped;
   run.stop_reason = !stop_reason.empty() ? stop_reason : result.steps >= aopt.iterations ? "iterations" : "patience";
 
   // Polish: grow r until the circles overlap by at most polish_overlap of
@@ -202,9 +203,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
 
   // Finer circles: the cover bulges up to circle_accuracy beyond each box,
   // room a dense layout may need. When the polish ends violated, polish
-  // again on a cover refine_circles times finer (from the same weight); the
-  // result replaces the coarse one if it is circle-feasible there. The
-  // repair below then works on the finer model.
+  // again on a cover refine_circles times finer (from the same weight). The
+  // run goes on from that result whatever it is: the finer cover models the
+  // same layout more closely, so the repair below works on it too.
   std::optional<LayoutProblem> fine;
   const LayoutProblem* model = &problem;
   if (!circle_feasible(e) && settings.refine_circles > 1) {

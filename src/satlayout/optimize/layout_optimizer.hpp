@@ -24,6 +24,7 @@ struct LayoutRun {
   double seconds = 0;         //!< [s] wall time of the run
   double cpu_seconds = 0;     //!< [s] processor time of the run (its thread + its settles on other threads)
   int annealing_steps = 0;
+  int dropped_candidates = 0;  // annealing candidates settled but dropped (an earlier one of their round won)
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end

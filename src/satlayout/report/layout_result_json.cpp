@@ -152,6 +152,7 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                    {"feasible", r.report.feasible},
                    {"objective", r.report.objective},
                    {"annealing_steps", r.annealing_steps},
+                   {"dropped_candidates", r.dropped_candidates},
                    {"repair_steps", r.repair_steps},
                    {"stop", r.stop_reason},
                    {"local_evaluations", r.local_evaluations},
