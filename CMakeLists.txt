@@ -53,6 +53,12 @@ find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Pagmo REQUIRED)
 find_package(TBB REQUIRED)  # parallel multi-start (optimize/layout_runs)
+# LBFGSpp (Debian's liblbfgspp-dev, header-only, no CMake package): the
+# unbounded L-BFGS of optimize/lbfgs.
+find_path(LBFGSPP_INCLUDE_DIR LBFGSpp/Param.h REQUIRED)
+add_library(satlayout_lbfgspp INTERFACE IMPORTED)
+target_include_directories(satlayout_lbfgspp INTERFACE ${LBFGSPP_INCLUDE_DIR})
+target_link_libraries(satlayout_lbfgspp INTERFACE Eigen3::Eigen)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)

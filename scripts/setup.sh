@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libeigen3-dev libpagmo-dev libnlopt-cxx-dev libnlopt-dev
+  libeigen3-dev libpagmo-dev libnlopt-cxx-dev libnlopt-dev liblbfgspp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libclp-dev coinor-libcbc-dev libqhull-dev libboost-dev
   chromium clang libfuzzer-14-dev

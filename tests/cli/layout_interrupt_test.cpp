@@ -109,9 +109,11 @@ TEST(LayoutInterrupt, SecondSignalExitsAtOnceWithoutWriting) {
   const pid_t pid = start_optimize(kTeng, out);
   ASSERT_GT(pid, 0);
   while (cpu_seconds(pid) < 0.5) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Back to back, so the second arrives before the finished runs are
+  // written (a Teng step takes well under 20 ms); two different signals,
+  // since two pending SIGTERMs would merge into one.
   kill(pid, SIGTERM);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  kill(pid, SIGTERM);
+  kill(pid, SIGINT);
   EXPECT_EQ(wait_exit_code(pid), 130);
   EXPECT_FALSE(std::filesystem::exists(out / "result.json"));
 }

@@ -1,4 +1,4 @@
-// The algorithms (L-BFGS, annealing) on known problems, and the layout
+// The annealing on known problems, and the layout
 // driver on small layouts with known optima and on one Teng run.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,6 @@
 #include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/optimize/annealing.hpp"
-#include "satlayout/optimize/lbfgs.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -23,34 +22,6 @@
 
 using namespace satlayout;
 using namespace satlayout::layout;
-
-TEST(Lbfgs, FindsTheMinimumOfABoundedRosenbrock) {
-  const optimize::GradientFunction f = [](const std::vector<double>& x, std::vector<double>& g) {
-    const double a = 1 - x[0], b = x[1] - x[0] * x[0];
-    g = {-2 * a - 400 * x[0] * b, 200 * b};
-    return a * a + 100 * b * b;
-  };
-  std::vector<double> x = {-1.2, 1.0};
-  auto r = optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2});
-  EXPECT_NEAR(x[0], 1, 1e-6);
-  EXPECT_NEAR(x[1], 1, 1e-6);
-  EXPECT_LT(r.value, 1e-12);
-  // An active bound: x0 <= 0.5 gives x = (0.5, 0.25).
-  x = {-1.2, 1.0};
-  optimize::lbfgs_minimize(f, x, {-2, -2}, {0.5, 2});
-  EXPECT_NEAR(x[0], 0.5, 1e-7);
-  EXPECT_NEAR(x[1], 0.25, 1e-6);
-  EXPECT_THROW(optimize::lbfgs_minimize(f, x, {0}, {1}), std::invalid_argument);
-  optimize::LbfgsOptions bad;
-  bad.max_evaluations = 0;
-  try {
-    optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2}, bad);
-    ADD_FAILURE() << "max_evaluations 0 accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where().key, "lbfgs.max_evaluations");
-    EXPECT_EQ(e.value(), "0");
-  }
-}
 
 TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
   // A 1-D function with many local minima (global at x = 0) settled by a

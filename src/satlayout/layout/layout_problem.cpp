@@ -108,6 +108,16 @@ void LayoutProblem::from_variables(const std::vector<double>& x, Pose& q) const 
   for (std::size_t k = 0; k < var_index_.size(); ++k) q[var_index_[k]] = x[k];
 }
 
+bool LayoutProblem::clamp_to_bounds(std::vector<double>& x) const {
+  bool moved = false;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double c = std::clamp(x[k], lower_[k], upper_[k]);
+    moved = moved || c != x[k];
+    x[k] = c;
+  }
+  return moved;
+}
+
 template <class Visit>
 void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const {
   // Sweep and prune on x over the bounding circles of the parts of each face:

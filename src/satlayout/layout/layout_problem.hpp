@@ -41,6 +41,10 @@ class LayoutProblem {
   void from_variables(const std::vector<double>& x, Pose& q) const;
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
+  // Moves x into the bounds; true when it moved anything. (An unbounded
+  // local solve may end outside them: only on an infeasible layout, since
+  // each outline lies within its bounds.)
+  bool clamp_to_bounds(std::vector<double>& x) const;
 
   // φ and, when grad_q is given, ∂φ/∂q for every pose entry. `margin`
   // (normalised) tightens the non-geometric constraints (g + margin <= 0):

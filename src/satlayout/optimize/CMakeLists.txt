@@ -1,4 +1,4 @@
-# The one place that talks to the optimisation libraries (NLopt, pagmo): the
+# The one place that talks to the optimisation libraries (NLopt, LBFGSpp, pagmo): the
 # algorithms, and the drivers that apply them to the models' problems.
 # One source a line, so that parallel additions merge without conflict.
 satlayout_add_layer(optimize
@@ -13,4 +13,4 @@ satlayout_add_layer(optimize
     bus_assignment_pso.cpp
     bus_design.cpp
   DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design satlayout_bus
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} Pagmo::pagmo PkgConfig::CBC TBB::tbb)
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} satlayout_lbfgspp Pagmo::pagmo PkgConfig::CBC TBB::tbb)

@@ -2,6 +2,7 @@
 
 #include "satlayout/core/validation.hpp"
 
+#include <LBFGS.h>
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -45,6 +46,10 @@ const char* result_name(nlopt::result r) {
     default: return "failure";
   }
 }
+
+// Thrown by the unbounded solver's function at the evaluation cap: LBFGSpp
+// counts iterations, not evaluations.
+struct EvaluationCapReached {};
 
 }  // namespace
 
@@ -97,6 +102,72 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
     result.value = f(x, g);
   }
   result.evaluations = ctx.evaluations;
+  return result;
+}
+
+LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<double>& x,
+                                     const LbfgsOptions& options) {
+  validate(options);
+  const std::size_t n = x.size();
+  LbfgsResult result;
+  if (n == 0) {
+    std::vector<double> g;
+    result.value = f(x, g);
+    result.evaluations = 1;
+    result.status = "no variables";
+    return result;
+  }
+  // f sees std::vectors: the point and gradient are copied through these
+  // buffers (a few hundred doubles, small against one evaluation).
+  std::vector<double> xs(n), gs(n), best_x = x;
+  double best = std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+  auto fun = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& g) {
+    if (evaluations >= options.max_evaluations) throw EvaluationCapReached{};
+    std::copy(xv.data(), xv.data() + n, xs.begin());
+    gs.assign(n, 0.0);
+    const double v = f(xs, gs);
+    ++evaluations;
+    g = Eigen::Map<const Eigen::VectorXd>(gs.data(), static_cast<Eigen::Index>(n));
+    if (v < best) {
+      best = v;
+      best_x = xs;
+    }
+    return v;
+  };
+  LBFGSpp::LBFGSParam<double> param;
+  param.m = options.memory;
+  param.epsilon = 0;  // no gradient-norm stop: the penalised functions have no natural scale for it
+  param.epsilon_rel = 0;
+  param.past = 1;
+  param.delta = options.ftol_rel;
+  param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  // A failed line search (a stiff penalty, a kink of a smoothed |x|) ends
+  // one pass; the next starts afresh from the best point, without the
+  // curvature pairs that misled it, while passes still improve.
+  double pass_start = std::numeric_limits<double>::infinity();
+  while (true) {
+    Eigen::VectorXd xe = Eigen::Map<const Eigen::VectorXd>(best_x.data(), static_cast<Eigen::Index>(n));
+    double value = 0;
+    pass_start = best;
+    try {
+      solver.minimize(fun, xe, value);
+      result.status = "success";
+      break;
+    } catch (const EvaluationCapReached&) {
+      result.status = "maxeval reached";
+      break;
+    } catch (const std::logic_error&) {
+      result.status = "failure";  // LBFGSpp: the direction does not descend (round-off)
+    } catch (const std::runtime_error&) {
+      result.status = "failure";  // LBFGSpp: the line search failed
+    }
+    if (!(best < pass_start)) break;
+  }
+  x = best_x;
+  result.value = best;
+  result.evaluations = evaluations;
   return result;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Bound-constrained quasi-Newton minimisation (L-BFGS, NLopt's LD_LBFGS).
-// The function supplies its own analytic gradient. NLopt can stop with a
-// line-search or round-off failure when the penalised function is stiff; the
-// best point seen is returned in every case, so a failure only means "no
-// further progress".
+// Quasi-Newton minimisation (L-BFGS) with the function's own analytic
+// gradient: bound-constrained (NLopt's LD_LBFGS) or unbounded (LBFGSpp's
+// LBFGSSolver, for smooth functions whose constraints are penalty terms of
+// the function itself). Either can stop with a line-search or round-off
+// failure when a penalised function is stiff; the best point seen is
+// returned in every case, so a failure only means "no further progress".
 
 #include <functional>
 #include <string>
@@ -28,11 +29,20 @@ void validate(const LbfgsOptions& options);
 struct LbfgsResult {
   double value = 0;     // f at the returned x
   int evaluations = 0;
-  std::string status;   // NLopt's result or the failure it reported
+  std::string status;   // the solver's result or the failure it reported
 };
 
 // Minimises f from x (moved into the bounds first) and leaves the best point in x.
 LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, const std::vector<double>& lower,
                            const std::vector<double>& upper, const LbfgsOptions& options = {});
+
+// The same without bounds (LBFGSpp: Eigen vectors, backtracking line search
+// to the Wolfe condition). No bound bookkeeping: at the layout's 480
+// variables an evaluation costs about a quarter less than through NLopt
+// (docs/benchmarks.md). Stops after max_evaluations evaluations, when f
+// changes by at most ftol_rel (relative to max(|f|, 1)) over one iteration,
+// or when the line search fails; xtol_rel is not used.
+LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<double>& x,
+                                     const LbfgsOptions& options = {});
 
 }  // namespace satlayout::optimize

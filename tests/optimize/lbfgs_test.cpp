@@ -1,0 +1,160 @@
+// The two L-BFGS solvers on problems with known minima, and the unbounded
+// one (LBFGSpp) against the bounded one (NLopt) where no bound is active.
+#include <gtest/gtest.h>
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/optimize/lbfgs.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace satlayout;
+
+namespace {
+
+// Σ 100 (x_{k+1} − x_k²)² + (1 − x_k)²: minimum 0 at x = 1.
+const optimize::GradientFunction rosenbrock = [](const std::vector<double>& x, std::vector<double>& g) {
+  double f = 0;
+  g.assign(x.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+    const double a = 1 - x[k], b = x[k + 1] - x[k] * x[k];
+    f += a * a + 100 * b * b;
+    g[k] += -2 * a - 400 * x[k] * b;
+    g[k + 1] += 200 * b;
+  }
+  return f;
+};
+
+}  // namespace
+
+TEST(Lbfgs, FindsTheMinimumOfABoundedRosenbrock) {
+  const auto& f = rosenbrock;
+  std::vector<double> x = {-1.2, 1.0};
+  auto r = optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2});
+  EXPECT_NEAR(x[0], 1, 1e-6);
+  EXPECT_NEAR(x[1], 1, 1e-6);
+  EXPECT_LT(r.value, 1e-12);
+  // An active bound: x0 <= 0.5 gives x = (0.5, 0.25).
+  x = {-1.2, 1.0};
+  optimize::lbfgs_minimize(f, x, {-2, -2}, {0.5, 2});
+  EXPECT_NEAR(x[0], 0.5, 1e-7);
+  EXPECT_NEAR(x[1], 0.25, 1e-6);
+  EXPECT_THROW(optimize::lbfgs_minimize(f, x, {0}, {1}), std::invalid_argument);
+  optimize::LbfgsOptions bad;
+  bad.max_evaluations = 0;
+  try {
+    optimize::lbfgs_minimize(f, x, {-2, -2}, {2, 2}, bad);
+    ADD_FAILURE() << "max_evaluations 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "lbfgs.max_evaluations");
+    EXPECT_EQ(e.value(), "0");
+  }
+}
+
+TEST(LbfgsUnbounded, FindsTheMinimumOfRosenbrock) {
+  std::vector<double> x = {-1.2, 1.0};
+  const auto r = optimize::lbfgs_minimize_unbounded(rosenbrock, x);
+  EXPECT_NEAR(x[0], 1, 1e-6);
+  EXPECT_NEAR(x[1], 1, 1e-6);
+  EXPECT_LT(r.value, 1e-12);
+  std::vector<double> g;
+  EXPECT_EQ(r.value, rosenbrock(x, g));  // the returned point is the one valued
+  // 20 variables from a start away from the minimum.
+  std::vector<double> y(20, -0.5);
+  optimize::LbfgsOptions o;
+  o.max_evaluations = 5000;
+  optimize::lbfgs_minimize_unbounded(rosenbrock, y, o);
+  for (double v : y) EXPECT_NEAR(v, 1, 1e-5);
+}
+
+TEST(LbfgsUnbounded, AgreesWithTheBoundedSolverWhereNoBoundIsActive) {
+  // ½ xᵀAx − bᵀx with A symmetric positive definite (condition ~1e3): the
+  // minimum A⁻¹b, far inside the bounds given to NLopt; both stop on a
+  // relative change of f, so x is as close as the conditioning allows.
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> normal;
+  for (int n : {5, 60, 480}) {
+    Eigen::MatrixXd Q(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) Q(i, j) = normal(gen);
+    Eigen::VectorXd d = (Eigen::VectorXd::LinSpaced(n, 0, 3) * std::log(10.0)).array().exp();
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(Q);
+    const Eigen::MatrixXd U = qr.householderQ();
+    const Eigen::MatrixXd A = U * d.asDiagonal() * U.transpose();
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b(i) = normal(gen);
+    const Eigen::VectorXd xstar = A.ldlt().solve(b);
+    const double fstar = -0.5 * b.dot(xstar);
+    const optimize::GradientFunction f = [&](const std::vector<double>& x, std::vector<double>& g) {
+      const Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
+      const Eigen::VectorXd Ax = A * xv;
+      g.assign(Ax.data(), Ax.data() + n);
+      for (int i = 0; i < n; ++i) g[i] -= b(i);
+      return 0.5 * xv.dot(Ax) - b.dot(xv);
+    };
+    optimize::LbfgsOptions o;
+    o.max_evaluations = 20000;
+    std::vector<double> xu(n, 0.0), xb(n, 0.0);
+    const auto ru = optimize::lbfgs_minimize_unbounded(f, xu, o);
+    const auto rb = optimize::lbfgs_minimize(f, xb, std::vector<double>(n, -1e3), std::vector<double>(n, 1e3), o);
+    const Eigen::Map<const Eigen::VectorXd> u(xu.data(), n), v(xb.data(), n);
+    EXPECT_LT((u - xstar).norm(), 1e-5 * xstar.norm()) << "n = " << n;
+    EXPECT_LT((v - xstar).norm(), 1e-5 * xstar.norm()) << "n = " << n;
+    EXPECT_NEAR(ru.value, fstar, 1e-10 * std::abs(fstar)) << "n = " << n;
+    EXPECT_NEAR(rb.value, fstar, 1e-10 * std::abs(fstar)) << "n = " << n;
+  }
+}
+
+TEST(LbfgsUnbounded, StopsAtTheEvaluationCapWithTheBestPointSeen) {
+  for (int cap : {1, 2, 7, 30}) {
+    int calls = 0;
+    double lowest = HUGE_VAL;
+    const optimize::GradientFunction f = [&](const std::vector<double>& x, std::vector<double>& g) {
+      ++calls;
+      const double v = rosenbrock(x, g);
+      lowest = std::min(lowest, v);
+      return v;
+    };
+    std::vector<double> x = {-1.2, 1.0, 0.3};
+    optimize::LbfgsOptions o;
+    o.max_evaluations = cap;
+    const auto r = optimize::lbfgs_minimize_unbounded(f, x, o);
+    EXPECT_EQ(calls, cap);
+    EXPECT_EQ(r.evaluations, cap);
+    EXPECT_EQ(r.status, "maxeval reached");
+    EXPECT_EQ(r.value, lowest);
+    std::vector<double> g;
+    EXPECT_EQ(rosenbrock(x, g), lowest);
+  }
+}
+
+TEST(LbfgsUnbounded, KeepsTheBestPointWhenTheLineSearchFails) {
+  // |x| + |y|: no descent direction at the kink the iterates reach, so the
+  // line search fails; the best point is still returned, at the kink.
+  const optimize::GradientFunction f = [](const std::vector<double>& x, std::vector<double>& g) {
+    g = {x[0] > 0 ? 1.0 : -1.0, x[1] > 0 ? 1.0 : -1.0};
+    return std::abs(x[0]) + std::abs(x[1]);
+  };
+  std::vector<double> x = {0.7, -0.3};
+  const auto r = optimize::lbfgs_minimize_unbounded(f, x);
+  std::vector<double> g;
+  EXPECT_TRUE(std::isfinite(r.value));
+  EXPECT_EQ(r.value, f(x, g));
+  EXPECT_LT(r.value, 1.0);
+  EXPECT_LE(r.evaluations, optimize::LbfgsOptions{}.max_evaluations);
+}
+
+TEST(LbfgsUnbounded, RefusesBadOptions) {
+  std::vector<double> x = {0.0, 0.0};
+  optimize::LbfgsOptions bad;
+  bad.memory = 0;
+  try {
+    optimize::lbfgs_minimize_unbounded(rosenbrock, x, bad);
+    ADD_FAILURE() << "memory 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "lbfgs.memory");
+  }
+}
