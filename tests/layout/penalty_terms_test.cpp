@@ -2,6 +2,8 @@
 // central differences, and the exterior penalty's bookkeeping.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
@@ -129,11 +131,13 @@ TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
   const LayoutSpec spec = spec_from(kSpec);
   const auto local = two_circles(5);
   const std::vector<double> bound(5, 0.08 + 0.062);
+  std::vector<Eigen::Vector2d> half;
+  for (const auto& c : local) half.push_back(circle_half_extent(c));
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
   std::vector<std::size_t> scratch;
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, 0.6, pen, g, scratch);
+                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, half, 0.6, pen, g, scratch);
                       },
                       100.0),
                   kCrowded);
@@ -143,6 +147,50 @@ TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
                       },
                       100.0),
                   kCrowded);
+}
+
+TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
+  // Two 0.6 m x 0.1 m boxes (1:6) side by side, as a dense layout packs
+  // them: their bounding circles overlap widely, so the extent rectangles
+  // do the pruning. At gaps from a clear 2 mm to an 8 mm overlap of the
+  // rectangles (the cover bulges up to 5 mm past each box), at several
+  // relative angles, the pruned term must sum the very same circle pairs.
+  const std::vector<std::vector<LocalCircle>> local = {cover_box(0.6, 0.1, 0.005), cover_box(0.6, 0.1, 0.005)};
+  std::vector<double> bound;
+  std::vector<Eigen::Vector2d> half;
+  for (const auto& c : local) {
+    double b = 0;
+    for (const auto& lc : c) b = std::max(b, lc.offset.norm() + lc.radius);
+    bound.push_back(b);
+    half.push_back(circle_half_extent(c));
+  }
+  EXPECT_NEAR(half[0].x(), 0.3, 0.005 + 1e-12);  // the cover bulges at most `accuracy` past the box
+  EXPECT_GE(half[0].x(), 0.3);
+  EXPECT_NEAR(half[0].y(), 0.05, 0.005 + 1e-12);
+  EXPECT_GE(half[0].y(), 0.05);
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}};
+  std::vector<std::size_t> scratch;
+  int touching = 0;
+  for (double angle : {0.0, 0.02, 0.3, 1.2, 0.5 * std::numbers::pi})
+    for (double gap : {-8e-3, -4e-3, -1e-3, 0.0, 2e-3})
+      for (double slide : {0.0, 0.25}) {
+        // Box 1 turned by `angle` about its centre, placed beside box 0 so
+        // that their extent rectangles are `gap` apart along y.
+        const double c = std::cos(angle), s = std::sin(angle);
+        const double reach_y = std::abs(s) * half[1].x() + std::abs(c) * half[1].y();
+        const Pose q = {0.0, 0.0, 0.0, slide, half[0].y() + reach_y + gap, angle};
+        const CircleScene scene = make_circle_scene(local, q);
+        ExteriorPenalty pruned(100, 0), reference(100, 0);
+        Pose g(6, 0.0), g_ref(6, 0.0);
+        add_overlap_term(scene, pairs, q, bound, half, 0.6, pruned, g, scratch);
+        add_overlap_term_reference(scene, pairs, 0.6, reference, g_ref);
+        EXPECT_EQ(pruned.sum(), reference.sum()) << angle << " " << gap << " " << slide;
+        EXPECT_EQ(pruned.max_overlap(), reference.max_overlap()) << angle << " " << gap << " " << slide;
+        for (int k = 0; k < 6; ++k) EXPECT_EQ(g[k], g_ref[k]) << angle << " " << gap << " " << slide << " " << k;
+        touching += reference.sum() > 0;
+      }
+  EXPECT_GT(touching, 10);  // the cases do overlap
+  EXPECT_LT(touching, 50);  // and some are clear
 }
 
 TEST(PenaltyTerms, PairDistanceGradient) {

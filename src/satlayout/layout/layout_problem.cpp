@@ -56,6 +56,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   by_face_.assign(spec_.domains.size(), {});
   circles_.resize(n);
   bound_radius_.resize(n);
+  half_extent_.resize(n);
   own_inertia_P_.resize(n);
   z_.resize(n);
   double placed_mass = 0;
@@ -69,6 +70,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
     double b = 0;
     for (const auto& lc : circles_[i]) b = std::max(b, lc.offset.norm() + lc.radius);
     bound_radius_[i] = b;
+    half_extent_[i] = circle_half_extent(circles_[i]);
     own_inertia_P_[i] = own_inertia_P(component_part(spec_, i, 0, 0, 0)).diagonal();
     z_[i] = component_z(spec_, i);
     placed_mass += c.mass;
@@ -194,7 +196,7 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
     add_domain_term_reference(spec_, scene, L, penalty, gq);
   } else {
     for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); });
-    add_overlap_term(scene, ws.pairs, q, bound_radius_, L, penalty, gq, ws.near_circles);
+    add_overlap_term(scene, ws.pairs, q, bound_radius_, half_extent_, L, penalty, gq, ws.near_circles);
     add_domain_term(spec_, scene, q, bound_radius_, L, penalty, gq);
   }
   add_pair_distance_term(spec_, q, L, penalty, gq);

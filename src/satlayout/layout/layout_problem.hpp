@@ -92,6 +92,7 @@ class LayoutProblem {
   double inertia_ref_ = 1;
   std::vector<std::vector<LocalCircle>> circles_;
   std::vector<double> bound_radius_;              // of each component's circles about its centre
+  std::vector<Eigen::Vector2d> half_extent_;      // of each component's circles in its frame
   std::vector<std::vector<std::size_t>> by_face_;  // component indices of each domain
   std::vector<std::size_t> var_index_;             // pose index of each variable
   std::vector<double> lower_, upper_;

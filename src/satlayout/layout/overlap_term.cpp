@@ -1,5 +1,6 @@
 #include "satlayout/layout/penalty_terms.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace satlayout::layout {
@@ -55,29 +56,46 @@ CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local
   return s;
 }
 
+Eigen::Vector2d circle_half_extent(const std::vector<LocalCircle>& circles) {
+  Eigen::Vector2d h = Eigen::Vector2d::Zero();
+  for (const auto& c : circles) h = h.cwiseMax(c.offset.cwiseAbs() + Eigen::Vector2d::Constant(c.radius));
+  return h;
+}
+
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty,
-                      Pose& grad, std::vector<std::size_t>& scratch) {
-  // Only circles of i that reach j's bounding circle can touch a circle of
-  // j, and the other way round; the rest are left out before the circle
-  // pair loop (with `slack` for rounding, so no touching pair is lost). The
-  // pairs that remain are visited in the reference's order.
+                      const Pose& q, const std::vector<double>& bound_radius,
+                      const std::vector<Eigen::Vector2d>& half_extent, double L, ExteriorPenalty& penalty, Pose& grad,
+                      std::vector<std::size_t>& scratch) {
+  // A circle of i can touch a circle of j only if it reaches j's bounding
+  // circle and j's extent rectangle (every circle of j lies in both); the
+  // other circles are left out before the circle pair loop (with `slack`
+  // for rounding, so no touching pair is lost), and the same the other way
+  // round. The rectangle is what prunes beside long boxes, whose bounding
+  // circle is wide. The pairs that remain are visited in the reference's
+  // order, so the sums are the reference's.
   const double slack = 1e-9 * L;
   const auto& wc = scene.circles;
   auto& near = scratch;  // circles of i near j, then circles of j near i
+  auto reaches = [&](const WorldCircle& c, std::size_t part, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = c.w - p;
+    const double reach = c.radius + bound_radius[part] + slack;
+    if (d.squaredNorm() >= reach * reach) return false;
+    const Eigen::Vector2d& t = scene.turn[part];  // (cos, sin): d in the part's frame
+    const double ux = std::abs(t.x() * d.x() + t.y() * d.y()) - half_extent[part].x();
+    const double uy = std::abs(t.x() * d.y() - t.y() * d.x()) - half_extent[part].y();
+    const double ex = std::max(0.0, ux), ey = std::max(0.0, uy);
+    const double r = c.radius + slack;
+    return ex * ex + ey * ey < r * r;
+  };
   for (const auto& [i, j] : pairs) {
     const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
     near.clear();
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      const double reach_j = wc[a].radius + bound_radius[j];
-      if ((wc[a].w - pj).squaredNorm() < reach_j * reach_j) near.push_back(a);
-    }
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
+      if (reaches(wc[a], j, pj)) near.push_back(a);
     const std::size_t near_i = near.size();
     if (near_i == 0) continue;
-    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b) {
-      const double reach_i = wc[b].radius + bound_radius[i] + slack;
-      if ((wc[b].w - pi).squaredNorm() < reach_i * reach_i) near.push_back(b);
-    }
+    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
+      if (reaches(wc[b], i, pi)) near.push_back(b);
     for (std::size_t ka = 0; ka < near_i; ++ka)
       for (std::size_t kb = near_i; kb < near.size(); ++kb)
         add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);

@@ -54,11 +54,16 @@ struct MassSensitivity {
 };
 
 // g1: penetration depth of circle pairs of the candidate part pairs (i < j,
-// same face); `bound_radius` of each part's circles about its centre;
+// same face). Each part's circles lie within `bound_radius` of its centre
+// and within ±`half_extent` in its own frame (circle_half_extent);
 // `scratch` a buffer reused between calls.
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius, double length_ref,
-                      ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch);
+                      const Pose& q, const std::vector<double>& bound_radius,
+                      const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
+                      Pose& grad, std::vector<std::size_t>& scratch);
+// Half sizes of the smallest rectangle about the part's centre, in its own
+// frame, that holds all its circles.
+Eigen::Vector2d circle_half_extent(const std::vector<LocalCircle>& circles);
 // Containment of every circle in its face's outline, exclusion from keep-outs;
 // parts whose bounding circle clears a boundary skip it.
 void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,
