@@ -70,6 +70,24 @@ TEST(LbfgsUnbounded, FindsTheMinimumOfRosenbrock) {
   for (double v : y) EXPECT_NEAR(v, 1, 1e-5);
 }
 
+TEST(LbfgsUnbounded, ConvergesOnFunctionsOfAnyScale) {
+  // A repair minimises Σ max(0, g)² of order 1e-13: the stop on a change of
+  // f must be relative, not absolute. Rosenbrock scaled by 1e-13 and 1e6
+  // reaches the same minimum as the unscaled one.
+  for (double s : {1e-13, 1.0, 1e6}) {
+    const optimize::GradientFunction f = [&](const std::vector<double>& x, std::vector<double>& g) {
+      const double v = rosenbrock(x, g);
+      for (double& gk : g) gk *= s;
+      return s * v;
+    };
+    std::vector<double> x = {-1.2, 1.0};
+    const auto r = optimize::lbfgs_minimize_unbounded(f, x);
+    EXPECT_NEAR(x[0], 1, 1e-6) << s;
+    EXPECT_NEAR(x[1], 1, 1e-6) << s;
+    EXPECT_LT(r.value, 1e-12 * s) << s;
+  }
+}
+
 TEST(LbfgsUnbounded, AgreesWithTheBoundedSolverWhereNoBoundIsActive) {
   // ½ xᵀAx − bᵀx with A symmetric positive definite (condition ~1e3): the
   // minimum A⁻¹b, far inside the bounds given to NLopt; both stop on a

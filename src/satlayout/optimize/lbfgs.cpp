@@ -122,18 +122,25 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
   std::vector<double> xs(n), gs(n), best_x = x;
   double best = std::numeric_limits<double>::infinity();
   int evaluations = 0;
+  // LBFGSpp stops when f changes by delta * max(|f|, 1): absolute below 1,
+  // where a repair's Σ g² (1e-13) would stop at once. Each pass therefore
+  // sees f / |f(start)|, so the stop is relative to the pass's start value
+  // (the iterates are those of f: L-BFGS and its line search are
+  // invariant under scaling f).
+  double scale = 0;  // 0: set by the pass's first evaluation
   auto fun = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& g) {
     if (evaluations >= options.max_evaluations) throw EvaluationCapReached{};
     std::copy(xv.data(), xv.data() + n, xs.begin());
     gs.assign(n, 0.0);
     const double v = f(xs, gs);
     ++evaluations;
-    g = Eigen::Map<const Eigen::VectorXd>(gs.data(), static_cast<Eigen::Index>(n));
+    if (scale == 0) scale = std::isfinite(v) && v != 0 ? 1 / std::abs(v) : 1;
+    g = scale * Eigen::Map<const Eigen::VectorXd>(gs.data(), static_cast<Eigen::Index>(n));
     if (v < best) {
       best = v;
       best_x = xs;
     }
-    return v;
+    return scale * v;
   };
   LBFGSpp::LBFGSParam<double> param;
   param.m = options.memory;
@@ -151,6 +158,7 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
     Eigen::VectorXd xe = Eigen::Map<const Eigen::VectorXd>(best_x.data(), static_cast<Eigen::Index>(n));
     double value = 0;
     pass_start = best;
+    scale = 0;
     try {
       solver.minimize(fun, xe, value);
       result.status = "success";
