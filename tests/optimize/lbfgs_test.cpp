@@ -88,6 +88,20 @@ TEST(LbfgsUnbounded, ConvergesOnFunctionsOfAnyScale) {
   }
 }
 
+TEST(LbfgsUnbounded, TakesTheTinyStepsOfAStiffPolish) {
+  // A stiff penalty 3 nm from its minimum: the first step (length 1 along
+  // −g) must be halved ~28 times before it decreases f.
+  const double target = 0.3 + 3e-9;
+  const optimize::GradientFunction f = [&](const std::vector<double>& x, std::vector<double>& g) {
+    const double d = x[0] - target;
+    g = {2e12 * d, 0.0};
+    return 1e12 * d * d + 0 * x[1];
+  };
+  std::vector<double> x = {0.3, 0.0};
+  optimize::lbfgs_minimize_unbounded(f, x);
+  EXPECT_NEAR(x[0], target, 1e-12);
+}
+
 TEST(LbfgsUnbounded, AgreesWithTheBoundedSolverWhereNoBoundIsActive) {
   // ½ xᵀAx − bᵀx with A symmetric positive definite (condition ~1e3): the
   // minimum A⁻¹b, far inside the bounds given to NLopt; both stop on a

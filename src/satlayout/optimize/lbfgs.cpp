@@ -149,6 +149,10 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
   param.past = 1;
   param.delta = options.ftol_rel;
   param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
+  // A pass starts with a step of length 1 along -g and halves it: 20
+  // halvings (the default) stop at 1e-6 of a variable unit (a µm for the
+  // layout), short of the sub-µm corrections a stiff polish needs.
+  param.max_linesearch = 64;
   LBFGSpp::LBFGSSolver<double> solver(param);
   // A failed line search (a stiff penalty, a kink of a smoothed |x|) ends
   // one pass; the next starts afresh from the best point, without the
