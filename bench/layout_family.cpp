@@ -6,6 +6,7 @@
 //   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                     [--dense-move-share S] [--repair-iterations K]
+//                     [--local-solver nlopt|lbfgspp]
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
@@ -84,7 +85,8 @@ std::string most_violated(const layout::VerificationReport& r) {
 int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
-             "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n");
+             "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
+             "                         [--local-solver nlopt|lbfgspp]\n");
   return 2;
 }
 
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
   double stall_tolerance = -1;
   double dense_move_share = -1;  // -1: the default
   int repair_iterations = -1;
+  std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
     if (argc < 3) return usage();
@@ -137,6 +140,8 @@ int main(int argc, char** argv) {
       dense_move_share = std::stod(value);
     } else if (key == "--repair-iterations") {
       repair_iterations = std::stoi(value);
+    } else if (key == "--local-solver" && (value == "nlopt" || value == "lbfgspp")) {
+      local_solver = value;
     } else if (key == "--csv") {
       csv = value;
     } else if (key == "--reference") {
@@ -190,6 +195,9 @@ int main(int argc, char** argv) {
           if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
           if (dense_move_share >= 0) spec.settings.dense_move_share = dense_move_share;
           if (repair_iterations >= 0) spec.settings.repair_iterations = repair_iterations;
+          if (!local_solver.empty())
+            spec.settings.local_solver =
+                local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp : layout::LocalSolver::nlopt;
           Outcome o;
           o.name = inst.name;
           o.shape = shape;

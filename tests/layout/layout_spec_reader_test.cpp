@@ -66,6 +66,10 @@ TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
   EXPECT_DOUBLE_EQ(s.objective.w_moments, 0.01);
   EXPECT_EQ(s.settings.runs, 1);
   EXPECT_DOUBLE_EQ(s.settings.tolerance, 1e-6);
+  EXPECT_EQ(s.settings.local_solver, LocalSolver::nlopt);
+  EXPECT_EQ(read_layout_spec(load_spec_text(std::string(kBase) + "optimizer: {local_solver: lbfgspp}\n", "b.yaml"))
+                .settings.local_solver,
+            LocalSolver::lbfgspp);
 }
 
 TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
@@ -93,6 +97,9 @@ TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
   EXPECT_NE(error_of(base + "optimizer: {runs: 0}\n").find("optimizer.runs"), std::string::npos);
   EXPECT_NE(error_of(base + "optimizer: {penalty_growth: 1}\n").find("greater than 1"), std::string::npos);
   EXPECT_NE(error_of(base + "extra: 1\n").find("extra"), std::string::npos);
+  const std::string solver = error_of(base + "optimizer: {local_solver: bfgs}\n");
+  EXPECT_NE(solver.find("local_solver"), std::string::npos) << solver;
+  EXPECT_NE(solver.find("must be one of: nlopt, lbfgspp"), std::string::npos) << solver;
 }
 
 TEST(LayoutSpecReader, ResultJsonReadsBackToTheSameProblem) {

@@ -122,6 +122,28 @@ TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
   EXPECT_LT(run.report.objective, 1e-4);
 }
 
+TEST(LayoutOptimizer, TheUnboundedLocalSolverFindsTheSameOptima) {
+  // local_solver: lbfgspp (LBFGSpp, unbounded) on the two cases with known
+  // optima: the symmetric pair, and Teng's packing at f = 111.70; the same
+  // seed gives the same layout.
+  auto spec = satlayout::testing::two_symmetric_boxes();
+  spec.settings.local_solver = LocalSolver::lbfgspp;
+  const LayoutRun run = optimize_layout_run(LayoutProblem(spec), 11);
+  ASSERT_TRUE(run.report.feasible);
+  EXPECT_NEAR(run.pose[0] + run.pose[3], 0, 1e-4);
+  EXPECT_NEAR(run.pose[1] + run.pose[4], 0, 1e-4);
+  EXPECT_NEAR(run.pose[0] * run.pose[1], 0, 1e-4);
+  EXPECT_LT(run.report.objective, 1e-4);
+  auto teng = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  teng.settings.patience = 150;
+  teng.settings.local_solver = LocalSolver::lbfgspp;
+  const LayoutProblem tp(teng);
+  const LayoutRun t = optimize_layout_run(tp, 1);
+  EXPECT_TRUE(t.report.feasible);
+  EXPECT_NEAR(t.report.objective, 111.70, 0.01);
+  EXPECT_EQ(optimize_layout_run(tp, 1).pose, t.pose);
+}
+
 TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
   auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
   spec.settings.patience = 150;  // shorter than the default; bench/layout_teng.sh runs the full benchmark

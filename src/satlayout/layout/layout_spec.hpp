@@ -82,6 +82,11 @@ struct Objective {
   double w_moments = 0;
 };
 
+// The L-BFGS of the local solves (docs/layout.md, "The local solver"):
+// NLopt's bounded LD_LBFGS, or LBFGSpp's unbounded one (cheaper an
+// evaluation, the outlines held by the domain term only).
+enum class LocalSolver { nlopt, lbfgspp };
+
 struct OptimizerSettings {
   std::uint64_t seed = 1;
   int runs = 1;
@@ -120,6 +125,7 @@ struct OptimizerSettings {
   // annealing, optimize/annealing.hpp): on two cores two candidates cost
   // about the wall time of one. Results depend on it, never on the threads.
   int candidates = 2;
+  LocalSolver local_solver = LocalSolver::nlopt;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
   // machine's speed: only the other budgets keep runs reproducible.

@@ -224,7 +224,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
                 "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "repair_iterations",
-                "repair_patience", "repair_relocations", "refine_circles", "candidates", "time_limit", "max_evaluations", "stall_window",
+                "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
@@ -260,6 +260,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);
   s.candidates = read_count(n, "candidates", s.candidates, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
+  if (const auto v = n.find("local_solver"))
+    s.local_solver = v->choice({"nlopt", "lbfgspp"}) == "lbfgspp" ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (const auto v = n.find("time_limit")) {
     s.time_limit = v->quantity(dim::time);
     if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");

@@ -105,21 +105,25 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     model.to_variables(q, x);
-    model.clamp_to_bounds(x);
     const Pose base = q;
     optimize::LbfgsOptions opt;
     opt.max_evaluations = evaluations;
     optimize::validate(opt);
-    // Unbounded: the domain term keeps the parts in their outlines, and a
-    // bounded solve costs more an evaluation (docs/layout.md).
-    auto res = optimize::lbfgs_minimize_unbounded(
-        [&](const std::vector<double>& xv, std::vector<double>& g) {
-          return model.merit(xv, base, r, &g, margin, objective_weight);
-        },
-        x, opt);
-    if (model.clamp_to_bounds(x)) {
-      res.value = model.merit(x, base, r, nullptr, margin, objective_weight);
-      ++res.evaluations;
+    const optimize::GradientFunction phi = [&](const std::vector<double>& xv, std::vector<double>& g) {
+      return model.merit(xv, base, r, &g, margin, objective_weight);
+    };
+    optimize::LbfgsResult res;
+    if (settings.local_solver == LocalSolver::nlopt) {
+      res = optimize::lbfgs_minimize(phi, x, model.lower_bounds(), model.upper_bounds(), opt);
+    } else {
+      // Unbounded: the domain term keeps the parts in their outlines; the
+      // bounds are a net (docs/layout.md, "The local solver").
+      model.clamp_to_bounds(x);
+      res = optimize::lbfgs_minimize_unbounded(phi, x, opt);
+      if (model.clamp_to_bounds(x)) {
+        res.value = model.merit(x, base, r, nullptr, margin, objective_weight);
+        ++res.evaluations;
+      }
     }
     model.from_variables(x, q);
     const std::lock_guard lock(work_mutex);

@@ -157,11 +157,10 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
   // A failed line search (a stiff penalty, a kink of a smoothed |x|) ends
   // one pass; the next starts afresh from the best point, without the
   // curvature pairs that misled it, while passes still improve.
-  double pass_start = std::numeric_limits<double>::infinity();
   while (true) {
     Eigen::VectorXd xe = Eigen::Map<const Eigen::VectorXd>(best_x.data(), static_cast<Eigen::Index>(n));
     double value = 0;
-    pass_start = best;
+    const double pass_start = best;
     scale = 0;
     try {
       solver.minimize(fun, xe, value);

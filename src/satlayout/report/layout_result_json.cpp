@@ -127,7 +127,8 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"repair_patience", s.repair_patience},
                     {"repair_relocations", s.repair_relocations},
                     {"refine_circles", s.refine_circles},
-                    {"candidates", s.candidates}};
+                    {"candidates", s.candidates},
+                    {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp" : "nlopt"}};
   return j;
 }
 
