@@ -190,3 +190,21 @@ TEST(LbfgsUnbounded, RefusesBadOptions) {
     EXPECT_EQ(e.where().key, "lbfgs.memory");
   }
 }
+
+TEST(Lbfgs, WithoutVariablesBothSolversValueFOnce) {
+  int calls = 0;
+  const optimize::GradientFunction f = [&](const std::vector<double>&, std::vector<double>& g) {
+    ++calls;
+    g.clear();
+    return 4.5;
+  };
+  std::vector<double> x;
+  const auto b = optimize::lbfgs_minimize(f, x, {}, {});
+  const auto u = optimize::lbfgs_minimize_unbounded(f, x);
+  EXPECT_EQ(calls, 2);
+  for (const auto& r : {b, u}) {
+    EXPECT_EQ(r.value, 4.5);
+    EXPECT_EQ(r.evaluations, 1);
+    EXPECT_EQ(r.status, "no variables");
+  }
+}

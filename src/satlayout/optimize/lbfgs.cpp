@@ -47,6 +47,16 @@ const char* result_name(nlopt::result r) {
   }
 }
 
+// Nothing to minimise: f at x, once.
+LbfgsResult without_variables(const GradientFunction& f, std::vector<double>& x) {
+  LbfgsResult result;
+  std::vector<double> g;
+  result.value = f(x, g);
+  result.evaluations = 1;
+  result.status = "no variables";
+  return result;
+}
+
 // Thrown by the unbounded solver's function at the evaluation cap: LBFGSpp
 // counts iterations, not evaluations.
 struct EvaluationCapReached {};
@@ -68,13 +78,7 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
   LbfgsResult result;
   Context ctx{&f, {}, x, std::numeric_limits<double>::infinity(), 0};
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
-  if (x.empty()) {
-    std::vector<double> g;
-    result.value = f(x, g);
-    result.evaluations = 1;
-    result.status = "no variables";
-    return result;
-  }
+  if (x.empty()) return without_variables(f, x);
   nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
@@ -109,14 +113,8 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
                                      const LbfgsOptions& options) {
   validate(options);
   const std::size_t n = x.size();
+  if (n == 0) return without_variables(f, x);
   LbfgsResult result;
-  if (n == 0) {
-    std::vector<double> g;
-    result.value = f(x, g);
-    result.evaluations = 1;
-    result.status = "no variables";
-    return result;
-  }
   // f sees std::vectors: the point and gradient are copied through these
   // buffers (a few hundred doubles, small against one evaluation).
   std::vector<double> xs(n), gs(n), best_x = x;
