@@ -108,6 +108,20 @@ TEST(ConfigurationDesign, UnknownKeysAndBadPinsAreInputErrors) {
                InputError);
 }
 
+TEST(ConfigurationDesign, DetailLayoutEvaluationsAreAutoOrACount) {
+  EXPECT_EQ(example().settings.local_evaluations, 0);  // auto
+  const std::string opt = "iterations: 1000, patience: 150}";
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 250}"), "x.yaml"))
+                .settings.local_evaluations,
+            250);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: auto}"), "x.yaml"))
+                .settings.local_evaluations,
+            0);
+  EXPECT_THROW(
+      read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 5}"), "x.yaml")),
+      InputError);
+}
+
 TEST(BusLayout, AllFloorsInOneSpecWithTheCylinderKeptOut) {
   const BusSpec spec = example();
   const BusConfiguration c = design_configuration(spec);

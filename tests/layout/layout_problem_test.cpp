@@ -372,3 +372,26 @@ TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
     EXPECT_EQ(g_together[k], g_alone[k]) << k;
   }
 }
+
+// "auto" search settings follow the parts that can move: a part whose
+// position and angle are fixed does not count.
+TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
+  auto parts_spec = [](int movable, int fixed, const std::string& optimizer) {
+    std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 2}}]\ncomponents:\n";
+    for (int k = 0; k < movable + fixed; ++k) {
+      yaml += "  - {name: P" + std::to_string(k) + ", shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: f";
+      if (k >= movable) yaml += ", fixed: true, position: [" + std::to_string(0.2 * (k - movable) - 1.5) + ", 1.2]";
+      yaml += "}\n";
+    }
+    return spec_from(yaml + "objective: moments\n" + optimizer);
+  };
+  const LayoutProblem few(parts_spec(static_cast<int>(kManyParts) - 1, 3, ""));
+  EXPECT_EQ(few.spec().settings.local_evaluations, 400);
+  EXPECT_EQ(few.spec().settings.screen_moves, 1);
+  const LayoutProblem many(parts_spec(static_cast<int>(kManyParts), 0, ""));
+  EXPECT_EQ(many.spec().settings.local_evaluations, 100);
+  EXPECT_EQ(many.spec().settings.screen_moves, 8);
+  const LayoutProblem set(parts_spec(static_cast<int>(kManyParts), 0, "optimizer: {local_evaluations: 250, screen_moves: 1}\n"));
+  EXPECT_EQ(set.spec().settings.local_evaluations, 250);
+  EXPECT_EQ(set.spec().settings.screen_moves, 1);
+}

@@ -72,6 +72,34 @@ TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
             LocalSolver::lbfgspp);
 }
 
+TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
+  const auto read = [](const std::string& optimizer) {
+    return read_layout_spec(load_spec_text(std::string(kBase) + optimizer, "b.yaml")).settings;
+  };
+  const auto defaults = read("");
+  EXPECT_EQ(defaults.local_evaluations, 0);  // auto
+  EXPECT_EQ(defaults.screen_moves, 0);
+  const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3}\n");
+  EXPECT_EQ(set.local_evaluations, 250);
+  EXPECT_EQ(set.screen_moves, 3);
+  const auto written = read("optimizer: {local_evaluations: auto, screen_moves: auto}\n");
+  EXPECT_EQ(written.local_evaluations, 0);
+  EXPECT_EQ(written.screen_moves, 0);
+  for (const char* bad : {"optimizer: {screen_moves: 0}\n", "optimizer: {local_evaluations: 5}\n",
+                          "optimizer: {screen_moves: many}\n"}) {
+    std::string msg;
+    try {
+      read(bad);
+    } catch (const InputError& e) {
+      msg = e.what();
+    }
+    EXPECT_NE(msg.find("b.yaml:"), std::string::npos) << bad << msg;
+    EXPECT_NE(msg.find(std::string(bad).find("screen") != std::string::npos ? "screen_moves" : "local_evaluations"),
+              std::string::npos)
+        << msg;
+  }
+}
+
 TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
   const std::string base = kBase;
   struct Case {

@@ -47,6 +47,35 @@ TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
   EXPECT_THROW(optimize::anneal({0.0}, hooks, opt, a), InputError);
 }
 
+// The screened move is the lowest-scoring of its draws, drawn in order from
+// the caller's generator; one draw, unscored, when screening is off.
+TEST(Annealing, ScreenedMoveIsTheBestOfItsDrawsInOrder) {
+  const auto move = [](std::vector<double>& x, Rng& g) { x[0] += uniform(g, -1, 1); };
+  int scored = 0;
+  const auto score = [&](const std::vector<double>& x) {
+    ++scored;
+    return std::abs(x[0] - 0.3);
+  };
+  for (const int count : {1, 2, 8, 50}) {
+    Rng rng(11), replay(11);
+    std::vector<double> x{0.0};
+    scored = 0;
+    optimize::screened_move(x, rng, count, move, score);
+    EXPECT_EQ(scored, count > 1 ? count : 0) << count;
+    double best = 0, best_score = 0;
+    for (int k = 0; k < count; ++k) {
+      const double d = uniform(replay, -1, 1);
+      if (k == 0 || std::abs(d - 0.3) < best_score) {
+        best = d;
+        best_score = std::abs(d - 0.3);
+      }
+    }
+    EXPECT_EQ(x[0], best) << count;
+    EXPECT_EQ(uniform01(rng), uniform01(replay)) << "the same draws were used, count " << count;
+    if (count == 50) EXPECT_LT(best_score, 0.1);
+  }
+}
+
 TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
   auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
   std::atomic<int> settles{0};

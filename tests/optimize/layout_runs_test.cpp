@@ -48,6 +48,31 @@ TEST(LayoutRuns, StopKeepsTheFinishedRunsAndDropsTheCutOne) {
   EXPECT_EQ(finished, 1);
 }
 
+// Screened moves are drawn on the run's own thread: still thread-blind.
+TEST(LayoutRuns, ScreenedMovesDoNotDependOnTheThreadCount) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.runs = 4;
+  spec.settings.screen_moves = 4;
+  LayoutRunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const LayoutRunSet a = run_layouts(spec, one);
+  const LayoutRunSet b = run_layouts(spec, two);
+  ASSERT_EQ(a.runs.size(), 4u);
+  ASSERT_EQ(b.runs.size(), 4u);
+  spec.settings.screen_moves = 1;
+  const LayoutRunSet unscreened = run_layouts(spec, one);
+  int differ = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
+    EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
+    EXPECT_TRUE(a.runs[k].report.feasible);
+    differ += a.runs[k].local_evaluations != unscreened.runs[k].local_evaluations;
+  }
+  // The same optimum here, reached along other moves.
+  EXPECT_GT(differ, 0) << "screening changes the moves";
+}
+
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 6;

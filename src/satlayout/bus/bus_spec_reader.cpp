@@ -181,7 +181,8 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
     }
     if (const auto v = o->find("iterations")) st.iterations = integer_in(*v, 0, 100000000);
     if (const auto v = o->find("patience")) st.patience = integer_in(*v, 1, 100000000);
-    if (const auto v = o->find("local_evaluations")) st.local_evaluations = integer_in(*v, 10, 100000000);
+    if (const auto v = o->find("local_evaluations"))
+      st.local_evaluations = v->is_scalar() && v->text() == "auto" ? 0 : integer_in(*v, 10, 100000000);
   }
 }
 

@@ -40,7 +40,8 @@ void validate(const OptimizerSettings& s) {
     invalid_field(at + "penalty_max", value_text(s.penalty_max), "must not be below penalty_start");
   require_at_least(at + "iterations", s.iterations, 0);
   require_at_least(at + "patience", s.patience, 1);
-  require_at_least(at + "local_evaluations", s.local_evaluations, 10);
+  if (s.local_evaluations != 0 && s.local_evaluations < 10)
+    invalid_field(at + "local_evaluations", std::to_string(s.local_evaluations), "must be at least 10 (0: auto)");
   require_positive(at + "anneal_violation_target", s.anneal_violation_target);
   if (!(s.anneal_penalty_span >= 1) || !std::isfinite(s.anneal_penalty_span))
     invalid_field(at + "anneal_penalty_span", value_text(s.anneal_penalty_span), "must be at least 1");
@@ -53,6 +54,8 @@ void validate(const OptimizerSettings& s) {
     invalid_field(at + "dense_move_share", value_text(s.dense_move_share), "must lie in [0, 1] (a share of the moves)");
   if (!(s.similar_area >= 0 && s.similar_area < 1))
     invalid_field(at + "similar_area", value_text(s.similar_area), "must lie in [0, 1) (a share of the larger area)");
+  if (s.screen_moves < 0 || s.screen_moves > 1000)
+    invalid_field(at + "screen_moves", std::to_string(s.screen_moves), "must lie in [1, 1000] (1: off; 0: auto)");
   require_at_least(at + "repair_iterations", s.repair_iterations, 0);
   require_at_least(at + "repair_patience", s.repair_patience, 1);
   require_at_least(at + "repair_relocations", s.repair_relocations, 0);
@@ -66,6 +69,13 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "stall_window", s.stall_window, 0);
   if (!(s.stall_tolerance >= 0 && s.stall_tolerance < 1))
     invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1)");
+}
+
+OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
+  const bool many = movable_parts >= kManyParts;
+  if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : 400;
+  if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
+  return s;
 }
 
 void validate(const LayoutSpec& spec) {

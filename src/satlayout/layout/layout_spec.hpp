@@ -97,7 +97,7 @@ struct OptimizerSettings {
   double penalty_max = 1e12;
   int iterations = 3000;           // annealing steps (each a move + a local solve)
   int patience = 300;              // stop after this many steps without a better layout
-  int local_evaluations = 400;     // L-BFGS evaluations per annealing step
+  int local_evaluations = 0;       // L-BFGS evaluations per annealing step (0: auto, below)
   // Tuning of the driver (optimize/layout_optimizer.cpp, docs/layout.md):
   double anneal_violation_target = 1e-3;  // annealing stops growing r once the best violates by <= this (normalised)
   double anneal_penalty_span = 1e4;       // r during annealing stays <= penalty_start * this
@@ -110,6 +110,10 @@ struct OptimizerSettings {
   // 90 deg; the rest relocate, swap or jitter (LayoutProblem::random_move).
   double dense_move_share = 0.25;
   double similar_area = 0.2;
+  // Each annealing move is the best of this many drawn moves by the merit
+  // before any local solve (one evaluation each, no gradient): a relocation
+  // lands in a hole rather than on a neighbour. 1 turns it off; 0: auto.
+  int screen_moves = 0;
   // Feasibility repair after a polish that ended violated: annealing on the
   // constraints alone (objective off), at most repair_iterations steps;
   // a chain that found nothing better in repair_patience steps restarts from
@@ -138,6 +142,13 @@ struct OptimizerSettings {
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
 void validate(const OptimizerSettings& settings);
+
+// The "auto" (0) search settings for a problem of `movable_parts` parts
+// (docs/layout.md, "Defaults by size"): from kManyParts on, screened moves
+// (screen_moves 8) and short local solves (local_evaluations 100); below,
+// unscreened moves and 400 evaluations. Set values are kept.
+inline constexpr std::size_t kManyParts = 20;
+OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {
   std::string source;  // file it was read from

@@ -211,6 +211,16 @@ int read_count(const SpecNode& n, std::string_view key, int fallback, long long 
   return static_cast<int>(k);
 }
 
+// A count in [lo, hi] or "auto" (0: chosen by the problem's size).
+int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi) {
+  const auto v = n.find(key);
+  if (!v) return fallback;
+  if (v->is_scalar() && v->text() == "auto") return 0;
+  const long long k = v->integer();
+  if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}] or be auto", lo, hi));
+  return static_cast<int>(k);
+}
+
 double read_positive_number(const SpecNode& n, std::string_view key, double fallback, double lo) {
   const auto v = n.find(key);
   if (!v) return fallback;
@@ -223,7 +233,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
-                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "repair_iterations",
+                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
                 "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "note"});
   OptimizerSettings s;
@@ -246,7 +256,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
   s.patience = read_count(n, "patience", s.patience, 1, 100000000);
-  s.local_evaluations = read_count(n, "local_evaluations", s.local_evaluations, 10, 100000000);
+  s.local_evaluations = read_count_or_auto(n, "local_evaluations", s.local_evaluations, 10, 100000000);
   if (const auto v = n.find("anneal_violation_target")) s.anneal_violation_target = v->number();
   if (const auto v = n.find("anneal_penalty_span")) s.anneal_penalty_span = v->number();
   s.polish_rounds = read_count(n, "polish_rounds", s.polish_rounds, 1, 100000);
@@ -255,6 +265,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (const auto v = n.find("polish_overlap")) s.polish_overlap = v->number();
   if (const auto v = n.find("dense_move_share")) s.dense_move_share = v->number();
   if (const auto v = n.find("similar_area")) s.similar_area = v->number();
+  s.screen_moves = read_count_or_auto(n, "screen_moves", s.screen_moves, 1, 1000);
   s.repair_iterations = read_count(n, "repair_iterations", s.repair_iterations, 0, 100000000);
   s.repair_patience = read_count(n, "repair_patience", s.repair_patience, 1, 100000000);
   s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);

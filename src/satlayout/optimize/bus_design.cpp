@@ -70,6 +70,7 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     d.layout.settings.seed = options.seed;
     d.layout.settings.runs = options.runs;
     const layout::LayoutProblem lp(d.layout);
+    d.layout.settings = lp.spec().settings;  // the "auto" settings as the runs use them
     d.runs.clear();
     t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < options.runs; ++k) {

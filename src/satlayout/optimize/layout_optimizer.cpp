@@ -141,9 +141,11 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * settings.anneal_penalty_span);
   optimize::AnnealingHooks hooks;
   const DenseMoves moves(problem, settings.similar_area, settings.dense_move_share);
-  hooks.move = [&](std::vector<double>& q, Rng& g) { moves(q, g); };
-  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
   hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
+  hooks.move = [&](std::vector<double>& q, Rng& g) {
+    optimize::screened_move(q, g, settings.screen_moves, moves, hooks.score);
+  };
+  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
@@ -246,9 +248,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     // Σ max(0, g)² below which only sub-tolerance overlaps can remain.
     const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
     optimize::AnnealingHooks rh;
-    rh.move = hooks.move;
-    rh.settle = [&](std::vector<double>& p) { return local_on(*model, p, 1, settings.local_evaluations, margin, 0); };
     rh.score = [&](const std::vector<double>& p) { return model->evaluate(p, 1, nullptr, nullptr, margin, 0); };
+    rh.move = [&](std::vector<double>& p, Rng& g) { optimize::screened_move(p, g, settings.screen_moves, moves, rh.score); };
+    rh.settle = [&](std::vector<double>& p) { return local_on(*model, p, 1, settings.local_evaluations, margin, 0); };
     int used = 0;
     bool cut = false;  // the caller's progress asked to stop
     auto out_of_time = [&] {

@@ -101,6 +101,8 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
   j["requirements"] = req;
   j["objective_terms"] = {{"products", spec.objective.w_products}, {"moments", spec.objective.w_moments}};
   const auto& s = spec.settings;
+  // 0 is "auto" (resolve_auto): a spec the problem has not resolved yet.
+  auto count_or_auto = [](int v) { return v == 0 ? nlohmann::json("auto") : nlohmann::json(v); };
   j["optimizer"] = {{"seed", s.seed},
                     {"runs", s.runs},
                     {"circle_accuracy", s.circle_accuracy},
@@ -110,7 +112,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"penalty_max", s.penalty_max},
                     {"iterations", s.iterations},
                     {"patience", s.patience},
-                    {"local_evaluations", s.local_evaluations},
+                    {"local_evaluations", count_or_auto(s.local_evaluations)},
                     {"anneal_violation_target", s.anneal_violation_target},
                     {"anneal_penalty_span", s.anneal_penalty_span},
                     {"polish_rounds", s.polish_rounds},
@@ -123,6 +125,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"stall_tolerance", s.stall_tolerance},
                     {"dense_move_share", s.dense_move_share},
                     {"similar_area", s.similar_area},
+                    {"screen_moves", count_or_auto(s.screen_moves)},
                     {"repair_iterations", s.repair_iterations},
                     {"repair_patience", s.repair_patience},
                     {"repair_relocations", s.repair_relocations},
