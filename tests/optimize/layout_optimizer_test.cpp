@@ -51,7 +51,7 @@ TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
 // the caller's generator; one draw, unscored, when screening is off.
 TEST(Annealing, ScreenedMoveIsTheBestOfItsDrawsInOrder) {
   const auto move = [](std::vector<double>& x, Rng& g) { x[0] += uniform(g, -1, 1); };
-  int scored = 0;
+  std::atomic<int> scored{0};  // scored in parallel
   const auto score = [&](const std::vector<double>& x) {
     ++scored;
     return std::abs(x[0] - 0.3);
@@ -61,7 +61,7 @@ TEST(Annealing, ScreenedMoveIsTheBestOfItsDrawsInOrder) {
     std::vector<double> x{0.0};
     scored = 0;
     optimize::screened_move(x, rng, count, move, score);
-    EXPECT_EQ(scored, count > 1 ? count : 0) << count;
+    EXPECT_EQ(scored.load(), count > 1 ? count : 0) << count;
     double best = 0, best_score = 0;
     for (int k = 0; k < count; ++k) {
       const double d = uniform(replay, -1, 1);

@@ -114,4 +114,20 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
   return out;
 }
 
+void screened_move(std::vector<double>& x, Rng& rng, int count,
+                   const std::function<void(std::vector<double>&, Rng&)>& move,
+                   const std::function<double(const std::vector<double>&)>& score) {
+  if (count <= 1) {
+    move(x, rng);
+    return;
+  }
+  const auto n = static_cast<std::size_t>(count);
+  std::vector<std::vector<double>> trials(n, x);
+  for (auto& t : trials) move(t, rng);
+  std::vector<double> scores(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { scores[k] = score(trials[k]); });
+  const auto best = std::min_element(scores.begin(), scores.end()) - scores.begin();
+  x = std::move(trials[static_cast<std::size_t>(best)]);
+}
+
 }  // namespace satlayout::optimize

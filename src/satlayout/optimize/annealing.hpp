@@ -70,27 +70,13 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
 
 // Screened move: replaces x by the best (lowest `score`, the first of equals)
 // of `count` neighbours drawn from x by `move`, in order from rng, so it is as
-// reproducible as one move. count <= 1: one move, unscored. A move judged
-// before its local search: in a dense layout most relocations land on a
-// neighbour, and the best of a few finds a hole (docs/layout.md).
-template <class Move, class Score>
-void screened_move(std::vector<double>& x, Rng& rng, int count, const Move& move, const Score& score) {
-  if (count <= 1) {
-    move(x, rng);
-    return;
-  }
-  std::vector<double> best, trial;
-  double best_score = 0;
-  for (int k = 0; k < count; ++k) {
-    trial = x;
-    move(trial, rng);
-    const double s = score(trial);
-    if (k == 0 || s < best_score) {
-      best_score = s;
-      std::swap(best, trial);
-    }
-  }
-  x = std::move(best);
-}
+// reproducible as one move; they are scored in parallel (TBB, on the
+// caller's arena), so `score` must be safe to call concurrently. count <= 1:
+// one move, unscored. A move judged before its local search: in a dense
+// layout most relocations land on a neighbour, and the best of a few finds a
+// hole (docs/layout.md).
+void screened_move(std::vector<double>& x, Rng& rng, int count,
+                   const std::function<void(std::vector<double>&, Rng&)>& move,
+                   const std::function<double(const std::vector<double>&)>& score);
 
 }  // namespace satlayout::optimize

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <numbers>
@@ -142,9 +143,20 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   optimize::AnnealingHooks hooks;
   const DenseMoves moves(problem, settings.similar_area, settings.dense_move_share);
   hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
-  hooks.move = [&](std::vector<double>& q, Rng& g) {
-    optimize::screened_move(q, g, settings.screen_moves, moves, hooks.score);
+  const std::function<void(Pose&, Rng&)> draw = [&](Pose& q, Rng& g) { moves(q, g); };
+  // A screen's scores run on other threads too: their time is the run's.
+  auto counted = [&](const std::function<double(const Pose&)>& score) {
+    return [&, score](const Pose& q) {
+      if (std::this_thread::get_id() == run_thread) return score(q);
+      const double cpu0 = thread_cpu_seconds();
+      const double v = score(q);
+      const std::lock_guard lock(work_mutex);
+      helper_cpu += thread_cpu_seconds() - cpu0;
+      return v;
+    };
   };
+  const std::function<double(const Pose&)> screen_score = counted(hooks.score);
+  hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, settings.screen_moves, draw, screen_score); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
@@ -249,7 +261,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const double done = std::pow(settings.polish_overlap * settings.tolerance / L, 2);
     optimize::AnnealingHooks rh;
     rh.score = [&](const std::vector<double>& p) { return model->evaluate(p, 1, nullptr, nullptr, margin, 0); };
-    rh.move = [&](std::vector<double>& p, Rng& g) { optimize::screened_move(p, g, settings.screen_moves, moves, rh.score); };
+    const std::function<double(const Pose&)> repair_screen_score = counted(rh.score);
+    rh.move = [&](std::vector<double>& p, Rng& g) {
+      optimize::screened_move(p, g, settings.screen_moves, draw, repair_screen_score);
+    };
     rh.settle = [&](std::vector<double>& p) { return local_on(*model, p, 1, settings.local_evaluations, margin, 0); };
     int used = 0;
     bool cut = false;  // the caller's progress asked to stop
