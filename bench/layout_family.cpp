@@ -6,7 +6,7 @@
 //   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                     [--dense-move-share S] [--repair-iterations K]
-//                     [--local-solver nlopt|lbfgspp]
+//                     [--local-solver auto|nlopt|lbfgspp]
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
@@ -86,7 +86,7 @@ int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
              "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
-             "                         [--local-solver nlopt|lbfgspp]\n");
+             "                         [--local-solver auto|nlopt|lbfgspp]\n");
   return 2;
 }
 
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
       dense_move_share = std::stod(value);
     } else if (key == "--repair-iterations") {
       repair_iterations = std::stoi(value);
-    } else if (key == "--local-solver" && (value == "nlopt" || value == "lbfgspp")) {
+    } else if (key == "--local-solver" && (value == "auto" || value == "nlopt" || value == "lbfgspp")) {
       local_solver = value;
     } else if (key == "--csv") {
       csv = value;
@@ -197,7 +197,9 @@ int main(int argc, char** argv) {
           if (repair_iterations >= 0) spec.settings.repair_iterations = repair_iterations;
           if (!local_solver.empty())
             spec.settings.local_solver =
-                local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp : layout::LocalSolver::nlopt;
+                local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp
+                : local_solver == "nlopt" ? layout::LocalSolver::nlopt
+                                          : layout::LocalSolver::automatic;
           Outcome o;
           o.name = inst.name;
           o.shape = shape;

@@ -388,10 +388,13 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   const LayoutProblem few(parts_spec(static_cast<int>(kManyParts) - 1, 3, ""));
   EXPECT_EQ(few.spec().settings.local_evaluations, 400);
   EXPECT_EQ(few.spec().settings.screen_moves, 1);
+  EXPECT_EQ(few.spec().settings.local_solver, LocalSolver::nlopt);
   const LayoutProblem many(parts_spec(static_cast<int>(kManyParts), 0, ""));
   EXPECT_EQ(many.spec().settings.local_evaluations, 100);
   EXPECT_EQ(many.spec().settings.screen_moves, 8);
-  const LayoutProblem set(parts_spec(static_cast<int>(kManyParts), 0, "optimizer: {local_evaluations: 250, screen_moves: 1}\n"));
+  EXPECT_EQ(many.spec().settings.local_solver, LocalSolver::lbfgspp);
+  const LayoutProblem set(parts_spec(static_cast<int>(kManyParts), 0, "optimizer: {local_evaluations: 250, screen_moves: 1, local_solver: nlopt}\n"));
   EXPECT_EQ(set.spec().settings.local_evaluations, 250);
   EXPECT_EQ(set.spec().settings.screen_moves, 1);
+  EXPECT_EQ(set.spec().settings.local_solver, LocalSolver::nlopt);
 }

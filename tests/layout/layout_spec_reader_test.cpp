@@ -66,7 +66,7 @@ TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
   EXPECT_DOUBLE_EQ(s.objective.w_moments, 0.01);
   EXPECT_EQ(s.settings.runs, 1);
   EXPECT_DOUBLE_EQ(s.settings.tolerance, 1e-6);
-  EXPECT_EQ(s.settings.local_solver, LocalSolver::nlopt);
+  EXPECT_EQ(s.settings.local_solver, LocalSolver::automatic);
   EXPECT_EQ(read_layout_spec(load_spec_text(std::string(kBase) + "optimizer: {local_solver: lbfgspp}\n", "b.yaml"))
                 .settings.local_solver,
             LocalSolver::lbfgspp);
@@ -82,9 +82,11 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3}\n");
   EXPECT_EQ(set.local_evaluations, 250);
   EXPECT_EQ(set.screen_moves, 3);
-  const auto written = read("optimizer: {local_evaluations: auto, screen_moves: auto}\n");
+  const auto written = read("optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto}\n");
   EXPECT_EQ(written.local_evaluations, 0);
   EXPECT_EQ(written.screen_moves, 0);
+  EXPECT_EQ(written.local_solver, LocalSolver::automatic);
+  EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
   for (const char* bad : {"optimizer: {screen_moves: 0}\n", "optimizer: {local_evaluations: 5}\n",
                           "optimizer: {screen_moves: many}\n"}) {
     std::string msg;
@@ -127,7 +129,7 @@ TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
   EXPECT_NE(error_of(base + "extra: 1\n").find("extra"), std::string::npos);
   const std::string solver = error_of(base + "optimizer: {local_solver: bfgs}\n");
   EXPECT_NE(solver.find("local_solver"), std::string::npos) << solver;
-  EXPECT_NE(solver.find("must be one of: nlopt, lbfgspp"), std::string::npos) << solver;
+  EXPECT_NE(solver.find("must be one of: auto, nlopt, lbfgspp"), std::string::npos) << solver;
 }
 
 TEST(LayoutSpecReader, ResultJsonReadsBackToTheSameProblem) {

@@ -75,6 +75,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   const bool many = movable_parts >= kManyParts;
   if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : 400;
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
+  if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   return s;
 }
 

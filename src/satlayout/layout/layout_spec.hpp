@@ -85,7 +85,7 @@ struct Objective {
 // The L-BFGS of the local solves (docs/layout.md, "The local solver"):
 // NLopt's bounded LD_LBFGS, or LBFGSpp's unbounded one (cheaper an
 // evaluation, the outlines held by the domain term only).
-enum class LocalSolver { nlopt, lbfgspp };
+enum class LocalSolver { automatic, nlopt, lbfgspp };  // automatic: resolve_auto
 
 struct OptimizerSettings {
   std::uint64_t seed = 1;
@@ -129,7 +129,7 @@ struct OptimizerSettings {
   // annealing, optimize/annealing.hpp): on two cores two candidates cost
   // about the wall time of one. Results depend on it, never on the threads.
   int candidates = 2;
-  LocalSolver local_solver = LocalSolver::nlopt;
+  LocalSolver local_solver = LocalSolver::automatic;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
   // machine's speed: only the other budgets keep runs reproducible.
@@ -143,10 +143,11 @@ struct OptimizerSettings {
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
 void validate(const OptimizerSettings& settings);
 
-// The "auto" (0) search settings for a problem of `movable_parts` parts
-// (docs/layout.md, "Defaults by size"): from kManyParts on, screened moves
-// (screen_moves 8) and short local solves (local_evaluations 100); below,
-// unscreened moves and 400 evaluations. Set values are kept.
+// The "auto" search settings (0, LocalSolver::automatic) for a problem of
+// `movable_parts` parts (docs/layout.md, "Defaults by size"): from
+// kManyParts on, screened moves (screen_moves 8) and short local solves
+// (local_evaluations 100) on LBFGSpp; below, unscreened moves and 400
+// evaluations on NLopt. Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 

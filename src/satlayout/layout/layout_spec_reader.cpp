@@ -271,8 +271,12 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);
   s.candidates = read_count(n, "candidates", s.candidates, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
-  if (const auto v = n.find("local_solver"))
-    s.local_solver = v->choice({"nlopt", "lbfgspp"}) == "lbfgspp" ? LocalSolver::lbfgspp : LocalSolver::nlopt;
+  if (const auto v = n.find("local_solver")) {
+    const std::string solver = v->choice({"auto", "nlopt", "lbfgspp"});
+    s.local_solver = solver == "lbfgspp" ? LocalSolver::lbfgspp
+                     : solver == "nlopt" ? LocalSolver::nlopt
+                                         : LocalSolver::automatic;
+  }
   if (const auto v = n.find("time_limit")) {
     s.time_limit = v->quantity(dim::time);
     if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");

@@ -114,7 +114,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       return model.merit(xv, base, r, &g, margin, objective_weight);
     };
     optimize::LbfgsResult res;
-    if (settings.local_solver == LocalSolver::nlopt) {
+    if (settings.local_solver != LocalSolver::lbfgspp) {  // nlopt (the problem resolved automatic)
       res = optimize::lbfgs_minimize(phi, x, model.lower_bounds(), model.upper_bounds(), opt);
     } else {
       // Unbounded: the domain term keeps the parts in their outlines; the

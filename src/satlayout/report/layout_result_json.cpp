@@ -131,7 +131,9 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"repair_relocations", s.repair_relocations},
                     {"refine_circles", s.refine_circles},
                     {"candidates", s.candidates},
-                    {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp" : "nlopt"}};
+                    {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp"
+                                     : s.local_solver == LocalSolver::nlopt ? "nlopt"
+                                                                            : "auto"}};
   return j;
 }
 
