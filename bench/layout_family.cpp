@@ -7,6 +7,7 @@
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                     [--dense-move-share S] [--repair-iterations K]
 //                     [--local-solver auto|nlopt|lbfgspp]
+//                     [--screen-moves K] [--local-evaluations K] (0: auto)
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
@@ -86,7 +87,9 @@ int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
              "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
-             "                         [--local-solver auto|nlopt|lbfgspp]\n");
+             "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
+             "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
+             "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n");
   return 2;
 }
 
@@ -103,6 +106,8 @@ int main(int argc, char** argv) {
   double stall_tolerance = -1;
   double dense_move_share = -1;  // -1: the default
   int repair_iterations = -1;
+  int screen_moves = -1;         // -1: the default (auto)
+  int local_evaluations = -1;
   std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
@@ -140,6 +145,10 @@ int main(int argc, char** argv) {
       dense_move_share = std::stod(value);
     } else if (key == "--repair-iterations") {
       repair_iterations = std::stoi(value);
+    } else if (key == "--screen-moves") {
+      screen_moves = std::stoi(value);
+    } else if (key == "--local-evaluations") {
+      local_evaluations = std::stoi(value);
     } else if (key == "--local-solver" && (value == "auto" || value == "nlopt" || value == "lbfgspp")) {
       local_solver = value;
     } else if (key == "--csv") {
@@ -190,11 +199,15 @@ int main(int argc, char** argv) {
           spec.settings.runs = runs;
           spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
           spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
+          // The budget scales the settings the problem would use (auto resolved).
+          spec.settings = layout::LayoutProblem(spec).spec().settings;
           spec.settings.stall_window = static_cast<int>(std::lround(spec.settings.stall_window * budget_scale));
           if (stall_window >= 0) spec.settings.stall_window = stall_window;
           if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
           if (dense_move_share >= 0) spec.settings.dense_move_share = dense_move_share;
           if (repair_iterations >= 0) spec.settings.repair_iterations = repair_iterations;
+          if (screen_moves >= 0) spec.settings.screen_moves = screen_moves;
+          if (local_evaluations >= 0) spec.settings.local_evaluations = local_evaluations;
           if (!local_solver.empty())
             spec.settings.local_solver =
                 local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   auto* layout_evals_opt = layout_opt_cmd->add_option("--max-evaluations", layout_max_evaluations,
       "L-BFGS evaluation budget of each run's annealing (0: none)");
   auto* layout_stall_opt = layout_opt_cmd->add_option("--stall-window", layout_stall_window,
-      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off, the default)");
+      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; default: max(100, movable parts))");
   auto* layout_stall_tol_opt = layout_opt_cmd->add_option("--stall-tolerance", layout_stall_tolerance,
       "Relative fall of the best merit that counts as progress (default 1e-3)");
   layout_opt_cmd->add_option("--threads", layout_opt.threads, "Worker threads for the runs (0: all; same results)");

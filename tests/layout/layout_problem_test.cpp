@@ -393,6 +393,11 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(many.spec().settings.local_evaluations, 100);
   EXPECT_EQ(many.spec().settings.screen_moves, 8);
   EXPECT_EQ(many.spec().settings.local_solver, LocalSolver::lbfgspp);
+  EXPECT_EQ(few.spec().settings.stall_window, 100);
+  EXPECT_EQ(many.spec().settings.stall_window, 100);
+  // The stall window: at least one step per movable part.
+  EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
+  EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);
   const LayoutProblem set(parts_spec(static_cast<int>(kManyParts), 0, "optimizer: {local_evaluations: 250, screen_moves: 1, local_solver: nlopt}\n"));
   EXPECT_EQ(set.spec().settings.local_evaluations, 250);
   EXPECT_EQ(set.spec().settings.screen_moves, 1);

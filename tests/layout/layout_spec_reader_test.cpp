@@ -86,6 +86,9 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(written.local_evaluations, 0);
   EXPECT_EQ(written.screen_moves, 0);
   EXPECT_EQ(written.local_solver, LocalSolver::automatic);
+  EXPECT_EQ(defaults.stall_window, -1);  // auto
+  EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
+  EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
   for (const char* bad : {"optimizer: {screen_moves: 0}\n", "optimizer: {local_evaluations: 5}\n",
                           "optimizer: {screen_moves: many}\n"}) {

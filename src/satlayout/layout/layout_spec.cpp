@@ -66,7 +66,8 @@ void validate(const OptimizerSettings& s) {
   require_non_negative(at + "time_limit", s.time_limit, "s");
   if (s.max_evaluations < 0)
     invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
-  require_at_least(at + "stall_window", s.stall_window, 0);
+  if (s.stall_window < -1)
+    invalid_field(at + "stall_window", std::to_string(s.stall_window), "must be at least 0 (0: off) or auto (-1)");
   if (!(s.stall_tolerance >= 0 && s.stall_tolerance < 1))
     invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1)");
 }
@@ -75,6 +76,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   const bool many = movable_parts >= kManyParts;
   if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : 400;
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
+  if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   return s;
 }

@@ -135,9 +135,10 @@ struct OptimizerSettings {
   // machine's speed: only the other budgets keep runs reproducible.
   double time_limit = 0;           //!< [s] wall time since the run started
   long long max_evaluations = 0;   // L-BFGS evaluations of the run
-  int stall_window = 100;          // steps: stop when the best merit, at a feasible-looking layout,
+  int stall_window = -1;           // steps: stop when the best merit, at a feasible-looking layout,
   double stall_tolerance = 1e-3;   // has not fallen by this share over stall_window steps
-                                   // (0: off; the choice in docs/layout.md, the table in docs/benchmarks.md)
+                                   // (0: off; -1: auto, max(100, movable parts); the choice in
+                                   // docs/layout.md, the table in docs/benchmarks.md)
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
@@ -147,7 +148,8 @@ void validate(const OptimizerSettings& settings);
 // `movable_parts` parts (docs/layout.md, "Defaults by size"): from
 // kManyParts on, screened moves (screen_moves 8) and short local solves
 // (local_evaluations 100) on LBFGSpp; below, unscreened moves and 400
-// evaluations on NLopt. Set values are kept.
+// evaluations on NLopt. The stall window (-1) is max(100, movable parts):
+// every part gets about one move in a window. Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 

@@ -285,7 +285,10 @@ OptimizerSettings read_settings(const SpecNode& n) {
     s.max_evaluations = v->integer();
     if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
   }
-  s.stall_window = read_count(n, "stall_window", s.stall_window, 0, 100000000);
+  if (const auto v = n.find("stall_window"); v && v->is_scalar() && v->text() == "auto")
+    s.stall_window = -1;
+  else
+    s.stall_window = read_count(n, "stall_window", s.stall_window, 0, 100000000);
   if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
   return s;
 }

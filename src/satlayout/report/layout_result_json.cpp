@@ -121,7 +121,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"polish_overlap", s.polish_overlap},
                     {"time_limit", s.time_limit},
                     {"max_evaluations", s.max_evaluations},
-                    {"stall_window", s.stall_window},
+                    {"stall_window", s.stall_window < 0 ? nlohmann::json("auto") : nlohmann::json(s.stall_window)},
                     {"stall_tolerance", s.stall_tolerance},
                     {"dense_move_share", s.dense_move_share},
                     {"similar_area", s.similar_area},
