@@ -5,6 +5,8 @@
 #include "satlayout/core/error.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 
+#include <algorithm>
+
 using namespace satlayout;
 using namespace satlayout::layout;
 
@@ -48,24 +50,45 @@ TEST(LayoutRuns, StopKeepsTheFinishedRunsAndDropsTheCutOne) {
   EXPECT_EQ(finished, 1);
 }
 
-// Screened moves are drawn on the run's own thread: still thread-blind.
+namespace {
+
+LayoutRunOptions on_threads(int threads) {
+  LayoutRunOptions o;
+  o.threads = threads;
+  return o;
+}
+
+// The set of `spec` on one thread, expected equal run by run to the set on two.
+LayoutRunSet same_on_one_and_two_threads(const LayoutSpec& spec) {
+  LayoutRunSet a = run_layouts(spec, on_threads(1));
+  const LayoutRunSet b = run_layouts(spec, on_threads(2));
+  EXPECT_EQ(a.runs.size(), static_cast<std::size_t>(spec.settings.runs));
+  EXPECT_EQ(b.runs.size(), a.runs.size());
+  for (std::size_t k = 0; k < std::min(a.runs.size(), b.runs.size()); ++k) {
+    EXPECT_EQ(a.runs[k].seed, b.runs[k].seed);
+    EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
+    EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
+    EXPECT_EQ(a.runs[k].stop_reason, b.runs[k].stop_reason);
+    EXPECT_EQ(a.runs[k].dropped_candidates, b.runs[k].dropped_candidates);
+  }
+  EXPECT_EQ(a.statistics.best_run, b.statistics.best_run);
+  return a;
+}
+
+}  // namespace
+
+// Screened moves are drawn on the run's own thread (their scores on any):
+// still thread-blind.
 TEST(LayoutRuns, ScreenedMovesDoNotDependOnTheThreadCount) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 4;
   spec.settings.screen_moves = 4;
-  LayoutRunOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  const LayoutRunSet a = run_layouts(spec, one);
-  const LayoutRunSet b = run_layouts(spec, two);
-  ASSERT_EQ(a.runs.size(), 4u);
-  ASSERT_EQ(b.runs.size(), 4u);
+  const LayoutRunSet a = same_on_one_and_two_threads(spec);
   spec.settings.screen_moves = 1;
-  const LayoutRunSet unscreened = run_layouts(spec, one);
+  const LayoutRunSet unscreened = run_layouts(spec, on_threads(1));
+  ASSERT_EQ(a.runs.size(), unscreened.runs.size());
   int differ = 0;
-  for (std::size_t k = 0; k < 4; ++k) {
-    EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
-    EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
+  for (std::size_t k = 0; k < a.runs.size(); ++k) {
     EXPECT_TRUE(a.runs[k].report.feasible);
     differ += a.runs[k].local_evaluations != unscreened.runs[k].local_evaluations;
   }
@@ -76,30 +99,14 @@ TEST(LayoutRuns, ScreenedMovesDoNotDependOnTheThreadCount) {
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 6;
-  LayoutRunOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  const LayoutRunSet a = run_layouts(spec, one);
-  const LayoutRunSet b = run_layouts(spec, two);
-  ASSERT_EQ(a.runs.size(), 6u);
-  ASSERT_EQ(b.runs.size(), 6u);
-  for (std::size_t k = 0; k < 6; ++k) {
-    EXPECT_EQ(a.runs[k].seed, b.runs[k].seed);
-    EXPECT_EQ(a.runs[k].pose, b.runs[k].pose);
-    EXPECT_EQ(a.runs[k].local_evaluations, b.runs[k].local_evaluations);
-    EXPECT_EQ(a.runs[k].stop_reason, b.runs[k].stop_reason);
-    EXPECT_EQ(a.runs[k].dropped_candidates, b.runs[k].dropped_candidates);
-  }
+  const LayoutRunSet a = same_on_one_and_two_threads(spec);
   // Two candidates a round (the default) drop some; one drops none.
   int dropped = 0;
   for (const auto& run : a.runs) dropped += run.dropped_candidates;
   EXPECT_GT(dropped, 0);
   spec.settings.candidates = 1;
-  for (const auto& run : run_layouts(spec, two).runs) EXPECT_EQ(run.dropped_candidates, 0);
-  EXPECT_EQ(a.statistics.best_run, b.statistics.best_run);
-  LayoutRunOptions negative;
-  negative.threads = -1;
-  EXPECT_THROW(run_layouts(spec, negative), InputError);
+  for (const auto& run : run_layouts(spec, on_threads(2)).runs) EXPECT_EQ(run.dropped_candidates, 0);
+  EXPECT_THROW(run_layouts(spec, on_threads(-1)), InputError);
 }
 
 TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
