@@ -159,9 +159,7 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
   std::vector<double> bound;
   std::vector<Eigen::Vector2d> half;
   for (const auto& c : local) {
-    double b = 0;
-    for (const auto& lc : c) b = std::max(b, lc.offset.norm() + lc.radius);
-    bound.push_back(b);
+    bound.push_back(circle_bound_radius(c));
     half.push_back(circle_half_extent(c));
   }
   EXPECT_NEAR(half[0].x(), 0.3, 0.005 + 1e-12);  // the cover bulges at most `accuracy` past the box

@@ -1,5 +1,6 @@
 #include "satlayout/bus/bus_spec_reader.hpp"
 
+#include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/mass/parts_reader.hpp"
 
 #include <fmt/format.h>
@@ -181,8 +182,7 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
     }
     if (const auto v = o->find("iterations")) st.iterations = integer_in(*v, 0, 100000000);
     if (const auto v = o->find("patience")) st.patience = integer_in(*v, 1, 100000000);
-    if (const auto v = o->find("local_evaluations"))
-      st.local_evaluations = v->is_scalar() && v->text() == "auto" ? 0 : integer_in(*v, 10, 100000000);
+    st.local_evaluations = layout::read_count_or_auto(*o, "local_evaluations", st.local_evaluations, 10, 100000000);
   }
 }
 

@@ -67,9 +67,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
       circles_[i] = {LocalCircle{Eigen::Vector2d::Zero(), c.radius}};
     else
       circles_[i] = cover_box(c.size.x(), c.size.y(), spec_.settings.circle_accuracy);
-    double b = 0;
-    for (const auto& lc : circles_[i]) b = std::max(b, lc.offset.norm() + lc.radius);
-    bound_radius_[i] = b;
+    bound_radius_[i] = circle_bound_radius(circles_[i]);
     half_extent_[i] = circle_half_extent(circles_[i]);
     own_inertia_P_[i] = own_inertia_P(component_part(spec_, i, 0, 0, 0)).diagonal();
     z_[i] = component_z(spec_, i);

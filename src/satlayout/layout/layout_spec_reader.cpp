@@ -211,16 +211,6 @@ int read_count(const SpecNode& n, std::string_view key, int fallback, long long 
   return static_cast<int>(k);
 }
 
-// A count in [lo, hi] or "auto" (0: chosen by the problem's size).
-int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi) {
-  const auto v = n.find(key);
-  if (!v) return fallback;
-  if (v->is_scalar() && v->text() == "auto") return 0;
-  const long long k = v->integer();
-  if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}] or be auto", lo, hi));
-  return static_cast<int>(k);
-}
-
 double read_positive_number(const SpecNode& n, std::string_view key, double fallback, double lo) {
   const auto v = n.find(key);
   if (!v) return fallback;
@@ -285,15 +275,22 @@ OptimizerSettings read_settings(const SpecNode& n) {
     s.max_evaluations = v->integer();
     if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
   }
-  if (const auto v = n.find("stall_window"); v && v->is_scalar() && v->text() == "auto")
-    s.stall_window = -1;
-  else
-    s.stall_window = read_count(n, "stall_window", s.stall_window, 0, 100000000);
+  s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000, -1);
   if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
   return s;
 }
 
 }  // namespace
+
+int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi,
+                       int auto_value) {
+  const auto v = n.find(key);
+  if (!v) return fallback;
+  if (v->is_scalar() && v->text() == "auto") return auto_value;
+  const long long k = v->integer();
+  if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}] or be auto", lo, hi));
+  return static_cast<int>(k);
+}
 
 LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   if (!root.is_map()) root.fail("a layout file must be a map");

@@ -9,6 +9,7 @@
 #include "satlayout/layout/layout_spec.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace satlayout::layout {
 
@@ -16,5 +17,10 @@ enum class SpecForm { input, result };
 
 LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form = SpecForm::input);
 LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form = SpecForm::input);
+
+// The count at `key` of n in [lo, hi], or `auto` (returned as auto_value: the
+// settings' "chosen by the problem's size", resolve_auto); fallback when absent.
+int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi,
+                       int auto_value = 0);
 
 }  // namespace satlayout::layout

@@ -62,6 +62,12 @@ Eigen::Vector2d circle_half_extent(const std::vector<LocalCircle>& circles) {
   return h;
 }
 
+double circle_bound_radius(const std::vector<LocalCircle>& circles) {
+  double b = 0;
+  for (const auto& c : circles) b = std::max(b, c.offset.norm() + c.radius);
+  return b;
+}
+
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                       const Pose& q, const std::vector<double>& bound_radius,
                       const std::vector<Eigen::Vector2d>& half_extent, double L, ExteriorPenalty& penalty, Pose& grad,

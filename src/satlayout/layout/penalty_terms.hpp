@@ -62,8 +62,10 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
                       const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
                       Pose& grad, std::vector<std::size_t>& scratch);
 // Half sizes of the smallest rectangle about the part's centre, in its own
-// frame, that holds all its circles.
+// frame, that holds all its circles; the radius of the smallest circle about
+// its centre that does.
 Eigen::Vector2d circle_half_extent(const std::vector<LocalCircle>& circles);
+double circle_bound_radius(const std::vector<LocalCircle>& circles);
 // Containment of every circle in its face's outline, exclusion from keep-outs;
 // parts whose bounding circle clears a boundary skip it.
 void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,

@@ -39,9 +39,11 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
 // The same without bounds (LBFGSpp: Eigen vectors, backtracking line search
 // to the Wolfe condition). No bound bookkeeping: at the layout's 480
 // variables an evaluation costs about a quarter less than through NLopt
-// (docs/benchmarks.md). Stops after max_evaluations evaluations, when f
-// changes by at most ftol_rel (relative to max(|f|, 1)) over one iteration,
-// or when the line search fails; xtol_rel is not used.
+// (docs/benchmarks.md). Runs passes from the best point so far: a pass ends
+// when f changes by at most ftol_rel of its value at the pass's start over
+// one iteration (the solve ends), or when its line search fails (the next
+// pass starts, unless this one improved nothing); the solve also ends after
+// max_evaluations evaluations. xtol_rel is not used.
 LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<double>& x,
                                      const LbfgsOptions& options = {});
 
