@@ -90,6 +90,22 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
+  EXPECT_EQ(defaults.refine_evaluations, -1);  // auto
+  EXPECT_EQ(read("optimizer: {refine_evaluations: auto}\n").refine_evaluations, -1);
+  const auto refine = read("optimizer: {refine_evaluations: 0, refine_cooling: 0.5, refine_share: 2}\n");
+  EXPECT_EQ(refine.refine_evaluations, 0);
+  EXPECT_EQ(refine.refine_cooling, 0.5);
+  EXPECT_EQ(refine.refine_share, 2);
+  for (const char* bad : {"optimizer: {refine_evaluations: -1}\n", "optimizer: {refine_evaluations: lots}\n"}) {
+    std::string msg;
+    try {
+      read(bad);
+    } catch (const InputError& e) {
+      msg = e.what();
+    }
+    EXPECT_NE(msg.find("b.yaml:"), std::string::npos) << bad << msg;
+    EXPECT_NE(msg.find("refine_evaluations"), std::string::npos) << msg;
+  }
   for (const char* bad : {"optimizer: {screen_moves: 0}\n", "optimizer: {local_evaluations: 5}\n",
                           "optimizer: {screen_moves: many}\n"}) {
     std::string msg;

@@ -147,3 +147,55 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   bad.settings.stall_window = -3;
   EXPECT_THROW(validate(bad.settings), InputError);
 }
+
+// The refine stage goes on from the first stage's stall: draw for draw the
+// same first stage, then colder, unscreened, long solves until it stalls
+// or spends its share of the first stage's L-BFGS work.
+TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.iterations = 1000;
+  spec.settings.patience = 1000;
+  spec.settings.stall_window = 60;
+  spec.settings.refine_evaluations = 0;
+  const LayoutRun plain = run_layouts(spec).runs.at(0);
+  ASSERT_EQ(plain.stop_reason, "stall");
+  EXPECT_EQ(plain.refine_steps, 0);
+
+  auto refined = spec;
+  refined.settings.refine_evaluations = 400;
+  refined.settings.refine_share = 100;
+  const LayoutRun r = run_layouts(refined).runs.at(0);
+  EXPECT_GE(r.refine_steps, 60);
+  EXPECT_EQ(r.annealing_steps - r.refine_steps, plain.annealing_steps);
+  EXPECT_EQ(r.stop_reason, "stall");
+  EXPECT_GT(r.local_evaluations, plain.local_evaluations);
+  EXPECT_TRUE(r.report.feasible);
+
+  auto capped = refined;
+  capped.settings.refine_share = 0.05;
+  const LayoutRun c = run_layouts(capped).runs.at(0);
+  EXPECT_EQ(c.stop_reason, "refine_share");
+  EXPECT_GT(c.refine_steps, 0);
+  EXPECT_LT(c.refine_steps, r.refine_steps);
+
+  // A budget stop (here the iterations) ends the run: nothing to refine.
+  auto full = refined;
+  full.settings.stall_window = 0;
+  full.settings.iterations = 300;
+  const LayoutRun f = run_layouts(full).runs.at(0);
+  EXPECT_EQ(f.stop_reason, "iterations");
+  EXPECT_EQ(f.refine_steps, 0);
+
+  refined.settings.runs = 3;
+  same_on_one_and_two_threads(refined);
+
+  auto bad = spec;
+  bad.settings.refine_evaluations = -2;
+  EXPECT_THROW(validate(bad.settings), InputError);
+  bad = spec;
+  bad.settings.refine_cooling = 0;
+  EXPECT_THROW(validate(bad.settings), InputError);
+  bad = spec;
+  bad.settings.refine_share = 0;
+  EXPECT_THROW(validate(bad.settings), InputError);
+}

@@ -70,14 +70,23 @@ void validate(const OptimizerSettings& s) {
     invalid_field(at + "stall_window", std::to_string(s.stall_window), "must be at least 0 (0: off) or auto (-1)");
   if (!(s.stall_tolerance >= 0 && s.stall_tolerance < 1))
     invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1)");
+  if (s.refine_evaluations < -1)
+    invalid_field(at + "refine_evaluations", std::to_string(s.refine_evaluations),
+                  "must be at least 0 (0: no refine stage) or auto (-1)");
+  if (!(s.refine_cooling > 0 && s.refine_cooling <= 1))
+    invalid_field(at + "refine_cooling", value_text(s.refine_cooling), "must lie in (0, 1]");
+  if (!(s.refine_share > 0 && std::isfinite(s.refine_share)))
+    invalid_field(at + "refine_share", value_text(s.refine_share), "must be positive and finite");
 }
 
 OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   const bool many = movable_parts >= kManyParts;
-  if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : 400;
+  const int long_solve = 400;  // L-BFGS evaluations of a step below kManyParts and in the refine stage
+  if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : long_solve;
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
   if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
+  if (s.refine_evaluations < 0) s.refine_evaluations = many && movable_parts < kRefinedParts ? long_solve : 0;
   return s;
 }
 

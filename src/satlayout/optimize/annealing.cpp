@@ -44,6 +44,10 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
   std::vector<double> merits(k_max);
   int step = 0;
   bool stop = false;
+  auto temperature_at = [&](int s) {
+    const double progress = static_cast<double>(s) / std::max(1, options.iterations);
+    return temperature * std::pow(options.final_temperature_ratio, progress);
+  };
   while (step < options.iterations && !stop) {
     // One round: k moves from the current point (drawn in order from rng),
     // settled at once; no more than the steps left.
@@ -70,9 +74,7 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
             temperature = uphill[uphill.size() / 2] / std::log(2.0);
           }
         } else {
-          const double progress = static_cast<double>(step) / std::max(1, options.iterations);
-          const double t = temperature * std::pow(options.final_temperature_ratio, progress);
-          accept = uniform01(rng) < std::exp(-delta / t);
+          accept = uniform01(rng) < std::exp(-delta / temperature_at(step));
         }
       }
       if (accept) {
@@ -111,6 +113,7 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
       }
     }
   }
+  out.temperature = temperature > 0 ? temperature_at(out.steps) : 0;
   return out;
 }
 

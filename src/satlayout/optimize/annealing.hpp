@@ -63,6 +63,7 @@ struct AnnealingResult {
   int dropped = 0;               // candidates settled but not examined (an earlier one of their round won)
   int accepted = 0;
   int improvements = 0;
+  double temperature = 0;        // at the last step (0: never calibrated)
 };
 
 AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,

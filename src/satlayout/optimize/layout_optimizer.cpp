@@ -2,6 +2,7 @@
 
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"
+#include "satlayout/optimize/stall_window.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -156,8 +157,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     };
   };
   const std::function<double(const Pose&)> screen_score = counted(hooks.score);
-  hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, settings.screen_moves, draw, screen_score); };
-  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settings.local_evaluations, 0); };
+  // The refine stage changes both (settings.refine_evaluations).
+  int screen_moves = settings.screen_moves, settle_evaluations = settings.local_evaluations;
+  hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, screen_moves, draw, screen_score); };
+  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settle_evaluations, 0); };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
@@ -169,31 +172,23 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   };
   // Budgets (OptimizerSettings): polled after every step.
   std::string stop_reason;
-  double window_merit = std::numeric_limits<double>::infinity();
-  int window_start = 0;
-  double window_r = r;
+  optimize::StallWindow stall(settings.stall_window, settings.stall_tolerance);
   auto stop = [&](const char* why) {
     stop_reason = why;
     return false;
   };
-  hooks.progress = [&](int step, double best_merit) {
+  int step_offset = 0;             // steps of the stage before the refine stage
+  long long refine_budget = -1;    // L-BFGS evaluations the refine stage may reach (-1: not refining)
+  hooks.progress = [&](int stage_step, double best_merit) {
+    const int step = step_offset + stage_step;
     if (progress && !progress(step, best_merit)) return stop("stopped");
     if (settings.max_evaluations > 0 && run.local_evaluations >= settings.max_evaluations)
       return stop("evaluation_limit");
     if (settings.time_limit > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit)
       return stop("time_limit");
-    if (settings.stall_window > 0) {
-      // A new window when the best merit fell by stall_tolerance (relative)
-      // or the weight changed (merits of different r do not compare).
-      if (r != window_r || best_merit < window_merit - settings.stall_tolerance * std::abs(window_merit)) {
-        window_merit = best_merit;
-        window_start = step;
-        window_r = r;
-      } else if (settled && step - window_start >= settings.stall_window) {
-        return stop("stall");
-      }
-    }
+    if (refine_budget >= 0 && run.local_evaluations >= refine_budget) return stop("refine_share");
+    if (stall.stalled(step, best_merit, r) && settled) return stop("stall");
     return true;
   };
   optimize::AnnealingOptions aopt;
@@ -201,10 +196,34 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   aopt.patience = settings.patience;
   aopt.candidates = settings.candidates;
   optimize::validate(aopt);
-  const auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
+  auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
   run.dropped_candidates = result.dropped;
-  run.stop_reason = !stop_reason.empty() ? stop_reason : result.steps >= aopt.iterations ? "iterations" : "patience";
+  // Refine stage: from the best layout after a stall or patience stop, colder,
+  // unscreened, with long local solves, within the iterations left.
+  const bool stage_over = stop_reason == "stall" || (stop_reason.empty() && result.steps < aopt.iterations);
+  if (settings.refine_evaluations > 0 && stage_over && result.temperature > 0) {
+    stop_reason.clear();
+    step_offset = result.steps;
+    stall.restart();
+    refine_budget = run.local_evaluations +
+                    static_cast<long long>(std::ceil(settings.refine_share * static_cast<double>(run.local_evaluations)));
+    screen_moves = 1;
+    settle_evaluations = settings.refine_evaluations;
+    optimize::AnnealingOptions ropt = aopt;
+    ropt.iterations = aopt.iterations - result.steps;
+    ropt.initial_temperature = result.temperature * settings.refine_cooling;
+    auto refined = optimize::anneal(result.best, hooks, ropt, rng);
+    run.refine_steps = refined.steps;
+    run.annealing_steps += refined.steps;
+    run.dropped_candidates += refined.dropped;
+    // The stage settles its start again: keep the better of the two (at today's r).
+    if (problem.evaluate(refined.best, r, nullptr) <= problem.evaluate(result.best, r, nullptr))
+      result.best = std::move(refined.best);
+  }
+  run.stop_reason = !stop_reason.empty()                       ? stop_reason
+                    : run.annealing_steps >= aopt.iterations ? "iterations"
+                                                             : "patience";
 
   // Polish: grow r until the circles overlap by at most polish_overlap of
   // the tolerance and the other constraints hold with a small margin.

@@ -25,10 +25,11 @@ struct LayoutRun {
   double cpu_seconds = 0;     //!< [s] processor time of the run (its thread + its settles on other threads)
   int annealing_steps = 0;
   int dropped_candidates = 0;  // annealing candidates settled but dropped (an earlier one of their round won)
+  int refine_steps = 0;       // of annealing_steps, those of the refine stage
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
-  // Why the annealing ended: "iterations", "patience", "stall",
+  // Why the annealing (its last stage) ended: "iterations", "patience", "stall", "refine_share",
   // "evaluation_limit", "time_limit" (the only machine-dependent one) or
   // "stopped" (the caller's progress returned false).
   std::string stop_reason;
