@@ -8,7 +8,7 @@
 //                     [--dense-move-share S] [--repair-iterations K]
 //                     [--local-solver auto|nlopt|lbfgspp]
 //                     [--screen-moves K] [--local-evaluations K] (0: auto)
-//                     [--refine-evaluations K] [--refine-share S] (0: no refine stage)
+//                     [--refine-evaluations K] [--refine-work W] (0: no refine stage)
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
@@ -91,7 +91,7 @@ int usage() {
              "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
-             "                         [--refine-evaluations K] [--refine-share S]  (0: no refine stage)\n");
+             "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n");
   return 2;
 }
 
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   int screen_moves = -1;         // -1: the default (auto)
   int local_evaluations = -1;
   int refine_evaluations = -1;   // -1: the default
-  double refine_share = -1;
+  double refine_work = -1;
   std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
       repair_iterations = std::stoi(value);
     } else if (key == "--refine-evaluations") {
       refine_evaluations = std::stoi(value);
-    } else if (key == "--refine-share") {
-      refine_share = std::stod(value);
+    } else if (key == "--refine-work") {
+      refine_work = std::stod(value);
     } else if (key == "--screen-moves") {
       screen_moves = std::stoi(value);
     } else if (key == "--local-evaluations") {
@@ -217,8 +217,8 @@ int main(int argc, char** argv) {
           if (screen_moves >= 0) spec.settings.screen_moves = screen_moves;
           if (local_evaluations >= 0) spec.settings.local_evaluations = local_evaluations;
           if (refine_evaluations >= 0) spec.settings.refine_evaluations = refine_evaluations;
-          if (refine_share > 0) spec.settings.refine_share = refine_share;
-          spec.settings.refine_share *= budget_scale;  // a budget like the others
+          if (refine_work > 0) spec.settings.refine_work = refine_work;
+          spec.settings.refine_work *= budget_scale;  // a budget like the others
           if (!local_solver.empty())
             spec.settings.local_solver =
                 local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp

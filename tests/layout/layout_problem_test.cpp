@@ -395,11 +395,10 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(many.spec().settings.local_solver, LocalSolver::lbfgspp);
   EXPECT_EQ(few.spec().settings.stall_window, 100);
   EXPECT_EQ(many.spec().settings.stall_window, 100);
-  // The refine stage: from kManyParts to below kRefinedParts.
+  // The refine stage: from kManyParts on.
   EXPECT_EQ(few.spec().settings.refine_evaluations, 0);
   EXPECT_EQ(many.spec().settings.refine_evaluations, 400);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRefinedParts) - 1, 0, "")).spec().settings.refine_evaluations, 400);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRefinedParts), 0, "")).spec().settings.refine_evaluations, 0);
+  EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "")).spec().settings.refine_evaluations, 400);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {refine_evaluations: 50}\n")).spec().settings.refine_evaluations, 50);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);

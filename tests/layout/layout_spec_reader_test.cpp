@@ -92,10 +92,10 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
   EXPECT_EQ(defaults.refine_evaluations, -1);  // auto
   EXPECT_EQ(read("optimizer: {refine_evaluations: auto}\n").refine_evaluations, -1);
-  const auto refine = read("optimizer: {refine_evaluations: 0, refine_cooling: 0.5, refine_share: 2}\n");
+  const auto refine = read("optimizer: {refine_evaluations: 0, refine_cooling: 0.5, refine_work: 3e6}\n");
   EXPECT_EQ(refine.refine_evaluations, 0);
   EXPECT_EQ(refine.refine_cooling, 0.5);
-  EXPECT_EQ(refine.refine_share, 2);
+  EXPECT_EQ(refine.refine_work, 3e6);
   for (const char* bad : {"optimizer: {refine_evaluations: -1}\n", "optimizer: {refine_evaluations: lots}\n"}) {
     std::string msg;
     try {

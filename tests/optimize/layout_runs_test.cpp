@@ -150,7 +150,7 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
 
 // The refine stage goes on from the first stage's stall: draw for draw the
 // same first stage, then colder, unscreened, long solves until it stalls
-// or spends its share of the first stage's L-BFGS work.
+// or spends its work budget.
 TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.iterations = 1000;
@@ -163,7 +163,7 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
 
   auto refined = spec;
   refined.settings.refine_evaluations = 400;
-  refined.settings.refine_share = 100;
+  refined.settings.refine_work = 1e9;
   const LayoutRun r = run_layouts(refined).runs.at(0);
   EXPECT_GE(r.refine_steps, 60);
   EXPECT_EQ(r.annealing_steps - r.refine_steps, plain.annealing_steps);
@@ -172,9 +172,9 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
   EXPECT_TRUE(r.report.feasible);
 
   auto capped = refined;
-  capped.settings.refine_share = 0.05;
+  capped.settings.refine_work = 3 * 2000;  // 2000 evaluations of three parts
   const LayoutRun c = run_layouts(capped).runs.at(0);
-  EXPECT_EQ(c.stop_reason, "refine_share");
+  EXPECT_EQ(c.stop_reason, "refine_work");
   EXPECT_GT(c.refine_steps, 0);
   EXPECT_LT(c.refine_steps, r.refine_steps);
 
@@ -196,6 +196,6 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
   bad.settings.refine_cooling = 0;
   EXPECT_THROW(validate(bad.settings), InputError);
   bad = spec;
-  bad.settings.refine_share = 0;
+  bad.settings.refine_work = 0;
   EXPECT_THROW(validate(bad.settings), InputError);
 }

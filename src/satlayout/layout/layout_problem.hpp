@@ -74,6 +74,8 @@ class LayoutProblem {
   // or jitter one (positions and, where allowed, rotations).
   void random_move(Pose& q, Rng& rng) const;
   bool has_moves() const { return !movable_.empty(); }
+  // Parts whose position or angle is free (what resolve_auto sizes by).
+  std::size_t movable_parts() const { return movable_.size(); }
 
   // Number of part pairs the broad phase passed on to the circle test at q.
   std::size_t candidate_pairs(const Pose& q) const;

@@ -75,8 +75,8 @@ void validate(const OptimizerSettings& s) {
                   "must be at least 0 (0: no refine stage) or auto (-1)");
   if (!(s.refine_cooling > 0 && s.refine_cooling <= 1))
     invalid_field(at + "refine_cooling", value_text(s.refine_cooling), "must lie in (0, 1]");
-  if (!(s.refine_share > 0 && std::isfinite(s.refine_share)))
-    invalid_field(at + "refine_share", value_text(s.refine_share), "must be positive and finite");
+  if (!(s.refine_work > 0 && std::isfinite(s.refine_work)))
+    invalid_field(at + "refine_work", value_text(s.refine_work), "must be positive and finite (evaluations x parts)");
 }
 
 OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
@@ -86,7 +86,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
   if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
-  if (s.refine_evaluations < 0) s.refine_evaluations = many && movable_parts < kRefinedParts ? long_solve : 0;
+  if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
   return s;
 }
 

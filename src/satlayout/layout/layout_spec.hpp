@@ -142,13 +142,14 @@ struct OptimizerSettings {
   // Refine stage: when the annealing stalls (or runs out of patience) it
   // goes on from the best layout, refine_cooling times colder, with
   // unscreened moves and refine_evaluations L-BFGS evaluations a step, until
-  // it stalls again or has spent refine_share times the L-BFGS evaluations
-  // of the stage before. Short screened solves find the region fast; the
-  // long ones rank its layouts truly (docs/layout.md). 0 turns it off;
-  // -1: auto (resolve_auto).
+  // it stalls again or has spent refine_work / (movable parts) L-BFGS
+  // evaluations (an evaluation costs about in proportion to the parts, so
+  // this bounds the stage's time whatever the size). Short screened solves
+  // find the region fast; the long ones rank its layouts truly
+  // (docs/layout.md). 0 turns it off; -1: auto (resolve_auto).
   int refine_evaluations = -1;
   double refine_cooling = 0.3;
-  double refine_share = 0.75;
+  double refine_work = 1.5e6;  // L-BFGS evaluations x movable parts
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
@@ -160,11 +161,9 @@ void validate(const OptimizerSettings& settings);
 // (local_evaluations 100) on LBFGSpp; below, unscreened moves and 400
 // evaluations on NLopt. The stall window (-1) is max(100, movable parts):
 // every part gets about one move in a window. The refine stage (-1) runs
-// from kManyParts to below kRefinedParts with 400 evaluations a step; from
-// kRefinedParts on the first stage uses most of the iterations and a refine
-// stage would cost more time than it buys. Set values are kept.
+// from kManyParts on, with 400 evaluations a step: it puts back the long
+// solves that the screened moves left out. Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
-inline constexpr std::size_t kRefinedParts = 100;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {

@@ -187,7 +187,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     if (settings.time_limit > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit)
       return stop("time_limit");
-    if (refine_budget >= 0 && run.local_evaluations >= refine_budget) return stop("refine_share");
+    if (refine_budget >= 0 && run.local_evaluations >= refine_budget) return stop("refine_work");
     if (stall.stalled(step, best_merit, r) && settled) return stop("stall");
     return true;
   };
@@ -207,7 +207,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     step_offset = result.steps;
     stall.restart();
     refine_budget = run.local_evaluations +
-                    static_cast<long long>(std::ceil(settings.refine_share * static_cast<double>(run.local_evaluations)));
+                    static_cast<long long>(std::ceil(settings.refine_work / static_cast<double>(problem.movable_parts())));
     screen_moves = 1;
     settle_evaluations = settings.refine_evaluations;
     optimize::AnnealingOptions ropt = aopt;

@@ -29,7 +29,7 @@ struct LayoutRun {
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
-  // Why the annealing (its last stage) ended: "iterations", "patience", "stall", "refine_share",
+  // Why the annealing (its last stage) ended: "iterations", "patience", "stall", "refine_work",
   // "evaluation_limit", "time_limit" (the only machine-dependent one) or
   // "stopped" (the caller's progress returned false).
   std::string stop_reason;

@@ -125,7 +125,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"stall_tolerance", s.stall_tolerance},
                     {"refine_evaluations", s.refine_evaluations < 0 ? nlohmann::json("auto") : nlohmann::json(s.refine_evaluations)},
                     {"refine_cooling", s.refine_cooling},
-                    {"refine_share", s.refine_share},
+                    {"refine_work", s.refine_work},
                     {"dense_move_share", s.dense_move_share},
                     {"similar_area", s.similar_area},
                     {"screen_moves", count_or_auto(s.screen_moves)},
