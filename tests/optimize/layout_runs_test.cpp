@@ -151,7 +151,7 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
 // The refine stage goes on from the first stage's stall: draw for draw the
 // same first stage, then colder, unscreened, long solves until it stalls
 // or spends its work budget.
-TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsShare) {
+TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.iterations = 1000;
   spec.settings.patience = 1000;

@@ -217,7 +217,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     run.refine_steps = refined.steps;
     run.annealing_steps += refined.steps;
     run.dropped_candidates += refined.dropped;
-    // The stage settles its start again: keep the better of the two (at today's r).
+    // The stage settles its start again: keep the better of the two (at the current weight).
     if (problem.evaluate(refined.best, r, nullptr) <= problem.evaluate(result.best, r, nullptr))
       result.best = std::move(refined.best);
   }

@@ -102,7 +102,9 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
   j["objective_terms"] = {{"products", spec.objective.w_products}, {"moments", spec.objective.w_moments}};
   const auto& s = spec.settings;
   // 0 is "auto" (resolve_auto): a spec the problem has not resolved yet.
-  auto count_or_auto = [](int v) { return v == 0 ? nlohmann::json("auto") : nlohmann::json(v); };
+  auto count_or_auto = [](int v, int auto_value = 0) {
+    return v == auto_value ? nlohmann::json("auto") : nlohmann::json(v);
+  };
   j["optimizer"] = {{"seed", s.seed},
                     {"runs", s.runs},
                     {"circle_accuracy", s.circle_accuracy},
@@ -121,9 +123,9 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"polish_overlap", s.polish_overlap},
                     {"time_limit", s.time_limit},
                     {"max_evaluations", s.max_evaluations},
-                    {"stall_window", s.stall_window < 0 ? nlohmann::json("auto") : nlohmann::json(s.stall_window)},
+                    {"stall_window", count_or_auto(s.stall_window, -1)},
                     {"stall_tolerance", s.stall_tolerance},
-                    {"refine_evaluations", s.refine_evaluations < 0 ? nlohmann::json("auto") : nlohmann::json(s.refine_evaluations)},
+                    {"refine_evaluations", count_or_auto(s.refine_evaluations, -1)},
                     {"refine_cooling", s.refine_cooling},
                     {"refine_work", s.refine_work},
                     {"dense_move_share", s.dense_move_share},
