@@ -96,7 +96,15 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(refine.refine_evaluations, 0);
   EXPECT_EQ(refine.refine_cooling, 0.5);
   EXPECT_EQ(refine.refine_work, 3e6);
-  for (const char* bad : {"optimizer: {refine_evaluations: -1}\n", "optimizer: {refine_evaluations: lots}\n"}) {
+  const std::pair<const char*, const char*> bad_cases[] = {
+      {"optimizer: {screen_moves: 0}\n", "screen_moves"},
+      {"optimizer: {screen_moves: many}\n", "screen_moves"},
+      {"optimizer: {local_evaluations: 5}\n", "local_evaluations"},
+      {"optimizer: {refine_evaluations: -1}\n", "refine_evaluations"},
+      {"optimizer: {refine_evaluations: lots}\n", "refine_evaluations"},
+      {"optimizer: {refine_cooling: 0}\n", "refine_cooling"},
+      {"optimizer: {refine_work: 0}\n", "refine_work"}};
+  for (const auto& [bad, key] : bad_cases) {
     std::string msg;
     try {
       read(bad);
@@ -104,20 +112,7 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       msg = e.what();
     }
     EXPECT_NE(msg.find("b.yaml:"), std::string::npos) << bad << msg;
-    EXPECT_NE(msg.find("refine_evaluations"), std::string::npos) << msg;
-  }
-  for (const char* bad : {"optimizer: {screen_moves: 0}\n", "optimizer: {local_evaluations: 5}\n",
-                          "optimizer: {screen_moves: many}\n"}) {
-    std::string msg;
-    try {
-      read(bad);
-    } catch (const InputError& e) {
-      msg = e.what();
-    }
-    EXPECT_NE(msg.find("b.yaml:"), std::string::npos) << bad << msg;
-    EXPECT_NE(msg.find(std::string(bad).find("screen") != std::string::npos ? "screen_moves" : "local_evaluations"),
-              std::string::npos)
-        << msg;
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
   }
 }
 
