@@ -9,10 +9,12 @@
 //                     [--local-solver auto|nlopt|lbfgspp]
 //                     [--screen-moves K] [--local-evaluations K] (0: auto)
 //                     [--refine-evaluations K] [--refine-work W] (0: no refine stage)
+//                     [--swap-tries K] [--swap-similar-area S] (0: no swap descent)
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
-//                                       `patience` and `stall_window` times K)
+//                                       `patience`, `stall_window`, `refine_work`
+//                                       and `swap_tries` times K)
 //                                       and prints the
 //                                       table per (shape, N, fill)
 // grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 [--first-seed 1] (seeds 1..5)
@@ -91,7 +93,8 @@ int usage() {
              "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
-             "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n");
+             "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n"
+             "                         [--swap-tries K] [--swap-similar-area S]  (0: no swap descent)\n");
   return 2;
 }
 
@@ -112,6 +115,8 @@ int main(int argc, char** argv) {
   int local_evaluations = -1;
   int refine_evaluations = -1;   // -1: the default
   double refine_work = -1;
+  int swap_tries = -1;           // -1: the default
+  double swap_similar_area = -1;
   std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
@@ -153,6 +158,10 @@ int main(int argc, char** argv) {
       refine_evaluations = std::stoi(value);
     } else if (key == "--refine-work") {
       refine_work = std::stod(value);
+    } else if (key == "--swap-tries") {
+      swap_tries = std::stoi(value);
+    } else if (key == "--swap-similar-area") {
+      swap_similar_area = std::stod(value);
     } else if (key == "--screen-moves") {
       screen_moves = std::stoi(value);
     } else if (key == "--local-evaluations") {
@@ -218,7 +227,10 @@ int main(int argc, char** argv) {
           if (local_evaluations >= 0) spec.settings.local_evaluations = local_evaluations;
           if (refine_evaluations >= 0) spec.settings.refine_evaluations = refine_evaluations;
           if (refine_work > 0) spec.settings.refine_work = refine_work;
-          spec.settings.refine_work *= budget_scale;  // a budget like the others
+          spec.settings.refine_work *= budget_scale;  // budgets like the others
+          if (swap_tries >= 0) spec.settings.swap_tries = swap_tries;
+          spec.settings.swap_tries = static_cast<int>(std::lround(spec.settings.swap_tries * budget_scale));
+          if (swap_similar_area >= 0) spec.settings.swap_similar_area = swap_similar_area;
           if (!local_solver.empty())
             spec.settings.local_solver =
                 local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp

@@ -350,6 +350,37 @@ TEST(LayoutProblem, PrunedEvaluationIsExactWithoutOverlap) {
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * std::abs(g_ref[k]) + 1e-300) << k;
 }
 
+TEST(LayoutProblem, ObjectiveAfterSwapsIsTheObjectiveOfTheSwappedPose) {
+  // Both faces, free and stepped boxes and cylinders, products
+  // and moments: each exchange ranked without geometry equals the full
+  // evaluation of the pose with that exchange made.
+  const LayoutProblem p(mixed_spec(12, 0.12, 7));
+  Rng rng(3);
+  const Pose q = p.random_pose(rng);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  const auto& parts = p.spec().components;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      if (parts[i].domain == parts[j].domain) pairs.emplace_back(i, j);
+  ASSERT_GT(pairs.size(), 20u);
+  const std::vector<double> after = p.objective_after_swaps(q, pairs);
+  ASSERT_EQ(after.size(), pairs.size());
+  Evaluation now;
+  p.evaluate(q, 1, nullptr, &now);
+  int changed = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    Pose t = q;
+    const auto [i, j] = pairs[k];
+    std::swap(t[3 * i], t[3 * j]);
+    std::swap(t[3 * i + 1], t[3 * j + 1]);
+    Evaluation e;
+    p.evaluate(t, 1, nullptr, &e);
+    EXPECT_NEAR(after[k], e.objective, 1e-12 * std::abs(e.objective)) << i << " " << j;
+    if (std::abs(e.objective - now.objective) > 1e-6 * now.objective) ++changed;
+  }
+  EXPECT_GT(changed, static_cast<int>(pairs.size()) / 2);  // the exchanges do move the objective
+}
+
 TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
   // Per-thread scratch: two threads evaluating different poses of one
   // problem at once get what one thread gets alone.
@@ -400,6 +431,15 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(many.spec().settings.refine_evaluations, 400);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "")).spec().settings.refine_evaluations, 400);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {refine_evaluations: 50}\n")).spec().settings.refine_evaluations, 50);
+  // The refine stage's work: kRefineWork / parts (evaluations x parts).
+  EXPECT_EQ(many.spec().settings.refine_work, 1.5e6);
+  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "")).spec().settings.refine_work, 7.5e5);
+  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {refine_work: 2e6}\n")).spec().settings.refine_work, 2e6);
+  // The swap descent: from kManyParts on, its tries bounded by kSwapWork / parts.
+  EXPECT_EQ(few.spec().settings.swap_tries, 0);
+  EXPECT_EQ(many.spec().settings.swap_tries, 240);
+  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 30);
+  EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

@@ -96,6 +96,13 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(refine.refine_evaluations, 0);
   EXPECT_EQ(refine.refine_cooling, 0.5);
   EXPECT_EQ(refine.refine_work, 3e6);
+  EXPECT_EQ(defaults.refine_work, -1);  // auto
+  EXPECT_EQ(read("optimizer: {refine_work: auto}\n").refine_work, -1);
+  EXPECT_EQ(defaults.swap_tries, -1);  // auto
+  EXPECT_EQ(read("optimizer: {swap_tries: auto}\n").swap_tries, -1);
+  const auto swaps = read("optimizer: {swap_tries: 0, swap_similar_area: 0.3}\n");
+  EXPECT_EQ(swaps.swap_tries, 0);
+  EXPECT_EQ(swaps.swap_similar_area, 0.3);
   const std::pair<const char*, const char*> bad_cases[] = {
       {"optimizer: {screen_moves: 0}\n", "screen_moves"},
       {"optimizer: {screen_moves: many}\n", "screen_moves"},
@@ -103,7 +110,11 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       {"optimizer: {refine_evaluations: -1}\n", "refine_evaluations"},
       {"optimizer: {refine_evaluations: lots}\n", "refine_evaluations"},
       {"optimizer: {refine_cooling: 0}\n", "refine_cooling"},
-      {"optimizer: {refine_work: 0}\n", "refine_work"}};
+      {"optimizer: {refine_work: 0}\n", "refine_work"},
+      {"optimizer: {refine_work: -1}\n", "refine_work"},
+      {"optimizer: {swap_tries: -1}\n", "swap_tries"},
+      {"optimizer: {swap_tries: few}\n", "swap_tries"},
+      {"optimizer: {swap_similar_area: 1}\n", "swap_similar_area"}};
   for (const auto& [bad, key] : bad_cases) {
     std::string msg;
     try {

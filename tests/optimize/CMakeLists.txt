@@ -1,6 +1,7 @@
 satlayout_add_test(lbfgs_test lbfgs_test.cpp)
 satlayout_add_test(layout_optimizer_test layout_optimizer_test.cpp LIBS TBB::tbb)
 satlayout_add_test(layout_runs_test layout_runs_test.cpp)
+satlayout_add_test(ranked_descent_test ranked_descent_test.cpp)
 satlayout_add_test(stall_window_test stall_window_test.cpp)
 satlayout_add_test(thruster_optimizer_test thruster_optimizer_test.cpp)
 satlayout_add_test(bus_design_test bus_design_test.cpp)

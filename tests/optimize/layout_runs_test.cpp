@@ -6,6 +6,7 @@
 #include "satlayout/optimize/layout_runs.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace satlayout;
 using namespace satlayout::layout;
@@ -197,5 +198,54 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
   EXPECT_THROW(validate(bad.settings), InputError);
   bad = spec;
   bad.settings.refine_work = 0;
+  EXPECT_THROW(validate(bad.settings), InputError);
+}
+
+// The swap descent after the annealing: exchanges of equal parts that lower
+// the objective, each settled; it ends when none is left or at swap_tries,
+// and never after a stop the caller or a budget asked for.
+TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
+  auto spec = satlayout::testing::eight_equal_cylinders();
+  spec.settings.iterations = 3;  // the annealing barely starts: the assignment is left to the descent
+  spec.settings.stall_window = 0;
+  spec.settings.refine_evaluations = 0;
+  spec.settings.swap_tries = 0;
+  const LayoutRun plain = run_layouts(spec).runs.at(0);
+  ASSERT_EQ(plain.stop_reason, "iterations");
+  EXPECT_EQ(plain.swap_tries, 0);
+  ASSERT_TRUE(plain.report.feasible);
+
+  auto swapping = spec;
+  swapping.settings.swap_tries = 200;
+  const LayoutRun s = run_layouts(swapping).runs.at(0);
+  EXPECT_GT(s.swaps, 0);
+  EXPECT_LT(s.swap_tries, 200);  // it ended by itself: no ranked exchange left that settles lower
+  EXPECT_EQ(s.annealing_steps, plain.annealing_steps);
+  EXPECT_TRUE(s.report.feasible);
+  EXPECT_LT(s.report.objective, 0.97 * plain.report.objective);
+  // The heaviest part ends nearer the centre of mass than the lightest.
+  const auto& com = s.report.mass_properties.com_B;
+  auto dist = [&](std::size_t i) { return std::hypot(s.pose[3 * i] - com.x(), s.pose[3 * i + 1] - com.y()); };
+  EXPECT_LT(dist(7), dist(0));
+
+  auto one = swapping;
+  one.settings.swap_tries = 1;
+  const LayoutRun o = run_layouts(one).runs.at(0);
+  EXPECT_EQ(o.swap_tries, 1);
+
+  auto timed = swapping;
+  timed.settings.time_limit = 1e-9;
+  const LayoutRun t = run_layouts(timed).runs.at(0);
+  EXPECT_EQ(t.stop_reason, "time_limit");
+  EXPECT_EQ(t.swap_tries, 0);
+
+  swapping.settings.runs = 3;
+  same_on_one_and_two_threads(swapping);
+
+  auto bad = spec;
+  bad.settings.swap_tries = -2;
+  EXPECT_THROW(validate(bad.settings), InputError);
+  bad = spec;
+  bad.settings.swap_similar_area = 1;
   EXPECT_THROW(validate(bad.settings), InputError);
 }

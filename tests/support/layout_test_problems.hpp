@@ -5,6 +5,8 @@
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
+#include <string>
+
 namespace satlayout::testing {
 
 // Two equal boxes above a heavy point mass, products objective, far rule:
@@ -38,6 +40,18 @@ constraints:
 objective: moments
 optimizer: {iterations: 40, patience: 20, circle_accuracy: 0.01}
 )", "three.yaml"));
+}
+
+// Eight cylinders of one size and masses 1 to 8 on a disc, moments
+// objective: where each sits is an assignment (heavy ones inward), the
+// problem the swap descent solves.
+inline layout::LayoutSpec eight_equal_cylinders() {
+  std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.45}}]\ncomponents:\n";
+  for (int k = 1; k <= 8; ++k)
+    yaml += "  - {name: C" + std::to_string(k) + ", shape: cylinder, radius: 0.09, height: 0.1, mass: " +
+            std::to_string(k) + ", face: f}\n";
+  yaml += "constraints:\n  com: {tolerance: [0.02, 0.02]}\nobjective: moments\noptimizer: {circle_accuracy: 0.01}\n";
+  return layout::read_layout_spec(load_spec_text(yaml, "eight.yaml"));
 }
 
 }  // namespace satlayout::testing

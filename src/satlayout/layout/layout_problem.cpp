@@ -23,6 +23,9 @@ bool contains_point(const Footprint& f, const Eigen::Vector2d& p) {
   return std::abs(u.x()) < r.half_size.x() && std::abs(u.y()) < r.half_size.y();
 }
 
+// η of the smooth |.| in the objective and angle terms, a share of I_ref.
+constexpr double kSmoothing = 1e-6;
+
 // rotation_about_z(angle) from the angle's cosine and sine, entry for entry
 // as Eigen's AngleAxis builds it (so bitwise the same matrix): the
 // evaluation computes each part's sine and cosine once, for its circles.
@@ -175,6 +178,49 @@ double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, 
   return evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
 }
 
+void LayoutProblem::mass_moments(const Pose& q, const std::vector<Eigen::Vector2d>& turn,
+                                 std::vector<Eigen::Matrix3d>& own_inertia, Eigen::Vector3d& F,
+                                 Eigen::Matrix3d& IO) const {
+  const std::size_t n = spec_.components.size();
+  F = fixed_first_moment_;
+  IO = fixed_inertia_O_;
+  own_inertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = spec_.components[i].mass;
+    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
+    const Eigen::Matrix3d R = rotation_about_z_of(turn[i]);
+    own_inertia[i] = R * own_inertia_P_[i].asDiagonal() * R.transpose();
+    F += m * p;
+    IO += own_inertia[i] + point_inertia(m, p);
+  }
+}
+
+std::vector<double> LayoutProblem::objective_after_swaps(
+    const Pose& q, const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
+  const std::size_t n = spec_.components.size();
+  std::vector<Eigen::Vector2d> turn(n);
+  for (std::size_t i = 0; i < n; ++i) turn[i] = {std::cos(q[3 * i + 2]), std::sin(q[3 * i + 2])};
+  std::vector<Eigen::Matrix3d> own;
+  Eigen::Vector3d F;
+  Eigen::Matrix3d IO;
+  mass_moments(q, turn, own, F, IO);
+  // An exchange moves two point masses; their own inertia turns with them unchanged.
+  std::vector<double> out;
+  out.reserve(pairs.size());
+  for (const auto& [i, j] : pairs) {
+    const double mi = spec_.components[i].mass, mj = spec_.components[j].mass;
+    const Eigen::Vector3d pi(q[3 * i], q[3 * i + 1], z_[i]), pj(q[3 * j], q[3 * j + 1], z_[j]);
+    const Eigen::Vector3d pi2(pj.x(), pj.y(), z_[i]), pj2(pi.x(), pi.y(), z_[j]);
+    const Eigen::Vector3d F2 = F + mi * (pi2 - pi) + mj * (pj2 - pj);
+    const Eigen::Matrix3d IO2 = IO + point_inertia(mi, pi2) - point_inertia(mi, pi) + point_inertia(mj, pj2) -
+                                point_inertia(mj, pj);
+    const Eigen::Matrix3d IC = IO2 - point_inertia(total_mass_, F2 / total_mass_);
+    MassSensitivity unused;
+    out.push_back(add_objective_term(spec_.objective, IC, inertia_ref_, kSmoothing * inertia_ref_, unused).exact);
+  }
+  return out;
+}
+
 double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
                                     double objective_weight, Workspace& ws, bool reference) const {
   const std::size_t n = spec_.components.size();
@@ -202,25 +248,17 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   add_near_wall_term(spec_, q, L, penalty, gq);
 
   // Mass properties: first moment and inertia about the origin, then about the CoM.
-  Eigen::Vector3d F = fixed_first_moment_;
-  Eigen::Matrix3d IO = fixed_inertia_O_;
+  Eigen::Vector3d F;
+  Eigen::Matrix3d IO;
   std::vector<Eigen::Matrix3d>& JB = ws.own_inertia_B;
-  JB.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = spec_.components[i].mass;
-    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
-    const Eigen::Matrix3d R = rotation_about_z_of(scene.turn[i]);
-    JB[i] = R * own_inertia_P_[i].asDiagonal() * R.transpose();
-    F += m * p;
-    IO += JB[i] + point_inertia(m, p);
-  }
+  mass_moments(q, scene.turn, JB, F, IO);
   const double M = total_mass_;
   const Eigen::Vector3d c = F / M;
   const Eigen::Matrix3d IC = IO - point_inertia(M, c);
 
   // Terms of the mass properties, collecting ∂φ/∂I_C and ∂φ/∂c.
   MassSensitivity sens;
-  const double eta = 1e-6 * Iref;
+  const double eta = kSmoothing * Iref;
   const ObjectiveTermValue f = add_objective_term(spec_.objective, IC, Iref, eta, sens);
   sens.d_inertia *= objective_weight;  // the objective is the only term so far
   sens.d_com *= objective_weight;

@@ -65,6 +65,13 @@ class LayoutProblem {
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
                double margin = 0, double objective_weight = 1) const;
 
+  // The exact objective f [kg*m^2] of pose q with the positions (x, y) of
+  // each pair's two parts exchanged, one pair at a time (rotations kept):
+  // the mass properties updated by the two moved masses, no geometry, so
+  // a whole neighbourhood is ranked for the cost of about one evaluation.
+  std::vector<double> objective_after_swaps(const Pose& q,
+                                            const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const;
+
   // Circles of component i in the face plane at pose q.
   std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;
 
@@ -88,6 +95,11 @@ class LayoutProblem {
   void for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const;
   double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
                        double objective_weight, Workspace& ws, bool reference) const;
+  // First moment F and inertia IO about the origin (fixed parts included) at
+  // pose q, each part turned by turn[i] = (cos, sin); own_inertia[i]: part
+  // i's own inertia in body axes.
+  void mass_moments(const Pose& q, const std::vector<Eigen::Vector2d>& turn, std::vector<Eigen::Matrix3d>& own_inertia,
+                    Eigen::Vector3d& F, Eigen::Matrix3d& IO) const;
 
   LayoutSpec spec_;
   double length_ref_ = 1;

@@ -75,8 +75,14 @@ void validate(const OptimizerSettings& s) {
                   "must be at least 0 (0: no refine stage) or auto (-1)");
   if (!(s.refine_cooling > 0 && s.refine_cooling <= 1))
     invalid_field(at + "refine_cooling", value_text(s.refine_cooling), "must lie in (0, 1]");
-  if (!(s.refine_work > 0 && std::isfinite(s.refine_work)))
-    invalid_field(at + "refine_work", value_text(s.refine_work), "must be positive and finite (evaluations x parts)");
+  if (!((s.refine_work > 0 && std::isfinite(s.refine_work)) || s.refine_work == -1))
+    invalid_field(at + "refine_work", value_text(s.refine_work),
+                  "must be positive and finite (evaluations x parts) or auto (-1)");
+  if (s.swap_tries < -1)
+    invalid_field(at + "swap_tries", std::to_string(s.swap_tries), "must be at least 0 (0: no swap descent) or auto (-1)");
+  if (!(s.swap_similar_area >= 0 && s.swap_similar_area < 1))
+    invalid_field(at + "swap_similar_area", value_text(s.swap_similar_area),
+                  "must lie in [0, 1) (a share of the larger area)");
 }
 
 OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
@@ -87,6 +93,8 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
+  if (s.refine_work < 0) s.refine_work = kRefineWork / static_cast<double>(std::max<std::size_t>(1, movable_parts));
+  if (s.swap_tries < 0) s.swap_tries = many ? static_cast<int>(kSwapWork / movable_parts) : 0;
   return s;
 }
 

@@ -144,12 +144,22 @@ struct OptimizerSettings {
   // unscreened moves and refine_evaluations L-BFGS evaluations a step, until
   // it stalls again or has spent refine_work / (movable parts) L-BFGS
   // evaluations (an evaluation costs about in proportion to the parts, so
-  // this bounds the stage's time whatever the size). Short screened solves
-  // find the region fast; the long ones rank its layouts truly
-  // (docs/layout.md). 0 turns it off; -1: auto (resolve_auto).
+  // refine_work bounds the stage's time). Short screened solves find the
+  // region fast; the long ones rank its layouts truly (docs/layout.md).
+  // refine_evaluations 0 turns it off; -1: auto (resolve_auto), and so is
+  // refine_work -1.
   int refine_evaluations = -1;
   double refine_cooling = 0.3;
-  double refine_work = 1.5e6;  // L-BFGS evaluations x movable parts
+  double refine_work = -1;  // L-BFGS evaluations x movable parts
+  // Swap descent after the annealing (not after a stop the caller or a
+  // budget asked for): exchanges of two parts of similar footprint (areas
+  // within swap_similar_area of the larger) that lower the objective, tried
+  // in the order of that gain and settled with refine_evaluations L-BFGS
+  // evaluations (local_evaluations when the refine stage is off); the first
+  // that lowers the merit is taken, a failed one is not tried again; at
+  // most swap_tries exchanges examined. 0 turns it off; -1: auto (resolve_auto).
+  int swap_tries = -1;
+  double swap_similar_area = 0.5;
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
@@ -162,8 +172,17 @@ void validate(const OptimizerSettings& settings);
 // evaluations on NLopt. The stall window (-1) is max(100, movable parts):
 // every part gets about one move in a window. The refine stage (-1) runs
 // from kManyParts on, with 400 evaluations a step: it puts back the long
-// solves that the screened moves left out. Set values are kept.
+// solves that the screened moves left out; its work (-1) is kRefineWork /
+// movable parts (1.5e6 at 20 parts, 7.5e5 at 40, 1.9e5 at 160): the stage
+// takes less of a larger problem's time, where the swap descent, which
+// needs no more work than at 20 parts, does more. The swap descent (-1) runs from
+// kManyParts on, with at most kSwapWork / movable parts exchanges examined
+// (an exchange's long solve costs about in proportion to the parts, so the
+// descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
+// Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
+inline constexpr std::size_t kSwapWork = 4800;
+inline constexpr double kRefineWork = 3e7;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {

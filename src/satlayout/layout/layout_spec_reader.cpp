@@ -225,7 +225,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
                 "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
                 "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
-                "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work", "note"});
+                "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
+                "swap_tries", "swap_similar_area", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -279,7 +280,16 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
   s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000, -1);
   if (const auto v = n.find("refine_cooling")) s.refine_cooling = v->number();
-  if (const auto v = n.find("refine_work")) s.refine_work = v->number();
+  if (const auto v = n.find("refine_work")) {
+    if (v->is_scalar() && v->text() == "auto") {
+      s.refine_work = -1;
+    } else {
+      s.refine_work = v->number();
+      if (!(s.refine_work > 0)) v->fail("must be positive (evaluations x parts) or auto");
+    }
+  }
+  s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
+  if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
   return s;
 }
 

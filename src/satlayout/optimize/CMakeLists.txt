@@ -5,6 +5,7 @@ satlayout_add_layer(optimize
   SOURCES
     lbfgs.cpp
     annealing.cpp
+    ranked_descent.cpp
     stall_window.cpp
     layout_optimizer.cpp
     layout_runs.cpp

@@ -2,6 +2,7 @@
 
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"
+#include "satlayout/optimize/ranked_descent.hpp"
 #include "satlayout/optimize/stall_window.hpp"
 
 #include <algorithm>
@@ -75,6 +76,15 @@ class DenseMoves {
       return;
     }
     problem_.random_move(q, rng);
+  }
+
+  // Every swappable pair once (i < j).
+  std::vector<std::pair<std::size_t, std::size_t>> swap_pairs() const {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t i : swappable_)
+      for (std::size_t j : partners_[i])
+        if (i < j) out.emplace_back(i, j);
+    return out;
   }
 
  private:
@@ -179,14 +189,18 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   };
   int step_offset = 0;             // steps of the stage before the refine stage
   long long refine_budget = -1;    // L-BFGS evaluations the refine stage may reach (-1: not refining)
-  hooks.progress = [&](int stage_step, double best_merit) {
-    const int step = step_offset + stage_step;
-    if (progress && !progress(step, best_merit)) return stop("stopped");
-    if (settings.max_evaluations > 0 && run.local_evaluations >= settings.max_evaluations)
-      return stop("evaluation_limit");
+  // The stops the caller asked for: its own and the budgets (nullptr: none).
+  auto asked_stop = [&](int step, double best_merit) -> const char* {
+    if (progress && !progress(step, best_merit)) return "stopped";
+    if (settings.max_evaluations > 0 && run.local_evaluations >= settings.max_evaluations) return "evaluation_limit";
     if (settings.time_limit > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit)
-      return stop("time_limit");
+      return "time_limit";
+    return nullptr;
+  };
+  hooks.progress = [&](int stage_step, double best_merit) {
+    const int step = step_offset + stage_step;
+    if (const char* why = asked_stop(step, best_merit)) return stop(why);
     if (refine_budget >= 0 && run.local_evaluations >= refine_budget) return stop("refine_work");
     if (stall.stalled(step, best_merit, r) && settled) return stop("stall");
     return true;
@@ -224,6 +238,50 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.stop_reason = !stop_reason.empty()                       ? stop_reason
                     : run.annealing_steps >= aopt.iterations ? "iterations"
                                                              : "patience";
+
+  // Swap descent: the annealing leaves parts of similar footprint in each
+  // other's places where the objective wants them exchanged (a heavy part
+  // outside a light one), a move its random draws rarely pick and its
+  // Metropolis test, late in a run, rarely takes. Try those exchanges in the
+  // order of their gain, each settled by a long local solve (docs/layout.md).
+  // Not after a stop the caller or a budget asked for.
+  const bool asked = stop_reason == "stopped" || stop_reason == "evaluation_limit" || stop_reason == "time_limit";
+  if (settings.swap_tries > 0 && aopt.iterations > 0 && !asked) {
+    const auto pairs = DenseMoves(problem, settings.swap_similar_area, 0).swap_pairs();
+    auto swap = [&](Pose& q, std::size_t k) {
+      const auto [i, j] = pairs[k];
+      std::swap(q[3 * i], q[3 * j]);
+      std::swap(q[3 * i + 1], q[3 * j + 1]);
+    };
+    const int swap_evaluations = settings.refine_evaluations > 0 ? settings.refine_evaluations : settle_evaluations;
+    optimize::RankedDescentHooks dh;
+    dh.rank = [&](const Pose& q) {
+      Evaluation now;
+      problem.evaluate(q, r, nullptr, &now);
+      const std::vector<double> after = problem.objective_after_swaps(q, pairs);
+      std::vector<std::size_t> ids;
+      for (std::size_t k = 0; k < pairs.size(); ++k)
+        if (after[k] < now.objective - 1e-9 * std::abs(now.objective)) ids.push_back(k);
+      std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return after[a] < after[b]; });
+      return ids;
+    };
+    dh.apply = swap;
+    dh.settle = [&](Pose& q) { return local(q, r, swap_evaluations, 0); };
+    const char* cut = nullptr;
+    dh.progress = [&](int tries, double merit) {
+      cut = asked_stop(run.annealing_steps + tries, merit);
+      return cut == nullptr;
+    };
+    optimize::RankedDescentOptions dopt;
+    dopt.max_tries = settings.swap_tries;
+    dopt.candidates = settings.candidates;
+    const auto d = optimize::ranked_descent(result.best, problem.evaluate(result.best, r, nullptr), dh, dopt);
+    result.best = d.best;
+    run.swap_tries = d.tries;
+    run.swaps = d.accepted;
+    run.dropped_candidates += d.dropped;
+    if (cut) run.stop_reason = cut;
+  }
 
   // Polish: grow r until the circles overlap by at most polish_overlap of
   // the tolerance and the other constraints hold with a small margin.

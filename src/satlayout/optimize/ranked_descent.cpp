@@ -1,0 +1,71 @@
+#include "satlayout/optimize/ranked_descent.hpp"
+
+#include "satlayout/core/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <tbb/parallel_for.h>
+
+namespace satlayout::optimize {
+
+void validate(const RankedDescentOptions& o) {
+  if (o.max_tries < 0) invalid_field("descent.max_tries", value_text(o.max_tries), "must be >= 0");
+  if (o.candidates < 1 || o.candidates > 64)
+    invalid_field("descent.candidates", value_text(o.candidates), "must lie in [1, 64]");
+  if (!std::isfinite(o.improvement) || o.improvement < 0)
+    invalid_field("descent.improvement", value_text(o.improvement), "must be finite and >= 0");
+}
+
+RankedDescentResult ranked_descent(std::vector<double> start, double merit, const RankedDescentHooks& hooks,
+                                   const RankedDescentOptions& options) {
+  validate(options);
+  RankedDescentResult res;
+  res.best = std::move(start);
+  res.merit = merit;
+  std::set<std::size_t> failed;
+  const auto batch_max = static_cast<std::size_t>(options.candidates);
+  std::vector<std::vector<double>> trial(batch_max);
+  std::vector<double> trial_merit(batch_max);
+  bool go = true;
+  while (go && res.tries < options.max_tries) {
+    std::vector<std::size_t> moves;
+    for (std::size_t id : hooks.rank(res.best))
+      if (!failed.count(id)) moves.push_back(id);
+    bool taken = false;
+    for (std::size_t next = 0; next < moves.size() && !taken && go && res.tries < options.max_tries;) {
+      // Never settle beyond the tries left: the work stays that of the examined moves.
+      const std::size_t n = std::min({batch_max, moves.size() - next,
+                                      static_cast<std::size_t>(options.max_tries - res.tries)});
+      for (std::size_t k = 0; k < n; ++k) {
+        trial[k] = res.best;
+        hooks.apply(trial[k], moves[next + k]);
+      }
+      if (n == 1) {
+        trial_merit[0] = hooks.settle(trial[0]);
+      } else {
+        tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { trial_merit[k] = hooks.settle(trial[k]); });
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        ++res.tries;
+        if (trial_merit[k] < res.merit - options.improvement * std::abs(res.merit)) {
+          res.best = std::move(trial[k]);
+          res.merit = trial_merit[k];
+          ++res.accepted;
+          res.dropped += static_cast<int>(n - k - 1);
+          taken = true;
+        } else {
+          failed.insert(moves[next + k]);
+        }
+        if (hooks.progress && !hooks.progress(res.tries, res.merit)) go = false;
+        if (taken || !go) break;
+      }
+      next += n;
+    }
+    if (!taken) break;  // every ranked move failed (or a stop)
+  }
+  return res;
+}
+
+}  // namespace satlayout::optimize

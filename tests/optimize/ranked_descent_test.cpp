@@ -1,0 +1,185 @@
+// The descent over a ranked neighbourhood (optimize/ranked_descent), on an
+// assignment problem whose optimum is known: values on weighted slots, merit
+// Σ w_k x_k, moves = exchanges of two slots. By the rearrangement
+// inequality the minimum puts the largest value on the smallest weight.
+#include <gtest/gtest.h>
+
+#include "satlayout/core/error.hpp"
+#include "satlayout/optimize/ranked_descent.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using satlayout::optimize::RankedDescentHooks;
+using satlayout::optimize::RankedDescentOptions;
+using satlayout::optimize::ranked_descent;
+
+struct Assignment {
+  std::vector<double> w{3, 1, 4, 1.5, 9, 2.6, 5, 3.5};
+  std::vector<std::pair<std::size_t, std::size_t>> swaps;
+  Assignment() {
+    for (std::size_t a = 0; a < w.size(); ++a)
+      for (std::size_t b = a + 1; b < w.size(); ++b) swaps.emplace_back(a, b);
+  }
+  // x: the slots' values, then the id of the last move applied (so a settle knows it).
+  double merit(const std::vector<double>& x) const {
+    double m = 0;
+    for (std::size_t k = 0; k < w.size(); ++k) m += w[k] * x[k];
+    return m;
+  }
+  double optimum(std::vector<double> x) const {
+    x.pop_back();
+    std::vector<double> ws = w;
+    std::sort(x.begin(), x.end());
+    std::sort(ws.begin(), ws.end(), std::greater<>());
+    return std::inner_product(x.begin(), x.end(), ws.begin(), 0.0);
+  }
+  RankedDescentHooks hooks() const {
+    RankedDescentHooks h;
+    h.apply = [this](std::vector<double>& x, std::size_t id) {
+      std::swap(x[swaps[id].first], x[swaps[id].second]);
+      x.back() = static_cast<double>(id);
+    };
+    h.rank = [this](const std::vector<double>& x) {
+      std::vector<std::pair<double, std::size_t>> gain;
+      for (std::size_t id = 0; id < swaps.size(); ++id) {
+        const auto [a, b] = swaps[id];
+        const double d = (w[a] - w[b]) * (x[b] - x[a]);  // merit change of the exchange
+        if (d < 0) gain.emplace_back(d, id);
+      }
+      std::stable_sort(gain.begin(), gain.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+      std::vector<std::size_t> ids;
+      for (const auto& g : gain) ids.push_back(g.second);
+      return ids;
+    };
+    h.settle = [this](std::vector<double>& x) { return merit(x); };
+    return h;
+  }
+};
+
+const std::vector<double> kStart{1, 2, 3, 4, 5, 6, 7, 8, -1};
+
+TEST(RankedDescent, ReachesTheRearrangementOptimumWhenEveryMoveSettles) {
+  const Assignment p;
+  RankedDescentOptions o;
+  o.max_tries = 1000;
+  const auto r = ranked_descent(kStart, p.merit(kStart), p.hooks(), o);
+  EXPECT_NEAR(r.merit, p.optimum(kStart), 1e-12);
+  EXPECT_DOUBLE_EQ(r.merit, p.merit(r.best));
+  EXPECT_LT(r.merit, p.merit(kStart));
+  EXPECT_GT(r.accepted, 0);
+  EXPECT_EQ(r.tries, r.accepted);  // the best-ranked exchange always lowers this merit
+  EXPECT_EQ(r.dropped, 0);
+}
+
+TEST(RankedDescent, ExaminesTheSameMovesWhateverTheBatch) {
+  // A settle that refuses some exchanges, so batches have moves to drop.
+  const Assignment p;
+  auto hooks = p.hooks();
+  hooks.settle = [&](std::vector<double>& x) {
+    const auto id = static_cast<std::size_t>(x.back());
+    return id % 3 == 0 ? 1e9 : p.merit(x);
+  };
+  RankedDescentOptions o;
+  o.max_tries = 1000;
+  const auto one = ranked_descent(kStart, p.merit(kStart), hooks, o);
+  for (int c : {2, 3, 7}) {
+    o.candidates = c;
+    const auto many = ranked_descent(kStart, p.merit(kStart), hooks, o);
+    EXPECT_EQ(many.best, one.best) << c;
+    EXPECT_EQ(many.tries, one.tries) << c;
+    EXPECT_EQ(many.accepted, one.accepted) << c;
+    EXPECT_GT(many.dropped, 0) << c;
+  }
+  EXPECT_EQ(one.dropped, 0);
+  EXPECT_GT(one.tries, one.accepted);
+}
+
+TEST(RankedDescent, NeverSettlesAFailedMoveAgainAndEndsWhenAllFailed) {
+  const Assignment p;
+  auto hooks = p.hooks();
+  std::map<std::size_t, int> settles;
+  std::mutex m;
+  hooks.settle = [&](std::vector<double>& x) {
+    const auto id = static_cast<std::size_t>(x.back());
+    const std::lock_guard lock(m);
+    ++settles[id];
+    return id % 2 == 0 ? 1e9 : p.merit(x);  // even ids always fail
+  };
+  RankedDescentOptions o;
+  o.max_tries = 1000;
+  const auto r = ranked_descent(kStart, p.merit(kStart), hooks, o);
+  int failed = 0;
+  for (const auto& [id, n] : settles)
+    if (id % 2 == 0) {
+      EXPECT_EQ(n, 1) << id;
+      ++failed;
+    }
+  EXPECT_GT(failed, 0);
+  EXPECT_EQ(r.tries, r.accepted + failed);
+  // At the end no ranked exchange of an odd id is left to lower the merit.
+  for (std::size_t id : p.hooks().rank(r.best)) EXPECT_EQ(id % 2, 0u) << id;
+  EXPECT_GT(r.merit, p.optimum(kStart));  // the refused exchanges were needed
+}
+
+TEST(RankedDescent, StopsAtItsTriesOrWhenProgressSaysSo) {
+  const Assignment p;
+  RankedDescentOptions o;
+  o.max_tries = 2;
+  o.candidates = 4;  // a batch never outgrows the tries left
+  auto hooks = p.hooks();
+  std::atomic<int> settles = 0;
+  hooks.settle = [&](std::vector<double>& x) {
+    ++settles;
+    return p.merit(x);
+  };
+  auto r = ranked_descent(kStart, p.merit(kStart), hooks, o);
+  EXPECT_EQ(r.tries, 2);
+  EXPECT_EQ(r.accepted, 2);
+  // Batch 1: two settled, the first taken, one dropped; batch 2: the one try left.
+  EXPECT_EQ(r.dropped, 1);
+  EXPECT_EQ(settles.load(), r.tries + r.dropped);
+  EXPECT_GT(r.merit, p.optimum(kStart));
+
+  o.max_tries = 1000;
+  o.candidates = 1;
+  hooks = p.hooks();
+  int calls = 0;
+  hooks.progress = [&](int tries, double merit) {
+    ++calls;
+    EXPECT_EQ(tries, calls);
+    EXPECT_LT(merit, p.merit(kStart));
+    return calls < 3;
+  };
+  r = ranked_descent(kStart, p.merit(kStart), hooks, o);
+  EXPECT_EQ(r.tries, 3);
+  EXPECT_EQ(r.accepted, 3);
+
+  o.max_tries = 0;
+  r = ranked_descent(kStart, p.merit(kStart), p.hooks(), o);
+  EXPECT_EQ(r.tries, 0);
+  EXPECT_EQ(r.best, kStart);
+}
+
+TEST(RankedDescent, RejectsBadOptions) {
+  const Assignment p;
+  auto bad = [&](auto change) {
+    RankedDescentOptions o;
+    change(o);
+    EXPECT_THROW(ranked_descent(kStart, 0, p.hooks(), o), satlayout::InputError);
+  };
+  bad([](RankedDescentOptions& o) { o.max_tries = -1; });
+  bad([](RankedDescentOptions& o) { o.candidates = 0; });
+  bad([](RankedDescentOptions& o) { o.candidates = 65; });
+  bad([](RankedDescentOptions& o) { o.improvement = -1; });
+}
+
+}  // namespace
