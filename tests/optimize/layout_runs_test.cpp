@@ -228,6 +228,13 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   auto dist = [&](std::size_t i) { return std::hypot(s.pose[3 * i] - com.x(), s.pose[3 * i + 1] - com.y()); };
   EXPECT_LT(dist(7), dist(0));
 
+  // Masses a millionth apart: every exchange gains less than the inertia
+  // resolution of the geometric tolerance, so none is worth a try.
+  auto alike = satlayout::testing::eight_equal_cylinders(1e-6);
+  alike.settings = swapping.settings;
+  const LayoutRun a = run_layouts(alike).runs.at(0);
+  EXPECT_EQ(a.swap_tries, 0);
+
   auto one = swapping;
   one.settings.swap_tries = 1;
   const LayoutRun o = run_layouts(one).runs.at(0);

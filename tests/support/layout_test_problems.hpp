@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include <fmt/format.h>
+
 namespace satlayout::testing {
 
 // Two equal boxes above a heavy point mass, products objective, far rule:
@@ -42,14 +44,14 @@ optimizer: {iterations: 40, patience: 20, circle_accuracy: 0.01}
 )", "three.yaml"));
 }
 
-// Eight cylinders of one size and masses 1 to 8 on a disc, moments
-// objective: where each sits is an assignment (heavy ones inward), the
-// problem the swap descent solves.
-inline layout::LayoutSpec eight_equal_cylinders() {
+// Eight cylinders of one size and masses 1, 1 + step, ... 1 + 7 step on a
+// disc, moments objective: where each sits is an assignment (heavy ones
+// inward), the problem the swap descent solves.
+inline layout::LayoutSpec eight_equal_cylinders(double step = 1) {
   std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.45}}]\ncomponents:\n";
-  for (int k = 1; k <= 8; ++k)
-    yaml += "  - {name: C" + std::to_string(k) + ", shape: cylinder, radius: 0.09, height: 0.1, mass: " +
-            std::to_string(k) + ", face: f}\n";
+  for (int k = 0; k < 8; ++k)
+    yaml += "  - {name: C" + std::to_string(k + 1) + ", shape: cylinder, radius: 0.09, height: 0.1, mass: " +
+            fmt::format("{:.17g}", 1 + k * step) + ", face: f}\n";
   yaml += "constraints:\n  com: {tolerance: [0.02, 0.02]}\nobjective: moments\noptimizer: {circle_accuracy: 0.01}\n";
   return layout::read_layout_spec(load_spec_text(yaml, "eight.yaml"));
 }

@@ -1,5 +1,7 @@
 #include "satlayout/optimize/layout_optimizer.hpp"
 
+#include "satlayout/layout/layout_quantities.hpp"
+
 #include "satlayout/optimize/annealing.hpp"
 #include "satlayout/optimize/lbfgs.hpp"
 #include "satlayout/optimize/ranked_descent.hpp"
@@ -254,6 +256,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       std::swap(q[3 * i + 1], q[3 * j + 1]);
     };
     const int swap_evaluations = settings.refine_evaluations > 0 ? settings.refine_evaluations : settle_evaluations;
+    // A gain below the inertia resolution of the geometric tolerance is none
+    // (a products objective at its zero optimum has nothing left to gain).
+    const double resolution = moment_resolution_base(problem.spec());
     optimize::RankedDescentHooks dh;
     dh.rank = [&](const Pose& q) {
       Evaluation now;
@@ -261,7 +266,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       const std::vector<double> after = problem.objective_after_swaps(q, pairs);
       std::vector<std::size_t> ids;
       for (std::size_t k = 0; k < pairs.size(); ++k)
-        if (after[k] < now.objective - 1e-9 * std::abs(now.objective)) ids.push_back(k);
+        if (after[k] < now.objective - std::max(resolution, 1e-9 * std::abs(now.objective))) ids.push_back(k);
       std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return after[a] < after[b]; });
       return ids;
     };
