@@ -173,9 +173,9 @@ void validate(const OptimizerSettings& settings);
 // every part gets about one move in a window. The refine stage (-1) runs
 // from kManyParts on, with 400 evaluations a step: it puts back the long
 // solves that the screened moves left out; its work (-1) is kRefineWork /
-// movable parts (1.5e6 at 20 parts, 7.5e5 at 40, 1.9e5 at 160): the stage
-// takes less of a larger problem's time, where the swap descent, which
-// needs no more work than at 20 parts, does more. The swap descent (-1) runs from
+// movable parts (1.5e6 at 20 parts, 7.5e5 at 40, 1.9e5 at 160): a smaller
+// share of a larger problem's time, where the swap descent gains more for
+// the same work (docs/benchmarks.md). The swap descent (-1) runs from
 // kManyParts on, with at most kSwapWork / movable parts exchanges examined
 // (an exchange's long solve costs about in proportion to the parts, so the
 // descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
