@@ -6,6 +6,7 @@
 #include "satlayout/optimize/layout_runs.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 
 using namespace satlayout;
@@ -57,6 +58,15 @@ LayoutRunOptions on_threads(int threads) {
   LayoutRunOptions o;
   o.threads = threads;
   return o;
+}
+
+// validate() rejects the settings of `spec` with each change made (one at a time).
+void expect_each_rejected(const LayoutSpec& spec, std::initializer_list<void (*)(OptimizerSettings&)> changes) {
+  for (auto change : changes) {
+    OptimizerSettings s = spec.settings;
+    change(s);
+    EXPECT_THROW(validate(s), InputError);
+  }
 }
 
 // The set of `spec` on one thread, expected equal run by run to the set on two.
@@ -141,12 +151,8 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   EXPECT_EQ(t.stop_reason, "time_limit");
   EXPECT_EQ(t.annealing_steps, 1);
 
-  auto bad = spec;
-  bad.settings.max_evaluations = -1;
-  EXPECT_THROW(validate(bad.settings), InputError);
-  bad = spec;
-  bad.settings.stall_window = -3;
-  EXPECT_THROW(validate(bad.settings), InputError);
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.max_evaluations = -1; },
+                              [](OptimizerSettings& s) { s.stall_window = -3; }});
 }
 
 // The refine stage goes on from the first stage's stall: draw for draw the
@@ -190,15 +196,10 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
   refined.settings.runs = 3;
   same_on_one_and_two_threads(refined);
 
-  auto bad = spec;
-  bad.settings.refine_evaluations = -2;
-  EXPECT_THROW(validate(bad.settings), InputError);
-  bad = spec;
-  bad.settings.refine_cooling = 0;
-  EXPECT_THROW(validate(bad.settings), InputError);
-  bad = spec;
-  bad.settings.refine_work = 0;
-  EXPECT_THROW(validate(bad.settings), InputError);
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.refine_evaluations = -2; },
+                              [](OptimizerSettings& s) { s.refine_cooling = 0; },
+                              [](OptimizerSettings& s) { s.refine_work = 0; },
+                              [](OptimizerSettings& s) { s.refine_work = -2; }});
 }
 
 // The swap descent after the annealing: exchanges of equal parts that lower
@@ -249,10 +250,6 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   swapping.settings.runs = 3;
   same_on_one_and_two_threads(swapping);
 
-  auto bad = spec;
-  bad.settings.swap_tries = -2;
-  EXPECT_THROW(validate(bad.settings), InputError);
-  bad = spec;
-  bad.settings.swap_similar_area = 1;
-  EXPECT_THROW(validate(bad.settings), InputError);
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.swap_tries = -2; },
+                              [](OptimizerSettings& s) { s.swap_similar_area = 1; }});
 }
