@@ -363,19 +363,19 @@ TEST(LayoutProblem, ObjectiveAfterSwapsIsTheObjectiveOfTheSwappedPose) {
     for (std::size_t j = i + 1; j < parts.size(); ++j)
       if (parts[i].domain == parts[j].domain) pairs.emplace_back(i, j);
   ASSERT_GT(pairs.size(), 20u);
-  const std::vector<double> after = p.objective_after_swaps(q, pairs);
-  ASSERT_EQ(after.size(), pairs.size());
+  const SwapObjectives f = p.objective_after_swaps(q, pairs);
+  ASSERT_EQ(f.after.size(), pairs.size());
   Evaluation now;
   p.evaluate(q, 1, nullptr, &now);
+  EXPECT_EQ(f.now, now.objective);  // formed as the evaluation forms it
   int changed = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     Pose t = q;
     const auto [i, j] = pairs[k];
-    std::swap(t[3 * i], t[3 * j]);
-    std::swap(t[3 * i + 1], t[3 * j + 1]);
+    swap_positions(t, i, j);
     Evaluation e;
     p.evaluate(t, 1, nullptr, &e);
-    EXPECT_NEAR(after[k], e.objective, 1e-12 * std::abs(e.objective)) << i << " " << j;
+    EXPECT_NEAR(f.after[k], e.objective, 1e-12 * std::abs(e.objective)) << i << " " << j;
     if (std::abs(e.objective - now.objective) > 1e-6 * now.objective) ++changed;
   }
   EXPECT_GT(changed, static_cast<int>(pairs.size()) / 2);  // the exchanges do move the objective

@@ -195,7 +195,7 @@ void LayoutProblem::mass_moments(const Pose& q, const std::vector<Eigen::Vector2
   }
 }
 
-std::vector<double> LayoutProblem::objective_after_swaps(
+SwapObjectives LayoutProblem::objective_after_swaps(
     const Pose& q, const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
   const std::size_t n = spec_.components.size();
   std::vector<Eigen::Vector2d> turn(n);
@@ -204,9 +204,14 @@ std::vector<double> LayoutProblem::objective_after_swaps(
   Eigen::Vector3d F;
   Eigen::Matrix3d IO;
   mass_moments(q, turn, own, F, IO);
+  auto objective = [&](const Eigen::Matrix3d& IC) {
+    MassSensitivity unused;
+    return add_objective_term(spec_.objective, IC, inertia_ref_, kSmoothing * inertia_ref_, unused).exact;
+  };
+  SwapObjectives out;
+  out.now = objective(IO - point_inertia(total_mass_, F / total_mass_));  // as evaluate_with forms I_C
   // An exchange moves two point masses; their own inertia turns with them unchanged.
-  std::vector<double> out;
-  out.reserve(pairs.size());
+  out.after.reserve(pairs.size());
   for (const auto& [i, j] : pairs) {
     const double mi = spec_.components[i].mass, mj = spec_.components[j].mass;
     const Eigen::Vector3d pi(q[3 * i], q[3 * i + 1], z_[i]), pj(q[3 * j], q[3 * j + 1], z_[j]);
@@ -214,9 +219,7 @@ std::vector<double> LayoutProblem::objective_after_swaps(
     const Eigen::Vector3d F2 = F + mi * (pi2 - pi) + mj * (pj2 - pj);
     const Eigen::Matrix3d IO2 = IO + point_inertia(mi, pi2) - point_inertia(mi, pi) + point_inertia(mj, pj2) -
                                 point_inertia(mj, pj);
-    const Eigen::Matrix3d IC = IO2 - point_inertia(total_mass_, F2 / total_mass_);
-    MassSensitivity unused;
-    out.push_back(add_objective_term(spec_.objective, IC, inertia_ref_, kSmoothing * inertia_ref_, unused).exact);
+    out.after.push_back(objective(IO2 - point_inertia(total_mass_, F2 / total_mass_)));
   }
   return out;
 }
@@ -363,8 +366,7 @@ void LayoutProblem::random_move(Pose& q, Rng& rng) const {
       if (j != i && !spec_.components[j].position_fixed) others.push_back(j);
     if (!others.empty()) {
       const std::size_t j = others[uniform_index(rng, others.size())];
-      std::swap(q[3 * i], q[3 * j]);
-      std::swap(q[3 * i + 1], q[3 * j + 1]);
+      swap_positions(q, i, j);
       return;
     }
   }

@@ -26,6 +26,11 @@ struct Evaluation {
   double max_other = 0;      // max of the other normalised g (with the margin), 0 when all hold
 };
 
+struct SwapObjectives {
+  double now = 0;             //!< [kg*m^2] f at the pose
+  std::vector<double> after;  //!< [kg*m^2] f with each pair exchanged
+};
+
 class LayoutProblem {
  public:
   explicit LayoutProblem(LayoutSpec spec);
@@ -65,12 +70,13 @@ class LayoutProblem {
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
                double margin = 0, double objective_weight = 1) const;
 
-  // The exact objective f [kg*m^2] of pose q with the positions (x, y) of
-  // each pair's two parts exchanged, one pair at a time (rotations kept):
-  // the mass properties updated by the two moved masses, no geometry, so
-  // a whole neighbourhood is ranked for the cost of about one evaluation.
-  std::vector<double> objective_after_swaps(const Pose& q,
-                                            const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const;
+  // The exact objective f [kg*m^2] of pose q (`now`, as evaluate's) and of q
+  // with the positions of each pair's two parts exchanged, one pair at a
+  // time (swap_positions): the mass properties updated by the two moved
+  // masses, no geometry, so a whole neighbourhood is ranked for the cost of
+  // about one evaluation.
+  SwapObjectives objective_after_swaps(const Pose& q,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const;
 
   // Circles of component i in the face plane at pose q.
   std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;

@@ -10,8 +10,10 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace satlayout::layout {
@@ -215,6 +217,12 @@ void validate(const LayoutSpec& spec);
 
 // A pose for every component: q[3i] = x, q[3i+1] = y [m], q[3i+2] = angle [rad].
 using Pose = std::vector<double>;
+
+// Exchanges the positions (x, y) of components i and j; each keeps its angle.
+inline void swap_positions(Pose& q, std::size_t i, std::size_t j) {
+  std::swap(q[3 * i], q[3 * j]);
+  std::swap(q[3 * i + 1], q[3 * j + 1]);
+}
 
 // The poses written in the spec (components without a position at 0, 0).
 Pose spec_pose(const LayoutSpec& spec);

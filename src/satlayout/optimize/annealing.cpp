@@ -1,6 +1,7 @@
 #include "satlayout/optimize/annealing.hpp"
 
 #include "satlayout/core/validation.hpp"
+#include "satlayout/optimize/parallel_settle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,11 +57,7 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
       candidates[k] = current;
       hooks.move(candidates[k], rng);
     }
-    if (k_round == 1) {
-      merits[0] = hooks.settle(candidates[0]);
-    } else {
-      tbb::parallel_for(std::size_t{0}, k_round, [&](std::size_t k) { merits[k] = hooks.settle(candidates[k]); });
-    }
+    settle_in_parallel(candidates, k_round, merits, hooks.settle);
     for (std::size_t k = 0; k < k_round; ++k, ++step) {
       const double merit = merits[k];
       const double delta = merit - current_merit;

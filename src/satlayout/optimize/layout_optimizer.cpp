@@ -68,8 +68,7 @@ class DenseMoves {
     if (u < 0.5 * share_ && !swappable_.empty()) {
       const std::size_t i = swappable_[uniform_index(rng, swappable_.size())];
       const std::size_t j = partners_[i][uniform_index(rng, partners_[i].size())];
-      std::swap(q[3 * i], q[3 * j]);
-      std::swap(q[3 * i + 1], q[3 * j + 1]);
+      swap_positions(q, i, j);
       return;
     }
     if (u < share_ && !turnable_.empty()) {
@@ -250,27 +249,20 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   const bool asked = stop_reason == "stopped" || stop_reason == "evaluation_limit" || stop_reason == "time_limit";
   if (settings.swap_tries > 0 && aopt.iterations > 0 && !asked) {
     const auto pairs = DenseMoves(problem, settings.swap_similar_area, 0).swap_pairs();
-    auto swap = [&](Pose& q, std::size_t k) {
-      const auto [i, j] = pairs[k];
-      std::swap(q[3 * i], q[3 * j]);
-      std::swap(q[3 * i + 1], q[3 * j + 1]);
-    };
     const int swap_evaluations = settings.refine_evaluations > 0 ? settings.refine_evaluations : settle_evaluations;
     // A gain below the inertia resolution of the geometric tolerance is none
     // (a products objective at its zero optimum has nothing left to gain).
     const double resolution = moment_resolution_base(problem.spec());
     optimize::RankedDescentHooks dh;
     dh.rank = [&](const Pose& q) {
-      Evaluation now;
-      problem.evaluate(q, r, nullptr, &now);
-      const std::vector<double> after = problem.objective_after_swaps(q, pairs);
+      const SwapObjectives f = problem.objective_after_swaps(q, pairs);
       std::vector<std::size_t> ids;
       for (std::size_t k = 0; k < pairs.size(); ++k)
-        if (after[k] < now.objective - std::max(resolution, 1e-9 * std::abs(now.objective))) ids.push_back(k);
-      std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return after[a] < after[b]; });
+        if (f.after[k] < f.now - std::max(resolution, 1e-9 * std::abs(f.now))) ids.push_back(k);
+      std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return f.after[a] < f.after[b]; });
       return ids;
     };
-    dh.apply = swap;
+    dh.apply = [&](Pose& q, std::size_t k) { swap_positions(q, pairs[k].first, pairs[k].second); };
     dh.settle = [&](Pose& q) { return local(q, r, swap_evaluations, 0); };
     const char* cut = nullptr;
     dh.progress = [&](int tries, double merit) {

@@ -1,12 +1,11 @@
 #include "satlayout/optimize/ranked_descent.hpp"
 
 #include "satlayout/core/validation.hpp"
+#include "satlayout/optimize/parallel_settle.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
-
-#include <tbb/parallel_for.h>
 
 namespace satlayout::optimize {
 
@@ -42,11 +41,7 @@ RankedDescentResult ranked_descent(std::vector<double> start, double merit, cons
         trial[k] = res.best;
         hooks.apply(trial[k], moves[next + k]);
       }
-      if (n == 1) {
-        trial_merit[0] = hooks.settle(trial[0]);
-      } else {
-        tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { trial_merit[k] = hooks.settle(trial[k]); });
-      }
+      settle_in_parallel(trial, n, trial_merit, hooks.settle);
       for (std::size_t k = 0; k < n; ++k) {
         ++res.tries;
         if (trial_merit[k] < res.merit - options.improvement * std::abs(res.merit)) {

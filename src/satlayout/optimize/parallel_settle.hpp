@@ -1,0 +1,24 @@
+#pragma once
+// The first n points settled at once on the caller's TBB arena (one on the
+// calling thread): merits[k] = settle(points[k]). What the annealing's
+// rounds and the ranked descent's batches share; results depend only on
+// the points, so on the thread count not at all.
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+
+namespace satlayout::optimize {
+
+inline void settle_in_parallel(std::vector<std::vector<double>>& points, std::size_t n, std::vector<double>& merits,
+                               const std::function<double(std::vector<double>&)>& settle) {
+  if (n == 1) {
+    merits[0] = settle(points[0]);
+    return;
+  }
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { merits[k] = settle(points[k]); });
+}
+
+}  // namespace satlayout::optimize
