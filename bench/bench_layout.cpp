@@ -82,8 +82,17 @@ void family_evaluation(benchmark::State& state, bool dense) {
     q = inst.known;
     for (std::size_t i = 0; i < q.size(); ++i) q[i] += uniform(rng, -1, 1) * (i % 3 == 2 ? 0.02 : 0.002);
   }
+  // Two poses in turn, the free angles 1e-6 rad apart, as in a local solve
+  // (the evaluation keeps the cosine and sine of an unchanged angle).
+  Pose q2 = q;
+  for (std::size_t i = 0; i < inst.spec.components.size(); ++i)
+    if (inst.spec.components[i].rotation == RotationMode::free) q2[3 * i + 2] += 1e-6;
   Pose g;
-  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(q, 100.0, &g));
+  bool second = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.evaluate(second ? q2 : q, 100.0, &g));
+    second = !second;
+  }
   state.SetItemsProcessed(state.iterations() * state.range(1));
   state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
   std::size_t circles = 0;

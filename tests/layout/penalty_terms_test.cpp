@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/circle_cover.hpp"
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/layout/penalty_terms.hpp"
@@ -135,15 +136,16 @@ TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
   for (const auto& c : local) half.push_back(circle_half_extent(c));
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
   std::vector<std::size_t> scratch;
+  const DomainFrames frames = domain_frames(spec);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, half, 0.6, pen, g, scratch);
+                        add_overlap_term(make_circle_scene(local, q), pairs, q, local, bound, half, 0.6, pen, g, scratch);
                       },
                       100.0),
                   kCrowded);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_domain_term(spec, make_circle_scene(local, q), q, bound, 0.6, pen, g);
+                        add_domain_term(spec, frames, make_circle_scene(local, q), q, bound, 0.6, pen, g);
                       },
                       100.0),
                   kCrowded);
@@ -180,7 +182,7 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
         const CircleScene scene = make_circle_scene(local, q);
         ExteriorPenalty pruned(100, 0), reference(100, 0);
         Pose g(6, 0.0), g_ref(6, 0.0);
-        add_overlap_term(scene, pairs, q, bound, half, 0.6, pruned, g, scratch);
+        add_overlap_term(scene, pairs, q, local, bound, half, 0.6, pruned, g, scratch);
         add_overlap_term_reference(scene, pairs, 0.6, reference, g_ref);
         EXPECT_EQ(pruned.sum(), reference.sum()) << angle << " " << gap << " " << slide;
         EXPECT_EQ(pruned.max_overlap(), reference.max_overlap()) << angle << " " << gap << " " << slide;
@@ -189,6 +191,43 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
       }
   EXPECT_GT(touching, 10);  // the cases do overlap
   EXPECT_LT(touching, 50);  // and some are clear
+}
+
+TEST(PenaltyTerms, PrunedDomainTermIsTheReferenceBitForBit) {
+  // Part A's fine cover (0.3 m x 0.12 m at 5 mm) swept over the rotated
+  // rectangular face, past its sides, corners and both keep-outs, at several
+  // angles: the pruned term (sides and keep-outs a part is clear of skipped,
+  // circles clear of a rectangular keep-out by either axis skipped) must
+  // sum the very same terms in the same order as the reference.
+  const LayoutSpec spec = spec_from(kSpec);
+  const DomainFrames frames = domain_frames(spec);
+  std::vector<std::vector<LocalCircle>> local = {cover_box(0.3, 0.12, 0.005), cover_box(0.25, 0.2, 0.005),
+                                                 {LocalCircle{Eigen::Vector2d::Zero(), 0.08}},
+                                                 cover_box(0.2, 0.1, 0.005),
+                                                 {LocalCircle{Eigen::Vector2d::Zero(), 0.1}}};
+  std::vector<double> bound;
+  for (const auto& c : local) bound.push_back(circle_bound_radius(c));
+  int touching = 0, clear = 0;
+  for (double angle : {0.0, 0.17, 0.9, 0.5 * std::numbers::pi})
+    for (double x = -0.6; x <= 0.7; x += 0.05)
+      for (double y = -0.55; y <= 0.55; y += 0.05) {
+        Pose q = layout_testing::kSpreadPose;
+        q[0] = x;
+        q[1] = y;
+        q[2] = angle;
+        const CircleScene scene = make_circle_scene(local, q);
+        ExteriorPenalty pruned(100, 0), reference(100, 0);
+        Pose g(q.size(), 0.0), g_ref(q.size(), 0.0);
+        add_domain_term(spec, frames, scene, q, bound, 0.6, pruned, g);
+        add_domain_term_reference(spec, scene, 0.6, reference, g_ref);
+        const std::string at = std::to_string(angle) + " " + std::to_string(x) + " " + std::to_string(y);
+        ASSERT_EQ(pruned.sum(), reference.sum()) << at;
+        ASSERT_EQ(pruned.max_overlap(), reference.max_overlap()) << at;
+        for (std::size_t k = 0; k < q.size(); ++k) ASSERT_EQ(g[k], g_ref[k]) << at << " entry " << k;
+        (g_ref[0] != 0 ? touching : clear) += 1;
+      }
+  EXPECT_GT(touching, 100);  // A meets a boundary in many of the poses
+  EXPECT_GT(clear, 100);     // and is clear of all in many
 }
 
 TEST(PenaltyTerms, PairDistanceGradient) {

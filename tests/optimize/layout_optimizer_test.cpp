@@ -72,7 +72,9 @@ TEST(Annealing, ScreenedMoveIsTheBestOfItsDrawsInOrder) {
     }
     EXPECT_EQ(x[0], best) << count;
     EXPECT_EQ(uniform01(rng), uniform01(replay)) << "the same draws were used, count " << count;
-    if (count == 50) EXPECT_LT(best_score, 0.1);
+    if (count == 50) {
+      EXPECT_LT(best_score, 0.1);
+    }
   }
 }
 

@@ -3,6 +3,8 @@
 #include "satlayout/core/rotation.hpp"
 #include "satlayout/layout/exact_geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace satlayout::layout {
@@ -11,8 +13,8 @@ namespace {
 // ∂/∂p of the signed distance from p to the rectangle (> 0 outside), whose
 // value is signed_separation(r, point): along the outward normal of the
 // nearest side inside, towards p from the nearest point outside.
-Eigen::Vector2d point_rect_distance_gradient(const Rect& r, const Eigen::Vector2d& p) {
-  const Eigen::Matrix2d R = rotation_2d(r.angle);
+// R = rotation_2d(r.angle).
+Eigen::Vector2d point_rect_distance_gradient(const Rect& r, const Eigen::Matrix2d& R, const Eigen::Vector2d& p) {
   const Eigen::Vector2d u = R.transpose() * (p - r.center);
   const Eigen::Vector2d sgn(u.x() >= 0 ? 1.0 : -1.0, u.y() >= 0 ? 1.0 : -1.0);
   const Eigen::Vector2d q = u.cwiseAbs() - r.half_size;
@@ -25,9 +27,12 @@ Eigen::Vector2d point_rect_distance_gradient(const Rect& r, const Eigen::Vector2
 }
 
 // Circle c of component i inside the outline; `R` the rotation of a
-// rectangular outline (unused for a round one).
-void add_outline(const Footprint& outline, const Eigen::Matrix2d& R, std::size_t i, const WorldCircle& c, double L,
-                 ExteriorPenalty& penalty, Pose& grad) {
+// rectangular outline and `sides` the bits (axis, side) of its sides to
+// measure (both unused for a round one).
+constexpr unsigned kAllSides = 0b1111;
+unsigned side_bit(int axis, int side) { return 1u << (2 * axis + (side > 0 ? 0 : 1)); }
+void add_outline(const Footprint& outline, const Eigen::Matrix2d& R, unsigned sides, std::size_t i,
+                 const WorldCircle& c, double L, ExteriorPenalty& penalty, Pose& grad) {
   if (const auto* oc = std::get_if<Circle>(&outline)) {
     const Eigen::Vector2d d = c.w - oc->center;
     const double dist = d.norm();
@@ -39,14 +44,16 @@ void add_outline(const Footprint& outline, const Eigen::Matrix2d& R, std::size_t
   const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
   for (int axis = 0; axis < 2; ++axis)
     for (int side : {+1, -1}) {
+      if (!(sides & side_bit(axis, side))) continue;
       const double mu = penalty.geometric(side * u[axis] + c.radius - rc.half_size[axis], L);
       if (mu != 0) add_circle_gradient(grad, i, c, (mu / L * side) * R.col(axis));
     }
 }
 
-// Circle c of component i outside the keep-out.
-void add_keep_out(const Footprint& ko, std::size_t i, const WorldCircle& c, double L, ExteriorPenalty& penalty,
-                  Pose& grad) {
+// Circle c of component i outside the keep-out; `R` the rotation of a
+// rectangular one; `prune`: skip a circle clear of it by a cheaper test.
+void add_keep_out(const Footprint& ko, const Eigen::Matrix2d& R, bool prune, std::size_t i, const WorldCircle& c,
+                  double L, ExteriorPenalty& penalty, Pose& grad) {
   if (const auto* kc = std::get_if<Circle>(&ko)) {
     const Eigen::Vector2d d = c.w - kc->center;
     const double dist = d.norm();
@@ -57,59 +64,81 @@ void add_keep_out(const Footprint& ko, std::size_t i, const WorldCircle& c, doub
     }
     return;
   }
-  // The exact signed distance of the centre (a circle of radius 0).
+  // The exact signed distance of the centre (a circle of radius 0), which is
+  // at least the centre's excess along either axis: at r or more outside
+  // along one, the circle is clear (and the distance's hypot is spared).
   const Rect& rk = std::get<Rect>(ko);
-  const double sd = signed_separation(rk, Circle{c.w, 0.0});
+  const Eigen::Vector2d d = c.w - rk.center;
+  if (prune &&
+      std::max(std::abs(d.dot(R.col(0))) - rk.half_size.x(), std::abs(d.dot(R.col(1))) - rk.half_size.y()) >=
+          c.radius)
+    return;
+  const double sd = separation(rk, R, Circle{c.w, 0.0});
   const double mu = penalty.geometric(c.radius - sd, L);
-  if (mu != 0) add_circle_gradient(grad, i, c, (-mu / L) * point_rect_distance_gradient(rk, c.w));
+  if (mu != 0) add_circle_gradient(grad, i, c, (-mu / L) * point_rect_distance_gradient(rk, R, c.w));
 }
 
 // Signed distance of the point p from the keep-out (> 0 outside).
-double centre_separation(const Footprint& ko, const Eigen::Vector2d& p) {
+double centre_separation(const Footprint& ko, const Eigen::Matrix2d& R, const Eigen::Vector2d& p) {
   if (const auto* kc = std::get_if<Circle>(&ko)) return (p - kc->center).norm() - kc->radius;
-  return signed_separation(std::get<Rect>(ko), Circle{p, 0.0});
+  return separation(std::get<Rect>(ko), R, Circle{p, 0.0});
 }
 
-Eigen::Matrix2d outline_rotation(const Footprint& outline) {
-  const auto* rc = std::get_if<Rect>(&outline);
-  return rc ? rotation_2d(rc->angle) : Eigen::Matrix2d::Identity();
+Eigen::Matrix2d footprint_rotation(const Footprint& f) {
+  const auto* r = std::get_if<Rect>(&f);
+  return r ? rotation_2d(r->angle) : Eigen::Matrix2d::Identity();
 }
 
 }  // namespace
 
-void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,
+DomainFrames domain_frames(const LayoutSpec& spec) {
+  DomainFrames frames;
+  for (const Domain& dom : spec.domains) {
+    frames.outline.push_back(footprint_rotation(dom.outline));
+    frames.keep_outs.emplace_back();
+    for (const Footprint& ko : dom.keep_outs) frames.keep_outs.back().push_back(footprint_rotation(ko));
+  }
+  return frames;
+}
+
+void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
                      const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty, Pose& grad) {
   // A circle lies within bound_radius of its part's centre p, and every
   // boundary measure below is 1-Lipschitz in the circle centre, so the
   // depth of any circle is <= the depth of the part's bounding circle. A
   // part clear of a boundary by more than rounding (`slack`) skips that
-  // boundary: its circles would add nothing.
+  // boundary (a side of a rectangular outline, a keep-out): its circles
+  // would add nothing.
   const double slack = 1e-9 * L;
   const std::size_t n = spec.components.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Domain& dom = spec.domains[spec.components[i].domain];
+    const std::size_t d = spec.components[i].domain;
+    const Domain& dom = spec.domains[d];
+    const Eigen::Matrix2d& R = frames.outline[d];
     const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
     const double b = bound_radius[i];
-    bool outline_near = true;
-    Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
+    unsigned outline_sides = 0;  // a round outline: all bits or none
     if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-      outline_near = (p - oc->center).norm() + b - oc->radius > -slack;
+      if ((p - oc->center).norm() + b - oc->radius > -slack) outline_sides = kAllSides;
     } else {
       const auto& rc = std::get<Rect>(dom.outline);
-      R = rotation_2d(rc.angle);
       const Eigen::Vector2d u = R.transpose() * (p - rc.center);
-      outline_near = (u.cwiseAbs().array() + b - rc.half_size.array() > -slack).any();
+      for (int axis = 0; axis < 2; ++axis)
+        for (int side : {+1, -1})
+          if (side * u[axis] + b - rc.half_size[axis] > -slack) outline_sides |= side_bit(axis, side);
     }
     // Keep-outs the part is near, as bits (beyond 64 keep-outs: always near).
     std::uint64_t near_keep_outs = 0;
     for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
-      if (b - centre_separation(dom.keep_outs[k], p) > -slack) near_keep_outs |= std::uint64_t{1} << k;
-    if (!outline_near && near_keep_outs == 0 && dom.keep_outs.size() <= 64) continue;
+      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -slack)
+        near_keep_outs |= std::uint64_t{1} << k;
+    if (outline_sides == 0 && near_keep_outs == 0 && dom.keep_outs.size() <= 64) continue;
     // Per circle, outline then keep-outs: the order of the reference sum.
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      if (outline_near) add_outline(dom.outline, R, i, scene.circles[a], L, penalty, grad);
+      if (outline_sides) add_outline(dom.outline, R, outline_sides, i, scene.circles[a], L, penalty, grad);
       for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
-        if (k >= 64 || (near_keep_outs >> k & 1)) add_keep_out(dom.keep_outs[k], i, scene.circles[a], L, penalty, grad);
+        if (k >= 64 || (near_keep_outs >> k & 1))
+          add_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], true, i, scene.circles[a], L, penalty, grad);
     }
   }
 }
@@ -120,8 +149,9 @@ void add_domain_term_reference(const LayoutSpec& spec, const CircleScene& scene,
   for (std::size_t i = 0; i < n; ++i) {
     const Domain& dom = spec.domains[spec.components[i].domain];
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      add_outline(dom.outline, outline_rotation(dom.outline), i, scene.circles[a], L, penalty, grad);
-      for (const auto& ko : dom.keep_outs) add_keep_out(ko, i, scene.circles[a], L, penalty, grad);
+      add_outline(dom.outline, footprint_rotation(dom.outline), kAllSides, i, scene.circles[a], L, penalty, grad);
+      for (const auto& ko : dom.keep_outs)
+        add_keep_out(ko, footprint_rotation(ko), false, i, scene.circles[a], L, penalty, grad);
     }
   }
 }

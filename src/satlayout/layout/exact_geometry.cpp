@@ -1,5 +1,7 @@
 #include "satlayout/layout/exact_geometry.hpp"
 
+#include "satlayout/core/rotation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -61,16 +63,7 @@ double separation(const Circle& a, const Circle& b) {
   return (b.center - a.center).norm() - a.radius - b.radius;
 }
 
-double separation(const Rect& r, const Circle& c) {
-  // Work in the rectangle's frame. Outside it the gap (or depth, r minus the
-  // distance) follows from the closest point; with the centre inside, the
-  // shortest way out of the rectangle inflated by r is through the nearest
-  // side: depth = distance to that side + r.
-  const Vector2d p = to_local(r, c.center);
-  const Vector2d& h = r.half_size;
-  if (std::abs(p.x()) > h.x() || std::abs(p.y()) > h.y()) return distance_outside_box(h, p) - c.radius;
-  return -(std::min(h.x() - std::abs(p.x()), h.y() - std::abs(p.y())) + c.radius);
-}
+double separation(const Rect& r, const Circle& c) { return separation(r, rotation_2d(r.angle), c); }
 
 double separation(const Rect& a, const Rect& b) {
   // Separating-axis theorem over the four edge normals: for two convex
@@ -140,6 +133,18 @@ double containment(const Circle& part, const Rect& outline) {
 }
 
 }  // namespace
+
+double separation(const Rect& r, const Eigen::Matrix2d& R, const Circle& c) {
+  // Work in the rectangle's frame. Outside it the gap (or depth, r minus the
+  // distance) follows from the closest point; with the centre inside, the
+  // shortest way out of the rectangle inflated by r is through the nearest
+  // side: depth = distance to that side + r.
+  const Vector2d d = c.center - r.center;
+  const Vector2d p(d.dot(R.col(0)), d.dot(R.col(1)));  // to_local with the given axes
+  const Vector2d& h = r.half_size;
+  if (std::abs(p.x()) > h.x() || std::abs(p.y()) > h.y()) return distance_outside_box(h, p) - c.radius;
+  return -(std::min(h.x() - std::abs(p.x()), h.y() - std::abs(p.y())) + c.radius);
+}
 
 std::array<Vector2d, 4> corners(const Rect& r) {
   const Vector2d u = axis_u(r) * r.half_size.x(), v = axis_v(r) * r.half_size.y();

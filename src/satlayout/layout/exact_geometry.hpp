@@ -26,6 +26,11 @@ namespace satlayout::layout {
 // translation that separates them), 0 when they touch.
 double signed_separation(const Footprint& a, const Footprint& b);
 
+// The same for a rectangle and a circle, with R = rotation_2d(r.angle) given
+// by a caller that measures many circles against one rectangle (no
+// validation: the caller's rectangle is valid).
+double separation(const Rect& r, const Eigen::Matrix2d& R, const Circle& c);
+
 // How well `part` lies inside `outline`: >= 0 the clearance (shortest
 // distance from the part to the outline's boundary), < 0 minus the largest
 // distance by which any point of the part lies outside the outline.

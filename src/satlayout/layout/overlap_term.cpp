@@ -1,7 +1,10 @@
 #include "satlayout/layout/penalty_terms.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace satlayout::layout {
 namespace {
@@ -37,9 +40,16 @@ void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const
   for (std::size_t i = 0; i < n; ++i) s.first[i + 1] = s.first[i] + local[i].size();
   s.circles.resize(s.first[n]);
   s.turn.resize(n);
+  s.turned_by.resize(n, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < n; ++i) {
-    const double c = std::cos(q[3 * i + 2]), sn = std::sin(q[3 * i + 2]);
-    s.turn[i] = {c, sn};
+    // A part whose angle is no variable keeps it from one evaluation to the
+    // next: its cosine and sine are kept (the same bits, so the same values).
+    const double angle = q[3 * i + 2];
+    if (std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(s.turned_by[i])) {
+      s.turn[i] = {std::cos(angle), std::sin(angle)};
+      s.turned_by[i] = angle;
+    }
+    const double c = s.turn[i].x(), sn = s.turn[i].y();
     Eigen::Matrix2d R;  // rotation_2d, from the cosine and sine kept for the mass properties
     R << c, -sn, sn, c;
     const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
@@ -69,16 +79,21 @@ double circle_bound_radius(const std::vector<LocalCircle>& circles) {
 }
 
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius,
-                      const std::vector<Eigen::Vector2d>& half_extent, double L, ExteriorPenalty& penalty, Pose& grad,
-                      std::vector<std::size_t>& scratch) {
+                      const Pose& q, const std::vector<std::vector<LocalCircle>>& local,
+                      const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                      double L, ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch) {
   // A circle of i can touch a circle of j only if it reaches j's bounding
   // circle and j's extent rectangle (every circle of j lies in both); the
   // other circles are left out before the circle pair loop (with `slack`
   // for rounding, so no touching pair is lost), and the same the other way
   // round. The rectangle is what prunes beside long boxes, whose bounding
-  // circle is wide. The pairs that remain are visited in the reference's
-  // order, so the sums are the reference's.
+  // circle is wide. Cheaper tests come first: the two extent rectangles
+  // apart on one of their four axes (separating axis test) skip the pair,
+  // and a circle whose own offset lies outside the other rectangle's
+  // bounding box in the part's frame (widened by its radius) skips the
+  // exact test; each only drops circles the exact test would drop. The
+  // pairs that remain are visited in the reference's order, so the sums
+  // are the reference's.
   const double slack = 1e-9 * L;
   const auto& wc = scene.circles;
   auto& near = scratch;  // circles of i near j, then circles of j near i
@@ -93,15 +108,39 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
     const double r = c.radius + slack;
     return ex * ex + ey * ey < r * r;
   };
+  // Circles of part i near part j into `near`: `centre` j's centre and `box`
+  // the half sizes of the bounding box of j's extent rectangle, both in i's frame.
+  auto collect = [&](std::size_t i, std::size_t j, const Eigen::Vector2d& pj, const Eigen::Vector2d& centre,
+                     const Eigen::Vector2d& box) {
+    const auto& own = local[i];
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      const double reach = own[k].radius + 2 * slack;
+      if (std::abs(own[k].offset.x() - centre.x()) >= box.x() + reach ||
+          std::abs(own[k].offset.y() - centre.y()) >= box.y() + reach)
+        continue;
+      if (reaches(wc[scene.first[i] + k], j, pj)) near.push_back(scene.first[i] + k);
+    }
+  };
   for (const auto& [i, j] : pairs) {
     const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
+    const Eigen::Vector2d d = pi - pj;
+    const Eigen::Vector2d &ti = scene.turn[i], &tj = scene.turn[j];
+    const Eigen::Vector2d &hi = half_extent[i], &hj = half_extent[j];
+    // |cos|, |sin| of the angle between the parts' frames; d in each frame;
+    // each extent rectangle's bounding box in the other's frame.
+    const double ac = std::abs(ti.x() * tj.x() + ti.y() * tj.y()), as = std::abs(ti.x() * tj.y() - ti.y() * tj.x());
+    const Eigen::Vector2d di(ti.x() * d.x() + ti.y() * d.y(), ti.x() * d.y() - ti.y() * d.x());
+    const Eigen::Vector2d dj(tj.x() * d.x() + tj.y() * d.y(), tj.x() * d.y() - tj.y() * d.x());
+    const Eigen::Vector2d box_j(hj.x() * ac + hj.y() * as, hj.x() * as + hj.y() * ac);
+    const Eigen::Vector2d box_i(hi.x() * ac + hi.y() * as, hi.x() * as + hi.y() * ac);
+    if (std::abs(di.x()) > hi.x() + box_j.x() + slack || std::abs(di.y()) > hi.y() + box_j.y() + slack ||
+        std::abs(dj.x()) > hj.x() + box_i.x() + slack || std::abs(dj.y()) > hj.y() + box_i.y() + slack)
+      continue;
     near.clear();
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
-      if (reaches(wc[a], j, pj)) near.push_back(a);
+    collect(i, j, pj, -di, box_j);
     const std::size_t near_i = near.size();
     if (near_i == 0) continue;
-    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
-      if (reaches(wc[b], i, pi)) near.push_back(b);
+    collect(j, i, pi, dj, box_i);
     for (std::size_t ka = 0; ka < near_i; ++ka)
       for (std::size_t kb = near_i; kb < near.size(); ++kb)
         add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);

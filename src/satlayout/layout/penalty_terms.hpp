@@ -34,6 +34,7 @@ struct CircleScene {
   std::vector<WorldCircle> circles;  // of component i: [first[i], first[i+1])
   std::vector<std::size_t> first;
   std::vector<Eigen::Vector2d> turn;  // (cos, sin) of each component's angle
+  std::vector<double> turned_by;      // the angle `turn` was computed for (NaN: none yet)
 };
 CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q);
 // The same into `scene`, reusing its storage (no allocation once sized).
@@ -54,21 +55,29 @@ struct MassSensitivity {
 };
 
 // g1: penetration depth of circle pairs of the candidate part pairs (i < j,
-// same face). Each part's circles lie within `bound_radius` of its centre
-// and within ±`half_extent` in its own frame (circle_half_extent);
-// `scratch` a buffer reused between calls.
+// same face). `local` the circles the scene was made from; each part's
+// circles lie within `bound_radius` of its centre and within
+// ±`half_extent` in its own frame (circle_half_extent); `scratch` a buffer
+// reused between calls.
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius,
-                      const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
-                      Pose& grad, std::vector<std::size_t>& scratch);
+                      const Pose& q, const std::vector<std::vector<LocalCircle>>& local,
+                      const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                      double length_ref, ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch);
 // Half sizes of the smallest rectangle about the part's centre, in its own
 // frame, that holds all its circles; the radius of the smallest circle about
 // its centre that does.
 Eigen::Vector2d circle_half_extent(const std::vector<LocalCircle>& circles);
 double circle_bound_radius(const std::vector<LocalCircle>& circles);
+// The rotation (rotation_2d of its angle; identity for a circle) of each
+// domain's outline and of each of its keep-outs, computed once a problem.
+struct DomainFrames {
+  std::vector<Eigen::Matrix2d> outline;
+  std::vector<std::vector<Eigen::Matrix2d>> keep_outs;
+};
+DomainFrames domain_frames(const LayoutSpec& spec);
 // Containment of every circle in its face's outline, exclusion from keep-outs;
 // parts whose bounding circle clears a boundary skip it.
-void add_domain_term(const LayoutSpec& spec, const CircleScene& scene, const Pose& q,
+void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
                      const std::vector<double>& bound_radius, double length_ref, ExteriorPenalty& penalty, Pose& grad);
 // The straightforward forms the two above are tested against (same value
 // and gradient, same order of summation): every circle pair of each given
