@@ -110,11 +110,13 @@ TEST(LongCommandInterrupt, ThrustersOptimizeSecondSignalExitsAtOnceWithoutWritin
 TEST(LongCommandInterrupt, ThrustersStudyKeepsTheFinishedRuns) {
   const auto out = fresh_dir("int-study");
   // 2 counts x 2 algorithms x 40 runs of 200 generations: a run takes some
-  // 0.05-0.2 s of processor time, so after 1 s some have finished, most not.
+  // 0.05-0.2 s of processor time (several times that in the sanitizer
+  // build, where 1 s once saw none finish: then nothing is written), so
+  // after 3 s some have finished, and most not (160 runs take 8 s or more).
   const pid_t pid = start_satlayout({"thrusters", "study", example("thrusters/study-t.yaml"), "--counts", "6,8",
                                      "--algorithms", "de,ga", "--runs", "40", "--generations", "200", "--population",
                                      "12", "--threads", "1", "--quiet", "--out", out.string()});
-  ASSERT_TRUE(wait_cpu(pid, 1.0));
+  ASSERT_TRUE(wait_cpu(pid, 3.0));
   kill(pid, SIGINT);
   ASSERT_EQ(wait_exit_code(pid), 130);
   const auto j = read_json(out / "study.json");

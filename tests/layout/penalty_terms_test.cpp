@@ -139,7 +139,7 @@ TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
   const DomainFrames frames = domain_frames(spec);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_overlap_term(make_circle_scene(local, q), pairs, q, local, bound, half, 0.6, pen, g, scratch);
+                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, half, 0.6, pen, g, scratch);
                       },
                       100.0),
                   kCrowded);
@@ -182,7 +182,7 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
         const CircleScene scene = make_circle_scene(local, q);
         ExteriorPenalty pruned(100, 0), reference(100, 0);
         Pose g(6, 0.0), g_ref(6, 0.0);
-        add_overlap_term(scene, pairs, q, local, bound, half, 0.6, pruned, g, scratch);
+        add_overlap_term(scene, pairs, q, bound, half, 0.6, pruned, g, scratch);
         add_overlap_term_reference(scene, pairs, 0.6, reference, g_ref);
         EXPECT_EQ(pruned.sum(), reference.sum()) << angle << " " << gap << " " << slide;
         EXPECT_EQ(pruned.max_overlap(), reference.max_overlap()) << angle << " " << gap << " " << slide;

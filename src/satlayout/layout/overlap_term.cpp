@@ -79,21 +79,18 @@ double circle_bound_radius(const std::vector<LocalCircle>& circles) {
 }
 
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<std::vector<LocalCircle>>& local,
-                      const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
-                      double L, ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch) {
+                      const Pose& q, const std::vector<double>& bound_radius,
+                      const std::vector<Eigen::Vector2d>& half_extent, double L, ExteriorPenalty& penalty, Pose& grad,
+                      std::vector<std::size_t>& scratch) {
   // A circle of i can touch a circle of j only if it reaches j's bounding
   // circle and j's extent rectangle (every circle of j lies in both); the
   // other circles are left out before the circle pair loop (with `slack`
   // for rounding, so no touching pair is lost), and the same the other way
   // round. The rectangle is what prunes beside long boxes, whose bounding
-  // circle is wide. Cheaper tests come first: the two extent rectangles
-  // apart on one of their four axes (separating axis test) skip the pair,
-  // and a circle whose own offset lies outside the other rectangle's
-  // bounding box in the part's frame (widened by its radius) skips the
-  // exact test; each only drops circles the exact test would drop. The
-  // pairs that remain are visited in the reference's order, so the sums
-  // are the reference's.
+  // circle is wide. Before that, two extent rectangles apart on one of their
+  // four axes (separating axis test) skip the pair: no circle of one can
+  // touch one of the other. The pairs that remain are visited in the
+  // reference's order, so the sums are the reference's.
   const double slack = 1e-9 * L;
   const auto& wc = scene.circles;
   auto& near = scratch;  // circles of i near j, then circles of j near i
@@ -108,39 +105,26 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
     const double r = c.radius + slack;
     return ex * ex + ey * ey < r * r;
   };
-  // Circles of part i near part j into `near`: `centre` j's centre and `box`
-  // the half sizes of the bounding box of j's extent rectangle, both in i's frame.
-  auto collect = [&](std::size_t i, std::size_t j, const Eigen::Vector2d& pj, const Eigen::Vector2d& centre,
-                     const Eigen::Vector2d& box) {
-    const auto& own = local[i];
-    for (std::size_t k = 0; k < own.size(); ++k) {
-      const double reach = own[k].radius + 2 * slack;
-      if (std::abs(own[k].offset.x() - centre.x()) >= box.x() + reach ||
-          std::abs(own[k].offset.y() - centre.y()) >= box.y() + reach)
-        continue;
-      if (reaches(wc[scene.first[i] + k], j, pj)) near.push_back(scene.first[i] + k);
-    }
+  auto rectangles_apart = [&](std::size_t i, std::size_t j, const Eigen::Vector2d& d) {
+    const Eigen::Vector2d &ti = scene.turn[i], &tj = scene.turn[j];
+    const Eigen::Vector2d &hi = half_extent[i], &hj = half_extent[j];
+    // |cos|, |sin| of the angle between the parts' frames
+    const double ac = std::abs(ti.x() * tj.x() + ti.y() * tj.y()), as = std::abs(ti.x() * tj.y() - ti.y() * tj.x());
+    return std::abs(ti.x() * d.x() + ti.y() * d.y()) > hi.x() + hj.x() * ac + hj.y() * as + slack ||
+           std::abs(ti.x() * d.y() - ti.y() * d.x()) > hi.y() + hj.x() * as + hj.y() * ac + slack ||
+           std::abs(tj.x() * d.x() + tj.y() * d.y()) > hj.x() + hi.x() * ac + hi.y() * as + slack ||
+           std::abs(tj.x() * d.y() - tj.y() * d.x()) > hj.y() + hi.x() * as + hi.y() * ac + slack;
   };
   for (const auto& [i, j] : pairs) {
     const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
-    const Eigen::Vector2d d = pi - pj;
-    const Eigen::Vector2d &ti = scene.turn[i], &tj = scene.turn[j];
-    const Eigen::Vector2d &hi = half_extent[i], &hj = half_extent[j];
-    // |cos|, |sin| of the angle between the parts' frames; d in each frame;
-    // each extent rectangle's bounding box in the other's frame.
-    const double ac = std::abs(ti.x() * tj.x() + ti.y() * tj.y()), as = std::abs(ti.x() * tj.y() - ti.y() * tj.x());
-    const Eigen::Vector2d di(ti.x() * d.x() + ti.y() * d.y(), ti.x() * d.y() - ti.y() * d.x());
-    const Eigen::Vector2d dj(tj.x() * d.x() + tj.y() * d.y(), tj.x() * d.y() - tj.y() * d.x());
-    const Eigen::Vector2d box_j(hj.x() * ac + hj.y() * as, hj.x() * as + hj.y() * ac);
-    const Eigen::Vector2d box_i(hi.x() * ac + hi.y() * as, hi.x() * as + hi.y() * ac);
-    if (std::abs(di.x()) > hi.x() + box_j.x() + slack || std::abs(di.y()) > hi.y() + box_j.y() + slack ||
-        std::abs(dj.x()) > hj.x() + box_i.x() + slack || std::abs(dj.y()) > hj.y() + box_i.y() + slack)
-      continue;
+    if (rectangles_apart(i, j, pi - pj)) continue;
     near.clear();
-    collect(i, j, pj, -di, box_j);
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
+      if (reaches(wc[a], j, pj)) near.push_back(a);
     const std::size_t near_i = near.size();
     if (near_i == 0) continue;
-    collect(j, i, pi, dj, box_i);
+    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
+      if (reaches(wc[b], i, pi)) near.push_back(b);
     for (std::size_t ka = 0; ka < near_i; ++ka)
       for (std::size_t kb = near_i; kb < near.size(); ++kb)
         add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);

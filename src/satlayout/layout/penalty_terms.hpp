@@ -55,14 +55,13 @@ struct MassSensitivity {
 };
 
 // g1: penetration depth of circle pairs of the candidate part pairs (i < j,
-// same face). `local` the circles the scene was made from; each part's
-// circles lie within `bound_radius` of its centre and within
-// ±`half_extent` in its own frame (circle_half_extent); `scratch` a buffer
-// reused between calls.
+// same face). Each part's circles lie within `bound_radius` of its centre
+// and within ±`half_extent` in its own frame (circle_half_extent);
+// `scratch` a buffer reused between calls.
 void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<std::vector<LocalCircle>>& local,
-                      const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
-                      double length_ref, ExteriorPenalty& penalty, Pose& grad, std::vector<std::size_t>& scratch);
+                      const Pose& q, const std::vector<double>& bound_radius,
+                      const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
+                      Pose& grad, std::vector<std::size_t>& scratch);
 // Half sizes of the smallest rectangle about the part's centre, in its own
 // frame, that holds all its circles; the radius of the smallest circle about
 // its centre that does.
