@@ -40,7 +40,9 @@ Eigen::Matrix3d rotation_about_z_of(const Eigen::Vector2d& cos_sin) {
 
 // Buffers of one evaluation, kept per thread so that an evaluation allocates
 // nothing once they have grown (runs of `--runs` share the problem across
-// threads). Only scratch: every field is overwritten before it is read.
+// threads). Only scratch: every field is overwritten before it is read, but
+// the scene's cosines and sines, which are kept for the angle they were
+// computed from (its bits), whatever the problem.
 struct LayoutProblem::Workspace {
   CircleScene scene;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;

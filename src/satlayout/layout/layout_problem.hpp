@@ -115,7 +115,7 @@ class LayoutProblem {
   std::vector<double> bound_radius_;              // of each component's circles about its centre
   std::vector<Eigen::Vector2d> half_extent_;      // of each component's circles in its frame
   std::vector<std::vector<std::size_t>> by_face_;  // component indices of each domain
-  DomainFrames domain_frames_;
+  DomainFrames domain_frames_;                    // rotations of each domain's outline and keep-outs
   std::vector<std::size_t> var_index_;             // pose index of each variable
   std::vector<double> lower_, upper_;
   std::vector<std::size_t> movable_;
