@@ -49,9 +49,11 @@ void expect_valid_and_feasible(FamilyShape shape, int n, double fill, std::uint6
   for (const auto& c : read.components) area += footprint_area(c);
   EXPECT_NEAR(area / available_area(read), fill, 1e-9);
   // Boxes: aspect at most 1:6.
-  for (const auto& c : read.components)
-    if (c.shape == layout::ComponentShape::box)
+  for (const auto& c : read.components) {
+    if (c.shape == layout::ComponentShape::box) {
       EXPECT_LE(std::max(c.size.x(), c.size.y()) / std::min(c.size.x(), c.size.y()), 6 + 1e-9) << c.name;
+    }
+  }
   // The known packing satisfies every constraint exactly.
   const layout::VerificationReport report = layout::verify_layout(read, inst.known);
   for (const auto& c : report.constraints) EXPECT_TRUE(c.satisfied) << c.name << " margin " << c.margin();

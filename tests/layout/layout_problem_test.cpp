@@ -431,8 +431,12 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(many.spec().settings.refine_evaluations, 400);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "")).spec().settings.refine_evaluations, 400);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {refine_evaluations: 50}\n")).spec().settings.refine_evaluations, 50);
-  // The refine stage's work: kRefineWork / parts (evaluations x parts).
-  EXPECT_EQ(many.spec().settings.refine_work, 1.5e6);
+  // The refine stage's work (evaluations x parts): kRefineWork / parts from
+  // kRefineFullParts on, kRefineWork x kRefineFullParts / parts² from
+  // kManyParts up to there; below kManyParts (no stage) kRefineWork / parts.
+  EXPECT_EQ(many.spec().settings.refine_work, 3e6);
+  EXPECT_DOUBLE_EQ(few.spec().settings.refine_work, 3e7 / static_cast<double>(kManyParts - 1));
+  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(30, 0, "")).spec().settings.refine_work, 3e7 * 40 / 900);
   EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "")).spec().settings.refine_work, 7.5e5);
   EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {refine_work: 2e6}\n")).spec().settings.refine_work, 2e6);
   // The swap descent: from kManyParts on, its tries bounded by kSwapWork / parts.

@@ -93,7 +93,12 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
   if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
-  if (s.refine_work < 0) s.refine_work = kRefineWork / static_cast<double>(std::max<std::size_t>(1, movable_parts));
+  if (s.refine_work < 0) {
+    const double parts = static_cast<double>(std::max<std::size_t>(1, movable_parts));
+    // Below kManyParts the stage does not run; its value stays kRefineWork / parts.
+    const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
+    s.refine_work = kRefineWork / parts * more;
+  }
   if (s.swap_tries < 0) s.swap_tries = many ? static_cast<int>(kSwapWork / movable_parts) : 0;
   return s;
 }

@@ -175,9 +175,12 @@ void validate(const OptimizerSettings& settings);
 // every part gets about one move in a window. The refine stage (-1) runs
 // from kManyParts on, with 400 evaluations a step: it puts back the long
 // solves that the screened moves left out; its work (-1) is kRefineWork /
-// movable parts (1.5e6 at 20 parts, 7.5e5 at 40, 1.9e5 at 160): a smaller
-// share of a larger problem's time, where the swap descent gains more for
-// the same work (docs/benchmarks.md). The swap descent (-1) runs from
+// movable parts from kRefineFullParts on (7.5e5 at 40 parts, 1.9e5 at
+// 160): a smaller share of a larger problem's time, where the swap descent
+// gains more for the same work; from kManyParts to kRefineFullParts,
+// kRefineWork x kRefineFullParts / movable parts² (3e6 at 20 parts), where
+// the stage is what comes nearest the 10x budget and a run has time to spare
+// (docs/benchmarks.md). The swap descent (-1) runs from
 // kManyParts on, with at most kSwapWork / movable parts exchanges examined
 // (an exchange's long solve costs about in proportion to the parts, so the
 // descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
@@ -185,6 +188,7 @@ void validate(const OptimizerSettings& settings);
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
+inline constexpr std::size_t kRefineFullParts = 40;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {
