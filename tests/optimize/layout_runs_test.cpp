@@ -60,6 +60,12 @@ LayoutRunOptions on_threads(int threads) {
   return o;
 }
 
+// The first run of `spec` with `change` made to its settings.
+LayoutRun first_run_with(LayoutSpec spec, void (*change)(OptimizerSettings&)) {
+  change(spec.settings);
+  return run_layouts(spec).runs.at(0);
+}
+
 // validate() rejects the settings of `spec` with each change made (one at a time).
 void expect_each_rejected(const LayoutSpec& spec, std::initializer_list<void (*)(OptimizerSettings&)> changes) {
   for (auto change : changes) {
@@ -129,25 +135,21 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   EXPECT_EQ(plain.stop_reason, "iterations");
   EXPECT_EQ(plain.annealing_steps, 400);
 
-  auto evals = spec;
-  evals.settings.max_evaluations = 200;
-  const LayoutRun e = run_layouts(evals).runs.at(0);
+  const LayoutRun e = first_run_with(spec, [](OptimizerSettings& o) { o.max_evaluations = 200; });
   EXPECT_EQ(e.stop_reason, "evaluation_limit");
   EXPECT_LT(e.annealing_steps, 400);
 
   // Three parts with room to spare: the best merit settles long before 400 steps.
-  auto stall = spec;
-  stall.settings.stall_window = 60;
-  stall.settings.stall_tolerance = 1e-3;
-  const LayoutRun s = run_layouts(stall).runs.at(0);
+  const LayoutRun s = first_run_with(spec, [](OptimizerSettings& o) {
+    o.stall_window = 60;
+    o.stall_tolerance = 1e-3;
+  });
   EXPECT_EQ(s.stop_reason, "stall");
   EXPECT_LT(s.annealing_steps, 400);
   EXPECT_GE(s.annealing_steps, 60);
   EXPECT_TRUE(s.report.feasible);
 
-  auto timed = spec;
-  timed.settings.time_limit = 1e-9;
-  const LayoutRun t = run_layouts(timed).runs.at(0);
+  const LayoutRun t = first_run_with(spec, [](OptimizerSettings& o) { o.time_limit = 1e-9; });
   EXPECT_EQ(t.stop_reason, "time_limit");
   EXPECT_EQ(t.annealing_steps, 1);
 
@@ -178,18 +180,17 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
   EXPECT_GT(r.local_evaluations, plain.local_evaluations);
   EXPECT_TRUE(r.report.feasible);
 
-  auto capped = refined;
-  capped.settings.refine_work = 3 * 2000;  // 2000 evaluations of three parts
-  const LayoutRun c = run_layouts(capped).runs.at(0);
+  // 2000 evaluations of three parts
+  const LayoutRun c = first_run_with(refined, [](OptimizerSettings& o) { o.refine_work = 3 * 2000; });
   EXPECT_EQ(c.stop_reason, "refine_work");
   EXPECT_GT(c.refine_steps, 0);
   EXPECT_LT(c.refine_steps, r.refine_steps);
 
   // A budget stop (here the iterations) ends the run: nothing to refine.
-  auto full = refined;
-  full.settings.stall_window = 0;
-  full.settings.iterations = 300;
-  const LayoutRun f = run_layouts(full).runs.at(0);
+  const LayoutRun f = first_run_with(refined, [](OptimizerSettings& o) {
+    o.stall_window = 0;
+    o.iterations = 300;
+  });
   EXPECT_EQ(f.stop_reason, "iterations");
   EXPECT_EQ(f.refine_steps, 0);
 
@@ -236,14 +237,10 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   const LayoutRun a = run_layouts(alike).runs.at(0);
   EXPECT_EQ(a.swap_tries, 0);
 
-  auto one = swapping;
-  one.settings.swap_tries = 1;
-  const LayoutRun o = run_layouts(one).runs.at(0);
+  const LayoutRun o = first_run_with(swapping, [](OptimizerSettings& x) { x.swap_tries = 1; });
   EXPECT_EQ(o.swap_tries, 1);
 
-  auto timed = swapping;
-  timed.settings.time_limit = 1e-9;
-  const LayoutRun t = run_layouts(timed).runs.at(0);
+  const LayoutRun t = first_run_with(swapping, [](OptimizerSettings& x) { x.time_limit = 1e-9; });
   EXPECT_EQ(t.stop_reason, "time_limit");
   EXPECT_EQ(t.swap_tries, 0);
 
