@@ -10,6 +10,7 @@
 //                     [--screen-moves K] [--local-evaluations K] (0: auto)
 //                     [--refine-evaluations K] [--refine-work W] (0: no refine stage)
 //                     [--swap-tries K] [--swap-similar-area S] (0: no swap descent)
+//                     [--reject-early F] (0: off)
 //                                       solves each instance with the
 //                                       library (run_layouts, default
 //                                       settings but `iterations`,
@@ -94,7 +95,8 @@ int usage() {
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
              "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n"
-             "                         [--swap-tries K] [--swap-similar-area S]  (0: no swap descent)\n");
+             "                         [--swap-tries K] [--swap-similar-area S]  (0: no swap descent)\n"
+             "                         [--reject-early F]  (0: off)\n");
   return 2;
 }
 
@@ -117,6 +119,7 @@ int main(int argc, char** argv) {
   double refine_work = -1;
   int swap_tries = -1;           // -1: the default
   double swap_similar_area = -1;
+  double reject_early = -2;      // -2: the default (-1 is auto)
   std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
@@ -162,6 +165,8 @@ int main(int argc, char** argv) {
       swap_tries = std::stoi(value);
     } else if (key == "--swap-similar-area") {
       swap_similar_area = std::stod(value);
+    } else if (key == "--reject-early") {
+      reject_early = std::stod(value);
     } else if (key == "--screen-moves") {
       screen_moves = std::stoi(value);
     } else if (key == "--local-evaluations") {
@@ -231,6 +236,7 @@ int main(int argc, char** argv) {
           if (swap_tries >= 0) spec.settings.swap_tries = swap_tries;
           spec.settings.swap_tries = static_cast<int>(std::lround(spec.settings.swap_tries * budget_scale));
           if (swap_similar_area >= 0) spec.settings.swap_similar_area = swap_similar_area;
+          if (reject_early >= 0) spec.settings.reject_early = reject_early;
           if (!local_solver.empty())
             spec.settings.local_solver =
                 local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp

@@ -444,6 +444,11 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(many.spec().settings.swap_tries, 240);
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 30);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
+  // Early rejection: from kRejectEarlyParts on.
+  EXPECT_EQ(many.spec().settings.reject_early, 0);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts) - 1, 0, "")).spec().settings.reject_early, 0);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts), 0, "")).spec().settings.reject_early, 3);
+  EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {reject_early: 1.5}\n")).spec().settings.reject_early, 1.5);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

@@ -103,6 +103,10 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   const auto swaps = read("optimizer: {swap_tries: 0, swap_similar_area: 0.3}\n");
   EXPECT_EQ(swaps.swap_tries, 0);
   EXPECT_EQ(swaps.swap_similar_area, 0.3);
+  EXPECT_EQ(defaults.reject_early, -1);  // auto
+  EXPECT_EQ(read("optimizer: {reject_early: auto}\n").reject_early, -1);
+  EXPECT_EQ(read("optimizer: {reject_early: 2.5}\n").reject_early, 2.5);
+  EXPECT_EQ(read("optimizer: {reject_early: 0}\n").reject_early, 0);
   const std::pair<const char*, const char*> bad_cases[] = {
       {"optimizer: {screen_moves: 0}\n", "screen_moves"},
       {"optimizer: {screen_moves: many}\n", "screen_moves"},
@@ -114,7 +118,9 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       {"optimizer: {refine_work: -1}\n", "refine_work"},
       {"optimizer: {swap_tries: -1}\n", "swap_tries"},
       {"optimizer: {swap_tries: few}\n", "swap_tries"},
-      {"optimizer: {swap_similar_area: 1}\n", "swap_similar_area"}};
+      {"optimizer: {swap_similar_area: 1}\n", "swap_similar_area"},
+      {"optimizer: {reject_early: -1}\n", "reject_early"},
+      {"optimizer: {reject_early: often}\n", "reject_early"}};
   for (const auto& [bad, key] : bad_cases) {
     std::string msg;
     try {

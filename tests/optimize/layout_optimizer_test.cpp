@@ -136,6 +136,49 @@ TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
   EXPECT_THROW(run_on(1), InputError);
 }
 
+// Early rejection: a settle that gives up only on candidates the Metropolis
+// test would reject (here an oracle: it settles, then gives up whenever the
+// result is not below its bound) leaves the chain exactly as a settle that
+// never gives up, draw for draw; the draws are made before the settles.
+TEST(Annealing, EarlyRejectionDropsOnlyCandidatesTheMetropolisTestRejects) {
+  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
+  optimize::AnnealingHooks hooks;
+  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
+  hooks.settle = [&](std::vector<double>& x) {
+    x[0] = std::round(x[0]);
+    return fx(x[0]);
+  };
+  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  optimize::AnnealingOptions opt;
+  opt.iterations = 400;
+  opt.patience = 400;
+  opt.candidates = 2;
+  std::atomic<int> bounded{0};
+  auto run_with = [&](bool give_up) {
+    optimize::AnnealingHooks h = hooks;
+    h.settle_below = [&, give_up](std::vector<double>& x, double bound) {
+      ++bounded;
+      const double m = hooks.settle(x);
+      return give_up && !(m < bound) ? HUGE_VAL : m;
+    };
+    Rng rng(3);
+    return optimize::anneal({17.0}, h, opt, rng);
+  };
+  const auto keep = run_with(false);
+  EXPECT_GT(bounded.load(), 100) << "the bounded settle serves once the temperature is known";
+  const auto cut = run_with(true);
+  EXPECT_EQ(keep.given_up, 0);
+  EXPECT_GT(cut.given_up, 50);
+  EXPECT_EQ(cut.best, keep.best);
+  EXPECT_EQ(cut.steps, keep.steps);
+  EXPECT_EQ(cut.accepted, keep.accepted);
+  EXPECT_EQ(cut.dropped, keep.dropped);
+  EXPECT_EQ(cut.improvements, keep.improvements);
+  EXPECT_EQ(cut.best[0], 0.0);
+  Rng rng(3);
+  EXPECT_EQ(optimize::anneal({17.0}, hooks, opt, rng).given_up, 0);
+}
+
 TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
   // Two equal boxes on a face above a heavy mass below the face: the
   // products vanish only when their CoM is on the axis (Ixz = Iyz = 0) and

@@ -113,6 +113,30 @@ TEST(LayoutRuns, ScreenedMovesDoNotDependOnTheThreadCount) {
   EXPECT_GT(differ, 0) << "screening changes the moves";
 }
 
+// Early rejection on a small layout (the NLopt solver) and with two
+// candidates a round: steps given up, runs still feasible and thread-blind;
+// off (0, and auto below kRejectEarlyParts) it gives nothing up.
+TEST(LayoutRuns, EarlyRejectionGivesStepsUpAndStaysThreadBlind) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.runs = 3;
+  spec.settings.reject_early = 3;
+  spec.settings.local_evaluations = 10;  // solves long enough to reach the checkpoints (three parts settle fast)
+  const LayoutRunSet a = same_on_one_and_two_threads(spec);
+  int given_up = 0;
+  for (const auto& run : a.runs) {
+    EXPECT_TRUE(run.report.feasible);
+    EXPECT_LE(run.given_up_steps, run.annealing_steps);
+    given_up += run.given_up_steps;
+  }
+  EXPECT_GT(given_up, 0);
+  for (const double off : {0.0, -1.0}) {
+    spec.settings.reject_early = off;
+    for (const auto& run : run_layouts(spec).runs) EXPECT_EQ(run.given_up_steps, 0) << off;
+  }
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.reject_early = -2; },
+                              [](OptimizerSettings& s) { s.reject_early = HUGE_VAL; }});
+}
+
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 6;

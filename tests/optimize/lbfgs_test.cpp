@@ -208,3 +208,51 @@ TEST(Lbfgs, WithoutVariablesBothSolversValueFOnce) {
     EXPECT_EQ(r.status, "no variables");
   }
 }
+
+// The give-up rule: a solve told it must end below an unreachable bound
+// stops at a checkpoint once its descent is too slow to get there; with a
+// bound it reaches, or with the rule off, it is the plain solve bit for bit.
+TEST(Lbfgs, GivesUpOnlyWhenItPlainlyWillNotEndBelowTheBound) {
+  const std::vector<double> start = {-1.2, 1.0, 0.3, -0.5, 0.8, 1.1};
+  const std::vector<double> lower(start.size(), -10.0), upper(start.size(), 10.0);
+  for (const bool bounded : {false, true}) {
+    auto solve = [&](double bound, double factor, std::vector<double>& x) {
+      x = start;
+      optimize::LbfgsOptions o;
+      o.max_evaluations = 60;  // checkpoints every 6
+      o.give_up_above = bound;
+      o.give_up_factor = factor;
+      return bounded ? optimize::lbfgs_minimize(rosenbrock, x, lower, upper, o)
+                     : optimize::lbfgs_minimize_unbounded(rosenbrock, x, o);
+    };
+    std::vector<double> x_plain, x;
+    const auto plain = solve(HUGE_VAL, 3, x_plain);
+    EXPECT_FALSE(plain.gave_up);
+    EXPECT_EQ(plain.evaluations, 60) << bounded;  // Rosenbrock in 6 dimensions takes longer
+    // Rosenbrock is >= 0: a bound of -1 is out of reach.
+    const auto r = solve(-1, 3, x);
+    EXPECT_TRUE(r.gave_up) << bounded;
+    EXPECT_EQ(r.status, "gave up");
+    EXPECT_GE(r.evaluations, 24) << "not before the fourth of ten checkpoints";
+    EXPECT_LT(r.evaluations, plain.evaluations);
+    EXPECT_EQ(r.evaluations % 6, 0) << "only at a checkpoint";
+    std::vector<double> g;
+    EXPECT_EQ(r.value, rosenbrock(x, g)) << "the best point seen is returned";
+    // A reachable bound, or the rule off: the plain solve.
+    for (const auto& [bound, factor] : {std::pair{plain.value + 1e-3, 3.0}, std::pair{-1.0, 0.0}}) {
+      const auto same = solve(bound, factor, x);
+      EXPECT_FALSE(same.gave_up);
+      EXPECT_EQ(same.evaluations, plain.evaluations);
+      EXPECT_EQ(x, x_plain);
+    }
+  }
+  std::vector<double> x = start;
+  optimize::LbfgsOptions bad;
+  bad.give_up_factor = -1;
+  try {
+    optimize::lbfgs_minimize_unbounded(rosenbrock, x, bad);
+    ADD_FAILURE() << "give_up_factor -1 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "lbfgs.give_up_factor");
+  }
+}

@@ -80,6 +80,8 @@ void validate(const OptimizerSettings& s) {
                   "must be positive and finite (evaluations x parts) or auto (-1)");
   if (s.swap_tries < -1)
     invalid_field(at + "swap_tries", std::to_string(s.swap_tries), "must be at least 0 (0: no swap descent) or auto (-1)");
+  if (!((s.reject_early >= 0 && std::isfinite(s.reject_early)) || s.reject_early == -1))
+    invalid_field(at + "reject_early", value_text(s.reject_early), "must be finite and at least 0 (0: off) or auto (-1)");
   if (!(s.swap_similar_area >= 0 && s.swap_similar_area < 1))
     invalid_field(at + "swap_similar_area", value_text(s.swap_similar_area),
                   "must lie in [0, 1) (a share of the larger area)");
@@ -100,6 +102,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
     s.refine_work = kRefineWork / parts * more;
   }
   if (s.swap_tries < 0) s.swap_tries = many ? static_cast<int>(kSwapWork / movable_parts) : 0;
+  if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
   return s;
 }
 

@@ -162,6 +162,14 @@ struct OptimizerSettings {
   // most swap_tries exchanges examined. 0 turns it off; -1: auto (resolve_auto).
   int swap_tries = -1;
   double swap_similar_area = 0.5;
+  // Early rejection in the annealing and its refine stage: each step's
+  // Metropolis number is drawn before its local solve, and the solve gives
+  // up (the step is rejected) once its merit is still above the bound
+  // that number sets by more than reject_early times its descent over the
+  // last tenth of its evaluations, carried over the tenths left (from the
+  // fourth tenth on; optimize/lbfgs.hpp). 0 turns it off; -1: auto (3 from
+  // kRejectEarlyParts movable parts on, else off; docs/layout.md).
+  double reject_early = -1;
 };
 
 // Every field in range (InputError naming "optimizer.<field>", value, rule).
@@ -184,11 +192,15 @@ void validate(const OptimizerSettings& settings);
 // kManyParts on, with at most kSwapWork / movable parts exchanges examined
 // (an exchange's long solve costs about in proportion to the parts, so the
 // descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
-// Set values are kept.
+// Early rejection (-1) is kRejectEarly from kRejectEarlyParts movable parts
+// on, off below (at 20 and 40 parts it cost objective; from 80 on it saves
+// time at no measurable cost: docs/benchmarks.md). Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
 inline constexpr std::size_t kRefineFullParts = 40;
+inline constexpr double kRejectEarly = 3;
+inline constexpr std::size_t kRejectEarlyParts = 80;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {

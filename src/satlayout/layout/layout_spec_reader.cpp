@@ -226,7 +226,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
                 "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
                 "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
-                "swap_tries", "swap_similar_area", "note"});
+                "swap_tries", "swap_similar_area", "reject_early", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -290,6 +290,14 @@ OptimizerSettings read_settings(const SpecNode& n) {
   }
   s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
   if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
+  if (const auto v = n.find("reject_early")) {
+    if (v->is_scalar() && v->text() == "auto") {
+      s.reject_early = -1;
+    } else {
+      s.reject_early = v->number();
+      if (!(s.reject_early >= 0)) v->fail("must be at least 0 (0: off) or auto");
+    }
+  }
   return s;
 }
 

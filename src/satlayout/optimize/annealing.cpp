@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <tbb/parallel_for.h>
@@ -42,7 +43,7 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
   int since_best = 0;
   const auto k_max = static_cast<std::size_t>(options.candidates);
   std::vector<std::vector<double>> candidates(k_max);
-  std::vector<double> merits(k_max);
+  std::vector<double> merits(k_max), draws(k_max), bounds(k_max);
   int step = 0;
   bool stop = false;
   auto temperature_at = [&](int s) {
@@ -57,9 +58,22 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
       candidates[k] = current;
       hooks.move(candidates[k], rng);
     }
-    settle_in_parallel(candidates, k_round, merits, hooks.settle);
+    // Early rejection: the round's Metropolis numbers first, in order, so
+    // each settle knows the merit it must end below.
+    const bool predrawn = hooks.settle_below && temperature > 0;
+    if (predrawn) {
+      for (std::size_t k = 0; k < k_round; ++k) {
+        draws[k] = uniform01(rng);
+        bounds[k] = current_merit - temperature_at(step + static_cast<int>(k)) * std::log(draws[k]);
+      }
+      settle_in_parallel(candidates, k_round, merits,
+                         [&](std::size_t k, std::vector<double>& x) { return hooks.settle_below(x, bounds[k]); });
+    } else {
+      settle_in_parallel(candidates, k_round, merits, hooks.settle);
+    }
     for (std::size_t k = 0; k < k_round; ++k, ++step) {
       const double merit = merits[k];
+      if (merit == std::numeric_limits<double>::infinity()) ++out.given_up;
       const double delta = merit - current_merit;
       bool accept = delta <= 0;
       if (!accept) {
@@ -71,7 +85,8 @@ AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, c
             temperature = uphill[uphill.size() / 2] / std::log(2.0);
           }
         } else {
-          accept = uniform01(rng) < std::exp(-delta / temperature_at(step));
+          const double u = predrawn ? draws[k] : uniform01(rng);
+          accept = u < std::exp(-delta / temperature_at(step));
         }
       }
       if (accept) {

@@ -47,6 +47,14 @@ struct AnnealingHooks {
   std::function<void(std::vector<double>& x, Rng& rng)> move;
   // Local search from x (may change x); returns the merit at the result.
   std::function<double(std::vector<double>& x)> settle;
+  // Optional, for early rejection: a local search from x that may give up
+  // once its merit will plainly not end below `bound`, returning +infinity
+  // then (the candidate is rejected). When it is set, each candidate's
+  // Metropolis number is drawn before its settle (once the temperature is
+  // known), so that its bound, the merit below which it is accepted, is
+  // known: current − T ln u. A different draw order than without it, so a
+  // different (equally valid) chain; `settle` still settles the start.
+  std::function<double(std::vector<double>& x, double bound)> settle_below;
   // Merit of x without changing it.
   std::function<double(const std::vector<double>& x)> score;
   // Called every epoch with the best point; returns true if the merit
@@ -61,6 +69,7 @@ struct AnnealingResult {
   double best_merit = 0;
   int steps = 0;                 // candidates examined
   int dropped = 0;               // candidates settled but not examined (an earlier one of their round won)
+  int given_up = 0;              // candidates examined whose settle gave up (settle_below): all rejected
   int accepted = 0;
   int improvements = 0;
   double temperature = 0;        // at the last step (0: never calibrated)

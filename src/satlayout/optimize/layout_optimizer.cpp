@@ -113,14 +113,18 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
 
   // Local search at weight r: L-BFGS over the continuous variables.
   // objective_weight 0: the constraints alone (the repair below).
+  // bound < inf: the solve may give up once it will plainly not end below
+  // it (settings.reject_early); it then returns +inf and q is not used.
   auto local_on = [&](const LayoutProblem& model, Pose& q, double r, int evaluations, double margin,
-                      double objective_weight) {
+                      double objective_weight, double bound = std::numeric_limits<double>::infinity()) {
     const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     model.to_variables(q, x);
     const Pose base = q;
     optimize::LbfgsOptions opt;
     opt.max_evaluations = evaluations;
+    opt.give_up_above = bound;
+    opt.give_up_factor = settings.reject_early;
     optimize::validate(opt);
     const optimize::GradientFunction phi = [&](const std::vector<double>& xv, std::vector<double>& g) {
       return model.merit(xv, base, r, &g, margin, objective_weight);
@@ -142,7 +146,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const std::lock_guard lock(work_mutex);
     run.local_evaluations += res.evaluations;
     if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
-    return res.value;
+    return res.gave_up ? std::numeric_limits<double>::infinity() : res.value;
   };
   auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
     return local_on(problem, q, r, evaluations, margin, objective_weight);
@@ -172,6 +176,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   int screen_moves = settings.screen_moves, settle_evaluations = settings.local_evaluations;
   hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, screen_moves, draw, screen_score); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settle_evaluations, 0); };
+  if (settings.reject_early > 0)
+    hooks.settle_below = [&](std::vector<double>& q, double bound) {
+      return local_on(problem, q, r, settle_evaluations, 0, 1, bound);
+    };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
@@ -214,6 +222,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
   run.annealing_steps = result.steps;
   run.dropped_candidates = result.dropped;
+  run.given_up_steps = result.given_up;
   // Refine stage: from the best layout after a stall or patience stop, colder,
   // unscreened, with long local solves, within the iterations left.
   const bool stage_over = stop_reason == "stall" || (stop_reason.empty() && result.steps < aopt.iterations);
@@ -232,6 +241,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     run.refine_steps = refined.steps;
     run.annealing_steps += refined.steps;
     run.dropped_candidates += refined.dropped;
+    run.given_up_steps += refined.given_up;
     // The stage settles its start again: keep the better of the two (at the current weight).
     if (problem.evaluate(refined.best, r, nullptr) <= problem.evaluate(result.best, r, nullptr))
       result.best = std::move(refined.best);

@@ -26,6 +26,7 @@ struct LayoutRun {
   int annealing_steps = 0;
   int dropped_candidates = 0;  // annealing candidates settled but dropped (an earlier one of their round won)
   int refine_steps = 0;       // of annealing_steps, those of the refine stage
+  int given_up_steps = 0;     // of annealing_steps, those rejected early (their solve gave up)
   int swap_tries = 0;         // exchanges the swap descent examined
   int swaps = 0;              // of them, taken
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)

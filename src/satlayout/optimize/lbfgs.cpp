@@ -13,16 +13,41 @@
 namespace satlayout::optimize {
 namespace {
 
+// The give-up rule of LbfgsOptions, fed the best value after every evaluation.
+class GiveUpRule {
+ public:
+  explicit GiveUpRule(const LbfgsOptions& o)
+      : bound_(o.give_up_above), factor_(o.give_up_factor), every_(std::max(1, o.max_evaluations / kCheckpoints)) {}
+  // True once the solve should stop.
+  bool after(int evaluations, double best) {
+    if (factor_ <= 0 || !(best > bound_) || evaluations % every_ != 0) return false;
+    const int checkpoint = evaluations / every_;
+    const double descent = last_ - best;
+    last_ = best;
+    if (checkpoint < kFirstCheck || checkpoint >= kCheckpoints) return false;  // the last: the solve ends anyway
+    return best - bound_ > factor_ * descent * (kCheckpoints - checkpoint);
+  }
+
+ private:
+  static constexpr int kCheckpoints = 10, kFirstCheck = 4;
+  double bound_, factor_;
+  int every_;
+  double last_ = std::numeric_limits<double>::infinity();
+};
+
 struct Context {
   const GradientFunction* f;
   std::vector<double> grad;
   std::vector<double> best_x;
   double best = std::numeric_limits<double>::infinity();
   int evaluations = 0;
+  GiveUpRule give_up;
+  bool gave_up = false;
 };
 
 double trampoline(unsigned n, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<Context*>(data);
+  if (ctx->gave_up) throw nlopt::forced_stop();  // NLopt may call once more before it stops
   std::vector<double> xv(x, x + n);
   ctx->grad.assign(n, 0.0);
   const double v = (*ctx->f)(xv, ctx->grad);
@@ -31,6 +56,10 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
   if (v < ctx->best) {
     ctx->best = v;
     ctx->best_x = std::move(xv);
+  }
+  if (ctx->give_up.after(ctx->evaluations, ctx->best)) {
+    ctx->gave_up = true;
+    throw nlopt::forced_stop();
   }
   return v;
 }
@@ -57,9 +86,10 @@ LbfgsResult without_variables(const GradientFunction& f, std::vector<double>& x)
   return result;
 }
 
-// Thrown by the unbounded solver's function at the evaluation cap: LBFGSpp
-// counts iterations, not evaluations.
+// Thrown by the unbounded solver's function at the evaluation cap (LBFGSpp
+// counts iterations, not evaluations) and by the give-up rule.
 struct EvaluationCapReached {};
+struct GaveUp {};
 
 }  // namespace
 
@@ -68,6 +98,8 @@ void validate(const LbfgsOptions& o) {
   require_at_least("lbfgs.memory", o.memory, 1);
   require_non_negative("lbfgs.ftol_rel", o.ftol_rel);
   require_non_negative("lbfgs.xtol_rel", o.xtol_rel);
+  require_non_negative("lbfgs.give_up_factor", o.give_up_factor);
+  if (std::isnan(o.give_up_above)) invalid_field("lbfgs.give_up_above", "nan", "must be a number (inf: never)");
 }
 
 LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, const std::vector<double>& lower,
@@ -76,7 +108,7 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
     throw std::invalid_argument("lbfgs_minimize: bounds and x must have the same size");
   validate(options);
   LbfgsResult result;
-  Context ctx{&f, {}, x, std::numeric_limits<double>::infinity(), 0};
+  Context ctx{&f, {}, x, std::numeric_limits<double>::infinity(), 0, GiveUpRule(options), false};
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
   if (x.empty()) return without_variables(f, x);
   nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(x.size()));
@@ -98,6 +130,7 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
   } catch (const std::runtime_error&) {
     result.status = "failure";  // NLopt reports line-search failures this way
   }
+  if (ctx.gave_up) result.status = "gave up";  // however NLopt passed the stop on
   if (ctx.evaluations > 0) {
     x = ctx.best_x;
     result.value = ctx.best;
@@ -106,6 +139,7 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
     result.value = f(x, g);
   }
   result.evaluations = ctx.evaluations;
+  result.gave_up = ctx.gave_up;
   return result;
 }
 
@@ -126,6 +160,7 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
   // (the iterates are those of f: L-BFGS and its line search are
   // invariant under scaling f).
   double scale = 0;  // 0: set by the pass's first evaluation
+  GiveUpRule give_up(options);
   auto fun = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& g) {
     if (evaluations >= options.max_evaluations) throw EvaluationCapReached{};
     std::copy(xv.data(), xv.data() + n, xs.begin());
@@ -138,6 +173,7 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
       best = v;
       best_x = xs;
     }
+    if (give_up.after(evaluations, best)) throw GaveUp{};
     return scale * v;
   };
   LBFGSpp::LBFGSParam<double> param;
@@ -166,6 +202,10 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
       break;
     } catch (const EvaluationCapReached&) {
       result.status = "maxeval reached";
+      break;
+    } catch (const GaveUp&) {
+      result.status = "gave up";
+      result.gave_up = true;
       break;
     } catch (const std::logic_error&) {
       result.status = "failure";  // LBFGSpp: the direction does not descend (round-off)

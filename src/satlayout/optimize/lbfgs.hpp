@@ -7,6 +7,7 @@
 // returned in every case, so a failure only means "no further progress".
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,27 @@ struct LbfgsOptions {
   double ftol_rel = 1e-14;
   double xtol_rel = 1e-12;
   int memory = 10;  // stored correction pairs
+  // Giving up: a caller that only wants to know whether f ends below
+  // `give_up_above` (an annealing step judged by a pre-drawn Metropolis
+  // bound) lets the solve stop once it plainly will not. The evaluations
+  // are counted in ten checkpoints of max_evaluations / 10; from the
+  // fourth on, the solve gives up when its best value is still above the
+  // bound by more than give_up_factor times its descent over the last
+  // checkpoint, carried over every checkpoint left (a solve slows down, so
+  // that is more than it will still descend). 0 never gives up.
+  double give_up_above = std::numeric_limits<double>::infinity();
+  double give_up_factor = 0;
 };
 
-// max_evaluations >= 1, memory >= 1, tolerances finite and >= 0
+// max_evaluations >= 1, memory >= 1, tolerances and give_up_factor finite and >= 0
 // (InputError naming "lbfgs.<field>"). lbfgs_minimize() calls it.
 void validate(const LbfgsOptions& options);
 
 struct LbfgsResult {
   double value = 0;     // f at the returned x
   int evaluations = 0;
-  std::string status;   // the solver's result or the failure it reported
+  std::string status;   // the solver's result or the failure it reported ("gave up")
+  bool gave_up = false;  // stopped by the give-up rule: value is still above give_up_above
 };
 
 // Minimises f from x (moved into the bounds first) and leaves the best point in x.

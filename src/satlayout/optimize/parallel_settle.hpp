@@ -12,13 +12,19 @@
 
 namespace satlayout::optimize {
 
+// settle(k, points[k]): the point's index too (a bound of its own).
 inline void settle_in_parallel(std::vector<std::vector<double>>& points, std::size_t n, std::vector<double>& merits,
-                               const std::function<double(std::vector<double>&)>& settle) {
+                               const std::function<double(std::size_t, std::vector<double>&)>& settle) {
   if (n == 1) {
-    merits[0] = settle(points[0]);
+    merits[0] = settle(0, points[0]);
     return;
   }
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { merits[k] = settle(points[k]); });
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) { merits[k] = settle(k, points[k]); });
+}
+
+inline void settle_in_parallel(std::vector<std::vector<double>>& points, std::size_t n, std::vector<double>& merits,
+                               const std::function<double(std::vector<double>&)>& settle) {
+  settle_in_parallel(points, n, merits, [&](std::size_t, std::vector<double>& x) { return settle(x); });
 }
 
 }  // namespace satlayout::optimize
