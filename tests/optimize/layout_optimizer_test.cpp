@@ -23,17 +23,29 @@
 using namespace satlayout;
 using namespace satlayout::layout;
 
-TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
-  // A 1-D function with many local minima (global at x = 0) settled by a
-  // crude local search: annealing over the minima must find the global one.
-  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
+namespace {
+
+// A 1-D function with many local minima, near the integers; the global one at x = 0.
+double many_minima(double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); }
+
+// Annealing over its minima: moves of up to ±3, settled by a crude local
+// search (to the nearest integer).
+optimize::AnnealingHooks many_minima_hooks() {
   optimize::AnnealingHooks hooks;
   hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
-  hooks.settle = [&](std::vector<double>& x) {
-    x[0] = std::round(x[0]);  // the local minima sit near the integers
-    return fx(x[0]);
+  hooks.settle = [](std::vector<double>& x) {
+    x[0] = std::round(x[0]);
+    return many_minima(x[0]);
   };
-  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  hooks.score = [](const std::vector<double>& x) { return many_minima(x[0]); };
+  return hooks;
+}
+
+}  // namespace
+
+TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
+  // Annealing over the minima must find the global one.
+  const optimize::AnnealingHooks hooks = many_minima_hooks();
   optimize::AnnealingOptions opt;
   opt.iterations = 400;
   opt.patience = 400;
@@ -79,12 +91,11 @@ TEST(Annealing, ScreenedMoveIsTheBestOfItsDrawsInOrder) {
 }
 
 TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
-  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
   std::atomic<int> settles{0};
   std::mutex seen_mutex;
   std::set<std::thread::id> threads_seen;
-  optimize::AnnealingHooks hooks;
-  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
+  optimize::AnnealingHooks hooks = many_minima_hooks();
+  const auto settle = hooks.settle;
   hooks.settle = [&](std::vector<double>& x) {
     ++settles;
     {
@@ -92,10 +103,8 @@ TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
       threads_seen.insert(std::this_thread::get_id());
     }
     std::this_thread::sleep_for(std::chrono::microseconds(200));  // long enough for both threads to take one
-    x[0] = std::round(x[0]);
-    return fx(x[0]);
+    return settle(x);
   };
-  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
   optimize::AnnealingOptions opt;
   opt.iterations = 300;
   opt.patience = 300;
@@ -141,14 +150,7 @@ TEST(Annealing, ParallelCandidatesDependOnTheirNumberNotOnTheThreads) {
 // result is not below its bound) leaves the chain exactly as a settle that
 // never gives up, draw for draw; the draws are made before the settles.
 TEST(Annealing, EarlyRejectionDropsOnlyCandidatesTheMetropolisTestRejects) {
-  auto fx = [](double x) { return x * x + 10 * (1 - std::cos(2 * M_PI * x)); };
-  optimize::AnnealingHooks hooks;
-  hooks.move = [](std::vector<double>& x, Rng& rng) { x[0] += uniform(rng, -3, 3); };
-  hooks.settle = [&](std::vector<double>& x) {
-    x[0] = std::round(x[0]);
-    return fx(x[0]);
-  };
-  hooks.score = [&](const std::vector<double>& x) { return fx(x[0]); };
+  const optimize::AnnealingHooks hooks = many_minima_hooks();
   optimize::AnnealingOptions opt;
   opt.iterations = 400;
   opt.patience = 400;
