@@ -193,8 +193,8 @@ void validate(const OptimizerSettings& settings);
 // (an exchange's long solve costs about in proportion to the parts, so the
 // descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
 // Early rejection (-1) is kRejectEarly from kRejectEarlyParts movable parts
-// on, off below (at 20 and 40 parts it cost objective; from 80 on it saves
-// time at no measurable cost: docs/benchmarks.md). Set values are kept.
+// on, off below (at 20 and 40 parts it cost objective; at 160 it takes a
+// round plate run within its 10 s: docs/benchmarks.md). Set values are kept.
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
