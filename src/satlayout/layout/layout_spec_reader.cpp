@@ -219,6 +219,18 @@ double read_positive_number(const SpecNode& n, std::string_view key, double fall
   return x;
 }
 
+// The number at `key` of n, which must pass `ok` (else the error says
+// `rule`), or `auto` (-1, resolve_auto); fallback when absent.
+double read_number_or_auto(const SpecNode& n, std::string_view key, double fallback, bool (*ok)(double),
+                           std::string_view rule) {
+  const auto v = n.find(key);
+  if (!v) return fallback;
+  if (v->is_scalar() && v->text() == "auto") return -1;
+  const double x = v->number();
+  if (!ok(x)) v->fail(std::string(rule) + " or auto");
+  return x;
+}
+
 OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
@@ -280,24 +292,12 @@ OptimizerSettings read_settings(const SpecNode& n) {
   if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
   s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000, -1);
   if (const auto v = n.find("refine_cooling")) s.refine_cooling = v->number();
-  if (const auto v = n.find("refine_work")) {
-    if (v->is_scalar() && v->text() == "auto") {
-      s.refine_work = -1;
-    } else {
-      s.refine_work = v->number();
-      if (!(s.refine_work > 0)) v->fail("must be positive (evaluations x parts) or auto");
-    }
-  }
+  s.refine_work = read_number_or_auto(n, "refine_work", s.refine_work, [](double x) { return x > 0; },
+                                      "must be positive (evaluations x parts)");
   s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
   if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
-  if (const auto v = n.find("reject_early")) {
-    if (v->is_scalar() && v->text() == "auto") {
-      s.reject_early = -1;
-    } else {
-      s.reject_early = v->number();
-      if (!(s.reject_early >= 0)) v->fail("must be at least 0 (0: off) or auto");
-    }
-  }
+  s.reject_early = read_number_or_auto(n, "reject_early", s.reject_early, [](double x) { return x >= 0; },
+                                       "must be at least 0 (0: off)");
   return s;
 }
 

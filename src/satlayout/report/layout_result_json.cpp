@@ -101,8 +101,9 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
   j["requirements"] = req;
   j["objective_terms"] = {{"products", spec.objective.w_products}, {"moments", spec.objective.w_moments}};
   const auto& s = spec.settings;
-  // 0 is "auto" (resolve_auto): a spec the problem has not resolved yet.
-  auto count_or_auto = [](int v, int auto_value = 0) {
+  // 0 (or the field's own mark, -1) is "auto" (resolve_auto): a spec the
+  // problem has not resolved yet.
+  auto count_or_auto = [](auto v, decltype(v) auto_value = 0) {
     return v == auto_value ? nlohmann::json("auto") : nlohmann::json(v);
   };
   j["optimizer"] = {{"seed", s.seed},
@@ -127,10 +128,10 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"stall_tolerance", s.stall_tolerance},
                     {"refine_evaluations", count_or_auto(s.refine_evaluations, -1)},
                     {"refine_cooling", s.refine_cooling},
-                    {"refine_work", s.refine_work == -1 ? nlohmann::json("auto") : nlohmann::json(s.refine_work)},
+                    {"refine_work", count_or_auto(s.refine_work, -1.0)},
                     {"swap_tries", count_or_auto(s.swap_tries, -1)},
                     {"swap_similar_area", s.swap_similar_area},
-                    {"reject_early", s.reject_early == -1 ? nlohmann::json("auto") : nlohmann::json(s.reject_early)},
+                    {"reject_early", count_or_auto(s.reject_early, -1.0)},
                     {"dense_move_share", s.dense_move_share},
                     {"similar_area", s.similar_area},
                     {"screen_moves", count_or_auto(s.screen_moves)},
