@@ -442,7 +442,17 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   // The swap descent: from kManyParts on, its tries bounded by kSwapWork / parts.
   EXPECT_EQ(few.spec().settings.swap_tries, 0);
   EXPECT_EQ(many.spec().settings.swap_tries, 240);
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 30);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kLongDescentParts) - 1, 0, "")).spec().settings.swap_tries, 60);
+  // From kLongDescentParts on: a longer descent after a sooner stall.
+  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 960);
+  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.swap_tries, 480);
+  EXPECT_EQ(many.spec().settings.stall_tolerance, 1e-3);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kLongDescentParts) - 1, 0, "")).spec().settings.stall_tolerance,
+            1e-3);
+  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.stall_tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.stall_tolerance, 0.02);
+  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {stall_tolerance: 0.005}\n")).spec().settings.stall_tolerance,
+            0.005);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
   // Early rejection: from kRejectEarlyParts on.
   EXPECT_EQ(many.spec().settings.reject_early, 0);

@@ -107,6 +107,9 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(read("optimizer: {reject_early: auto}\n").reject_early, -1);
   EXPECT_EQ(read("optimizer: {reject_early: 2.5}\n").reject_early, 2.5);
   EXPECT_EQ(read("optimizer: {reject_early: 0}\n").reject_early, 0);
+  EXPECT_EQ(defaults.stall_tolerance, -1);  // auto
+  EXPECT_EQ(read("optimizer: {stall_tolerance: auto}\n").stall_tolerance, -1);
+  EXPECT_EQ(read("optimizer: {stall_tolerance: 0.01}\n").stall_tolerance, 0.01);
   const std::pair<const char*, const char*> bad_cases[] = {
       {"optimizer: {screen_moves: 0}\n", "screen_moves"},
       {"optimizer: {screen_moves: many}\n", "screen_moves"},
@@ -120,7 +123,10 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       {"optimizer: {swap_tries: few}\n", "swap_tries"},
       {"optimizer: {swap_similar_area: 1}\n", "swap_similar_area"},
       {"optimizer: {reject_early: -1}\n", "reject_early"},
-      {"optimizer: {reject_early: often}\n", "reject_early"}};
+      {"optimizer: {reject_early: often}\n", "reject_early"},
+      {"optimizer: {stall_tolerance: -1}\n", "stall_tolerance"},
+      {"optimizer: {stall_tolerance: 1}\n", "stall_tolerance"},
+      {"optimizer: {stall_tolerance: little}\n", "stall_tolerance"}};
   for (const auto& [bad, key] : bad_cases) {
     std::string msg;
     try {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -167,6 +168,47 @@ TEST(RankedDescent, StopsAtItsTriesOrWhenProgressSaysSo) {
   r = ranked_descent(kStart, p.merit(kStart), p.hooks(), o);
   EXPECT_EQ(r.tries, 0);
   EXPECT_EQ(r.best, kStart);
+}
+
+TEST(RankedDescent, ASettleThatGivesUpOnlyWhatWouldFailLeavesTheDescentAsItWas) {
+  // settle_below is told the merit a move must end below: an oracle that
+  // gives up (+inf) exactly on the moves the plain settle would see fail
+  // leaves every examined move, the result and the counts as they were.
+  const Assignment p;
+  auto plain = p.hooks();
+  plain.settle = [&](std::vector<double>& x) {
+    const auto id = static_cast<std::size_t>(x.back());
+    return id % 3 == 0 ? 1e9 : p.merit(x);
+  };
+  RankedDescentOptions o;
+  o.max_tries = 1000;
+  o.candidates = 2;
+  const auto ref = ranked_descent(kStart, p.merit(kStart), plain, o);
+  auto early = plain;
+  std::atomic<int> bounds_seen = 0;
+  early.settle_below = [&](std::vector<double>& x, double bound) {
+    const double m = plain.settle(x);
+    ++bounds_seen;
+    EXPECT_LE(bound, p.merit(kStart));  // never above the current merit
+    return m < bound ? m : std::numeric_limits<double>::infinity();
+  };
+  const auto r = ranked_descent(kStart, p.merit(kStart), early, o);
+  EXPECT_EQ(r.best, ref.best);
+  EXPECT_EQ(r.tries, ref.tries);
+  EXPECT_EQ(r.accepted, ref.accepted);
+  EXPECT_EQ(r.dropped, ref.dropped);
+  EXPECT_EQ(ref.given_up, 0);
+  EXPECT_EQ(r.given_up, r.tries - r.accepted);
+  EXPECT_GT(r.given_up, 0);
+  EXPECT_EQ(bounds_seen.load(), r.tries + r.dropped);  // used in place of settle
+
+  // Giving up on everything takes nothing.
+  early.settle_below = [](std::vector<double>&, double) { return std::numeric_limits<double>::infinity(); };
+  const auto none = ranked_descent(kStart, p.merit(kStart), early, o);
+  EXPECT_EQ(none.accepted, 0);
+  EXPECT_EQ(none.best, kStart);
+  EXPECT_EQ(none.given_up, none.tries);
+  EXPECT_GT(none.tries, 0);
 }
 
 TEST(RankedDescent, RejectsBadOptions) {

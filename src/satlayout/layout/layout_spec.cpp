@@ -68,8 +68,8 @@ void validate(const OptimizerSettings& s) {
     invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
   if (s.stall_window < -1)
     invalid_field(at + "stall_window", std::to_string(s.stall_window), "must be at least 0 (0: off) or auto (-1)");
-  if (!(s.stall_tolerance >= 0 && s.stall_tolerance < 1))
-    invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1)");
+  if (!((s.stall_tolerance >= 0 && s.stall_tolerance < 1) || s.stall_tolerance == -1))
+    invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1) or be auto (-1)");
   if (s.refine_evaluations < -1)
     invalid_field(at + "refine_evaluations", std::to_string(s.refine_evaluations),
                   "must be at least 0 (0: no refine stage) or auto (-1)");
@@ -101,7 +101,13 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
     const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
     s.refine_work = kRefineWork / parts * more;
   }
-  if (s.swap_tries < 0) s.swap_tries = many ? static_cast<int>(kSwapWork / movable_parts) : 0;
+  const bool long_descent = movable_parts >= kLongDescentParts;
+  if (s.stall_tolerance < 0)
+    s.stall_tolerance = long_descent ? kStallTolerancePerPart * static_cast<double>(movable_parts) : kStallTolerance;
+  if (s.swap_tries < 0)
+    s.swap_tries = long_descent ? static_cast<int>(kLongDescentTries * movable_parts)
+                   : many       ? static_cast<int>(kSwapWork / movable_parts)
+                                : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
   return s;
 }

@@ -138,8 +138,8 @@ struct OptimizerSettings {
   double time_limit = 0;           //!< [s] wall time since the run started
   long long max_evaluations = 0;   // L-BFGS evaluations of the run
   int stall_window = -1;           // steps: stop when the best merit, at a feasible-looking layout,
-  double stall_tolerance = 1e-3;   // has not fallen by this share over stall_window steps
-                                   // (0: off; -1: auto, max(100, movable parts); the choice in
+  double stall_tolerance = -1;     // has not fallen by this share over stall_window steps
+                                   // (window 0: off; -1: auto for both, resolve_auto; the choice in
                                    // docs/layout.md, the table in docs/benchmarks.md)
   // Refine stage: when the annealing stalls (or runs out of patience) it
   // goes on from the best layout, refine_cooling times colder, with
@@ -191,7 +191,13 @@ void validate(const OptimizerSettings& settings);
 // (docs/benchmarks.md). The swap descent (-1) runs from
 // kManyParts on, with at most kSwapWork / movable parts exchanges examined
 // (an exchange's long solve costs about in proportion to the parts, so the
-// descent's work is bounded whatever the size: 240 at 20 parts, 30 at 160).
+// descent's work is bounded whatever the size: 240 at 20 parts, 60 at 79).
+// From kLongDescentParts on the run hands over sooner from the annealing to
+// a longer swap descent, which there gains more for the work: the stall
+// tolerance (-1) is movable parts x kStallTolerancePerPart (0.01 at 80
+// parts, 0.02 at 160; 1e-3 below) and the descent examines up to
+// kLongDescentTries x movable parts exchanges (it mostly ends by itself
+// before, every ranked exchange failed).
 // Early rejection (-1) is kRejectEarly from kRejectEarlyParts movable parts
 // on, off below (at 20 and 40 parts it cost objective; at 160 it takes a
 // round plate run within its 10 s: docs/benchmarks.md). Set values are kept.
@@ -201,6 +207,10 @@ inline constexpr double kRefineWork = 3e7;
 inline constexpr std::size_t kRefineFullParts = 40;
 inline constexpr double kRejectEarly = 3;
 inline constexpr std::size_t kRejectEarlyParts = 80;
+inline constexpr double kStallTolerance = 1e-3;
+inline constexpr std::size_t kLongDescentParts = 80;
+inline constexpr double kStallTolerancePerPart = 1.25e-4;
+inline constexpr std::size_t kLongDescentTries = 6;
 OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
 
 struct LayoutSpec {

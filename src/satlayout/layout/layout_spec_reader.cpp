@@ -289,7 +289,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
     if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
   }
   s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000, -1);
-  if (const auto v = n.find("stall_tolerance")) s.stall_tolerance = v->number();
+  s.stall_tolerance = read_number_or_auto(n, "stall_tolerance", s.stall_tolerance,
+                                          [](double x) { return x >= 0 && x < 1; }, "must lie in [0, 1)");
   s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000, -1);
   if (const auto v = n.find("refine_cooling")) s.refine_cooling = v->number();
   s.refine_work = read_number_or_auto(n, "refine_work", s.refine_work, [](double x) { return x > 0; },

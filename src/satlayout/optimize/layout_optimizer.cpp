@@ -274,6 +274,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     };
     dh.apply = [&](Pose& q, std::size_t k) { swap_positions(q, pairs[k].first, pairs[k].second); };
     dh.settle = [&](Pose& q) { return local(q, r, swap_evaluations, 0); };
+    // Early rejection: an exchange is taken only below the current merit, so
+    // a settle plainly not going there can give up (as the annealing's do).
+    if (settings.reject_early > 0)
+      dh.settle_below = [&](Pose& q, double bound) { return local_on(problem, q, r, swap_evaluations, 0, 1, bound); };
     const char* cut = nullptr;
     dh.progress = [&](int tries, double merit) {
       cut = asked_stop(run.annealing_steps + tries, merit);
@@ -286,6 +290,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     result.best = d.best;
     run.swap_tries = d.tries;
     run.swaps = d.accepted;
+    run.given_up_swaps = d.given_up;
     run.dropped_candidates += d.dropped;
     if (cut) run.stop_reason = cut;
   }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace satlayout::optimize {
@@ -41,10 +42,15 @@ RankedDescentResult ranked_descent(std::vector<double> start, double merit, cons
         trial[k] = res.best;
         hooks.apply(trial[k], moves[next + k]);
       }
-      settle_in_parallel(trial, n, trial_merit, hooks.settle);
+      const double bound = res.merit - options.improvement * std::abs(res.merit);
+      if (hooks.settle_below)
+        settle_in_parallel(trial, n, trial_merit, [&](std::vector<double>& x) { return hooks.settle_below(x, bound); });
+      else
+        settle_in_parallel(trial, n, trial_merit, hooks.settle);
       for (std::size_t k = 0; k < n; ++k) {
         ++res.tries;
-        if (trial_merit[k] < res.merit - options.improvement * std::abs(res.merit)) {
+        if (trial_merit[k] == std::numeric_limits<double>::infinity()) ++res.given_up;
+        if (trial_merit[k] < bound) {
           res.best = std::move(trial[k]);
           res.merit = trial_merit[k];
           ++res.accepted;

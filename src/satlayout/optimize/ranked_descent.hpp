@@ -40,6 +40,10 @@ struct RankedDescentHooks {
   std::function<void(std::vector<double>& x, std::size_t id)> apply;
   // Local search from x (may change x); returns the merit at the result.
   std::function<double(std::vector<double>& x)> settle;
+  // Optional, used in place of `settle` when set: a settle told `bound`, the
+  // merit the move must end below to be taken, that may give up (return
+  // +inf) once it plainly will not reach it; a given-up move counts as failed.
+  std::function<double(std::vector<double>& x, double bound)> settle_below;
   // Called after every examined move with the count so far and the current
   // merit; returns false to stop. May be empty.
   std::function<bool(int tries, double merit)> progress;
@@ -51,6 +55,7 @@ struct RankedDescentResult {
   int tries = 0;     // moves examined
   int accepted = 0;  // of them, taken
   int dropped = 0;   // settled but not examined (an earlier one of their batch was taken)
+  int given_up = 0;  // examined moves whose settle gave up (settle_below)
 };
 
 // `merit`: the merit of `start` (as settle would score it).
