@@ -268,6 +268,30 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   EXPECT_EQ(t.stop_reason, "time_limit");
   EXPECT_EQ(t.swap_tries, 0);
 
+  // Early rejection: an exchange's solve may give up once it plainly will
+  // not end below the current merit; the descent still gains, thread-blind.
+  auto two_sizes = satlayout::testing::ten_cylinders_of_two_sizes();
+  two_sizes.settings = swapping.settings;
+  two_sizes.settings.local_evaluations = 20;  // solves long enough to reach the checkpoints (ten parts settle fast)
+  two_sizes.settings.runs = 3;
+  for (const double factor : {0.0, 3.0}) {
+    two_sizes.settings.reject_early = factor;
+    const LayoutRunSet e = same_on_one_and_two_threads(two_sizes);
+    int given_up = 0, failed = 0;
+    for (const auto& run : e.runs) {
+      EXPECT_TRUE(run.report.feasible);
+      EXPECT_GT(run.swaps, 0);
+      EXPECT_LE(run.given_up_swaps, run.swap_tries - run.swaps);
+      given_up += run.given_up_swaps;
+      failed += run.swap_tries - run.swaps;
+    }
+    EXPECT_GT(failed, 0) << factor;  // exchanges that do not fit
+    if (factor > 0)
+      EXPECT_GT(given_up, 0);
+    else
+      EXPECT_EQ(given_up, 0);
+  }
+
   swapping.settings.runs = 3;
   same_on_one_and_two_threads(swapping);
 

@@ -56,4 +56,16 @@ inline layout::LayoutSpec eight_equal_cylinders(double step = 1) {
   return layout::read_layout_spec(load_spec_text(yaml, "eight.yaml"));
 }
 
+// Ten cylinders of two sizes (radii 0.066 and 0.09 m, areas within half of
+// each other) and rising masses on a 0.40 m plate: exchanges the objective
+// wants do not all fit, so some of the swap descent's settles fail.
+inline layout::LayoutSpec ten_cylinders_of_two_sizes() {
+  std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.40}}]\ncomponents:\n";
+  for (int k = 0; k < 10; ++k)
+    yaml += "  - {name: C" + std::to_string(k + 1) + ", shape: cylinder, radius: " + (k % 2 ? "0.09" : "0.066") +
+            ", height: 0.1, mass: " + std::to_string(k + 1) + ", face: f}\n";
+  yaml += "constraints:\n  com: {tolerance: [0.02, 0.02]}\nobjective: moments\noptimizer: {circle_accuracy: 0.01}\n";
+  return layout::read_layout_spec(load_spec_text(yaml, "ten.yaml"));
+}
+
 }  // namespace satlayout::testing
