@@ -64,6 +64,15 @@ struct Assignment {
     h.settle = [this](std::vector<double>& x) { return merit(x); };
     return h;
   }
+  // The same with a settle that refuses every exchange whose id is a multiple of 3.
+  RankedDescentHooks hooks_refusing_every_third() const {
+    RankedDescentHooks h = hooks();
+    h.settle = [this](std::vector<double>& x) {
+      const auto id = static_cast<std::size_t>(x.back());
+      return id % 3 == 0 ? 1e9 : merit(x);
+    };
+    return h;
+  }
 };
 
 const std::vector<double> kStart{1, 2, 3, 4, 5, 6, 7, 8, -1};
@@ -84,11 +93,7 @@ TEST(RankedDescent, ReachesTheRearrangementOptimumWhenEveryMoveSettles) {
 TEST(RankedDescent, ExaminesTheSameMovesWhateverTheBatch) {
   // A settle that refuses some exchanges, so batches have moves to drop.
   const Assignment p;
-  auto hooks = p.hooks();
-  hooks.settle = [&](std::vector<double>& x) {
-    const auto id = static_cast<std::size_t>(x.back());
-    return id % 3 == 0 ? 1e9 : p.merit(x);
-  };
+  const auto hooks = p.hooks_refusing_every_third();
   RankedDescentOptions o;
   o.max_tries = 1000;
   const auto one = ranked_descent(kStart, p.merit(kStart), hooks, o);
@@ -175,11 +180,7 @@ TEST(RankedDescent, ASettleThatGivesUpOnlyWhatWouldFailLeavesTheDescentAsItWas) 
   // gives up (+inf) exactly on the moves the plain settle would see fail
   // leaves every examined move, the result and the counts as they were.
   const Assignment p;
-  auto plain = p.hooks();
-  plain.settle = [&](std::vector<double>& x) {
-    const auto id = static_cast<std::size_t>(x.back());
-    return id % 3 == 0 ? 1e9 : p.merit(x);
-  };
+  const auto plain = p.hooks_refusing_every_third();
   RankedDescentOptions o;
   o.max_tries = 1000;
   o.candidates = 2;

@@ -148,8 +148,9 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
     return res.gave_up ? std::numeric_limits<double>::infinity() : res.value;
   };
-  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1) {
-    return local_on(problem, q, r, evaluations, margin, objective_weight);
+  auto local = [&](Pose& q, double r, int evaluations, double margin, double objective_weight = 1,
+                   double bound = std::numeric_limits<double>::infinity()) {
+    return local_on(problem, q, r, evaluations, margin, objective_weight, bound);
   };
 
   // Global phase. The weight grows (eq. 21) each epoch while the best
@@ -177,9 +178,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, screen_moves, draw, screen_score); };
   hooks.settle = [&](std::vector<double>& q) { return local(q, r, settle_evaluations, 0); };
   if (settings.reject_early > 0)
-    hooks.settle_below = [&](std::vector<double>& q, double bound) {
-      return local_on(problem, q, r, settle_evaluations, 0, 1, bound);
-    };
+    hooks.settle_below = [&](std::vector<double>& q, double bound) { return local(q, r, settle_evaluations, 0, 1, bound); };
   bool settled = false;  // the best layout violates by <= anneal_violation_target
   hooks.rescale = [&](const std::vector<double>& best) {
     Evaluation e;
@@ -277,7 +276,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     // Early rejection: an exchange is taken only below the current merit, so
     // a settle plainly not going there can give up (as the annealing's do).
     if (settings.reject_early > 0)
-      dh.settle_below = [&](Pose& q, double bound) { return local_on(problem, q, r, swap_evaluations, 0, 1, bound); };
+      dh.settle_below = [&](Pose& q, double bound) { return local(q, r, swap_evaluations, 0, 1, bound); };
     const char* cut = nullptr;
     dh.progress = [&](int tries, double merit) {
       cut = asked_stop(run.annealing_steps + tries, merit);
