@@ -407,14 +407,14 @@ TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
 // "auto" search settings follow the parts that can move: a part whose
 // position and angle are fixed does not count.
 TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
-  auto parts_spec = [](int movable, int fixed, const std::string& optimizer) {
+  auto parts_spec = [](int movable, int fixed, const std::string& optimizer, const std::string& objective = "moments") {
     std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 2}}]\ncomponents:\n";
     for (int k = 0; k < movable + fixed; ++k) {
       yaml += "  - {name: P" + std::to_string(k) + ", shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: f";
       if (k >= movable) yaml += ", fixed: true, position: [" + std::to_string(0.2 * (k - movable) - 1.5) + ", 1.2]";
       yaml += "}\n";
     }
-    return spec_from(yaml + "objective: moments\n" + optimizer);
+    return spec_from(yaml + "objective: " + objective + "\n" + optimizer);
   };
   const LayoutProblem few(parts_spec(static_cast<int>(kManyParts) - 1, 3, ""));
   EXPECT_EQ(few.spec().settings.local_evaluations, 400);
@@ -459,6 +459,19 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts) - 1, 0, "")).spec().settings.reject_early, 0);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts), 0, "")).spec().settings.reject_early, 3);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {reject_early: 1.5}\n")).spec().settings.reject_early, 1.5);
+  // The annealing's violation target: loose from kManyParts on for the
+  // moments alone, kViolationTarget below or with any weight on the products.
+  EXPECT_EQ(few.spec().settings.anneal_violation_target, 1e-3);
+  EXPECT_EQ(many.spec().settings.anneal_violation_target, 1e-2);
+  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.anneal_violation_target, 1e-2);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.anneal_violation_target,
+            1e-3);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "{moments: 1, products: 0.1}"))
+                .spec().settings.anneal_violation_target,
+            1e-3);
+  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {anneal_violation_target: 0.004}\n"))
+                .spec().settings.anneal_violation_target,
+            0.004);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

@@ -110,6 +110,9 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(defaults.stall_tolerance, -1);  // auto
   EXPECT_EQ(read("optimizer: {stall_tolerance: auto}\n").stall_tolerance, -1);
   EXPECT_EQ(read("optimizer: {stall_tolerance: 0.01}\n").stall_tolerance, 0.01);
+  EXPECT_EQ(defaults.anneal_violation_target, -1);  // auto
+  EXPECT_EQ(read("optimizer: {anneal_violation_target: auto}\n").anneal_violation_target, -1);
+  EXPECT_EQ(read("optimizer: {anneal_violation_target: 0.002}\n").anneal_violation_target, 0.002);
   const std::pair<const char*, const char*> bad_cases[] = {
       {"optimizer: {screen_moves: 0}\n", "screen_moves"},
       {"optimizer: {screen_moves: many}\n", "screen_moves"},
@@ -126,7 +129,10 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       {"optimizer: {reject_early: often}\n", "reject_early"},
       {"optimizer: {stall_tolerance: -1}\n", "stall_tolerance"},
       {"optimizer: {stall_tolerance: 1}\n", "stall_tolerance"},
-      {"optimizer: {stall_tolerance: little}\n", "stall_tolerance"}};
+      {"optimizer: {stall_tolerance: little}\n", "stall_tolerance"},
+      {"optimizer: {anneal_violation_target: 0}\n", "anneal_violation_target"},
+      {"optimizer: {anneal_violation_target: -1}\n", "anneal_violation_target"},
+      {"optimizer: {anneal_violation_target: loose}\n", "anneal_violation_target"}};
   for (const auto& [bad, key] : bad_cases) {
     std::string msg;
     try {

@@ -137,6 +137,24 @@ TEST(LayoutRuns, EarlyRejectionGivesStepsUpAndStaysThreadBlind) {
                               [](OptimizerSettings& s) { s.reject_early = HUGE_VAL; }});
 }
 
+// From kManyParts parts on, a moments objective anneals at the loose
+// violation target: the chain's weight lets parts overlap by up to a
+// centimetre, and the polish still ends every run exactly feasible.
+TEST(LayoutRuns, ALooseAnnealingTargetOnTheMomentsStillEndsExactlyFeasible) {
+  auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
+  ASSERT_EQ(LayoutProblem(spec).movable_parts(), kManyParts);
+  EXPECT_EQ(LayoutProblem(spec).spec().settings.anneal_violation_target, kLooseViolationTarget);
+  spec.settings.runs = 2;
+  const LayoutRunSet loose = same_on_one_and_two_threads(spec);
+  for (const auto& run : loose.runs) EXPECT_TRUE(run.report.feasible) << run.seed;
+  const LayoutRun tight = first_run_with(spec, [](OptimizerSettings& o) { o.anneal_violation_target = kViolationTarget; });
+  EXPECT_TRUE(tight.report.feasible);
+  EXPECT_NE(tight.pose, loose.runs.at(0).pose) << "the target changes the chain";
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.anneal_violation_target = 0; },
+                              [](OptimizerSettings& s) { s.anneal_violation_target = -2; },
+                              [](OptimizerSettings& s) { s.anneal_violation_target = HUGE_VAL; }});
+}
+
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 6;

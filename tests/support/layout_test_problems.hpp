@@ -68,4 +68,16 @@ inline layout::LayoutSpec ten_cylinders_of_two_sizes() {
   return layout::read_layout_spec(load_spec_text(yaml, "ten.yaml"));
 }
 
+// Twenty cylinders of those two sizes and rising masses on a 0.46 m plate
+// (fill 0.6), moments objective: a problem of kManyParts parts, where the
+// search settings of larger layouts start (layout_spec.hpp, resolve_auto).
+inline layout::LayoutSpec twenty_cylinders_of_two_sizes() {
+  std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.46}}]\ncomponents:\n";
+  for (int k = 0; k < 20; ++k)
+    yaml += "  - {name: C" + std::to_string(k + 1) + ", shape: cylinder, radius: " + (k % 2 ? "0.09" : "0.066") +
+            ", height: 0.1, mass: " + std::to_string(k + 1) + ", face: f}\n";
+  yaml += "constraints:\n  com: {tolerance: [0.003, 0.003]}\nobjective: moments\n";
+  return layout::read_layout_spec(load_spec_text(yaml, "twenty.yaml"));
+}
+
 }  // namespace satlayout::testing

@@ -103,7 +103,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   total_mass_ = placed_mass + fixed_mass_;
   inertia_ref_ = placed_mass * length_ref_ * length_ref_;
   moment_resolution_base_ = layout::moment_resolution_base(spec_);
-  spec_.settings = resolve_auto(spec_.settings, movable_.size());
+  spec_.settings = resolve_auto(spec_.settings, movable_.size(), spec_.objective);
 }
 
 void LayoutProblem::to_variables(const Pose& q, std::vector<double>& x) const {

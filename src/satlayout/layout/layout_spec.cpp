@@ -42,7 +42,9 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "patience", s.patience, 1);
   if (s.local_evaluations != 0 && s.local_evaluations < 10)
     invalid_field(at + "local_evaluations", std::to_string(s.local_evaluations), "must be at least 10 (0: auto)");
-  require_positive(at + "anneal_violation_target", s.anneal_violation_target);
+  if (!((s.anneal_violation_target > 0 && std::isfinite(s.anneal_violation_target)) || s.anneal_violation_target == -1))
+    invalid_field(at + "anneal_violation_target", value_text(s.anneal_violation_target),
+                  "must be positive and finite (normalised) or auto (-1)");
   if (!(s.anneal_penalty_span >= 1) || !std::isfinite(s.anneal_penalty_span))
     invalid_field(at + "anneal_penalty_span", value_text(s.anneal_penalty_span), "must be at least 1");
   require_at_least(at + "polish_rounds", s.polish_rounds, 1);
@@ -87,7 +89,7 @@ void validate(const OptimizerSettings& s) {
                   "must lie in [0, 1) (a share of the larger area)");
 }
 
-OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
+OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, const Objective& objective) {
   const bool many = movable_parts >= kManyParts;
   const int long_solve = 400;  // L-BFGS evaluations of a step below kManyParts and in the refine stage
   if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : long_solve;
@@ -109,6 +111,8 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts) {
                    : many       ? static_cast<int>(kSwapWork / movable_parts)
                                 : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
+  if (s.anneal_violation_target < 0)
+    s.anneal_violation_target = many && objective.w_products == 0 ? kLooseViolationTarget : kViolationTarget;
   return s;
 }
 

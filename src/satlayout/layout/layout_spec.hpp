@@ -101,7 +101,8 @@ struct OptimizerSettings {
   int patience = 300;              // stop after this many steps without a better layout
   int local_evaluations = 0;       // L-BFGS evaluations per annealing step (0: auto, below)
   // Tuning of the driver (optimize/layout_optimizer.cpp, docs/layout.md):
-  double anneal_violation_target = 1e-3;  // annealing stops growing r once the best violates by <= this (normalised)
+  double anneal_violation_target = -1;   // annealing stops growing r once the best violates by <= this
+                                          // (normalised; -1: auto, resolve_auto)
   double anneal_penalty_span = 1e4;       // r during annealing stays <= penalty_start * this
   int polish_rounds = 60;                 // most r-growth rounds of the polish
   int polish_evaluation_factor = 20;      // L-BFGS evaluations per polish round = this * local_evaluations
@@ -200,7 +201,15 @@ void validate(const OptimizerSettings& settings);
 // before, every ranked exchange failed).
 // Early rejection (-1) is kRejectEarly from kRejectEarlyParts movable parts
 // on, off below (at 20 and 40 parts it cost objective; at 160 it takes a
-// round plate run within its 10 s: docs/benchmarks.md). Set values are kept.
+// round plate run within its 10 s: docs/benchmarks.md).
+// The annealing's violation target (-1) is kLooseViolationTarget from
+// kManyParts movable parts on when the objective is the moments alone, else
+// kViolationTarget: a compact packing is found better by a chain whose
+// weight lets parts pass each other by a centimetre (the polish takes the
+// overlaps out), while a products objective decided on the CoM box's edge
+// or at its zero optimum is not (docs/layout.md). Set values are kept.
+inline constexpr double kViolationTarget = 1e-3;
+inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
@@ -211,7 +220,7 @@ inline constexpr double kStallTolerance = 1e-3;
 inline constexpr std::size_t kLongDescentParts = 80;
 inline constexpr double kStallTolerancePerPart = 1.25e-4;
 inline constexpr std::size_t kLongDescentTries = 6;
-OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts);
+OptimizerSettings resolve_auto(OptimizerSettings settings, std::size_t movable_parts, const Objective& objective);
 
 struct LayoutSpec {
   std::string source;  // file it was read from

@@ -260,7 +260,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
   s.patience = read_count(n, "patience", s.patience, 1, 100000000);
   s.local_evaluations = read_count_or_auto(n, "local_evaluations", s.local_evaluations, 10, 100000000);
-  if (const auto v = n.find("anneal_violation_target")) s.anneal_violation_target = v->number();
+  s.anneal_violation_target = read_number_or_auto(n, "anneal_violation_target", s.anneal_violation_target,
+                                                  [](double x) { return x > 0; }, "must be positive (normalised)");
   if (const auto v = n.find("anneal_penalty_span")) s.anneal_penalty_span = v->number();
   s.polish_rounds = read_count(n, "polish_rounds", s.polish_rounds, 1, 100000);
   s.polish_evaluation_factor = read_count(n, "polish_evaluation_factor", s.polish_evaluation_factor, 1, 100000);

@@ -116,7 +116,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"iterations", s.iterations},
                     {"patience", s.patience},
                     {"local_evaluations", count_or_auto(s.local_evaluations)},
-                    {"anneal_violation_target", s.anneal_violation_target},
+                    {"anneal_violation_target", count_or_auto(s.anneal_violation_target, -1.0)},
                     {"anneal_penalty_span", s.anneal_penalty_span},
                     {"polish_rounds", s.polish_rounds},
                     {"polish_evaluation_factor", s.polish_evaluation_factor},
