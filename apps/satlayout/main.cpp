@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   auto* layout_stall_opt = layout_opt_cmd->add_option("--stall-window", layout_stall_window,
       "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; default: max(100, movable parts))");
   auto* layout_stall_tol_opt = layout_opt_cmd->add_option("--stall-tolerance", layout_stall_tolerance,
-      "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, parts x 1.25e-4)");
+      "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, parts x 1.25e-4, "
+      "x 2.5e-4 at the loose annealing target of a moments objective)");
   layout_opt_cmd->add_option("--threads", layout_opt.threads, "Worker threads for the runs (0: all; same results)");
   layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
   layout_opt_cmd->add_flag("--circles", layout_opt.circles, "Draw the finite circles in the SVG plans");

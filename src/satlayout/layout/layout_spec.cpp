@@ -103,16 +103,18 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
     const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
     s.refine_work = kRefineWork / parts * more;
   }
+  if (s.anneal_violation_target < 0)
+    s.anneal_violation_target = many && objective.w_products == 0 ? kLooseViolationTarget : kViolationTarget;
   const bool long_descent = movable_parts >= kLongDescentParts;
+  const bool loose = s.anneal_violation_target >= kLooseViolationTarget;
+  const double per_part = loose ? kLooseStallTolerancePerPart : kStallTolerancePerPart;
   if (s.stall_tolerance < 0)
-    s.stall_tolerance = long_descent ? kStallTolerancePerPart * static_cast<double>(movable_parts) : kStallTolerance;
+    s.stall_tolerance = long_descent ? per_part * static_cast<double>(movable_parts) : kStallTolerance;
   if (s.swap_tries < 0)
-    s.swap_tries = long_descent ? static_cast<int>(kLongDescentTries * movable_parts)
+    s.swap_tries = long_descent ? static_cast<int>((loose ? kLooseDescentTries : kLongDescentTries) * movable_parts)
                    : many       ? static_cast<int>(kSwapWork / movable_parts)
                                 : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
-  if (s.anneal_violation_target < 0)
-    s.anneal_violation_target = many && objective.w_products == 0 ? kLooseViolationTarget : kViolationTarget;
   return s;
 }
 

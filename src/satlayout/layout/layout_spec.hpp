@@ -196,7 +196,8 @@ void validate(const OptimizerSettings& settings);
 // From kLongDescentParts on the run hands over sooner from the annealing to
 // a longer swap descent, which there gains more for the work: the stall
 // tolerance (-1) is movable parts x kStallTolerancePerPart (0.01 at 80
-// parts, 0.02 at 160; 1e-3 below) and the descent examines up to
+// parts, 0.02 at 160; 1e-3 below; twice that at the loose violation target
+// below) and the descent examines up to
 // kLongDescentTries x movable parts exchanges (it mostly ends by itself
 // before, every ranked exchange failed).
 // Early rejection (-1) is kRejectEarly from kRejectEarlyParts movable parts
@@ -207,9 +208,17 @@ void validate(const OptimizerSettings& settings);
 // kViolationTarget: a compact packing is found better by a chain whose
 // weight lets parts pass each other by a centimetre (the polish takes the
 // overlaps out), while a products objective decided on the CoM box's edge
-// or at its zero optimum is not (docs/layout.md). Set values are kept.
+// or at its zero optimum is not (docs/layout.md). A chain at the loose
+// target (set or auto) keeps lowering its merit longer and its descent
+// takes more exchanges, so from kLongDescentParts on its stall tolerance
+// is movable parts x kLooseStallTolerancePerPart (0.02 at 80 parts, 0.04 at
+// 160) and its descent examines up to kLooseDescentTries x movable parts
+// exchanges: about the earlier steps and time, for the same objectives
+// within 0.2 % at fill 0.65 (docs/benchmarks.md). Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
+inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
+inline constexpr std::size_t kLooseDescentTries = 3;
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
