@@ -446,9 +446,9 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   // From kLongDescentParts on: a longer descent after a sooner stall.
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "", "products")).spec().settings.swap_tries, 960);
   EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "", "products")).spec().settings.swap_tries, 480);
-  // At the loose violation target (the moments' auto) half that ceiling.
+  // At the loose violation target (the moments' auto) a bound on the work.
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 480);
-  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.swap_tries, 240);
+  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.swap_tries, 960);
   EXPECT_EQ(many.spec().settings.stall_tolerance, 1e-3);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kLongDescentParts) - 1, 0, "")).spec().settings.stall_tolerance,
             1e-3);
@@ -460,6 +460,9 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {anneal_violation_target: 0.01}\n", "products"))
                        .spec().settings.stall_tolerance,
                    0.04);
+  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {anneal_violation_target: 0.01}\n", "products"))
+                .spec().settings.swap_tries,
+            480);
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {stall_tolerance: 0.005}\n")).spec().settings.stall_tolerance,
             0.005);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);

@@ -111,7 +111,8 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.stall_tolerance < 0)
     s.stall_tolerance = long_descent ? per_part * static_cast<double>(movable_parts) : kStallTolerance;
   if (s.swap_tries < 0)
-    s.swap_tries = long_descent ? static_cast<int>((loose ? kLooseDescentTries : kLongDescentTries) * movable_parts)
+    s.swap_tries = long_descent ? static_cast<int>(loose ? kLooseDescentWork / movable_parts
+                                                         : kLongDescentTries * movable_parts)
                    : many       ? static_cast<int>(kSwapWork / movable_parts)
                                 : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;

@@ -212,13 +212,15 @@ void validate(const OptimizerSettings& settings);
 // target (set or auto) keeps lowering its merit longer and its descent
 // takes more exchanges, so from kLongDescentParts on its stall tolerance
 // is movable parts x kLooseStallTolerancePerPart (0.02 at 80 parts, 0.04 at
-// 160) and its descent examines up to kLooseDescentTries x movable parts
-// exchanges: about the earlier steps and time, for the same objectives
-// within 0.2 % at fill 0.65 (docs/benchmarks.md). Set values are kept.
+// 160) and its descent examines up to kLooseDescentWork / movable parts
+// exchanges (960 at 80 parts, 480 at 160: an exchange's solve costs about
+// in proportion to the parts, so the descent's work stays bounded): about
+// the earlier steps and time at 160 parts, for objectives within 0.2 % of
+// an unbounded descent's at fill 0.65 (docs/benchmarks.md). Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
-inline constexpr std::size_t kLooseDescentTries = 3;
+inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;
 inline constexpr double kRefineWork = 3e7;
