@@ -56,28 +56,28 @@ inline layout::LayoutSpec eight_equal_cylinders(double step = 1) {
   return layout::read_layout_spec(load_spec_text(yaml, "eight.yaml"));
 }
 
-// Ten cylinders of two sizes (radii 0.066 and 0.09 m, areas within half of
-// each other) and rising masses on a 0.40 m plate: exchanges the objective
-// wants do not all fit, so some of the swap descent's settles fail.
-inline layout::LayoutSpec ten_cylinders_of_two_sizes() {
-  std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.40}}]\ncomponents:\n";
-  for (int k = 0; k < 10; ++k)
+// `count` cylinders of two sizes (radii 0.066 and 0.09 m, areas within half
+// of each other) and rising masses 1, 2, ... on a plate, moments objective.
+inline layout::LayoutSpec cylinders_of_two_sizes(int count, const char* plate_radius, const char* com_tolerance,
+                                                 const char* optimizer) {
+  std::string yaml = std::string("domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: ") +
+                     plate_radius + "}}]\ncomponents:\n";
+  for (int k = 0; k < count; ++k)
     yaml += "  - {name: C" + std::to_string(k + 1) + ", shape: cylinder, radius: " + (k % 2 ? "0.09" : "0.066") +
             ", height: 0.1, mass: " + std::to_string(k + 1) + ", face: f}\n";
-  yaml += "constraints:\n  com: {tolerance: [0.02, 0.02]}\nobjective: moments\noptimizer: {circle_accuracy: 0.01}\n";
-  return layout::read_layout_spec(load_spec_text(yaml, "ten.yaml"));
+  yaml += std::string("constraints:\n  com: {tolerance: [") + com_tolerance + ", " + com_tolerance +
+          "]}\nobjective: moments\n" + optimizer;
+  return layout::read_layout_spec(load_spec_text(yaml, "cylinders.yaml"));
 }
 
-// Twenty cylinders of those two sizes and rising masses on a 0.46 m plate
-// (fill 0.6), moments objective: a problem of kManyParts parts, where the
-// search settings of larger layouts start (layout_spec.hpp, resolve_auto).
-inline layout::LayoutSpec twenty_cylinders_of_two_sizes() {
-  std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 0.46}}]\ncomponents:\n";
-  for (int k = 0; k < 20; ++k)
-    yaml += "  - {name: C" + std::to_string(k + 1) + ", shape: cylinder, radius: " + (k % 2 ? "0.09" : "0.066") +
-            ", height: 0.1, mass: " + std::to_string(k + 1) + ", face: f}\n";
-  yaml += "constraints:\n  com: {tolerance: [0.003, 0.003]}\nobjective: moments\n";
-  return layout::read_layout_spec(load_spec_text(yaml, "twenty.yaml"));
+// Ten of them on a 0.40 m plate: exchanges the objective wants do not all
+// fit, so some of the swap descent's settles fail.
+inline layout::LayoutSpec ten_cylinders_of_two_sizes() {
+  return cylinders_of_two_sizes(10, "0.40", "0.02", "optimizer: {circle_accuracy: 0.01}\n");
 }
+
+// Twenty on a 0.46 m plate (fill 0.6): a problem of kManyParts parts,
+// where the search settings of larger layouts start (resolve_auto).
+inline layout::LayoutSpec twenty_cylinders_of_two_sizes() { return cylinders_of_two_sizes(20, "0.46", "0.003", ""); }
 
 }  // namespace satlayout::testing
