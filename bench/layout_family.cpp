@@ -3,7 +3,7 @@
 //   layout_family generate DIR [grid]   writes DIR/<name>.yaml (input of
 //                                       `satlayout layout optimize`) and
 //                                       DIR/<name>.known.txt (the packing)
-//   layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE]
+//   layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE]
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                     [--dense-move-share S] [--repair-iterations K]
 //                     [--local-solver auto|nlopt|lbfgspp]
@@ -90,7 +90,7 @@ std::string most_violated(const layout::VerificationReport& r) {
 int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
-             "       layout_family run [grid] [--runs R] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
+             "       layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
              "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   Grid grid;
   std::string dir, csv, reference;
-  int runs = 1;
+  int runs = 0;  // 0: the problem's auto runs
   double budget_scale = 1;
   int stall_window = -1;         // -1: the default
   double stall_tolerance = -1;

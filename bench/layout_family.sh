@@ -4,7 +4,8 @@
 # to the best known, and median CPU and wall time per (shape, N, fill);
 # per-instance rows go to OUT.csv. A run uses every core, as a default
 # `satlayout layout optimize` run does (its annealing settles two candidate
-# moves at once); the CPU column sums the threads.
+# moves at once; from 20 to 39 movable parts on the round plate it is two
+# runs of one candidate each, the best kept); the CPU column sums the threads.
 # Usage: bench/layout_family.sh [BUILD_DIR] [OUT] [grid options of layout_family run]
 #   e.g. bench/layout_family.sh build /tmp/family --n 10,20,40 --fill 0.5,0.7,0.75 --seeds 5
 # Instances as files for `satlayout layout optimize`:

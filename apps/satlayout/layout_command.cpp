@@ -5,6 +5,7 @@
 #include "satlayout/core/progress.hpp"
 #include "satlayout/io/atomic_file.hpp"
 #include "satlayout/io/text_table.hpp"
+#include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 #include "satlayout/report/layout_result_check.hpp"
 #include "satlayout/report/layout_run_files.hpp"
@@ -66,7 +67,10 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
   if (ec || !std::filesystem::is_directory(dir))
     throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
 
-  const int runs = spec.settings.runs;
+  validate(spec);
+  // The problem resolves the auto settings: the progress counts its runs.
+  const auto problem = std::make_shared<const LayoutProblem>(spec);
+  const int runs = problem->spec().settings.runs;
   const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
   Progress progress(fmt::format("layout {}", std::filesystem::path(options.spec_file).filename().string()),
                     static_cast<std::size_t>(runs) * steps, progress_wanted(options.quiet));
@@ -78,7 +82,7 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
     progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
                     fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
   };
-  const LayoutRunSet set = run_layouts(spec, run_options);
+  const LayoutRunSet set = run_layouts(problem, run_options);
   progress.finish(fmt::format("{}/{} feasible", set.statistics.feasible, set.statistics.runs));
   if (set.empty()) {
     fmt::print(stderr, "satlayout: interrupted before the first run finished; nothing written\n");

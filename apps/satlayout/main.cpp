@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
   layout_opt_cmd->add_option("SPEC", layout_opt.spec_file, "Layout input file (YAML)")->required();
   auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)")
                               ->check(CLI::Range(0LL, 9000000000000000LL));
-  auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs, "Independent runs; the best is written")
+  auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs,
+                                                     "Independent runs; the best is written (default: the file's; its "
+                                                     "auto is 2 from 20 to 39 movable parts on a moments "
+                                                     "objective, else 1)")
                               ->check(CLI::Range(1, 10000));
   double layout_time_limit = 0, layout_stall_tolerance = 0;
   long long layout_max_evaluations = 0;

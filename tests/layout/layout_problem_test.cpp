@@ -484,6 +484,32 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {anneal_violation_target: 0.004}\n"))
                 .spec().settings.anneal_violation_target,
             0.004);
+  // Runs and candidates: two runs of one candidate each from kManyParts
+  // movable parts to below kRefineFullParts (fixed parts not counted) for
+  // the moments alone, else one run of two candidates; runs set in that
+  // range get one candidate, runs set elsewhere two; set candidates are kept.
+  auto runs_and_candidates = [&](int movable, int fixed, const std::string& optimizer,
+                                 const std::string& objective = "moments") {
+    const OptimizerSettings s = LayoutProblem(parts_spec(movable, fixed, optimizer, objective)).spec().settings;
+    return std::pair{s.runs, s.candidates};
+  };
+  using RC = std::pair<int, int>;
+  EXPECT_EQ(few.spec().settings.runs, 1);
+  EXPECT_EQ(few.spec().settings.candidates, 2);
+  EXPECT_EQ(many.spec().settings.runs, kSmallProblemRuns);
+  EXPECT_EQ(many.spec().settings.candidates, 1);
+  EXPECT_EQ(runs_and_candidates(static_cast<int>(kRefineFullParts) - 1, 0, ""), RC(2, 1));
+  EXPECT_EQ(runs_and_candidates(static_cast<int>(kRefineFullParts), 0, ""), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts) - 1, 5, ""), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 1}\n"), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 5}\n"), RC(5, 1));
+  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {candidates: 2}\n"), RC(2, 2));
+  EXPECT_EQ(runs_and_candidates(10, 0, "optimizer: {runs: 4}\n"), RC(4, 2));
+  EXPECT_EQ(runs_and_candidates(80, 0, "optimizer: {runs: auto, candidates: auto}\n"), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(80, 0, "optimizer: {runs: 3, candidates: 4}\n"), RC(3, 4));
+  EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
+  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

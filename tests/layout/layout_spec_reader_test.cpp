@@ -64,7 +64,8 @@ TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
   EXPECT_FALSE(s.stability.include[1]);
   EXPECT_TRUE(s.stability.include[4]);
   EXPECT_DOUBLE_EQ(s.objective.w_moments, 0.01);
-  EXPECT_EQ(s.settings.runs, 1);
+  EXPECT_EQ(s.settings.runs, 0);  // auto (resolve_auto)
+  EXPECT_EQ(s.settings.candidates, 0);
   EXPECT_DOUBLE_EQ(s.settings.tolerance, 1e-6);
   EXPECT_EQ(s.settings.local_solver, LocalSolver::automatic);
   EXPECT_EQ(read_layout_spec(load_spec_text(std::string(kBase) + "optimizer: {local_solver: lbfgspp}\n", "b.yaml"))
@@ -87,6 +88,12 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(written.screen_moves, 0);
   EXPECT_EQ(written.local_solver, LocalSolver::automatic);
   EXPECT_EQ(defaults.stall_window, -1);  // auto
+  const auto runs = read("optimizer: {runs: auto, candidates: auto}\n");
+  EXPECT_EQ(runs.runs, 0);
+  EXPECT_EQ(runs.candidates, 0);
+  const auto set_runs = read("optimizer: {runs: 3, candidates: 2}\n");
+  EXPECT_EQ(set_runs.runs, 3);
+  EXPECT_EQ(set_runs.candidates, 2);
   EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
@@ -168,6 +175,11 @@ TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
     EXPECT_NE(msg.find(c.expect), std::string::npos) << c.to << " -> " << msg;
   }
   EXPECT_NE(error_of(base + "optimizer: {runs: 0}\n").find("optimizer.runs"), std::string::npos);
+  for (const char* bad : {"runs: 10001", "runs: many", "candidates: 0", "candidates: 65", "candidates: -1"}) {
+    const std::string msg = error_of(base + "optimizer: {" + bad + "}\n");
+    EXPECT_NE(msg.find(std::string("optimizer.") + (bad[0] == 'r' ? "runs" : "candidates")), std::string::npos) << msg;
+    EXPECT_NE(msg.find("or be auto"), std::string::npos) << msg;
+  }
   EXPECT_NE(error_of(base + "optimizer: {penalty_growth: 1}\n").find("greater than 1"), std::string::npos);
   EXPECT_NE(error_of(base + "extra: 1\n").find("extra"), std::string::npos);
   const std::string solver = error_of(base + "optimizer: {local_solver: bfgs}\n");

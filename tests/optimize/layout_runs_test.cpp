@@ -79,7 +79,7 @@ void expect_each_rejected(const LayoutSpec& spec, std::initializer_list<void (*)
 LayoutRunSet same_on_one_and_two_threads(const LayoutSpec& spec) {
   LayoutRunSet a = run_layouts(spec, on_threads(1));
   const LayoutRunSet b = run_layouts(spec, on_threads(2));
-  EXPECT_EQ(a.runs.size(), static_cast<std::size_t>(spec.settings.runs));
+  EXPECT_EQ(a.runs.size(), static_cast<std::size_t>(LayoutProblem(spec).spec().settings.runs));
   EXPECT_EQ(b.runs.size(), a.runs.size());
   for (std::size_t k = 0; k < std::min(a.runs.size(), b.runs.size()); ++k) {
     EXPECT_EQ(a.runs[k].seed, b.runs[k].seed);
@@ -153,6 +153,42 @@ TEST(LayoutRuns, ALooseAnnealingTargetOnTheMomentsStillEndsExactlyFeasible) {
   expect_each_rejected(spec, {[](OptimizerSettings& s) { s.anneal_violation_target = 0; },
                               [](OptimizerSettings& s) { s.anneal_violation_target = -2; },
                               [](OptimizerSettings& s) { s.anneal_violation_target = HUGE_VAL; }});
+}
+
+// From kManyParts to below kRefineFullParts movable parts a default run set
+// is two independent chains of one candidate each (the best is kept):
+// thread-blind, nothing dropped, and the chains those settings give when set.
+TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
+  auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
+  ASSERT_EQ(spec.settings.runs, 0);
+  ASSERT_EQ(spec.settings.candidates, 0);
+  const LayoutRunSet set = same_on_one_and_two_threads(spec);
+  ASSERT_EQ(set.runs.size(), static_cast<std::size_t>(kSmallProblemRuns));
+  EXPECT_EQ(set.requested_runs, kSmallProblemRuns);
+  double best = HUGE_VAL;
+  for (const auto& run : set.runs) {
+    EXPECT_TRUE(run.report.feasible) << run.seed;
+    EXPECT_EQ(run.dropped_candidates, 0) << "one candidate a round drops nothing";
+    best = std::min(best, run.report.objective);
+  }
+  EXPECT_EQ(set.runs[1].seed, set.runs[0].seed + 1);
+  EXPECT_EQ(set.best().report.objective, best);
+  spec.settings.runs = kSmallProblemRuns;
+  spec.settings.candidates = 1;
+  const LayoutRunSet set_by_hand = run_layouts(spec, on_threads(2));
+  ASSERT_EQ(set_by_hand.runs.size(), set.runs.size());
+  for (std::size_t k = 0; k < set.runs.size(); ++k) EXPECT_EQ(set_by_hand.runs[k].pose, set.runs[k].pose);
+  // One run set by hand: one chain of two candidates, which drops some.
+  const LayoutRun single = first_run_with(spec, [](OptimizerSettings& o) {
+    o.runs = 1;
+    o.candidates = 0;
+  });
+  EXPECT_TRUE(single.report.feasible);
+  EXPECT_GT(single.dropped_candidates, 0);
+  EXPECT_NE(single.pose, set.runs[0].pose) << "two candidates a round make another chain";
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.runs = -1; }, [](OptimizerSettings& s) { s.runs = 10001; },
+                              [](OptimizerSettings& s) { s.candidates = -1; },
+                              [](OptimizerSettings& s) { s.candidates = 65; }});
 }
 
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {

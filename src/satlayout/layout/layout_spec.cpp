@@ -28,8 +28,8 @@ void validate_footprint(const std::string& at, const Footprint& f) {
 
 void validate(const OptimizerSettings& s) {
   const std::string at = "optimizer.";
-  require_at_least(at + "runs", s.runs, 1);
-  if (s.runs > 10000) invalid_field(at + "runs", std::to_string(s.runs), "must lie in [1, 10000]");
+  if (s.runs < 0 || s.runs > 10000)
+    invalid_field(at + "runs", std::to_string(s.runs), "must lie in [1, 10000] (0: auto)");
   require_positive(at + "circle_accuracy", s.circle_accuracy, "m");
   require_non_negative(at + "tolerance", s.tolerance, "m");
   require_positive(at + "penalty_start", s.penalty_start);
@@ -63,8 +63,8 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "repair_relocations", s.repair_relocations, 0);
   if (s.refine_circles < 1 || s.refine_circles > 16)
     invalid_field(at + "refine_circles", std::to_string(s.refine_circles), "must lie in [1, 16] (1: off)");
-  if (s.candidates < 1 || s.candidates > 64)
-    invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64]");
+  if (s.candidates < 0 || s.candidates > 64)
+    invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64] (0: auto)");
   require_non_negative(at + "time_limit", s.time_limit, "s");
   if (s.max_evaluations < 0)
     invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
@@ -103,8 +103,9 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
     const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
     s.refine_work = kRefineWork / parts * more;
   }
+  const bool moments_only = objective.w_products == 0;
   if (s.anneal_violation_target < 0)
-    s.anneal_violation_target = many && objective.w_products == 0 ? kLooseViolationTarget : kViolationTarget;
+    s.anneal_violation_target = many && moments_only ? kLooseViolationTarget : kViolationTarget;
   const bool long_descent = movable_parts >= kLongDescentParts;
   const bool loose = s.anneal_violation_target >= kLooseViolationTarget;
   const double per_part = loose ? kLooseStallTolerancePerPart : kStallTolerancePerPart;
@@ -116,6 +117,9 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
                    : many       ? static_cast<int>(kSwapWork / movable_parts)
                                 : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
+  const bool short_runs = many && movable_parts < kRefineFullParts;
+  if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
+  if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
   return s;
 }
 

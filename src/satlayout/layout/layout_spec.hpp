@@ -91,7 +91,7 @@ enum class LocalSolver { automatic, nlopt, lbfgspp };  // automatic: resolve_aut
 
 struct OptimizerSettings {
   std::uint64_t seed = 1;
-  int runs = 1;
+  int runs = 0;                    // independent runs, seeds seed .. seed + runs - 1 (0: auto, resolve_auto)
   double circle_accuracy = 0.005;  //!< [m] largest distance the circles bulge beyond a box
   double tolerance = 1e-6;         //!< [m] overlap depth / containment excess accepted by the exact check
   double penalty_start = 10;       // r_0 of eq. 21 (constraints normalised, see docs/layout.md)
@@ -131,7 +131,8 @@ struct OptimizerSettings {
   // Moves settled at once per annealing round (speculative parallel
   // annealing, optimize/annealing.hpp): on two cores two candidates cost
   // about the wall time of one. Results depend on it, never on the threads.
-  int candidates = 2;
+  // 0: auto (resolve_auto).
+  int candidates = 0;
   LocalSolver local_solver = LocalSolver::automatic;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
@@ -216,10 +217,21 @@ void validate(const OptimizerSettings& settings);
 // exchanges (960 at 80 parts, 480 at 160: an exchange's solve costs about
 // in proportion to the parts, so the descent's work stays bounded): about
 // the earlier steps and time at 160 parts, for objectives within 0.2 % of
-// an unbounded descent's at fill 0.65 (docs/benchmarks.md). Set values are kept.
+// an unbounded descent's at fill 0.65 (docs/benchmarks.md).
+// Runs (0) are kSmallProblemRuns from kManyParts to below kRefineFullParts
+// movable parts when the objective is the moments alone, else 1: there one
+// chain's outcome is a draw from a wide spread and a run is short, so the
+// best of two independent chains, one a core, is worth more than one
+// chain's speculative candidates, for about 1.4-1.6 times the wall time
+// (a products objective gains too but its chains run longer, up to 2-3
+// times the wall time: docs/layout.md, "Two runs from 20 to 39 parts").
+// Candidates (0) are 1 for several runs in that range (the runs fill the
+// cores; a run's candidates would only drop work), else 2 (runs set
+// elsewhere keep their chains). Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
+inline constexpr int kSmallProblemRuns = 2;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;

@@ -1,5 +1,6 @@
 #include "satlayout/layout/layout_spec_reader.hpp"
 
+#include "satlayout/core/error.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/mass/parts_reader.hpp"
 
@@ -245,7 +246,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
     if (k < 0) v->fail("must not be negative");
     s.seed = static_cast<std::uint64_t>(k);
   }
-  s.runs = read_count(n, "runs", s.runs, 1, 10000);
+  s.runs = read_count_or_auto(n, "runs", s.runs, 1, 10000);
   if (const auto v = n.find("circle_accuracy")) {
     s.circle_accuracy = v->quantity(dim::length);
     if (!(s.circle_accuracy > 0)) v->fail("must be positive (m)");
@@ -273,7 +274,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.repair_iterations = read_count(n, "repair_iterations", s.repair_iterations, 0, 100000000);
   s.repair_patience = read_count(n, "repair_patience", s.repair_patience, 1, 100000000);
   s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);
-  s.candidates = read_count(n, "candidates", s.candidates, 1, 64);
+  s.candidates = read_count_or_auto(n, "candidates", s.candidates, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
   if (const auto v = n.find("local_solver")) {
     const std::string solver = v->choice({"auto", "nlopt", "lbfgspp"});
@@ -310,8 +311,14 @@ int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, lo
   const auto v = n.find(key);
   if (!v) return fallback;
   if (v->is_scalar() && v->text() == "auto") return auto_value;
-  const long long k = v->integer();
-  if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}] or be auto", lo, hi));
+  const std::string rule = fmt::format("must lie in [{}, {}] or be auto", lo, hi);
+  long long k = 0;
+  try {
+    k = v->integer();
+  } catch (const InputError&) {
+    v->fail(rule);  // a word other than auto: say what is allowed
+  }
+  if (k < lo || k > hi) v->fail(rule);
   return static_cast<int>(k);
 }
 

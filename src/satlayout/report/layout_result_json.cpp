@@ -107,7 +107,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
     return v == auto_value ? nlohmann::json("auto") : nlohmann::json(v);
   };
   j["optimizer"] = {{"seed", s.seed},
-                    {"runs", s.runs},
+                    {"runs", count_or_auto(s.runs)},
                     {"circle_accuracy", s.circle_accuracy},
                     {"tolerance", s.tolerance},
                     {"penalty_start", s.penalty_start},
@@ -139,7 +139,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"repair_patience", s.repair_patience},
                     {"repair_relocations", s.repair_relocations},
                     {"refine_circles", s.refine_circles},
-                    {"candidates", s.candidates},
+                    {"candidates", count_or_auto(s.candidates)},
                     {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp"
                                      : s.local_solver == LocalSolver::nlopt ? "nlopt"
                                                                             : "auto"}};
