@@ -222,7 +222,7 @@ void validate(const OptimizerSettings& settings);
 // movable parts when the objective is the moments alone, else 1: there one
 // chain's outcome is a draw from a wide spread and a run is short, so the
 // best of two independent chains, one a core, is worth more than one
-// chain's speculative candidates, for about 1.4-1.6 times the wall time
+// chain's speculative candidates, for about 1.4-2 times the wall time
 // (a products objective gains too but its chains run longer, up to 2-3
 // times the wall time: docs/layout.md, "Two runs from 20 to 39 parts").
 // Candidates (0) are 1 for several runs in that range (the runs fill the
