@@ -80,20 +80,21 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   const auto defaults = read("");
   EXPECT_EQ(defaults.local_evaluations, 0);  // auto
   EXPECT_EQ(defaults.screen_moves, 0);
-  const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3}\n");
+  EXPECT_EQ(defaults.runs, 0);
+  EXPECT_EQ(defaults.candidates, 0);
+  const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3, runs: 3, candidates: 2}\n");
   EXPECT_EQ(set.local_evaluations, 250);
   EXPECT_EQ(set.screen_moves, 3);
-  const auto written = read("optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto}\n");
+  EXPECT_EQ(set.runs, 3);
+  EXPECT_EQ(set.candidates, 2);
+  const auto written = read(
+      "optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto, runs: auto, candidates: auto}\n");
   EXPECT_EQ(written.local_evaluations, 0);
   EXPECT_EQ(written.screen_moves, 0);
   EXPECT_EQ(written.local_solver, LocalSolver::automatic);
+  EXPECT_EQ(written.runs, 0);
+  EXPECT_EQ(written.candidates, 0);
   EXPECT_EQ(defaults.stall_window, -1);  // auto
-  const auto runs = read("optimizer: {runs: auto, candidates: auto}\n");
-  EXPECT_EQ(runs.runs, 0);
-  EXPECT_EQ(runs.candidates, 0);
-  const auto set_runs = read("optimizer: {runs: 3, candidates: 2}\n");
-  EXPECT_EQ(set_runs.runs, 3);
-  EXPECT_EQ(set_runs.candidates, 2);
   EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
