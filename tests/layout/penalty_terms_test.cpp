@@ -128,7 +128,7 @@ TEST(PenaltyTerms, DomainGradient) {
 
 TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
   // The forms LayoutProblem::evaluate uses (circles pruned against the
-  // parts' bounding circles) on their own.
+  // parts' bounding circles and extent rectangles) on their own.
   const LayoutSpec spec = spec_from(kSpec);
   const auto local = two_circles(5);
   const std::vector<double> bound(5, 0.08 + 0.062);
@@ -145,7 +145,7 @@ TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
                   kCrowded);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_domain_term(spec, frames, make_circle_scene(local, q), q, bound, 0.6, pen, g);
+                        add_domain_term(spec, frames, make_circle_scene(local, q), q, bound, half, 0.6, pen, g);
                       },
                       100.0),
                   kCrowded);
@@ -194,40 +194,59 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
 }
 
 TEST(PenaltyTerms, PrunedDomainTermIsTheReferenceBitForBit) {
-  // Part A's fine cover (0.3 m x 0.12 m at 5 mm) swept over the rotated
-  // rectangular face, past its sides, corners and both keep-outs, at several
-  // angles: the pruned term (sides and keep-outs a part is clear of skipped,
-  // circles clear of a rectangular keep-out by either axis skipped) must
-  // sum the very same terms in the same order as the reference.
+  // One part's fine cover swept over its face, past the sides and corners of
+  // the outline and both keep-outs, at several angles: part A (top, the
+  // rotated rectangle with a round and a rectangular keep-out) and part D
+  // (bottom, the disc), each as its own box and as a long 0.6 m x 0.1 m one
+  // (1:6, whose bounding circle is wide and whose extent rectangle prunes).
+  // The pruned term (sides and keep-outs a part's bounding circle or extent
+  // rectangle clears skipped, circles clear of a rectangular keep-out by
+  // either axis skipped) must sum the very same terms in the same order as
+  // the reference.
   const LayoutSpec spec = spec_from(kSpec);
   const DomainFrames frames = domain_frames(spec);
-  std::vector<std::vector<LocalCircle>> local = {cover_box(0.3, 0.12, 0.005), cover_box(0.25, 0.2, 0.005),
-                                                 {LocalCircle{Eigen::Vector2d::Zero(), 0.08}},
-                                                 cover_box(0.2, 0.1, 0.005),
-                                                 {LocalCircle{Eigen::Vector2d::Zero(), 0.1}}};
-  std::vector<double> bound;
-  for (const auto& c : local) bound.push_back(circle_bound_radius(c));
-  int touching = 0, clear = 0;
-  for (double angle : {0.0, 0.17, 0.9, 0.5 * std::numbers::pi})
-    for (double x = -0.6; x <= 0.7; x += 0.05)
-      for (double y = -0.55; y <= 0.55; y += 0.05) {
-        Pose q = layout_testing::kSpreadPose;
-        q[0] = x;
-        q[1] = y;
-        q[2] = angle;
-        const CircleScene scene = make_circle_scene(local, q);
-        ExteriorPenalty pruned(100, 0), reference(100, 0);
-        Pose g(q.size(), 0.0), g_ref(q.size(), 0.0);
-        add_domain_term(spec, frames, scene, q, bound, 0.6, pruned, g);
-        add_domain_term_reference(spec, scene, 0.6, reference, g_ref);
-        const std::string at = std::to_string(angle) + " " + std::to_string(x) + " " + std::to_string(y);
-        ASSERT_EQ(pruned.sum(), reference.sum()) << at;
-        ASSERT_EQ(pruned.max_overlap(), reference.max_overlap()) << at;
-        for (std::size_t k = 0; k < q.size(); ++k) ASSERT_EQ(g[k], g_ref[k]) << at << " entry " << k;
-        (g_ref[0] != 0 ? touching : clear) += 1;
-      }
-  EXPECT_GT(touching, 100);  // A meets a boundary in many of the poses
-  EXPECT_GT(clear, 100);     // and is clear of all in many
+  struct Sweep {
+    std::size_t part;
+    double a, b;  // the box swept
+    double half_span;
+  };
+  for (const Sweep sweep : {Sweep{0, 0.3, 0.12, 0.65}, Sweep{0, 0.6, 0.1, 0.65}, Sweep{3, 0.2, 0.1, 0.6},
+                            Sweep{3, 0.6, 0.1, 0.6}}) {
+    std::vector<std::vector<LocalCircle>> local = {cover_box(0.3, 0.12, 0.005), cover_box(0.25, 0.2, 0.005),
+                                                   {LocalCircle{Eigen::Vector2d::Zero(), 0.08}},
+                                                   cover_box(0.2, 0.1, 0.005),
+                                                   {LocalCircle{Eigen::Vector2d::Zero(), 0.1}}};
+    local[sweep.part] = cover_box(sweep.a, sweep.b, 0.005);
+    std::vector<double> bound;
+    std::vector<Eigen::Vector2d> half;
+    for (const auto& c : local) {
+      bound.push_back(circle_bound_radius(c));
+      half.push_back(circle_half_extent(c));
+    }
+    const std::size_t k0 = 3 * sweep.part;
+    int touching = 0, clear = 0;
+    for (double angle : {0.0, 0.17, 0.9, 0.5 * std::numbers::pi})
+      for (double x = -sweep.half_span; x <= sweep.half_span + 0.05; x += 0.05)
+        for (double y = -0.55; y <= 0.55; y += 0.05) {
+          Pose q = layout_testing::kSpreadPose;
+          q[k0] = x;
+          q[k0 + 1] = y;
+          q[k0 + 2] = angle;
+          const CircleScene scene = make_circle_scene(local, q);
+          ExteriorPenalty pruned(100, 0), reference(100, 0);
+          Pose g(q.size(), 0.0), g_ref(q.size(), 0.0);
+          add_domain_term(spec, frames, scene, q, bound, half, 0.6, pruned, g);
+          add_domain_term_reference(spec, scene, 0.6, reference, g_ref);
+          const std::string at = std::to_string(sweep.part) + " " + std::to_string(sweep.a) + " " +
+                                 std::to_string(angle) + " " + std::to_string(x) + " " + std::to_string(y);
+          ASSERT_EQ(pruned.sum(), reference.sum()) << at;
+          ASSERT_EQ(pruned.max_overlap(), reference.max_overlap()) << at;
+          for (std::size_t k = 0; k < q.size(); ++k) ASSERT_EQ(g[k], g_ref[k]) << at << " entry " << k;
+          (g_ref[k0] != 0 || g_ref[k0 + 1] != 0 ? touching : clear) += 1;
+        }
+    EXPECT_GT(touching, 100) << sweep.part << " " << sweep.a;  // the part meets a boundary in many of the poses
+    EXPECT_GT(clear, 50) << sweep.part << " " << sweep.a;      // and is clear of all in many
+  }
 }
 
 TEST(PenaltyTerms, PairDistanceGradient) {

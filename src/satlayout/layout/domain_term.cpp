@@ -84,6 +84,32 @@ double centre_separation(const Footprint& ko, const Eigen::Matrix2d& R, const Ei
   return separation(std::get<Rect>(ko), R, Circle{p, 0.0});
 }
 
+// Whether the part's extent rectangle (centre p, frame (cos, sin) = t, half
+// sides h) comes within `slack` of the keep-out: a circular one by its
+// distance from the rectangle, a rectangular one by the separating axes of
+// the two rectangles.
+bool reaches_keep_out(const Footprint& ko, const Eigen::Matrix2d& R, const Eigen::Vector2d& p,
+                      const Eigen::Vector2d& t, const Eigen::Vector2d& h, double slack) {
+  if (const auto* kc = std::get_if<Circle>(&ko)) {
+    const Eigen::Vector2d d = kc->center - p;
+    const double ux = std::max(0.0, std::abs(t.x() * d.x() + t.y() * d.y()) - h.x());
+    const double uy = std::max(0.0, std::abs(t.x() * d.y() - t.y() * d.x()) - h.y());
+    const double r = kc->radius + slack;
+    return ux * ux + uy * uy < r * r;
+  }
+  const Rect& rk = std::get<Rect>(ko);
+  const Eigen::Vector2d d = rk.center - p;
+  const Eigen::Vector2d k0 = R.col(0), k1 = R.col(1);  // the keep-out's axes
+  const Eigen::Vector2d e0 = t, e1(-t.y(), t.x());     // the part's
+  const double c00 = std::abs(e0.dot(k0)), c01 = std::abs(e0.dot(k1)), c10 = std::abs(e1.dot(k0)),
+               c11 = std::abs(e1.dot(k1));
+  const Eigen::Vector2d& H = rk.half_size;
+  return std::abs(d.dot(e0)) <= h.x() + H.x() * c00 + H.y() * c01 + slack &&
+         std::abs(d.dot(e1)) <= h.y() + H.x() * c10 + H.y() * c11 + slack &&
+         std::abs(d.dot(k0)) <= H.x() + h.x() * c00 + h.y() * c10 + slack &&
+         std::abs(d.dot(k1)) <= H.y() + h.x() * c01 + h.y() * c11 + slack;
+}
+
 Eigen::Matrix2d footprint_rotation(const Footprint& f) {
   const auto* r = std::get_if<Rect>(&f);
   return r ? rotation_2d(r->angle) : Eigen::Matrix2d::Identity();
@@ -102,13 +128,15 @@ DomainFrames domain_frames(const LayoutSpec& spec) {
 }
 
 void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
-                     const std::vector<double>& bound_radius, double L, ExteriorPenalty& penalty, Pose& grad) {
-  // A circle lies within bound_radius of its part's centre p, and every
-  // boundary measure below is 1-Lipschitz in the circle centre, so the
-  // depth of any circle is <= the depth of the part's bounding circle. A
-  // part clear of a boundary by more than rounding (`slack`) skips that
-  // boundary (a side of a rectangular outline, a keep-out): its circles
-  // would add nothing.
+                     const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                     double L, ExteriorPenalty& penalty, Pose& grad) {
+  // Every circle of a part lies within bound_radius of its centre p and
+  // within its extent rectangle (half_extent in the part's frame), so no
+  // circle reaches past what both reach. A part clear of a boundary by more
+  // than rounding (`slack`) by either bound skips that boundary (a side of
+  // a rectangular outline, a keep-out): its circles would add nothing, so
+  // the sums stay the reference's. The rectangle is what prunes a long box
+  // lying along a wall or beside a keep-out, whose bounding circle is wide.
   const double slack = 1e-9 * L;
   const std::size_t n = spec.components.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -117,20 +145,35 @@ void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const C
     const Eigen::Matrix2d& R = frames.outline[d];
     const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
     const double b = bound_radius[i];
+    const Eigen::Vector2d& t = scene.turn[i];  // (cos, sin) of the part's frame
+    const Eigen::Vector2d& h = half_extent[i];
+    const Eigen::Vector2d ex(t.x() * h.x(), t.y() * h.x()), ey(-t.y() * h.y(), t.x() * h.y());  // half sides, world
+    // How far the extent rectangle reaches along the unit direction a.
+    auto reach = [&](const Eigen::Vector2d& a) { return std::min(b, std::abs(a.dot(ex)) + std::abs(a.dot(ey))); };
     unsigned outline_sides = 0;  // a round outline: all bits or none
     if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-      if ((p - oc->center).norm() + b - oc->radius > -slack) outline_sides = kAllSides;
+      // The farthest point of the rectangle from the centre is a corner
+      // (asked only of a part whose bounding circle reaches the rim).
+      const Eigen::Vector2d c = p - oc->center;
+      auto corner = [&] {
+        return std::sqrt(std::max({(c + ex + ey).squaredNorm(), (c + ex - ey).squaredNorm(),
+                                   (c - ex + ey).squaredNorm(), (c - ex - ey).squaredNorm()}));
+      };
+      if (c.norm() + b - oc->radius > -slack && corner() - oc->radius > -slack) outline_sides = kAllSides;
     } else {
       const auto& rc = std::get<Rect>(dom.outline);
       const Eigen::Vector2d u = R.transpose() * (p - rc.center);
-      for (int axis = 0; axis < 2; ++axis)
+      for (int axis = 0; axis < 2; ++axis) {
+        const double along = reach(R.col(axis));
         for (int side : {+1, -1})
-          if (side * u[axis] + b - rc.half_size[axis] > -slack) outline_sides |= side_bit(axis, side);
+          if (side * u[axis] + along - rc.half_size[axis] > -slack) outline_sides |= side_bit(axis, side);
+      }
     }
     // Keep-outs the part is near, as bits (beyond 64 keep-outs: always near).
     std::uint64_t near_keep_outs = 0;
     for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
-      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -slack)
+      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -slack &&
+          reaches_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], p, t, h, slack))
         near_keep_outs |= std::uint64_t{1} << k;
     if (outline_sides == 0 && near_keep_outs == 0 && dom.keep_outs.size() <= 64) continue;
     // Per circle, outline then keep-outs: the order of the reference sum.

@@ -248,7 +248,7 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   } else {
     for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); });
     add_overlap_term(scene, ws.pairs, q, bound_radius_, half_extent_, L, penalty, gq, ws.near_circles);
-    add_domain_term(spec_, domain_frames_, scene, q, bound_radius_, L, penalty, gq);
+    add_domain_term(spec_, domain_frames_, scene, q, bound_radius_, half_extent_, L, penalty, gq);
   }
   add_pair_distance_term(spec_, q, L, penalty, gq);
   add_near_wall_term(spec_, q, L, penalty, gq);

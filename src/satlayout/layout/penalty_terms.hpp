@@ -75,9 +75,10 @@ struct DomainFrames {
 };
 DomainFrames domain_frames(const LayoutSpec& spec);
 // Containment of every circle in its face's outline, exclusion from keep-outs;
-// parts whose bounding circle clears a boundary skip it.
+// parts whose bounding circle or extent rectangle clears a boundary skip it.
 void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
-                     const std::vector<double>& bound_radius, double length_ref, ExteriorPenalty& penalty, Pose& grad);
+                     const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                     double length_ref, ExteriorPenalty& penalty, Pose& grad);
 // The straightforward forms the two above are tested against (same value
 // and gradient, same order of summation): every circle pair of each given
 // part pair, every circle against every boundary.
