@@ -4,6 +4,7 @@
 
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/layout/layout_problem.hpp"
+#include "satlayout/layout/layout_verifier.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
 #include <cmath>
@@ -381,6 +382,64 @@ TEST(LayoutProblem, ObjectiveAfterSwapsIsTheObjectiveOfTheSwappedPose) {
   EXPECT_GT(changed, static_cast<int>(pairs.size()) / 2);  // the exchanges do move the objective
 }
 
+TEST(LayoutProblem, DoubleExchangesAreThoseWhoseCoMStaysNearItsBox) {
+  // Every two disjoint exchanges of one face at once: the doubles reported
+  // are exactly those whose CoM (from the verifier's mass properties of the
+  // pose with both made) ends within the allowance outside the CoM box, or
+  // no farther out than the pose's own CoM; each with the objective of that
+  // pose. The box is centred on the pose's CoM so that some doubles stay
+  // inside and some do not.
+  LayoutSpec spec = mixed_spec(12, 0.12, 7);
+  Rng rng(3);
+  const Pose q = LayoutProblem(spec).random_pose(rng);
+  spec.com.expected = verify_layout(spec, q).mass_properties.com_B.head<2>();
+  spec.com.tolerance = Eigen::Vector2d(0.002, 0.003);
+  const LayoutProblem p(spec);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  const auto& parts = spec.components;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      if (parts[i].domain == parts[j].domain) pairs.emplace_back(i, j);
+  const double allowance = 0.004;
+  const SwapObjectives f = p.objective_after_swaps(q, pairs, allowance);
+  EXPECT_TRUE(p.objective_after_swaps(q, pairs).doubles.empty());  // off by default
+  ASSERT_EQ(f.after, p.objective_after_swaps(q, pairs).after);     // the single ones as without doubles
+  auto excess = [&](const Pose& t) {
+    const Eigen::Vector2d c = verify_layout(spec, t).mass_properties.com_B.head<2>();
+    return ((c - spec.com.expected).cwiseAbs() - spec.com.tolerance).cwiseMax(0.0).maxCoeff();
+  };
+  ASSERT_EQ(excess(q), 0);
+  std::size_t next = 0, kept = 0, left = 0;
+  for (std::size_t a = 0; a < pairs.size(); ++a)
+    for (std::size_t b = a + 1; b < pairs.size(); ++b) {
+      const auto [i, j] = pairs[a];
+      const auto [k, l] = pairs[b];
+      if (i == k || i == l || j == k || j == l) continue;
+      Pose t = q;
+      swap_positions(t, i, j);
+      swap_positions(t, k, l);
+      const double e = excess(t);
+      const bool reported = next < f.doubles.size() && f.doubles[next].first == a && f.doubles[next].second == b;
+      if (std::abs(e - allowance) < 1e-9) {  // on the edge: either verdict is rounding
+        next += reported;
+        continue;
+      }
+      EXPECT_EQ(reported, e <= allowance) << a << " " << b << " excess " << e;
+      if (!reported) {
+        ++left;
+        continue;
+      }
+      ++kept;
+      Evaluation ev;
+      p.evaluate(t, 1, nullptr, &ev);
+      EXPECT_NEAR(f.doubles[next].after, ev.objective, 1e-12 * std::abs(ev.objective)) << a << " " << b;
+      ++next;
+    }
+  EXPECT_EQ(next, f.doubles.size());  // in (a, b) order, none other
+  EXPECT_GT(kept, 10u) << left;       // some stay near the box
+  EXPECT_GT(left, 10u);               // and some do not
+}
+
 TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
   // Per-thread scratch: two threads evaluating different poses of one
   // problem at once get what one thread gets alone.
@@ -466,6 +525,16 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {stall_tolerance: 0.005}\n")).spec().settings.stall_tolerance,
             0.005);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
+  // Double exchanges: from kManyParts to below kRefineFullParts when the objective weighs the products.
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.swap_doubles, 0);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.swap_doubles,
+            kSwapDoubles);
+  EXPECT_EQ(LayoutProblem(parts_spec(39, 0, "", "products")).spec().settings.swap_doubles, kSwapDoubles);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRefineFullParts), 0, "", "products")).spec().settings.swap_doubles,
+            0);
+  EXPECT_EQ(many.spec().settings.swap_doubles, 0);  // the moments alone
+  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "optimizer: {swap_doubles: 0.5}\n")).spec().settings.swap_doubles, 0.5);
+  EXPECT_EQ(LayoutProblem(parts_spec(30, 0, "optimizer: {swap_doubles: 0}\n")).spec().settings.swap_doubles, 0);
   // Early rejection: from kRejectEarlyParts on.
   EXPECT_EQ(many.spec().settings.reject_early, 0);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts) - 1, 0, "")).spec().settings.reject_early, 0);

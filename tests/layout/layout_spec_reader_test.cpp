@@ -108,9 +108,13 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(read("optimizer: {refine_work: auto}\n").refine_work, -1);
   EXPECT_EQ(defaults.swap_tries, -1);  // auto
   EXPECT_EQ(read("optimizer: {swap_tries: auto}\n").swap_tries, -1);
-  const auto swaps = read("optimizer: {swap_tries: 0, swap_similar_area: 0.3}\n");
+  const auto swaps = read("optimizer: {swap_tries: 0, swap_similar_area: 0.3, swap_doubles: 0.5}\n");
   EXPECT_EQ(swaps.swap_tries, 0);
   EXPECT_EQ(swaps.swap_similar_area, 0.3);
+  EXPECT_EQ(swaps.swap_doubles, 0.5);
+  EXPECT_EQ(defaults.swap_doubles, -1);  // auto
+  EXPECT_EQ(read("optimizer: {swap_doubles: auto}\n").swap_doubles, -1);
+  EXPECT_EQ(read("optimizer: {swap_doubles: 0}\n").swap_doubles, 0);
   EXPECT_EQ(defaults.reject_early, -1);  // auto
   EXPECT_EQ(read("optimizer: {reject_early: auto}\n").reject_early, -1);
   EXPECT_EQ(read("optimizer: {reject_early: 2.5}\n").reject_early, 2.5);
@@ -133,6 +137,8 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
       {"optimizer: {swap_tries: -1}\n", "swap_tries"},
       {"optimizer: {swap_tries: few}\n", "swap_tries"},
       {"optimizer: {swap_similar_area: 1}\n", "swap_similar_area"},
+      {"optimizer: {swap_doubles: -1}\n", "swap_doubles"},
+      {"optimizer: {swap_doubles: twice}\n", "swap_doubles"},
       {"optimizer: {reject_early: -1}\n", "reject_early"},
       {"optimizer: {reject_early: often}\n", "reject_early"},
       {"optimizer: {stall_tolerance: -1}\n", "stall_tolerance"},

@@ -158,6 +158,31 @@ TEST(LayoutRuns, ALooseAnnealingTargetOnTheMomentsStillEndsExactlyFeasible) {
 // From kManyParts to below kRefineFullParts movable parts a default run set
 // is two independent chains of one candidate each (the best is kept):
 // thread-blind, nothing dropped, and the chains those settings give when set.
+// Double exchanges (swap_doubles; auto only for a products objective): two
+// exchanges at once whose CoM shifts cancel, tried once no single one is
+// left. With a short annealing the descent has the assignment to do; in a
+// 3 mm CoM box it takes some doubles after the singles, and the layout ends
+// exactly feasible.
+TEST(LayoutRuns, DoubleExchangesAreTakenWhereSingleOnesWouldLeaveTheCoMBox) {
+  auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
+  spec.settings.runs = 1;
+  spec.settings.iterations = 100;
+  spec.settings.stall_window = 0;
+  spec.settings.swap_tries = 400;
+  spec.settings.swap_doubles = layout::kSwapDoubles;
+  const LayoutRun with = run_layouts(spec).runs.at(0);
+  EXPECT_GT(with.double_swaps, 0);
+  EXPECT_LE(with.double_swaps, with.swaps);
+  EXPECT_TRUE(with.report.feasible);
+  spec.settings.swap_doubles = 0;
+  const LayoutRun without = run_layouts(spec).runs.at(0);
+  EXPECT_EQ(without.double_swaps, 0);
+  EXPECT_GT(without.swaps, 0);
+  EXPECT_TRUE(without.report.feasible);
+  EXPECT_EQ(without.annealing_steps, with.annealing_steps);  // the same annealing before the descent
+  EXPECT_GT(with.swaps, without.swaps);                       // the singles' descent, then doubles
+}
+
 TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
   auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
   ASSERT_EQ(spec.settings.runs, 0);

@@ -198,8 +198,9 @@ void LayoutProblem::mass_moments(const Pose& q, const std::vector<Eigen::Vector2
   }
 }
 
-SwapObjectives LayoutProblem::objective_after_swaps(
-    const Pose& q, const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const {
+SwapObjectives LayoutProblem::objective_after_swaps(const Pose& q,
+                                                   const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                                   double double_com_allowance) const {
   const std::size_t n = spec_.components.size();
   std::vector<Eigen::Vector2d> turn(n);
   for (std::size_t i = 0; i < n; ++i) turn[i] = {std::cos(q[3 * i + 2]), std::sin(q[3 * i + 2])};
@@ -214,6 +215,9 @@ SwapObjectives LayoutProblem::objective_after_swaps(
   SwapObjectives out;
   out.now = objective(IO - point_inertia(total_mass_, F / total_mass_));  // as evaluate_with forms I_C
   // An exchange moves two point masses; their own inertia turns with them unchanged.
+  const bool doubles = double_com_allowance >= 0 && spec_.com.enabled;
+  std::vector<Eigen::Vector3d> dF;
+  std::vector<Eigen::Matrix3d> dIO;
   out.after.reserve(pairs.size());
   for (const auto& [i, j] : pairs) {
     const double mi = spec_.components[i].mass, mj = spec_.components[j].mass;
@@ -223,7 +227,28 @@ SwapObjectives LayoutProblem::objective_after_swaps(
     const Eigen::Matrix3d IO2 = IO + point_inertia(mi, pi2) - point_inertia(mi, pi) + point_inertia(mj, pj2) -
                                 point_inertia(mj, pj);
     out.after.push_back(objective(IO2 - point_inertia(total_mass_, F2 / total_mass_)));
+    if (doubles) {
+      dF.push_back(F2 - F);
+      dIO.push_back(IO2 - IO);
+    }
   }
+  if (!doubles) return out;
+  // Two disjoint exchanges add their changes. The CoM test comes first: it
+  // is a few operations, and it keeps few of the pairs of pairs.
+  auto excess = [&](const Eigen::Vector3d& moment) {
+    const Eigen::Vector2d c = moment.head<2>() / total_mass_;
+    return ((c - spec_.com.expected).cwiseAbs() - spec_.com.tolerance).cwiseMax(0.0).maxCoeff();
+  };
+  const double limit = std::max(double_com_allowance, excess(F));
+  for (std::size_t a = 0; a < pairs.size(); ++a)
+    for (std::size_t b = a + 1; b < pairs.size(); ++b) {
+      const auto [i, j] = pairs[a];
+      const auto [k, l] = pairs[b];
+      if (i == k || i == l || j == k || j == l) continue;
+      const Eigen::Vector3d F2 = F + dF[a] + dF[b];
+      if (excess(F2) > limit) continue;
+      out.doubles.push_back({a, b, objective(IO + dIO[a] + dIO[b] - point_inertia(total_mass_, F2 / total_mass_))});
+    }
   return out;
 }
 

@@ -27,9 +27,16 @@ struct Evaluation {
   double max_other = 0;      // max of the other normalised g (with the margin), 0 when all hold
 };
 
+// Two exchanges at once: pairs[first] and pairs[second] (first < second).
+struct DoubleExchange {
+  std::size_t first = 0, second = 0;
+  double after = 0;  //!< [kg*m^2] f with both exchanged
+};
+
 struct SwapObjectives {
   double now = 0;             //!< [kg*m^2] f at the pose
   std::vector<double> after;  //!< [kg*m^2] f with each pair exchanged
+  std::vector<DoubleExchange> doubles;  // see objective_after_swaps
 };
 
 class LayoutProblem {
@@ -76,8 +83,13 @@ class LayoutProblem {
   // time (swap_positions): the mass properties updated by the two moved
   // masses, no geometry, so a whole neighbourhood is ranked for the cost of
   // about one evaluation.
-  SwapObjectives objective_after_swaps(const Pose& q,
-                                       const std::vector<std::pair<std::size_t, std::size_t>>& pairs) const;
+  // With `double_com_allowance` >= 0 [m] and a CoM box, also every two
+  // disjoint pairs exchanged at once whose CoM ends at most that far outside
+  // the box (or no farther than the pose's own CoM, if that is farther):
+  // two exchanges whose CoM shifts cancel, where either alone would move
+  // the CoM out (docs/layout.md, "Double exchanges").
+  SwapObjectives objective_after_swaps(const Pose& q, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                                       double double_com_allowance = -1) const;
 
   // Circles of component i in the face plane at pose q.
   std::vector<Circle> world_circles(std::size_t i, const Pose& q) const;

@@ -84,6 +84,9 @@ void validate(const OptimizerSettings& s) {
     invalid_field(at + "swap_tries", std::to_string(s.swap_tries), "must be at least 0 (0: no swap descent) or auto (-1)");
   if (!((s.reject_early >= 0 && std::isfinite(s.reject_early)) || s.reject_early == -1))
     invalid_field(at + "reject_early", value_text(s.reject_early), "must be finite and at least 0 (0: off) or auto (-1)");
+  if (!((s.swap_doubles >= 0 && std::isfinite(s.swap_doubles)) || s.swap_doubles == -1))
+    invalid_field(at + "swap_doubles", value_text(s.swap_doubles),
+                  "must be finite and at least 0 (CoM-box tolerances; 0: off) or auto (-1)");
   if (!(s.swap_similar_area >= 0 && s.swap_similar_area < 1))
     invalid_field(at + "swap_similar_area", value_text(s.swap_similar_area),
                   "must lie in [0, 1) (a share of the larger area)");
@@ -118,6 +121,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
                                 : 0;
   if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
   const bool short_runs = many && movable_parts < kRefineFullParts;
+  if (s.swap_doubles < 0) s.swap_doubles = short_runs && !moments_only ? kSwapDoubles : 0;
   if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
   if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
   return s;

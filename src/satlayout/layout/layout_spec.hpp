@@ -164,6 +164,11 @@ struct OptimizerSettings {
   // most swap_tries exchanges examined. 0 turns it off; -1: auto (resolve_auto).
   int swap_tries = -1;
   double swap_similar_area = 0.5;
+  // Double exchanges in the swap descent: two exchanges at once whose CoM
+  // ends at most swap_doubles CoM-box tolerances (the smaller of x, y)
+  // outside the box, tried once no single one is left. 0 turns them off;
+  // -1: auto (resolve_auto; docs/layout.md, "Double exchanges").
+  double swap_doubles = -1;
   // Early rejection in the annealing and its refine stage: each step's
   // Metropolis number is drawn before its local solve, and the solve gives
   // up (the step is rejected) once its merit is still above the bound
@@ -225,6 +230,14 @@ void validate(const OptimizerSettings& settings);
 // chain's speculative candidates, for about 1.4-2 times the wall time
 // (a products objective gains too but its chains run longer, up to 2-3
 // times the wall time: docs/layout.md, "Two runs from 20 to 39 parts").
+// Double exchanges (-1) are kSwapDoubles from kManyParts to below
+// kRefineFullParts movable parts when the objective weighs the products,
+// else off: a products objective is decided with the CoM on its box's
+// edge, where single exchanges move the CoM out; on the family's decks
+// there they lowered the products for up to 0.4 s more a run, while on the
+// round plate (moments) they cost up to 1.3 s a run at 30 parts and raised
+// some objectives (docs/benchmarks.md); from 40 parts on they are
+// unmeasured.
 // Candidates (0) are 1 for several runs in that range (the runs fill the
 // cores; a run's candidates would only drop work), else 2 (runs set
 // elsewhere keep their chains). Set values are kept.
@@ -232,6 +245,7 @@ inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
+inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
 inline constexpr std::size_t kSwapWork = 4800;

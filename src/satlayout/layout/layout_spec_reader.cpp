@@ -239,7 +239,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
                 "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
                 "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
-                "swap_tries", "swap_similar_area", "reject_early", "note"});
+                "swap_tries", "swap_similar_area", "swap_doubles", "reject_early", "note"});
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -299,6 +299,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
                                       "must be positive (evaluations x parts)");
   s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
   if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
+  s.swap_doubles = read_number_or_auto(n, "swap_doubles", s.swap_doubles, [](double x) { return x >= 0; },
+                                       "must be at least 0 (CoM-box tolerances; 0: off)");
   s.reject_early = read_number_or_auto(n, "reject_early", s.reject_early, [](double x) { return x >= 0; },
                                        "must be at least 0 (0: off)");
   return s;

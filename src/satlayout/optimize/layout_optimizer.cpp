@@ -262,16 +262,44 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     // A gain below the inertia resolution of the geometric tolerance is none
     // (a products objective at its zero optimum has nothing left to gain).
     const double resolution = moment_resolution_base(problem.spec());
+    // Double exchanges (settings.swap_doubles): two at once whose CoM shifts
+    // about cancel, where each alone moves the CoM out of a tight box and
+    // its settle cannot take that back among dense neighbours. They are
+    // tried once no single exchange is left to try, so the descent's path
+    // is the singles' one up to there. Ids: k < P a single exchange, P + a P
+    // + b the double (a, b), the same in every ranking (a failed move is
+    // not tried again).
+    const std::size_t P = pairs.size();
+    const double double_com_allowance =
+        settings.swap_doubles > 0 ? settings.swap_doubles * problem.spec().com.tolerance.minCoeff() : -1;
     optimize::RankedDescentHooks dh;
     dh.rank = [&](const Pose& q) {
-      const SwapObjectives f = problem.objective_after_swaps(q, pairs);
+      const SwapObjectives f = problem.objective_after_swaps(q, pairs, double_com_allowance);
+      const double below = f.now - std::max(resolution, 1e-9 * std::abs(f.now));
+      std::vector<std::pair<double, std::size_t>> ranked;  // (f after the move, id)
+      for (std::size_t k = 0; k < P; ++k)
+        if (f.after[k] < below) ranked.emplace_back(f.after[k], k);
+      for (const DoubleExchange& d : f.doubles)
+        if (d.after < below) ranked.emplace_back(d.after, P + d.first * P + d.second);
+      // The single exchanges first, then the doubles, each in the order of their gain.
+      std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
+        if ((a.second >= P) != (b.second >= P)) return a.second < P;
+        return a.first < b.first;
+      });
       std::vector<std::size_t> ids;
-      for (std::size_t k = 0; k < pairs.size(); ++k)
-        if (f.after[k] < f.now - std::max(resolution, 1e-9 * std::abs(f.now))) ids.push_back(k);
-      std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return f.after[a] < f.after[b]; });
+      ids.reserve(ranked.size());
+      for (const auto& m : ranked) ids.push_back(m.second);
       return ids;
     };
-    dh.apply = [&](Pose& q, std::size_t k) { swap_positions(q, pairs[k].first, pairs[k].second); };
+    dh.apply = [&](Pose& q, std::size_t k) {
+      if (k < P) {
+        swap_positions(q, pairs[k].first, pairs[k].second);
+        return;
+      }
+      const std::size_t a = (k - P) / P, b = (k - P) % P;
+      swap_positions(q, pairs[a].first, pairs[a].second);
+      swap_positions(q, pairs[b].first, pairs[b].second);
+    };
     dh.settle = [&](Pose& q) { return local(q, r, swap_evaluations, 0); };
     // Early rejection: an exchange is taken only below the current merit, so
     // a settle plainly not going there can give up (as the annealing's do).
@@ -289,6 +317,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     result.best = d.best;
     run.swap_tries = d.tries;
     run.swaps = d.accepted;
+    run.double_swaps = static_cast<int>(std::count_if(d.taken.begin(), d.taken.end(), [&](std::size_t k) { return k >= P; }));
     run.given_up_swaps = d.given_up;
     run.dropped_candidates += d.dropped;
     if (cut) run.stop_reason = cut;

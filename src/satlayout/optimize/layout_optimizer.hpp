@@ -29,6 +29,7 @@ struct LayoutRun {
   int given_up_steps = 0;     // of annealing_steps, those rejected early (their solve gave up)
   int swap_tries = 0;         // exchanges the swap descent examined
   int swaps = 0;              // of them, taken
+  int double_swaps = 0;       // of those, two exchanges at once (settings.swap_doubles)
   int given_up_swaps = 0;     // of swap_tries, those rejected early (their solve gave up)
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
