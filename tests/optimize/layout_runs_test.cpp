@@ -155,9 +155,6 @@ TEST(LayoutRuns, ALooseAnnealingTargetOnTheMomentsStillEndsExactlyFeasible) {
                               [](OptimizerSettings& s) { s.anneal_violation_target = HUGE_VAL; }});
 }
 
-// From kManyParts to below kRefineFullParts movable parts a default run set
-// is two independent chains of one candidate each (the best is kept):
-// thread-blind, nothing dropped, and the chains those settings give when set.
 // Double exchanges (swap_doubles; auto only for a products objective): two
 // exchanges at once whose CoM shifts cancel, tried once no single one is
 // left. With a short annealing the descent has the assignment to do; in a
@@ -183,6 +180,9 @@ TEST(LayoutRuns, DoubleExchangesAreTakenWhereSingleOnesWouldLeaveTheCoMBox) {
   EXPECT_GT(with.swaps, without.swaps);                       // the singles' descent, then doubles
 }
 
+// From kManyParts to below kRefineFullParts movable parts a default run set
+// is two independent chains of one candidate each (the best is kept):
+// thread-blind, nothing dropped, and the chains those settings give when set.
 TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
   auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
   ASSERT_EQ(spec.settings.runs, 0);
