@@ -84,30 +84,13 @@ double centre_separation(const Footprint& ko, const Eigen::Matrix2d& R, const Ei
   return separation(std::get<Rect>(ko), R, Circle{p, 0.0});
 }
 
-// Whether the part's extent rectangle (centre p, frame (cos, sin) = t, half
-// sides h) comes within `slack` of the keep-out: a circular one by its
-// distance from the rectangle, a rectangular one by the separating axes of
-// the two rectangles.
+// Whether the part's extent rectangle (centre p, frame t, half sides h)
+// comes within `slack` of the keep-out (R its rotation).
 bool reaches_keep_out(const Footprint& ko, const Eigen::Matrix2d& R, const Eigen::Vector2d& p,
                       const Eigen::Vector2d& t, const Eigen::Vector2d& h, double slack) {
-  if (const auto* kc = std::get_if<Circle>(&ko)) {
-    const Eigen::Vector2d d = kc->center - p;
-    const double ux = std::max(0.0, std::abs(t.x() * d.x() + t.y() * d.y()) - h.x());
-    const double uy = std::max(0.0, std::abs(t.x() * d.y() - t.y() * d.x()) - h.y());
-    const double r = kc->radius + slack;
-    return ux * ux + uy * uy < r * r;
-  }
+  if (const auto* kc = std::get_if<Circle>(&ko)) return disc_reaches_rectangle(kc->center - p, kc->radius + slack, t, h);
   const Rect& rk = std::get<Rect>(ko);
-  const Eigen::Vector2d d = rk.center - p;
-  const Eigen::Vector2d k0 = R.col(0), k1 = R.col(1);  // the keep-out's axes
-  const Eigen::Vector2d e0 = t, e1(-t.y(), t.x());     // the part's
-  const double c00 = std::abs(e0.dot(k0)), c01 = std::abs(e0.dot(k1)), c10 = std::abs(e1.dot(k0)),
-               c11 = std::abs(e1.dot(k1));
-  const Eigen::Vector2d& H = rk.half_size;
-  return std::abs(d.dot(e0)) <= h.x() + H.x() * c00 + H.y() * c01 + slack &&
-         std::abs(d.dot(e1)) <= h.y() + H.x() * c10 + H.y() * c11 + slack &&
-         std::abs(d.dot(k0)) <= H.x() + h.x() * c00 + h.y() * c10 + slack &&
-         std::abs(d.dot(k1)) <= H.y() + h.x() * c01 + h.y() * c11 + slack;
+  return !rectangles_apart(p - rk.center, t, h, R.col(0), rk.half_size, slack);
 }
 
 Eigen::Matrix2d footprint_rotation(const Footprint& f) {

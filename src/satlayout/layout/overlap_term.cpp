@@ -98,26 +98,11 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
     const Eigen::Vector2d d = c.w - p;
     const double reach = c.radius + bound_radius[part] + slack;
     if (d.squaredNorm() >= reach * reach) return false;
-    const Eigen::Vector2d& t = scene.turn[part];  // (cos, sin): d in the part's frame
-    const double ux = std::abs(t.x() * d.x() + t.y() * d.y()) - half_extent[part].x();
-    const double uy = std::abs(t.x() * d.y() - t.y() * d.x()) - half_extent[part].y();
-    const double ex = std::max(0.0, ux), ey = std::max(0.0, uy);
-    const double r = c.radius + slack;
-    return ex * ex + ey * ey < r * r;
-  };
-  auto rectangles_apart = [&](std::size_t i, std::size_t j, const Eigen::Vector2d& d) {
-    const Eigen::Vector2d &ti = scene.turn[i], &tj = scene.turn[j];
-    const Eigen::Vector2d &hi = half_extent[i], &hj = half_extent[j];
-    // |cos|, |sin| of the angle between the parts' frames
-    const double ac = std::abs(ti.x() * tj.x() + ti.y() * tj.y()), as = std::abs(ti.x() * tj.y() - ti.y() * tj.x());
-    return std::abs(ti.x() * d.x() + ti.y() * d.y()) > hi.x() + hj.x() * ac + hj.y() * as + slack ||
-           std::abs(ti.x() * d.y() - ti.y() * d.x()) > hi.y() + hj.x() * as + hj.y() * ac + slack ||
-           std::abs(tj.x() * d.x() + tj.y() * d.y()) > hj.x() + hi.x() * ac + hi.y() * as + slack ||
-           std::abs(tj.x() * d.y() - tj.y() * d.x()) > hj.y() + hi.x() * as + hi.y() * ac + slack;
+    return disc_reaches_rectangle(d, c.radius + slack, scene.turn[part], half_extent[part]);
   };
   for (const auto& [i, j] : pairs) {
     const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
-    if (rectangles_apart(i, j, pi - pj)) continue;
+    if (rectangles_apart(pi - pj, scene.turn[i], half_extent[i], scene.turn[j], half_extent[j], slack)) continue;
     near.clear();
     for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
       if (reaches(wc[a], j, pj)) near.push_back(a);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -23,6 +24,28 @@ namespace satlayout::layout {
 // minimum.
 inline double smooth_abs(double x, double eta) { return std::sqrt(x * x + eta * eta) - eta; }
 inline double smooth_abs_slope(double x, double eta) { return x / std::sqrt(x * x + eta * eta); }
+
+// Extent rectangles (a part's circles all lie in one: centre, frame t =
+// (cos, sin), half sides h; circle_half_extent), the pruning tests of the
+// overlap and domain terms. A disc at offset d from the rectangle's centre
+// reaches it when closer than r (the caller adds its rounding slack).
+inline bool disc_reaches_rectangle(const Eigen::Vector2d& d, double r, const Eigen::Vector2d& t,
+                                   const Eigen::Vector2d& h) {
+  const double ux = std::max(0.0, std::abs(t.x() * d.x() + t.y() * d.y()) - h.x());
+  const double uy = std::max(0.0, std::abs(t.x() * d.y() - t.y() * d.x()) - h.y());
+  return ux * ux + uy * uy < r * r;
+}
+// Two rectangles (frames ti, tj; half sides hi, hj; d = centre i − centre j)
+// apart by more than `slack` on one of their four axes (separating axes).
+inline bool rectangles_apart(const Eigen::Vector2d& d, const Eigen::Vector2d& ti, const Eigen::Vector2d& hi,
+                             const Eigen::Vector2d& tj, const Eigen::Vector2d& hj, double slack) {
+  // |cos|, |sin| of the angle between the frames
+  const double ac = std::abs(ti.x() * tj.x() + ti.y() * tj.y()), as = std::abs(ti.x() * tj.y() - ti.y() * tj.x());
+  return std::abs(ti.x() * d.x() + ti.y() * d.y()) > hi.x() + hj.x() * ac + hj.y() * as + slack ||
+         std::abs(ti.x() * d.y() - ti.y() * d.x()) > hi.y() + hj.x() * as + hj.y() * ac + slack ||
+         std::abs(tj.x() * d.x() + tj.y() * d.y()) > hj.x() + hi.x() * ac + hi.y() * as + slack ||
+         std::abs(tj.x() * d.y() - tj.y() * d.x()) > hj.y() + hi.x() * as + hi.y() * ac + slack;
+}
 
 // The finite circles of every component at a pose, in the face plane.
 struct WorldCircle {
