@@ -4,6 +4,7 @@
 
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/layout/layout_problem.hpp"
+#include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
@@ -405,8 +406,7 @@ TEST(LayoutProblem, DoubleExchangesAreThoseWhoseCoMStaysNearItsBox) {
   EXPECT_TRUE(p.objective_after_swaps(q, pairs).doubles.empty());  // off by default
   ASSERT_EQ(f.after, p.objective_after_swaps(q, pairs).after);     // the single ones as without doubles
   auto excess = [&](const Pose& t) {
-    const Eigen::Vector2d c = verify_layout(spec, t).mass_properties.com_B.head<2>();
-    return ((c - spec.com.expected).cwiseAbs() - spec.com.tolerance).cwiseMax(0.0).maxCoeff();
+    return com_box_excess(spec.com, verify_layout(spec, t).mass_properties.com_B.head<2>());
   };
   ASSERT_EQ(excess(q), 0);
   std::size_t next = 0, kept = 0, left = 0;

@@ -236,8 +236,7 @@ SwapObjectives LayoutProblem::objective_after_swaps(const Pose& q,
   // Two disjoint exchanges add their changes. The CoM test comes first: it
   // is a few operations, and it keeps few of the pairs of pairs.
   auto excess = [&](const Eigen::Vector3d& moment) {
-    const Eigen::Vector2d c = moment.head<2>() / total_mass_;
-    return ((c - spec_.com.expected).cwiseAbs() - spec_.com.tolerance).cwiseMax(0.0).maxCoeff();
+    return com_box_excess(spec_.com, Eigen::Vector2d(moment.head<2>() / total_mass_));
   };
   const double limit = std::max(double_com_allowance, excess(F));
   for (std::size_t a = 0; a < pairs.size(); ++a)

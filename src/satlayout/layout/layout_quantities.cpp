@@ -24,6 +24,10 @@ double component_mass(const LayoutSpec& spec) {
   return m;
 }
 
+double com_box_excess(const ComBox& box, const Eigen::Vector2d& c) {
+  return ((c - box.expected).cwiseAbs() - box.tolerance).cwiseMax(0.0).maxCoeff();
+}
+
 double moment_resolution_base(const LayoutSpec& spec) {
   return 2 * component_mass(spec) * length_scale(spec) * spec.settings.tolerance;
 }

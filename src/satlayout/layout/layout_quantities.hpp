@@ -22,6 +22,10 @@ double length_scale(const LayoutSpec& spec);
 // Total mass of the placed components [kg].
 double component_mass(const LayoutSpec& spec);
 
+// How far the CoM c (x, y) lies outside the CoM box [m]: the larger excess
+// of |c − expected| over the tolerance on x and y, 0 inside.
+double com_box_excess(const ComBox& box, const Eigen::Vector2d& c);
+
 // The moment resolution a layout's geometric tolerance allows [kg*m^2]:
 // max(2 m L tol, 1e-12 I_max), with m the component mass, L = L_ref, tol the
 // geometric tolerance and I_max the largest |diagonal entry| of inertia_C
