@@ -85,8 +85,8 @@ TEST(RankedDescent, ReachesTheRearrangementOptimumWhenEveryMoveSettles) {
   EXPECT_NEAR(r.merit, p.optimum(kStart), 1e-12);
   EXPECT_DOUBLE_EQ(r.merit, p.merit(r.best));
   EXPECT_LT(r.merit, p.merit(kStart));
-  EXPECT_GT(r.accepted, 0);
-  EXPECT_EQ(r.tries, r.accepted);  // the best-ranked exchange always lowers this merit
+  EXPECT_GT(r.taken.size(), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(r.tries), r.taken.size());  // the best-ranked exchange always lowers this merit
   EXPECT_EQ(r.dropped, 0);
 }
 
@@ -102,11 +102,11 @@ TEST(RankedDescent, ExaminesTheSameMovesWhateverTheBatch) {
     const auto many = ranked_descent(kStart, p.merit(kStart), hooks, o);
     EXPECT_EQ(many.best, one.best) << c;
     EXPECT_EQ(many.tries, one.tries) << c;
-    EXPECT_EQ(many.accepted, one.accepted) << c;
+    EXPECT_EQ(many.taken.size(), one.taken.size()) << c;
     EXPECT_GT(many.dropped, 0) << c;
   }
   EXPECT_EQ(one.dropped, 0);
-  EXPECT_GT(one.tries, one.accepted);
+  EXPECT_GT(static_cast<std::size_t>(one.tries), one.taken.size());
 }
 
 TEST(RankedDescent, NeverSettlesAFailedMoveAgainAndEndsWhenAllFailed) {
@@ -130,7 +130,7 @@ TEST(RankedDescent, NeverSettlesAFailedMoveAgainAndEndsWhenAllFailed) {
       ++failed;
     }
   EXPECT_GT(failed, 0);
-  EXPECT_EQ(r.tries, r.accepted + failed);
+  EXPECT_EQ(static_cast<std::size_t>(r.tries), r.taken.size() + static_cast<std::size_t>(failed));
   // At the end no ranked exchange of an odd id is left to lower the merit.
   for (std::size_t id : p.hooks().rank(r.best)) EXPECT_EQ(id % 2, 0u) << id;
   EXPECT_GT(r.merit, p.optimum(kStart));  // the refused exchanges were needed
@@ -149,7 +149,7 @@ TEST(RankedDescent, StopsAtItsTriesOrWhenProgressSaysSo) {
   };
   auto r = ranked_descent(kStart, p.merit(kStart), hooks, o);
   EXPECT_EQ(r.tries, 2);
-  EXPECT_EQ(r.accepted, 2);
+  EXPECT_EQ(r.taken.size(), 2u);
   // Batch 1: two settled, the first taken, one dropped; batch 2: the one try left.
   EXPECT_EQ(r.dropped, 1);
   EXPECT_EQ(settles.load(), r.tries + r.dropped);
@@ -167,7 +167,7 @@ TEST(RankedDescent, StopsAtItsTriesOrWhenProgressSaysSo) {
   };
   r = ranked_descent(kStart, p.merit(kStart), hooks, o);
   EXPECT_EQ(r.tries, 3);
-  EXPECT_EQ(r.accepted, 3);
+  EXPECT_EQ(r.taken.size(), 3u);
 
   o.max_tries = 0;
   r = ranked_descent(kStart, p.merit(kStart), p.hooks(), o);
@@ -196,17 +196,17 @@ TEST(RankedDescent, ASettleThatGivesUpOnlyWhatWouldFailLeavesTheDescentAsItWas) 
   const auto r = ranked_descent(kStart, p.merit(kStart), early, o);
   EXPECT_EQ(r.best, ref.best);
   EXPECT_EQ(r.tries, ref.tries);
-  EXPECT_EQ(r.accepted, ref.accepted);
+  EXPECT_EQ(r.taken.size(), ref.taken.size());
   EXPECT_EQ(r.dropped, ref.dropped);
   EXPECT_EQ(ref.given_up, 0);
-  EXPECT_EQ(r.given_up, r.tries - r.accepted);
+  EXPECT_EQ(static_cast<std::size_t>(r.given_up), static_cast<std::size_t>(r.tries) - r.taken.size());
   EXPECT_GT(r.given_up, 0);
   EXPECT_EQ(bounds_seen.load(), r.tries + r.dropped);  // used in place of settle
 
   // Giving up on everything takes nothing.
   early.settle_below = [](std::vector<double>&, double) { return std::numeric_limits<double>::infinity(); };
   const auto none = ranked_descent(kStart, p.merit(kStart), early, o);
-  EXPECT_EQ(none.accepted, 0);
+  EXPECT_TRUE(none.taken.empty());
   EXPECT_EQ(none.best, kStart);
   EXPECT_EQ(none.given_up, none.tries);
   EXPECT_GT(none.tries, 0);

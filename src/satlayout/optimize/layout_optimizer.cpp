@@ -276,19 +276,17 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     dh.rank = [&](const Pose& q) {
       const SwapObjectives f = problem.objective_after_swaps(q, pairs, double_com_allowance);
       const double below = f.now - std::max(resolution, 1e-9 * std::abs(f.now));
-      std::vector<std::pair<double, std::size_t>> ranked;  // (f after the move, id)
-      for (std::size_t k = 0; k < P; ++k)
-        if (f.after[k] < below) ranked.emplace_back(f.after[k], k);
-      for (const DoubleExchange& d : f.doubles)
-        if (d.after < below) ranked.emplace_back(d.after, P + d.first * P + d.second);
       // The single exchanges first, then the doubles, each in the order of their gain.
-      std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-        if ((a.second >= P) != (b.second >= P)) return a.second < P;
-        return a.first < b.first;
-      });
+      std::vector<std::pair<double, std::size_t>> singles, doubles;  // (f after the move, id)
+      for (std::size_t k = 0; k < P; ++k)
+        if (f.after[k] < below) singles.emplace_back(f.after[k], k);
+      for (const DoubleExchange& d : f.doubles)
+        if (d.after < below) doubles.emplace_back(d.after, P + d.first * P + d.second);
       std::vector<std::size_t> ids;
-      ids.reserve(ranked.size());
-      for (const auto& m : ranked) ids.push_back(m.second);
+      for (auto* moves : {&singles, &doubles}) {
+        std::stable_sort(moves->begin(), moves->end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& m : *moves) ids.push_back(m.second);
+      }
       return ids;
     };
     dh.apply = [&](Pose& q, std::size_t k) {
@@ -316,7 +314,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     const auto d = optimize::ranked_descent(result.best, problem.evaluate(result.best, r, nullptr), dh, dopt);
     result.best = d.best;
     run.swap_tries = d.tries;
-    run.swaps = d.accepted;
+    run.swaps = static_cast<int>(d.taken.size());
     run.double_swaps = static_cast<int>(std::count_if(d.taken.begin(), d.taken.end(), [&](std::size_t k) { return k >= P; }));
     run.given_up_swaps = d.given_up;
     run.dropped_candidates += d.dropped;

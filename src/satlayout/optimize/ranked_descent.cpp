@@ -53,7 +53,6 @@ RankedDescentResult ranked_descent(std::vector<double> start, double merit, cons
         if (trial_merit[k] < bound) {
           res.best = std::move(trial[k]);
           res.merit = trial_merit[k];
-          ++res.accepted;
           res.taken.push_back(moves[next + k]);
           res.dropped += static_cast<int>(n - k - 1);
           taken = true;

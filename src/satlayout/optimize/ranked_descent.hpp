@@ -53,8 +53,7 @@ struct RankedDescentResult {
   std::vector<double> best;
   double merit = 0;
   int tries = 0;     // moves examined
-  int accepted = 0;  // of them, taken
-  std::vector<std::size_t> taken;  // the ids of those, in order
+  std::vector<std::size_t> taken;  // of them, the ids of those taken, in order
   int dropped = 0;   // settled but not examined (an earlier one of their batch was taken)
   int given_up = 0;  // examined moves whose settle gave up (settle_below)
 };
