@@ -236,8 +236,9 @@ void validate(const OptimizerSettings& settings);
 // edge, where single exchanges move the CoM out; on the family's decks
 // there they lowered the products for up to 0.4 s more a run, while on the
 // round plate (moments) they cost up to 1.3 s a run at 30 parts and raised
-// some objectives (docs/benchmarks.md); from 40 parts on they are
-// unmeasured.
+// some objectives (docs/benchmarks.md); from 40 parts on, where the
+// decks already come within 1 % of their 10x budget, a first measurement
+// found gains for about 0.5 s more a run, and they stay off.
 // Candidates (0) are 1 for several runs in that range (the runs fill the
 // cores; a run's candidates would only drop work), else 2 (runs set
 // elsewhere keep their chains). Set values are kept.
