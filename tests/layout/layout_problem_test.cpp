@@ -338,6 +338,56 @@ TEST(LayoutProblem, PrunedEvaluationEqualsTheStraightforwardOne) {
   }
 }
 
+// Evaluate keeps a contact list (the circle pairs and boundaries a circle
+// could reach) while no part has moved by half its skin, one circle
+// accuracy: evaluations on a kept list, after small moves and turns, equal
+// the straightforward ones, and bit for bit the ones on a list built at
+// that very pose (the order of the sums is the list's canonical one), so
+// which list a thread happened to keep never shows.
+TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
+  const LayoutProblem p(mixed_spec(40, 0.2, 11));
+  const LayoutProblem other(mixed_spec(12, 0.1, 4));  // evaluated between: its lists replace p's
+  const double accuracy = p.spec().settings.circle_accuracy;
+  Rng rng(9);
+  Pose q = p.random_pose(rng);
+  for (std::size_t i = 0; i < q.size(); i += 3) {
+    q[i] *= 0.8;
+    q[i + 1] *= 0.8;
+  }
+  auto fresh = [&](const Pose& at, Pose& g, double weight = 100.0, double margin = 0) {
+    Rng r(1);
+    Pose g_other;
+    other.evaluate(other.random_pose(r), weight, &g_other);
+    return p.evaluate(at, weight, &g, nullptr, margin);
+  };
+  Pose g_first;
+  p.evaluate(q, 100.0, &g_first);  // builds p's list at q
+  // Small steps from q, as a local solve takes them: each within the skin.
+  for (int step = 1; step <= 6; ++step) {
+    for (std::size_t i = 0; i < q.size(); i += 3) {
+      q[i] += 0.03 * accuracy * uniform(rng, -1, 1);
+      q[i + 1] += 0.03 * accuracy * uniform(rng, -1, 1);
+      q[i + 2] += 0.02 * uniform(rng, -1, 1) * accuracy;
+    }
+    Pose g_kept, g_fresh;
+    Evaluation e_kept;
+    const double kept = p.evaluate(q, 100.0, &g_kept, &e_kept);
+    const double built = fresh(q, g_fresh);
+    ASSERT_GT(e_kept.penalty_sum, 0) << "the pose must overlap somewhere";
+    EXPECT_EQ(kept, built) << "step " << step;
+    EXPECT_EQ(g_kept, g_fresh) << "step " << step;
+    expect_same_as_reference(p, q, 100.0, 0, ("step " + std::to_string(step)).c_str());
+  }
+  // Moves past the skin (a part relocated, one turned) rebuild the list.
+  q[0] += 0.05;
+  q[5] += 0.7;
+  expect_same_as_reference(p, q, 100.0, 0, "moved past the skin");
+  Pose g_a, g_b;
+  const double a = p.evaluate(q, 1e4, &g_a, nullptr, 1e-3);
+  EXPECT_EQ(a, fresh(q, g_b, 1e4, 1e-3));
+  EXPECT_EQ(g_a, g_b);
+}
+
 TEST(LayoutProblem, PrunedEvaluationIsExactWithoutOverlap) {
   // Four parts clear of each other and of every boundary: no circle is
   // in contact, so the pruned form skips every circle; same φ and gradient.
@@ -579,6 +629,18 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
+  // Chains: two from kManyParts to below kRefineFullParts on a products
+  // objective with one run, else one; a set value is kept.
+  auto chains = [&](int movable, const std::string& optimizer, const std::string& objective) {
+    return LayoutProblem(parts_spec(movable, 0, optimizer, objective)).spec().settings.chains;
+  };
+  EXPECT_EQ(chains(static_cast<int>(kManyParts), "", "products"), kProductsChains);
+  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts) - 1, "", "{moments: 1, products: 0.1}"), kProductsChains);
+  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), 1);
+  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), 1);
+  EXPECT_EQ(chains(30, "", "moments"), 1);
+  EXPECT_EQ(chains(30, "optimizer: {runs: 2}\n", "products"), 1);
+  EXPECT_EQ(chains(80, "optimizer: {chains: 3}\n", "moments"), 3);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

@@ -82,18 +82,22 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(defaults.screen_moves, 0);
   EXPECT_EQ(defaults.runs, 0);
   EXPECT_EQ(defaults.candidates, 0);
-  const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3, runs: 3, candidates: 2}\n");
+  EXPECT_EQ(defaults.chains, 0);
+  const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3, runs: 3, candidates: 2, chains: 4}\n");
   EXPECT_EQ(set.local_evaluations, 250);
   EXPECT_EQ(set.screen_moves, 3);
   EXPECT_EQ(set.runs, 3);
   EXPECT_EQ(set.candidates, 2);
+  EXPECT_EQ(set.chains, 4);
   const auto written = read(
-      "optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto, runs: auto, candidates: auto}\n");
+      "optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto, runs: auto, candidates: auto, "
+      "chains: auto}\n");
   EXPECT_EQ(written.local_evaluations, 0);
   EXPECT_EQ(written.screen_moves, 0);
   EXPECT_EQ(written.local_solver, LocalSolver::automatic);
   EXPECT_EQ(written.runs, 0);
   EXPECT_EQ(written.candidates, 0);
+  EXPECT_EQ(written.chains, 0);
   EXPECT_EQ(defaults.stall_window, -1);  // auto
   EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
@@ -182,9 +186,11 @@ TEST(LayoutSpecReader, BadInputNamesKeyValueAndRule) {
     EXPECT_NE(msg.find(c.expect), std::string::npos) << c.to << " -> " << msg;
   }
   EXPECT_NE(error_of(base + "optimizer: {runs: 0}\n").find("optimizer.runs"), std::string::npos);
-  for (const char* bad : {"runs: 10001", "runs: many", "candidates: 0", "candidates: 65", "candidates: -1"}) {
+  for (const char* bad : {"runs: 10001", "runs: many", "candidates: 0", "candidates: 65", "candidates: -1", "chains: 0",
+                          "chains: 65", "chains: two"}) {
     const std::string msg = error_of(base + "optimizer: {" + bad + "}\n");
-    EXPECT_NE(msg.find(std::string("optimizer.") + (bad[0] == 'r' ? "runs" : "candidates")), std::string::npos) << msg;
+    const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_NE(msg.find("optimizer." + key), std::string::npos) << msg;
     EXPECT_NE(msg.find("or be auto"), std::string::npos) << msg;
   }
   EXPECT_NE(error_of(base + "optimizer: {penalty_growth: 1}\n").find("greater than 1"), std::string::npos);

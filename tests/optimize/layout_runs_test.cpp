@@ -216,6 +216,54 @@ TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
                               [](OptimizerSettings& s) { s.candidates = 65; }});
 }
 
+// Chains (settings.chains): each anneals from a start of its own, side by
+// side; the stages after go on from the one of lowest merit. Thread-blind,
+// and chain 0 is the run's one chain of old (the run's stream, its share
+// of the candidates).
+TEST(LayoutRuns, ChainsAnnealFromTheirOwnStartsAndTheBestGoesOn) {
+  auto spec = satlayout::testing::three_mixed_parts();
+  spec.settings.runs = 2;
+  spec.settings.chains = 3;
+  spec.settings.candidates = 2;
+  const LayoutRunSet set = same_on_one_and_two_threads(spec);
+  int differ = 0;
+  for (const auto& run : set.runs) {
+    EXPECT_TRUE(run.report.feasible) << run.seed;
+    ASSERT_EQ(run.chains.size(), 3u);
+    ASSERT_GE(run.best_chain, 0);
+    ASSERT_LT(run.best_chain, 3);
+    int steps = 0;
+    for (std::size_t k = 0; k < run.chains.size(); ++k) {
+      const auto& c = run.chains[k];
+      steps += c.steps;
+      EXPECT_GT(c.steps, 0);
+      EXPECT_GE(c.penalty, spec.settings.penalty_start);
+      EXPECT_LE(run.chains[static_cast<std::size_t>(run.best_chain)].merit, c.merit) << "the best chain goes on";
+      if (static_cast<int>(k) < run.best_chain) {
+        EXPECT_LT(run.chains[static_cast<std::size_t>(run.best_chain)].merit, c.merit) << "the first of equals";
+      }
+      differ += c.steps != run.chains[0].steps || c.merit != run.chains[0].merit;
+    }
+    EXPECT_EQ(run.annealing_steps, steps + run.refine_steps);
+  }
+  EXPECT_GT(differ, 0) << "chains start apart";
+  // Three chains share two candidates: one each, so chain 0 is the chain of
+  // a one-chain run of one candidate.
+  const LayoutRun one = first_run_with(spec, [](OptimizerSettings& o) {
+    o.chains = 1;
+    o.candidates = 1;
+  });
+  ASSERT_EQ(one.chains.size(), 1u);
+  EXPECT_EQ(one.best_chain, 0);
+  EXPECT_EQ(one.chains[0].steps, set.runs[0].chains[0].steps);
+  EXPECT_EQ(one.chains[0].penalty, set.runs[0].chains[0].penalty);
+  // An evaluation limit is shared by the chains: each stops at its share.
+  const LayoutRun limited = first_run_with(spec, [](OptimizerSettings& o) { o.max_evaluations = 300; });
+  EXPECT_EQ(limited.stop_reason, "evaluation_limit");
+  for (const auto& c : limited.chains) EXPECT_LT(c.steps, set.runs[0].annealing_steps);
+  expect_each_rejected(spec, {[](OptimizerSettings& s) { s.chains = -1; }, [](OptimizerSettings& s) { s.chains = 65; }});
+}
+
 TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 6;

@@ -169,6 +169,85 @@ void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const C
   }
 }
 
+void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                         const Pose& q, const std::vector<double>& bound_radius,
+                         const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list) {
+  // add_domain_term's pruning widened by the skin, then each circle's own
+  // depths: a boundary left out of a circle's entry is at least `skin` away.
+  list.boundary.clear();
+  const std::size_t n = spec.components.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t d = spec.components[i].domain;
+    const Domain& dom = spec.domains[d];
+    const Eigen::Matrix2d& R = frames.outline[d];
+    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
+    const double b = bound_radius[i];
+    const Eigen::Vector2d& t = scene.turn[i];
+    const Eigen::Vector2d& h = half_extent[i];
+    const bool many_keep_outs = dom.keep_outs.size() > 64;
+    std::uint64_t near_keep_outs = 0;
+    for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
+      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -skin &&
+          reaches_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], p, t, h, skin))
+        near_keep_outs |= std::uint64_t{1} << k;
+    const auto* oc = std::get_if<Circle>(&dom.outline);
+    bool near_rim = false;
+    if (oc) {
+      near_rim = (p - oc->center).norm() + b - oc->radius > -skin;
+    } else {
+      const auto& rc = std::get<Rect>(dom.outline);
+      const Eigen::Vector2d u = R.transpose() * (p - rc.center);
+      const Eigen::Vector2d ex(t.x() * h.x(), t.y() * h.x()), ey(-t.y() * h.y(), t.x() * h.y());
+      for (int axis = 0; axis < 2; ++axis) {
+        const double along = std::min(b, std::abs(R.col(axis).dot(ex)) + std::abs(R.col(axis).dot(ey)));
+        near_rim = near_rim || std::abs(u[axis]) + along - rc.half_size[axis] > -skin;
+      }
+    }
+    if (!near_rim && near_keep_outs == 0 && !many_keep_outs) continue;
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
+      const WorldCircle& c = scene.circles[a];
+      unsigned sides = 0;
+      if (oc) {
+        if ((c.w - oc->center).norm() + c.radius - oc->radius > -skin) sides = kAllSides;
+      } else {
+        const auto& rc = std::get<Rect>(dom.outline);
+        const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
+        for (int axis = 0; axis < 2; ++axis)
+          for (int side : {+1, -1})
+            if (side * u[axis] + c.radius - rc.half_size[axis] > -skin) sides |= side_bit(axis, side);
+      }
+      std::uint64_t keep_outs = 0;
+      for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
+        if ((near_keep_outs >> k & 1) &&
+            c.radius - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], c.w) > -skin)
+          keep_outs |= std::uint64_t{1} << k;
+      if (sides || keep_outs || many_keep_outs)
+        list.boundary.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(a), sides, keep_outs});
+    }
+  }
+  // The circles either list names, once each, ascending.
+  auto& named = list.named;
+  named.assign(scene.circles.size(), 0);
+  for (const auto& c : list.pairs) named[c.a] = named[c.b] = 1;
+  for (const auto& c : list.boundary) named[c.circle] = 1;
+  list.circles.clear();
+  for (std::size_t k = 0; k < named.size(); ++k)
+    if (named[k]) list.circles.push_back(static_cast<std::uint32_t>(k));
+}
+
+void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                            const ContactList& list, double L, ExteriorPenalty& penalty, Pose& grad) {
+  for (const BoundaryContact& e : list.boundary) {
+    const std::size_t i = e.part, d = spec.components[i].domain;
+    const Domain& dom = spec.domains[d];
+    const WorldCircle& c = scene.circles[e.circle];
+    if (e.sides) add_outline(dom.outline, frames.outline[d], e.sides, i, c, L, penalty, grad);
+    for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
+      if (k >= 64 || (e.keep_outs >> k & 1))
+        add_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], true, i, c, L, penalty, grad);
+  }
+}
+
 void add_domain_term_reference(const LayoutSpec& spec, const CircleScene& scene, double L, ExteriorPenalty& penalty,
                                Pose& grad) {
   const std::size_t n = spec.components.size();

@@ -7,6 +7,7 @@
 #include "satlayout/mass/mass_properties.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,6 +16,10 @@ namespace satlayout::layout {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// Skin of the contact lists, in circle accuracies (the cover's bulge): at
+// 0.5-3 the run's time varied by 10 %, the least at 1-2 (docs/benchmarks.md).
+constexpr double kContactSkin = 1.0;
 
 bool contains_point(const Footprint& f, const Eigen::Vector2d& p) {
   if (const auto* c = std::get_if<Circle>(&f)) return (p - c->center).norm() < c->radius;
@@ -49,15 +54,19 @@ struct LayoutProblem::Workspace {
   std::vector<std::pair<double, std::size_t>> order;  // sweep and prune
   std::vector<std::size_t> active;
   std::vector<std::size_t> near_circles;  // overlap term
+  ContactList contacts;                   // overlap term, kept while it holds
   std::vector<Eigen::Matrix3d> own_inertia_B;
   Pose grad;
   Pose q, grad_q;  // of merit
 };
 
 LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
+  static std::atomic<std::uint64_t> next_id{1};
+  id_ = next_id++;
   const std::size_t n = spec_.components.size();
   if (n == 0) throw std::invalid_argument("a layout problem needs components");
   length_ref_ = layout::length_scale(spec_);
+  contact_skin_ = kContactSkin * spec_.settings.circle_accuracy;
   by_face_.assign(spec_.domains.size(), {});
   domain_frames_ = domain_frames(spec_);
   circles_.resize(n);
@@ -126,7 +135,7 @@ bool LayoutProblem::clamp_to_bounds(std::vector<double>& x) const {
 }
 
 template <class Visit>
-void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const {
+void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit, double pad) const {
   // Sweep and prune on x over the bounding circles of the parts of each face:
   // O(n log n + pairs whose x-intervals overlap).
   auto& order = ws.order;
@@ -134,7 +143,7 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&
   for (const auto& face : by_face_) {
     order.clear();
     active.clear();
-    for (std::size_t i : face) order.emplace_back(q[3 * i] - bound_radius_[i], i);
+    for (std::size_t i : face) order.emplace_back(q[3 * i] - bound_radius_[i] - pad, i);
     std::sort(order.begin(), order.end());
     for (const auto& entry : order) {
       // Named copies, not a structured binding: clang 14 (fuzzing build) cannot capture those.
@@ -144,10 +153,10 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&
       // the others), test the rest against i.
       std::size_t kept = 0;
       for (std::size_t j : active) {
-        if (q[3 * j] + bound_radius_[j] < start) continue;
+        if (q[3 * j] + bound_radius_[j] + pad < start) continue;
         active[kept++] = j;
         const double dx = q[3 * i] - q[3 * j], dy = q[3 * i + 1] - q[3 * j + 1];
-        const double reach = bound_radius_[i] + bound_radius_[j];
+        const double reach = bound_radius_[i] + bound_radius_[j] + 2 * pad;
         if (dx * dx + dy * dy < reach * reach) visit(std::min(i, j), std::max(i, j));
       }
       active.resize(kept);
@@ -259,8 +268,14 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   gq.assign(3 * n, 0.0);
   ExteriorPenalty penalty(r, margin);
 
-  // Geometric and placement terms, straight on the pose.
-  fill_circle_scene(circles_, q, ws.scene);
+  // Geometric and placement terms, straight on the pose. The overlap and
+  // domain terms over the contact list while it holds (only its circles
+  // placed), else over a new one (every circle placed).
+  const bool listed = !reference && contact_list_holds(ws.contacts, id_, q, bound_radius_);
+  if (listed)
+    refill_circles(circles_, q, ws.contacts.circles, ws.scene);
+  else
+    fill_circle_scene(circles_, q, ws.scene);
   const CircleScene& scene = ws.scene;
   ws.pairs.clear();
   if (reference) {
@@ -270,9 +285,16 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
     add_overlap_term_reference(scene, ws.pairs, L, penalty, gq);
     add_domain_term_reference(spec_, scene, L, penalty, gq);
   } else {
-    for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); });
-    add_overlap_term(scene, ws.pairs, q, bound_radius_, half_extent_, L, penalty, gq, ws.near_circles);
-    add_domain_term(spec_, domain_frames_, scene, q, bound_radius_, half_extent_, L, penalty, gq);
+    if (!listed) {
+      const double pad = 0.5 * contact_skin_;
+      for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); }, pad);
+      std::sort(ws.pairs.begin(), ws.pairs.end());
+      build_contact_list(scene, ws.pairs, q, bound_radius_, half_extent_, contact_skin_, id_, ws.contacts,
+                         ws.near_circles);
+      build_boundary_list(spec_, domain_frames_, scene, q, bound_radius_, half_extent_, contact_skin_, ws.contacts);
+    }
+    add_overlap_term_listed(scene, ws.contacts, L, penalty, gq);
+    add_domain_term_listed(spec_, domain_frames_, scene, ws.contacts, L, penalty, gq);
   }
   add_pair_distance_term(spec_, q, L, penalty, gq);
   add_near_wall_term(spec_, q, L, penalty, gq);

@@ -14,6 +14,7 @@
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/layout/penalty_terms.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace satlayout::layout {
@@ -110,8 +111,9 @@ class LayoutProblem {
   void random_place(std::size_t i, Pose& q, Rng& rng) const;
   struct Workspace;                       // per-thread scratch of evaluate (layout_problem.cpp)
   static Workspace& thread_workspace();
+  // Part pairs of a face whose bounding circles, each grown by `pad`, meet.
   template <class Visit>
-  void for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit) const;
+  void for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit, double pad = 0) const;
   double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
                        double objective_weight, Workspace& ws, bool reference) const;
   // First moment F and inertia IO about the origin (fixed parts included) at
@@ -121,6 +123,10 @@ class LayoutProblem {
                     Eigen::Vector3d& F, Eigen::Matrix3d& IO) const;
 
   LayoutSpec spec_;
+  // Names this problem's geometry for the per-thread contact lists (a copy
+  // shares it: the same circles).
+  std::uint64_t id_ = 0;
+  double contact_skin_ = 0;  //!< [m] of the contact lists (ContactList)
   double length_ref_ = 1;
   double inertia_ref_ = 1;
   std::vector<std::vector<LocalCircle>> circles_;

@@ -63,6 +63,8 @@ void validate(const OptimizerSettings& s) {
   require_at_least(at + "repair_relocations", s.repair_relocations, 0);
   if (s.refine_circles < 1 || s.refine_circles > 16)
     invalid_field(at + "refine_circles", std::to_string(s.refine_circles), "must lie in [1, 16] (1: off)");
+  if (s.chains < 0 || s.chains > 64)
+    invalid_field(at + "chains", std::to_string(s.chains), "must lie in [1, 64] (0: auto)");
   if (s.candidates < 0 || s.candidates > 64)
     invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64] (0: auto)");
   require_non_negative(at + "time_limit", s.time_limit, "s");
@@ -124,6 +126,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.swap_doubles < 0) s.swap_doubles = short_runs && !moments_only ? kSwapDoubles : 0;
   if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
   if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
+  if (s.chains == 0) s.chains = short_runs && !moments_only && s.runs == 1 ? kProductsChains : 1;
   return s;
 }
 

@@ -133,6 +133,10 @@ struct OptimizerSettings {
   // about the wall time of one. Results depend on it, never on the threads.
   // 0: auto (resolve_auto).
   int candidates = 0;
+  // Annealing chains of a run, from starts of their own, side by side on
+  // the run's candidates; the refine stage, the swap descent and the polish
+  // go on from the best one. 0: auto (resolve_auto).
+  int chains = 0;
   LocalSolver local_solver = LocalSolver::automatic;
   // Budgets of a run's annealing (docs/layout.md); 0 turns one off. The
   // polish after it always runs. A time limit makes a run depend on the
@@ -241,11 +245,20 @@ void validate(const OptimizerSettings& settings);
 // found gains for about 0.5 s more a run, and they stay off.
 // Candidates (0) are 1 for several runs in that range (the runs fill the
 // cores; a run's candidates would only drop work), else 2 (runs set
-// elsewhere keep their chains). Set values are kept.
+// elsewhere keep their chains).
+// Chains (0) are kProductsChains in that range when the objective weighs
+// the products and one run is made, else 1: the two chains anneal side by
+// side on the run's two candidates (one each) and the refine stage, the
+// swap descent and the polish go on from the better. The annealing is the
+// short part of such a run (0.15-0.4 s of 0.7-1.3 s), so its wall time
+// hardly changes, while the draw of the arrangement is the best of two
+// (decks N = 20: gap to the 10x budget 8.9 -> 3.9 %, docs/benchmarks.md).
+// Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
+inline constexpr int kProductsChains = 2;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;

@@ -237,7 +237,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
                 "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
-                "repair_patience", "repair_relocations", "refine_circles", "candidates", "local_solver", "time_limit", "max_evaluations", "stall_window",
+                "repair_patience", "repair_relocations", "refine_circles", "candidates", "chains", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
                 "swap_tries", "swap_similar_area", "swap_doubles", "reject_early", "note"});
   OptimizerSettings s;
@@ -275,6 +275,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.repair_patience = read_count(n, "repair_patience", s.repair_patience, 1, 100000000);
   s.repair_relocations = read_count(n, "repair_relocations", s.repair_relocations, 0, 100000);
   s.candidates = read_count_or_auto(n, "candidates", s.candidates, 1, 64);
+  s.chains = read_count_or_auto(n, "chains", s.chains, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
   if (const auto v = n.find("local_solver")) {
     const std::string solver = v->choice({"auto", "nlopt", "lbfgspp"});

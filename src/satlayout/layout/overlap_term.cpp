@@ -39,9 +39,11 @@ void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const
   s.first[0] = 0;
   for (std::size_t i = 0; i < n; ++i) s.first[i + 1] = s.first[i] + local[i].size();
   s.circles.resize(s.first[n]);
+  s.owner.resize(s.first[n]);
   s.turn.resize(n);
   s.turned_by.resize(n, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = s.first[i]; k < s.first[i + 1]; ++k) s.owner[k] = static_cast<std::uint32_t>(i);
     // A part whose angle is no variable keeps it from one evaluation to the
     // next: its cosine and sine are kept (the same bits, so the same values).
     const double angle = q[3 * i + 2];
@@ -57,6 +59,29 @@ void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const
       const Eigen::Vector2d o = R * local[i][k].offset;
       s.circles[s.first[i] + k] = {p + o, Eigen::Vector2d(-o.y(), o.x()), local[i][k].radius};
     }
+  }
+}
+
+void refill_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
+                    const std::vector<std::uint32_t>& circles, CircleScene& s) {
+  const std::size_t n = local.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = q[3 * i + 2];
+    if (std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(s.turned_by[i])) {
+      s.turn[i] = {std::cos(angle), std::sin(angle)};
+      s.turned_by[i] = angle;
+    }
+  }
+  // As fill_circle_scene computes them (the same operations, so the same bits).
+  for (std::uint32_t c : circles) {
+    const std::size_t i = s.owner[c];
+    const double cs = s.turn[i].x(), sn = s.turn[i].y();
+    Eigen::Matrix2d R;
+    R << cs, -sn, sn, cs;
+    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
+    const LocalCircle& lc = local[i][c - s.first[i]];
+    const Eigen::Vector2d o = R * lc.offset;
+    s.circles[c] = {p + o, Eigen::Vector2d(-o.y(), o.x()), lc.radius};
   }
 }
 
@@ -114,6 +139,64 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
       for (std::size_t kb = near_i; kb < near.size(); ++kb)
         add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);
   }
+}
+
+bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
+                        const std::vector<double>& bound_radius) {
+  if (list.problem != problem || list.built_at.size() != q.size()) return false;
+  // Below half the skin by a margin for the rounding of the distances.
+  const double limit = 0.49 * list.skin;
+  for (std::size_t i = 0; 3 * i < q.size(); ++i) {
+    const double dx = q[3 * i] - list.built_at[3 * i], dy = q[3 * i + 1] - list.built_at[3 * i + 1];
+    const double moved = std::sqrt(dx * dx + dy * dy) + bound_radius[i] * std::abs(q[3 * i + 2] - list.built_at[3 * i + 2]);
+    if (!(moved <= limit)) return false;
+  }
+  return true;
+}
+
+void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                        const Pose& q, const std::vector<double>& bound_radius,
+                        const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
+                        ContactList& list, std::vector<std::size_t>& scratch) {
+  // add_overlap_term's pruning with every reach widened by the skin: a
+  // circle pair left out has a gap of at least `skin` here.
+  const auto& wc = scene.circles;
+  auto& near = scratch;
+  list.pairs.clear();
+  auto reaches = [&](const WorldCircle& c, std::size_t part, const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = c.w - p;
+    const double reach = c.radius + bound_radius[part] + skin;
+    if (d.squaredNorm() >= reach * reach) return false;
+    return disc_reaches_rectangle(d, c.radius + skin, scene.turn[part], half_extent[part]);
+  };
+  for (const auto& [i, j] : pairs) {
+    const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
+    if (rectangles_apart(pi - pj, scene.turn[i], half_extent[i], scene.turn[j], half_extent[j], skin)) continue;
+    near.clear();
+    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
+      if (reaches(wc[a], j, pj)) near.push_back(a);
+    const std::size_t near_i = near.size();
+    if (near_i == 0) continue;
+    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
+      if (reaches(wc[b], i, pi)) near.push_back(b);
+    for (std::size_t ka = 0; ka < near_i; ++ka)
+      for (std::size_t kb = near_i; kb < near.size(); ++kb) {
+        const WorldCircle &ca = wc[near[ka]], &cb = wc[near[kb]];
+        const double reach = ca.radius + cb.radius + skin;
+        if ((ca.w - cb.w).squaredNorm() < reach * reach)
+          list.pairs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
+                                static_cast<std::uint32_t>(near[ka]), static_cast<std::uint32_t>(near[kb])});
+      }
+  }
+  list.built_at.assign(q.begin(), q.end());
+  list.problem = problem;
+  list.skin = skin;
+}
+
+void add_overlap_term_listed(const CircleScene& scene, const ContactList& list, double L, ExteriorPenalty& penalty,
+                             Pose& grad) {
+  const auto& wc = scene.circles;
+  for (const CirclePair& c : list.pairs) add_circle_pair(c.i, wc[c.a], c.j, wc[c.b], L, penalty, grad);
 }
 
 void add_overlap_term_reference(const CircleScene& scene,

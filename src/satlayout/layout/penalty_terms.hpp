@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -56,12 +57,17 @@ struct WorldCircle {
 struct CircleScene {
   std::vector<WorldCircle> circles;  // of component i: [first[i], first[i+1])
   std::vector<std::size_t> first;
+  std::vector<std::uint32_t> owner;  // the component of each circle
   std::vector<Eigen::Vector2d> turn;  // (cos, sin) of each component's angle
   std::vector<double> turned_by;      // the angle `turn` was computed for (NaN: none yet)
 };
 CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q);
 // The same into `scene`, reusing its storage (no allocation once sized).
 void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q, CircleScene& scene);
+// Only the given circles (and every part's turn) of a scene filled before
+// for the same problem: the others keep their earlier places.
+void refill_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
+                    const std::vector<std::uint32_t>& circles, CircleScene& scene);
 
 // Adds dw (∂φ/∂w of circle c of component i) to the pose gradient.
 inline void add_circle_gradient(Pose& grad, std::size_t i, const WorldCircle& c, const Eigen::Vector2d& dw) {
@@ -85,6 +91,48 @@ void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std:
                       const Pose& q, const std::vector<double>& bound_radius,
                       const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
                       Pose& grad, std::vector<std::size_t>& scratch);
+// The circle pairs that may touch while no part has moved by more than half
+// the skin since the list was built (a Verlet list of molecular dynamics):
+// every pair of circles of the candidate part pairs whose gap was below
+// `skin`, in (i, j, a, b) order, so that the sums over the listed pairs that
+// touch are in one order whichever valid list is used.
+struct CirclePair {
+  std::uint32_t i, j;  // parts, i < j
+  std::uint32_t a, b;  // their circles (scene indices)
+};
+// A circle near its outline (the sides of a rectangular one, bits of
+// side_bit in domain_term.cpp; a round one all bits) or near keep-outs
+// (bit k: keep-out k; those from 64 on are always tested).
+struct BoundaryContact {
+  std::uint32_t part, circle;
+  unsigned sides;
+  std::uint64_t keep_outs;
+};
+struct ContactList {
+  std::vector<CirclePair> pairs;
+  std::vector<BoundaryContact> boundary;  // in (part, circle) order
+  std::vector<std::uint32_t> circles;     // every circle either list names, ascending
+  std::vector<unsigned char> named;       // scratch of the build
+  Pose built_at;              // the pose it was built at
+  std::uint64_t problem = 0;  // LayoutProblem::id() it was built for (0: none yet)
+  double skin = 0;
+};
+// Whether `list` still holds every circle pair that can touch at q: built
+// for this problem and each part within skin/2 of where it was (a turn by
+// dθ moves a circle by at most bound_radius · |dθ|).
+bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
+                        const std::vector<double>& bound_radius);
+// Rebuilds `list` at q from the candidate part pairs (sorted, i < j, those
+// whose bounding circles come within `skin`) with the same pruning as
+// add_overlap_term, widened by the skin.
+void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                        const Pose& q, const std::vector<double>& bound_radius,
+                        const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
+                        ContactList& list, std::vector<std::size_t>& scratch);
+// g1 over the listed pairs: the same value and gradient as add_overlap_term
+// over their part pairs (the pairs that touch are the same).
+void add_overlap_term_listed(const CircleScene& scene, const ContactList& list, double length_ref,
+                             ExteriorPenalty& penalty, Pose& grad);
 // Half sizes of the smallest rectangle about the part's centre, in its own
 // frame, that holds all its circles; the radius of the smallest circle about
 // its centre that does.
@@ -102,6 +150,16 @@ DomainFrames domain_frames(const LayoutSpec& spec);
 void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
                      const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
                      double length_ref, ExteriorPenalty& penalty, Pose& grad);
+// The boundary part of a contact list at q (its circle pairs built before):
+// every circle within `skin` of a boundary, with those boundaries; then the
+// list's circles.
+void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                         const Pose& q, const std::vector<double>& bound_radius,
+                         const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list);
+// add_domain_term over the listed circles: the same value and gradient, in
+// the same order.
+void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                            const ContactList& list, double length_ref, ExteriorPenalty& penalty, Pose& grad);
 // The straightforward forms the two above are tested against (same value
 // and gradient, same order of summation): every circle pair of each given
 // part pair, every circle against every boundary.

@@ -13,12 +13,15 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <optional>
 #include <thread>
 
 #include <time.h>
+
+#include <tbb/parallel_for.h>
 
 namespace satlayout::layout {
 namespace {
@@ -29,6 +32,15 @@ double thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The seed of chain k >= 1 of a run (splitmix64 of the run's seed and k):
+// far from the seeds of the other runs (seed + 1, seed + 2, ...).
+std::uint64_t chain_stream_seed(std::uint64_t seed, int k) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(k);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
 }
 
 double median(std::vector<double> v) {
@@ -116,7 +128,8 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   // bound < inf: the solve may give up once it will plainly not end below
   // it (settings.reject_early); it then returns +inf and q is not used.
   auto local_on = [&](const LayoutProblem& model, Pose& q, double r, int evaluations, double margin,
-                      double objective_weight, double bound = std::numeric_limits<double>::infinity()) {
+                      double objective_weight, double bound = std::numeric_limits<double>::infinity(),
+                      long long* chain_evaluations = nullptr) {
     const double cpu0 = thread_cpu_seconds();
     std::vector<double> x;
     model.to_variables(q, x);
@@ -145,6 +158,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     model.from_variables(x, q);
     const std::lock_guard lock(work_mutex);
     run.local_evaluations += res.evaluations;
+    if (chain_evaluations) *chain_evaluations += res.evaluations;
     if (std::this_thread::get_id() != run_thread) helper_cpu += thread_cpu_seconds() - cpu0;
     return res.gave_up ? std::numeric_limits<double>::infinity() : res.value;
   };
@@ -153,13 +167,12 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     return local_on(problem, q, r, evaluations, margin, objective_weight, bound);
   };
 
-  // Global phase. The weight grows (eq. 21) each epoch while the best
+  // Global phase: `chains` annealing chains from their own starts, on the
+  // cores at once; the refine stage, the swap descent and the polish go on
+  // from the best. The weight grows (eq. 21) each epoch while a chain's best
   // layout still violates by more than anneal_violation_target (normalised).
-  double r = settings.penalty_start;
   const double r_anneal_max = std::min(settings.penalty_max, settings.penalty_start * settings.anneal_penalty_span);
-  optimize::AnnealingHooks hooks;
   const DenseMoves moves(problem, settings.similar_area, settings.dense_move_share);
-  hooks.score = [&](const std::vector<double>& q) { return problem.evaluate(q, r, nullptr); };
   const std::function<void(Pose&, Rng&)> draw = [&](Pose& q, Rng& g) { moves(q, g); };
   // A screen's scores run on other threads too: their time is the run's.
   auto counted = [&](const std::function<double(const Pose&)>& score) {
@@ -172,81 +185,169 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       return v;
     };
   };
-  const std::function<double(const Pose&)> screen_score = counted(hooks.score);
-  // The refine stage changes both (settings.refine_evaluations).
-  int screen_moves = settings.screen_moves, settle_evaluations = settings.local_evaluations;
-  hooks.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, screen_moves, draw, screen_score); };
-  hooks.settle = [&](std::vector<double>& q) { return local(q, r, settle_evaluations, 0); };
-  if (settings.reject_early > 0)
-    hooks.settle_below = [&](std::vector<double>& q, double bound) { return local(q, r, settle_evaluations, 0, 1, bound); };
-  bool settled = false;  // the best layout violates by <= anneal_violation_target
-  hooks.rescale = [&](const std::vector<double>& best) {
-    Evaluation e;
-    problem.evaluate(best, r, nullptr, &e);
-    settled = e.max_violation <= settings.anneal_violation_target;
-    if (settled || r * settings.penalty_growth > r_anneal_max) return false;
-    r *= settings.penalty_growth;
-    return true;
+  const int chain_count = problem.has_moves() && settings.iterations > 0 ? settings.chains : 1;
+  optimize::AnnealingOptions aopt;
+  aopt.iterations = problem.has_moves() ? settings.iterations : 0;
+  aopt.patience = settings.patience;
+  // Chains side by side share the run's candidates (its cores); the stages
+  // after them have them all.
+  aopt.candidates = std::max(1, settings.candidates / chain_count);
+  optimize::validate(aopt);
+  // The caller's progress sees the steps of all chains and the lowest best
+  // merit, one call at a time.
+  std::mutex progress_mutex;
+  std::vector<int> chain_steps(static_cast<std::size_t>(chain_count), 0);
+  std::vector<double> chain_best(static_cast<std::size_t>(chain_count), std::numeric_limits<double>::infinity());
+  struct Chain {
+    Chain(std::size_t index, std::uint64_t seed, const OptimizerSettings& s)
+        : index(index), rng(seed), r(s.penalty_start), stall(s.stall_window, s.stall_tolerance),
+          screen_moves(s.screen_moves), settle_evaluations(s.local_evaluations) {}
+    std::size_t index;
+    Rng rng;
+    double r;
+    bool settled = false;  // the best layout violates by <= anneal_violation_target
+    optimize::StallWindow stall;
+    std::string stop_reason;
+    int step_offset = 0;           // steps of the stage before the refine stage
+    long long refine_budget = -1;  // L-BFGS evaluations the refine stage may reach (-1: not refining)
+    long long evaluations = 0;     // L-BFGS evaluations of its settles
+    int screen_moves, settle_evaluations;  // the refine stage changes both (settings.refine_evaluations)
+    std::function<double(const Pose&)> screen_score;
+    optimize::AnnealingHooks hooks;
+    optimize::AnnealingResult result;
   };
-  // Budgets (OptimizerSettings): polled after every step.
-  std::string stop_reason;
-  optimize::StallWindow stall(settings.stall_window, settings.stall_tolerance);
-  auto stop = [&](const char* why) {
-    stop_reason = why;
-    return false;
-  };
-  int step_offset = 0;             // steps of the stage before the refine stage
-  long long refine_budget = -1;    // L-BFGS evaluations the refine stage may reach (-1: not refining)
-  // The stops the caller asked for: its own and the budgets (nullptr: none).
-  auto asked_stop = [&](int step, double best_merit) -> const char* {
-    if (progress && !progress(step, best_merit)) return "stopped";
-    if (settings.max_evaluations > 0 && run.local_evaluations >= settings.max_evaluations) return "evaluation_limit";
+  // Budgets (OptimizerSettings): polled after every step. The stops the
+  // caller asked for: its own and the budgets (nullptr: none). While chains
+  // run side by side each has its share of the evaluation limit, so that
+  // where a chain stops does not depend on the other's pace.
+  bool joined = chain_count == 1;
+  auto asked_stop = [&](const Chain* c, int step, double best_merit) -> const char* {
+    if (progress) {
+      const std::lock_guard lock(progress_mutex);
+      int total = step;
+      double lowest = best_merit;
+      if (c) {
+        chain_steps[c->index] = step;
+        chain_best[c->index] = std::min(chain_best[c->index], best_merit);
+        total = 0;
+        for (int k : chain_steps) total += k;
+        lowest = *std::min_element(chain_best.begin(), chain_best.end());
+      }
+      if (!progress(total, lowest)) return "stopped";
+    }
+    if (settings.max_evaluations > 0) {
+      const long long used = joined || !c ? run.local_evaluations : c->evaluations * chain_count;
+      if (used >= settings.max_evaluations) return "evaluation_limit";
+    }
     if (settings.time_limit > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= settings.time_limit)
       return "time_limit";
     return nullptr;
   };
-  hooks.progress = [&](int stage_step, double best_merit) {
-    const int step = step_offset + stage_step;
-    if (const char* why = asked_stop(step, best_merit)) return stop(why);
-    if (refine_budget >= 0 && run.local_evaluations >= refine_budget) return stop("refine_work");
-    if (stall.stalled(step, best_merit, r) && settled) return stop("stall");
-    return true;
+  auto chain_local = [&](Chain& c, Pose& q, int evaluations, double bound = std::numeric_limits<double>::infinity()) {
+    return local_on(problem, q, c.r, evaluations, 0, 1, bound, &c.evaluations);
   };
-  optimize::AnnealingOptions aopt;
-  aopt.iterations = problem.has_moves() ? settings.iterations : 0;
-  aopt.patience = settings.patience;
-  aopt.candidates = settings.candidates;
-  optimize::validate(aopt);
-  auto result = optimize::anneal(problem.random_pose(rng), hooks, aopt, rng);
-  run.annealing_steps = result.steps;
-  run.dropped_candidates = result.dropped;
-  run.given_up_steps = result.given_up;
+  std::vector<std::unique_ptr<Chain>> chains;
+  for (int k = 0; k < chain_count; ++k) {
+    // Chain 0 draws from the run's own stream (one chain: the run as it
+    // always was); the others from streams of their own.
+    const std::uint64_t chain_seed = k == 0 ? seed : chain_stream_seed(seed, k);
+    chains.push_back(std::make_unique<Chain>(static_cast<std::size_t>(k), chain_seed, settings));
+    Chain& c = *chains.back();
+    auto& h = c.hooks;
+    h.score = [&problem, &c](const std::vector<double>& q) { return problem.evaluate(q, c.r, nullptr); };
+    c.screen_score = counted(h.score);
+    h.move = [&](std::vector<double>& q, Rng& g) { optimize::screened_move(q, g, c.screen_moves, draw, c.screen_score); };
+    h.settle = [&](std::vector<double>& q) { return chain_local(c, q, c.settle_evaluations); };
+    if (settings.reject_early > 0)
+      h.settle_below = [&](std::vector<double>& q, double bound) { return chain_local(c, q, c.settle_evaluations, bound); };
+    h.rescale = [&](const std::vector<double>& best) {
+      Evaluation e;
+      problem.evaluate(best, c.r, nullptr, &e);
+      c.settled = e.max_violation <= settings.anneal_violation_target;
+      if (c.settled || c.r * settings.penalty_growth > r_anneal_max) return false;
+      c.r *= settings.penalty_growth;
+      return true;
+    };
+    h.progress = [&](int stage_step, double best_merit) {
+      const int step = c.step_offset + stage_step;
+      auto stop = [&](const char* why) {
+        c.stop_reason = why;
+        return false;
+      };
+      if (const char* why = asked_stop(&c, step, best_merit)) return stop(why);
+      if (c.refine_budget >= 0 && c.evaluations >= c.refine_budget) return stop("refine_work");
+      if (c.stall.stalled(step, best_merit, c.r) && c.settled) return stop("stall");
+      return true;
+    };
+  }
+  if (chain_count == 1) {
+    Chain& c = *chains[0];
+    c.result = optimize::anneal(problem.random_pose(rng), c.hooks, aopt, rng);
+  } else {
+    tbb::parallel_for(0, chain_count, [&](int k) {
+      Chain& c = *chains[static_cast<std::size_t>(k)];
+      Rng& g = k == 0 ? rng : c.rng;
+      c.result = optimize::anneal(problem.random_pose(g), c.hooks, aopt, g);
+    });
+  }
+  joined = true;
+  // The best chain by its merit at the highest weight any reached (merits of
+  // different weights do not compare), the first of equals.
+  double r = 0;
+  for (const auto& c : chains) r = std::max(r, c->r);
+  std::size_t best_chain = 0;
+  double best_merit = std::numeric_limits<double>::infinity();
+  for (const auto& c : chains) {
+    run.annealing_steps += c->result.steps;
+    run.dropped_candidates += c->result.dropped;
+    run.given_up_steps += c->result.given_up;
+    const double m = problem.evaluate(c->result.best, r, nullptr);
+    run.chains.push_back({c->result.steps, c->r, m});
+    if (m < best_merit) {
+      best_merit = m;
+      best_chain = c->index;
+    }
+  }
+  for (const auto& c : chains)
+    if (c->stop_reason == "stopped" || c->stop_reason == "evaluation_limit" || c->stop_reason == "time_limit")
+      chains[best_chain]->stop_reason = c->stop_reason;  // a stop asked of one is asked of the run
+  run.best_chain = static_cast<int>(best_chain);
+  Chain& winner = *chains[best_chain];
+  Rng& winner_rng = best_chain == 0 ? rng : winner.rng;
+  auto& result = winner.result;
+  auto& hooks = winner.hooks;
   // Refine stage: from the best layout after a stall or patience stop, colder,
   // unscreened, with long local solves, within the iterations left.
-  const bool stage_over = stop_reason == "stall" || (stop_reason.empty() && result.steps < aopt.iterations);
+  const bool stage_over =
+      winner.stop_reason == "stall" || (winner.stop_reason.empty() && result.steps < aopt.iterations);
   if (settings.refine_evaluations > 0 && stage_over && result.temperature > 0) {
-    stop_reason.clear();
-    step_offset = result.steps;
-    stall.restart();
-    refine_budget = run.local_evaluations +
-                    static_cast<long long>(std::ceil(settings.refine_work / static_cast<double>(problem.movable_parts())));
-    screen_moves = 1;
-    settle_evaluations = settings.refine_evaluations;
+    winner.stop_reason.clear();
+    winner.step_offset = result.steps;
+    winner.stall.restart();
+    winner.refine_budget =
+        winner.evaluations +
+        static_cast<long long>(std::ceil(settings.refine_work / static_cast<double>(problem.movable_parts())));
+    winner.screen_moves = 1;
+    winner.settle_evaluations = settings.refine_evaluations;
     optimize::AnnealingOptions ropt = aopt;
     ropt.iterations = aopt.iterations - result.steps;
     ropt.initial_temperature = result.temperature * settings.refine_cooling;
-    auto refined = optimize::anneal(result.best, hooks, ropt, rng);
+    ropt.candidates = settings.candidates;
+    auto refined = optimize::anneal(result.best, hooks, ropt, winner_rng);
     run.refine_steps = refined.steps;
     run.annealing_steps += refined.steps;
     run.dropped_candidates += refined.dropped;
     run.given_up_steps += refined.given_up;
     // The stage settles its start again: keep the better of the two (at the current weight).
-    if (problem.evaluate(refined.best, r, nullptr) <= problem.evaluate(result.best, r, nullptr))
+    if (problem.evaluate(refined.best, winner.r, nullptr) <= problem.evaluate(result.best, winner.r, nullptr))
       result.best = std::move(refined.best);
   }
+  r = winner.r;
+  std::string& stop_reason = winner.stop_reason;
+  const int winner_steps = result.steps + run.refine_steps;
   run.stop_reason = !stop_reason.empty()                       ? stop_reason
-                    : run.annealing_steps >= aopt.iterations ? "iterations"
+                    : winner_steps >= aopt.iterations ? "iterations"
                                                              : "patience";
 
   // Swap descent: the annealing leaves parts of similar footprint in each
@@ -258,7 +359,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   const bool asked = stop_reason == "stopped" || stop_reason == "evaluation_limit" || stop_reason == "time_limit";
   if (settings.swap_tries > 0 && aopt.iterations > 0 && !asked) {
     const auto pairs = DenseMoves(problem, settings.swap_similar_area, 0).swap_pairs();
-    const int swap_evaluations = settings.refine_evaluations > 0 ? settings.refine_evaluations : settle_evaluations;
+    const int swap_evaluations = settings.refine_evaluations > 0 ? settings.refine_evaluations : winner.settle_evaluations;
     // A gain below the inertia resolution of the geometric tolerance is none
     // (a products objective at its zero optimum has nothing left to gain).
     const double resolution = moment_resolution_base(problem.spec());
@@ -305,7 +406,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       dh.settle_below = [&](Pose& q, double bound) { return local(q, r, swap_evaluations, 0, 1, bound); };
     const char* cut = nullptr;
     dh.progress = [&](int tries, double merit) {
-      cut = asked_stop(run.annealing_steps + tries, merit);
+      cut = asked_stop(nullptr, run.annealing_steps + tries, merit);
       return cut == nullptr;
     };
     optimize::RankedDescentOptions dopt;

@@ -16,6 +16,13 @@
 
 namespace satlayout::layout {
 
+// One annealing chain of a run (settings.chains) at its end.
+struct ChainSummary {
+  int steps = 0;        // its annealing steps (before any refine stage)
+  double penalty = 0;   // its weight r at the end
+  double merit = 0;     // its best layout's merit at the highest weight of the run's chains
+};
+
 struct LayoutRun {
   std::uint64_t seed = 0;
   Pose pose;
@@ -34,6 +41,8 @@ struct LayoutRun {
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
+  std::vector<ChainSummary> chains;  // settings.chains of them
+  int best_chain = 0;                // the one (the lowest merit, the first of equals) the stages after go on from
   // Why the annealing (its last stage) ended: "iterations", "patience", "stall", "refine_work",
   // "evaluation_limit", "time_limit" (the only machine-dependent one) or
   // "stopped" (the caller's progress returned false).

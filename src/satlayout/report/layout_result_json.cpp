@@ -141,6 +141,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"repair_relocations", s.repair_relocations},
                     {"refine_circles", s.refine_circles},
                     {"candidates", count_or_auto(s.candidates)},
+                    {"chains", count_or_auto(s.chains)},
                     {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp"
                                      : s.local_solver == LocalSolver::nlopt ? "nlopt"
                                                                             : "auto"}};
@@ -163,7 +164,9 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
   j.update(layout_spec_json(spec, pose));
   if (runs) {
     auto a = nlohmann::json::array();
-    for (const auto& r : *runs)
+    for (const auto& r : *runs) {
+      auto chains = nlohmann::json::array();
+      for (const auto& c : r.chains) chains.push_back({{"steps", c.steps}, {"final_penalty", c.penalty}, {"merit", c.merit}});
       a.push_back({{"seed", r.seed},
                    {"feasible", r.report.feasible},
                    {"objective", r.report.objective},
@@ -179,7 +182,10 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                    {"stop", r.stop_reason},
                    {"local_evaluations", r.local_evaluations},
                    {"final_penalty", r.final_penalty},
-                   {"deepest_overlap", r.report.deepest_overlap}});
+                   {"deepest_overlap", r.report.deepest_overlap},
+                   {"chains", chains},
+                   {"best_chain", r.best_chain}});
+    }
     j["runs"] = a;
   }
   if (stats)
