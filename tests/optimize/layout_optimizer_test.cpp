@@ -230,6 +230,32 @@ TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
   EXPECT_LE(run.report.deepest_overlap, 1e-6);
 }
 
+// The smooth model's inertia angles are planar: on Teng's R = 600 mm
+// variant, arrangement f = 112.674 has its x and y angles at the 0.03 rad
+// limit, and the polish (margin 0.1 tolerance) can end a little past it by
+// the exact eigenvectors (0.030127 rad, seeds 4 and 10 of the benchmark).
+// The run then polishes again with a ten times wider margin until the exact
+// check passes. Every seed of bench/layout_teng.sh ends exactly feasible;
+// at least one needed the wider margin (if none does any more, this test
+// no longer covers the widening and wants a new case).
+TEST(LayoutOptimizer, AnExactCheckFailureOnTheInertiaAnglesIsPolishedAgain) {
+  const auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010-r600.yaml");
+  const LayoutProblem problem(spec);
+  int widened = 0;
+  for (std::uint64_t seed : {4u, 10u}) {
+    const LayoutRun run = optimize_layout_run(problem, seed);
+    EXPECT_TRUE(run.report.feasible) << seed;
+    EXPECT_LE(run.widened_polishes, 5) << seed;
+    if (run.widened_polishes > 0) {
+      ++widened;
+      EXPECT_EQ(run.pose, optimize_layout_run(problem, seed).pose) << "reproducible";
+      for (const auto& c : run.report.constraints)
+        if (c.name.rfind("inertia angle", 0) == 0) EXPECT_LE(c.value, c.limit) << c.name;
+    }
+  }
+  EXPECT_GT(widened, 0) << "the premise: one of these seeds needs the wider margin";
+}
+
 TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
   const auto spec = satlayout::testing::three_mixed_parts();
   const LayoutProblem problem(spec);

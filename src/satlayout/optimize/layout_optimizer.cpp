@@ -43,6 +43,9 @@ std::uint64_t chain_stream_seed(std::uint64_t seed, int k) {
   return z ^ (z >> 31);
 }
 
+// Polishes with a ten times wider margin after an exact check failed.
+constexpr int kWidenedPolishes = 5;
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
@@ -426,7 +429,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   // the tolerance and the other constraints hold with a small margin.
   Pose q = result.best;
   const double L = problem.length_scale();
-  const double margin = settings.polish_margin * settings.tolerance / L;
+  double margin = settings.polish_margin * settings.tolerance / L;
   Evaluation e;
   auto circle_feasible = [&](const Evaluation& ev) {
     return ev.max_overlap <= settings.polish_overlap * settings.tolerance && ev.max_other <= 0;
@@ -526,6 +529,30 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
   run.final_penalty = r;
   run.pose = q;
   run.report = verify_layout(problem.spec(), q);
+  // The smooth model's inertia angles are planar (they neglect the coupling
+  // of the three planes: "Inertia angles" in docs/layout.md), so a layout it
+  // finds feasible can fail the exact check by a small excess. Then polish
+  // again from it with the margin of the constraints other than the
+  // geometry ten times wider, a few times, and keep the first result the
+  // exact check passes.
+  for (int round = 1; round <= kWidenedPolishes && !run.report.feasible && circle_feasible(e); ++round) {
+    margin *= 10;
+    Pose wq = q;
+    double wr = r;
+    Evaluation we;
+    polish(*model, wq, wr, we);
+    if (!circle_feasible(we)) continue;
+    VerificationReport check = verify_layout(problem.spec(), wq);
+    if (!check.feasible) continue;
+    q = std::move(wq);
+    r = wr;
+    e = we;
+    run.report = std::move(check);
+    run.widened_polishes = round;
+    run.circles = e;
+    run.final_penalty = r;
+    run.pose = q;
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.cpu_seconds = thread_cpu_seconds() - c0 + helper_cpu;
   return run;

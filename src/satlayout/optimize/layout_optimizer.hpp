@@ -39,6 +39,7 @@ struct LayoutRun {
   int double_swaps = 0;       // of those, two exchanges at once (settings.swap_doubles)
   int given_up_swaps = 0;     // of swap_tries, those rejected early (their solve gave up)
   int repair_steps = 0;       // steps of the feasibility repair (0: the polish was feasible)
+  int widened_polishes = 0;   // polishes with a wider margin after the exact check failed (0: none needed or none passed)
   int local_evaluations = 0;  // function evaluations of all L-BFGS calls
   double final_penalty = 0;   // r at the end
   std::vector<ChainSummary> chains;  // settings.chains of them

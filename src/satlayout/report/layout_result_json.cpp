@@ -179,6 +179,7 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
                    {"double_swaps", r.double_swaps},
                    {"given_up_swaps", r.given_up_swaps},
                    {"repair_steps", r.repair_steps},
+                   {"widened_polishes", r.widened_polishes},
                    {"stop", r.stop_reason},
                    {"local_evaluations", r.local_evaluations},
                    {"final_penalty", r.final_penalty},
