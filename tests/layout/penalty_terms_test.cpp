@@ -126,26 +126,43 @@ TEST(PenaltyTerms, DomainGradient) {
   expect_gradient(e, kCrowded);
 }
 
+// The forms LayoutProblem::evaluate uses: a contact list built at q with
+// `skin` (its pruning), then the listed terms.
+void listed_overlap(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                    const Pose& q, const std::vector<double>& bound, const std::vector<Eigen::Vector2d>& half,
+                    double skin, ExteriorPenalty& pen, Pose& g) {
+  ContactList list;
+  std::vector<std::size_t> scratch;
+  build_contact_list(scene, pairs, q, bound, half, skin, 1, list, scratch);
+  add_overlap_term_listed(scene, list, 0.6, pen, g);
+}
+void listed_domain(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
+                   const std::vector<double>& bound, const std::vector<Eigen::Vector2d>& half, double skin,
+                   ExteriorPenalty& pen, Pose& g) {
+  ContactList list;
+  build_boundary_list(spec, frames, scene, q, bound, half, skin, list);
+  add_domain_term_listed(spec, frames, scene, list, 0.6, pen, g);
+}
+
 TEST(PenaltyTerms, PrunedOverlapAndDomainGradients) {
-  // The forms LayoutProblem::evaluate uses (circles pruned against the
-  // parts' bounding circles and extent rectangles) on their own.
+  // The forms LayoutProblem::evaluate uses (contact lists: circles pruned
+  // against the parts' bounding circles and extent rectangles) on their own.
   const LayoutSpec spec = spec_from(kSpec);
   const auto local = two_circles(5);
   const std::vector<double> bound(5, 0.08 + 0.062);
   std::vector<Eigen::Vector2d> half;
   for (const auto& c : local) half.push_back(circle_half_extent(c));
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}, {0, 2}, {1, 2}, {3, 4}};
-  std::vector<std::size_t> scratch;
   const DomainFrames frames = domain_frames(spec);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_overlap_term(make_circle_scene(local, q), pairs, q, bound, half, 0.6, pen, g, scratch);
+                        listed_overlap(make_circle_scene(local, q), pairs, q, bound, half, 0.005, pen, g);
                       },
                       100.0),
                   kCrowded);
   expect_gradient(pose_eval(
                       [&](const Pose& q, ExteriorPenalty& pen, Pose& g) {
-                        add_domain_term(spec, frames, make_circle_scene(local, q), q, bound, half, 0.6, pen, g);
+                        listed_domain(spec, frames, make_circle_scene(local, q), q, bound, half, 0.005, pen, g);
                       },
                       100.0),
                   kCrowded);
@@ -169,7 +186,6 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
   EXPECT_NEAR(half[0].y(), 0.05, 0.005 + 1e-12);
   EXPECT_GE(half[0].y(), 0.05);
   const std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}};
-  std::vector<std::size_t> scratch;
   int touching = 0;
   for (double angle : {0.0, 0.02, 0.3, 1.2, 0.5 * std::numbers::pi})
     for (double gap : {-8e-3, -4e-3, -1e-3, 0.0, 2e-3})
@@ -180,13 +196,17 @@ TEST(PenaltyTerms, PrunedOverlapKeepsEveryTouchingPairOfLongBoxes) {
         const double reach_y = std::abs(s) * half[1].x() + std::abs(c) * half[1].y();
         const Pose q = {0.0, 0.0, 0.0, slide, half[0].y() + reach_y + gap, angle};
         const CircleScene scene = make_circle_scene(local, q);
-        ExteriorPenalty pruned(100, 0), reference(100, 0);
-        Pose g(6, 0.0), g_ref(6, 0.0);
-        add_overlap_term(scene, pairs, q, bound, half, 0.6, pruned, g, scratch);
+        ExteriorPenalty reference(100, 0);
+        Pose g_ref(6, 0.0);
         add_overlap_term_reference(scene, pairs, 0.6, reference, g_ref);
-        EXPECT_EQ(pruned.sum(), reference.sum()) << angle << " " << gap << " " << slide;
-        EXPECT_EQ(pruned.max_overlap(), reference.max_overlap()) << angle << " " << gap << " " << slide;
-        for (int k = 0; k < 6; ++k) EXPECT_EQ(g[k], g_ref[k]) << angle << " " << gap << " " << slide << " " << k;
+        for (double skin : {6e-10, 0.005}) {  // rounding's slack, the evaluation's skin
+          ExteriorPenalty pruned(100, 0);
+          Pose g(6, 0.0);
+          listed_overlap(scene, pairs, q, bound, half, skin, pruned, g);
+          EXPECT_EQ(pruned.sum(), reference.sum()) << angle << " " << gap << " " << slide << " " << skin;
+          EXPECT_EQ(pruned.max_overlap(), reference.max_overlap()) << angle << " " << gap << " " << slide;
+          for (int k = 0; k < 6; ++k) EXPECT_EQ(g[k], g_ref[k]) << angle << " " << gap << " " << slide << " " << k;
+        }
         touching += reference.sum() > 0;
       }
   EXPECT_GT(touching, 10);  // the cases do overlap
@@ -233,15 +253,18 @@ TEST(PenaltyTerms, PrunedDomainTermIsTheReferenceBitForBit) {
           q[k0 + 1] = y;
           q[k0 + 2] = angle;
           const CircleScene scene = make_circle_scene(local, q);
-          ExteriorPenalty pruned(100, 0), reference(100, 0);
-          Pose g(q.size(), 0.0), g_ref(q.size(), 0.0);
-          add_domain_term(spec, frames, scene, q, bound, half, 0.6, pruned, g);
+          ExteriorPenalty pruned(100, 0), reference(100, 0), wide(100, 0);
+          Pose g(q.size(), 0.0), g_ref(q.size(), 0.0), g_wide(q.size(), 0.0);
+          listed_domain(spec, frames, scene, q, bound, half, 6e-10, pruned, g);
+          listed_domain(spec, frames, scene, q, bound, half, 0.005, wide, g_wide);
           add_domain_term_reference(spec, scene, 0.6, reference, g_ref);
           const std::string at = std::to_string(sweep.part) + " " + std::to_string(sweep.a) + " " +
                                  std::to_string(angle) + " " + std::to_string(x) + " " + std::to_string(y);
           ASSERT_EQ(pruned.sum(), reference.sum()) << at;
           ASSERT_EQ(pruned.max_overlap(), reference.max_overlap()) << at;
           for (std::size_t k = 0; k < q.size(); ++k) ASSERT_EQ(g[k], g_ref[k]) << at << " entry " << k;
+          ASSERT_EQ(wide.sum(), reference.sum()) << at << " (5 mm skin)";
+          ASSERT_EQ(g_wide, g_ref) << at << " (5 mm skin)";
           (g_ref[k0] != 0 || g_ref[k0 + 1] != 0 ? touching : clear) += 1;
         }
     EXPECT_GT(touching, 100) << sweep.part << " " << sweep.a;  // the part meets a boundary in many of the poses

@@ -110,70 +110,17 @@ DomainFrames domain_frames(const LayoutSpec& spec) {
   return frames;
 }
 
-void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
-                     const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
-                     double L, ExteriorPenalty& penalty, Pose& grad) {
-  // Every circle of a part lies within bound_radius of its centre p and
-  // within its extent rectangle (half_extent in the part's frame), so no
-  // circle reaches past what both reach. A part clear of a boundary by more
-  // than rounding (`slack`) by either bound skips that boundary (a side of
-  // a rectangular outline, a keep-out): its circles would add nothing, so
-  // the sums stay the reference's. The rectangle is what prunes a long box
-  // lying along a wall or beside a keep-out, whose bounding circle is wide.
-  const double slack = 1e-9 * L;
-  const std::size_t n = spec.components.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t d = spec.components[i].domain;
-    const Domain& dom = spec.domains[d];
-    const Eigen::Matrix2d& R = frames.outline[d];
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
-    const double b = bound_radius[i];
-    const Eigen::Vector2d& t = scene.turn[i];  // (cos, sin) of the part's frame
-    const Eigen::Vector2d& h = half_extent[i];
-    const Eigen::Vector2d ex(t.x() * h.x(), t.y() * h.x()), ey(-t.y() * h.y(), t.x() * h.y());  // half sides, world
-    // How far the extent rectangle reaches along the unit direction a.
-    auto reach = [&](const Eigen::Vector2d& a) { return std::min(b, std::abs(a.dot(ex)) + std::abs(a.dot(ey))); };
-    unsigned outline_sides = 0;  // a round outline: all bits or none
-    if (const auto* oc = std::get_if<Circle>(&dom.outline)) {
-      // The farthest point of the rectangle from the centre is a corner
-      // (asked only of a part whose bounding circle reaches the rim).
-      const Eigen::Vector2d c = p - oc->center;
-      auto corner = [&] {
-        return std::sqrt(std::max({(c + ex + ey).squaredNorm(), (c + ex - ey).squaredNorm(),
-                                   (c - ex + ey).squaredNorm(), (c - ex - ey).squaredNorm()}));
-      };
-      if (c.norm() + b - oc->radius > -slack && corner() - oc->radius > -slack) outline_sides = kAllSides;
-    } else {
-      const auto& rc = std::get<Rect>(dom.outline);
-      const Eigen::Vector2d u = R.transpose() * (p - rc.center);
-      for (int axis = 0; axis < 2; ++axis) {
-        const double along = reach(R.col(axis));
-        for (int side : {+1, -1})
-          if (side * u[axis] + along - rc.half_size[axis] > -slack) outline_sides |= side_bit(axis, side);
-      }
-    }
-    // Keep-outs the part is near, as bits (beyond 64 keep-outs: always near).
-    std::uint64_t near_keep_outs = 0;
-    for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
-      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -slack &&
-          reaches_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], p, t, h, slack))
-        near_keep_outs |= std::uint64_t{1} << k;
-    if (outline_sides == 0 && near_keep_outs == 0 && dom.keep_outs.size() <= 64) continue;
-    // Per circle, outline then keep-outs: the order of the reference sum.
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      if (outline_sides) add_outline(dom.outline, R, outline_sides, i, scene.circles[a], L, penalty, grad);
-      for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
-        if (k >= 64 || (near_keep_outs >> k & 1))
-          add_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], true, i, scene.circles[a], L, penalty, grad);
-    }
-  }
-}
-
 void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                          const Pose& q, const std::vector<double>& bound_radius,
                          const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list) {
-  // add_domain_term's pruning widened by the skin, then each circle's own
-  // depths: a boundary left out of a circle's entry is at least `skin` away.
+  // Every circle of a part lies within bound_radius of its centre p and
+  // within its extent rectangle (half_extent in the part's frame): a part
+  // clear of a boundary (a side of a rectangular outline, a round rim, a
+  // keep-out) by more than the skin by either bound skips it for all its
+  // circles (the rectangle is what prunes a long box lying along a wall or
+  // beside a keep-out, whose bounding circle is wide); then each circle's
+  // own depths. Every boundary measure is 1-Lipschitz in the circle centre,
+  // so a boundary left out of a circle's entry is at least `skin` away.
   list.boundary.clear();
   const std::size_t n = spec.components.size();
   for (std::size_t i = 0; i < n; ++i) {

@@ -103,44 +103,6 @@ double circle_bound_radius(const std::vector<LocalCircle>& circles) {
   return b;
 }
 
-void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius,
-                      const std::vector<Eigen::Vector2d>& half_extent, double L, ExteriorPenalty& penalty, Pose& grad,
-                      std::vector<std::size_t>& scratch) {
-  // A circle of i can touch a circle of j only if it reaches j's bounding
-  // circle and j's extent rectangle (every circle of j lies in both); the
-  // other circles are left out before the circle pair loop (with `slack`
-  // for rounding, so no touching pair is lost), and the same the other way
-  // round. The rectangle is what prunes beside long boxes, whose bounding
-  // circle is wide. Before that, two extent rectangles apart on one of their
-  // four axes (separating axis test) skip the pair: no circle of one can
-  // touch one of the other. The pairs that remain are visited in the
-  // reference's order, so the sums are the reference's.
-  const double slack = 1e-9 * L;
-  const auto& wc = scene.circles;
-  auto& near = scratch;  // circles of i near j, then circles of j near i
-  auto reaches = [&](const WorldCircle& c, std::size_t part, const Eigen::Vector2d& p) {
-    const Eigen::Vector2d d = c.w - p;
-    const double reach = c.radius + bound_radius[part] + slack;
-    if (d.squaredNorm() >= reach * reach) return false;
-    return disc_reaches_rectangle(d, c.radius + slack, scene.turn[part], half_extent[part]);
-  };
-  for (const auto& [i, j] : pairs) {
-    const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
-    if (rectangles_apart(pi - pj, scene.turn[i], half_extent[i], scene.turn[j], half_extent[j], slack)) continue;
-    near.clear();
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
-      if (reaches(wc[a], j, pj)) near.push_back(a);
-    const std::size_t near_i = near.size();
-    if (near_i == 0) continue;
-    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
-      if (reaches(wc[b], i, pi)) near.push_back(b);
-    for (std::size_t ka = 0; ka < near_i; ++ka)
-      for (std::size_t kb = near_i; kb < near.size(); ++kb)
-        add_circle_pair(i, wc[near[ka]], j, wc[near[kb]], L, penalty, grad);
-  }
-}
-
 bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
                         const std::vector<double>& bound_radius) {
   if (list.problem != problem || list.built_at.size() != q.size()) return false;
@@ -158,8 +120,12 @@ void build_contact_list(const CircleScene& scene, const std::vector<std::pair<st
                         const Pose& q, const std::vector<double>& bound_radius,
                         const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
                         ContactList& list, std::vector<std::size_t>& scratch) {
-  // add_overlap_term's pruning with every reach widened by the skin: a
-  // circle pair left out has a gap of at least `skin` here.
+  // A circle of i can touch a circle of j only if it reaches j's bounding
+  // circle and j's extent rectangle (every circle of j lies in both), each
+  // widened by the skin, and the same the other way round; two extent
+  // rectangles apart by more than the skin on one of their four axes
+  // (separating axes) skip the pair. So a circle pair left out has a gap of
+  // at least `skin` here. The pairs are visited in the given order.
   const auto& wc = scene.circles;
   auto& near = scratch;
   list.pairs.clear();

@@ -83,14 +83,6 @@ struct MassSensitivity {
   Eigen::Vector3d d_com = Eigen::Vector3d::Zero();
 };
 
-// g1: penetration depth of circle pairs of the candidate part pairs (i < j,
-// same face). Each part's circles lie within `bound_radius` of its centre
-// and within ±`half_extent` in its own frame (circle_half_extent);
-// `scratch` a buffer reused between calls.
-void add_overlap_term(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                      const Pose& q, const std::vector<double>& bound_radius,
-                      const std::vector<Eigen::Vector2d>& half_extent, double length_ref, ExteriorPenalty& penalty,
-                      Pose& grad, std::vector<std::size_t>& scratch);
 // The circle pairs that may touch while no part has moved by more than half
 // the skin since the list was built (a Verlet list of molecular dynamics):
 // every pair of circles of the candidate part pairs whose gap was below
@@ -122,15 +114,22 @@ struct ContactList {
 // dθ moves a circle by at most bound_radius · |dθ|).
 bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
                         const std::vector<double>& bound_radius);
-// Rebuilds `list` at q from the candidate part pairs (sorted, i < j, those
-// whose bounding circles come within `skin`) with the same pruning as
-// add_overlap_term, widened by the skin.
+// g1, penetration depth of circle pairs: rebuilds `list` at q from the
+// candidate part pairs (i < j, same face, those whose bounding circles come
+// within `skin`; LayoutProblem passes them sorted), keeping their order.
+// Each part's circles lie within `bound_radius` of its centre and within
+// ±`half_extent` in its own frame (circle_half_extent): a circle of i is
+// kept only if it comes within the skin of j's bounding circle and of j's
+// extent rectangle (the rectangle prunes beside long boxes, whose bounding
+// circle is wide), and two extent rectangles apart by more than the skin
+// on one of their four axes skip the pair; `scratch` a buffer reused.
 void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
                         const Pose& q, const std::vector<double>& bound_radius,
                         const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
                         ContactList& list, std::vector<std::size_t>& scratch);
-// g1 over the listed pairs: the same value and gradient as add_overlap_term
-// over their part pairs (the pairs that touch are the same).
+// g1 over the listed pairs: the value and gradient of every circle pair of
+// the part pairs it was built from, in their order (the pairs that touch are
+// all listed).
 void add_overlap_term_listed(const CircleScene& scene, const ContactList& list, double length_ref,
                              ExteriorPenalty& penalty, Pose& grad);
 // Half sizes of the smallest rectangle about the part's centre, in its own
@@ -145,22 +144,19 @@ struct DomainFrames {
   std::vector<std::vector<Eigen::Matrix2d>> keep_outs;
 };
 DomainFrames domain_frames(const LayoutSpec& spec);
-// Containment of every circle in its face's outline, exclusion from keep-outs;
-// parts whose bounding circle or extent rectangle clears a boundary skip it.
-void add_domain_term(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene, const Pose& q,
-                     const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
-                     double length_ref, ExteriorPenalty& penalty, Pose& grad);
-// The boundary part of a contact list at q (its circle pairs built before):
-// every circle within `skin` of a boundary, with those boundaries; then the
-// list's circles.
+// Containment of every circle in its face's outline, exclusion from
+// keep-outs: the boundary part of a contact list at q (its circle pairs
+// built before), every circle within `skin` of a boundary with those
+// boundaries (a part whose bounding circle or extent rectangle clears a
+// boundary by the skin skips it for all its circles); then the list's
+// circles.
 void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                          const Pose& q, const std::vector<double>& bound_radius,
                          const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list);
-// add_domain_term over the listed circles: the same value and gradient, in
-// the same order.
+// The domain term over the listed circles, in the reference's order.
 void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                             const ContactList& list, double length_ref, ExteriorPenalty& penalty, Pose& grad);
-// The straightforward forms the two above are tested against (same value
+// The straightforward forms the listed ones are tested against (same value
 // and gradient, same order of summation): every circle pair of each given
 // part pair, every circle against every boundary.
 void add_overlap_term_reference(const CircleScene& scene,
