@@ -54,7 +54,7 @@ struct LayoutProblem::Workspace {
   std::vector<std::pair<double, std::size_t>> order;  // sweep and prune
   std::vector<std::size_t> active;
   std::vector<std::size_t> near_circles;  // overlap term
-  ContactList contacts;                   // overlap term, kept while it holds
+  ContactList contacts;                   // overlap and domain terms, kept while it holds
   std::vector<Eigen::Matrix3d> own_inertia_B;
   Pose grad;
   Pose q, grad_q;  // of merit

@@ -31,6 +31,27 @@ inline void add_circle_pair(std::size_t i, const WorldCircle& ca, std::size_t j,
   add_circle_gradient(grad, j, cb, -dw);
 }
 
+// A part whose angle is no variable keeps it from one evaluation to the
+// next: its cosine and sine are kept (the same bits, so the same values).
+void update_turns(const Pose& q, CircleScene& s) {
+  for (std::size_t i = 0; i < s.turn.size(); ++i) {
+    const double angle = q[3 * i + 2];
+    if (std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(s.turned_by[i])) {
+      s.turn[i] = {std::cos(angle), std::sin(angle)};
+      s.turned_by[i] = angle;
+    }
+  }
+}
+
+// Circle lc of part i at pose q, turned by the part's kept cosine and sine.
+WorldCircle place_circle(const CircleScene& s, const Pose& q, std::size_t i, const LocalCircle& lc) {
+  const double c = s.turn[i].x(), sn = s.turn[i].y();
+  Eigen::Matrix2d R;  // rotation_2d, from the cosine and sine kept for the mass properties
+  R << c, -sn, sn, c;
+  const Eigen::Vector2d o = R * lc.offset;
+  return {Eigen::Vector2d(q[3 * i], q[3 * i + 1]) + o, Eigen::Vector2d(-o.y(), o.x()), lc.radius};
+}
+
 }  // namespace
 
 void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q, CircleScene& s) {
@@ -42,46 +63,20 @@ void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const
   s.owner.resize(s.first[n]);
   s.turn.resize(n);
   s.turned_by.resize(n, std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t k = s.first[i]; k < s.first[i + 1]; ++k) s.owner[k] = static_cast<std::uint32_t>(i);
-    // A part whose angle is no variable keeps it from one evaluation to the
-    // next: its cosine and sine are kept (the same bits, so the same values).
-    const double angle = q[3 * i + 2];
-    if (std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(s.turned_by[i])) {
-      s.turn[i] = {std::cos(angle), std::sin(angle)};
-      s.turned_by[i] = angle;
-    }
-    const double c = s.turn[i].x(), sn = s.turn[i].y();
-    Eigen::Matrix2d R;  // rotation_2d, from the cosine and sine kept for the mass properties
-    R << c, -sn, sn, c;
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
+  update_turns(q, s);
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < local[i].size(); ++k) {
-      const Eigen::Vector2d o = R * local[i][k].offset;
-      s.circles[s.first[i] + k] = {p + o, Eigen::Vector2d(-o.y(), o.x()), local[i][k].radius};
+      s.owner[s.first[i] + k] = static_cast<std::uint32_t>(i);
+      s.circles[s.first[i] + k] = place_circle(s, q, i, local[i][k]);
     }
-  }
 }
 
 void refill_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
                     const std::vector<std::uint32_t>& circles, CircleScene& s) {
-  const std::size_t n = local.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double angle = q[3 * i + 2];
-    if (std::bit_cast<std::uint64_t>(angle) != std::bit_cast<std::uint64_t>(s.turned_by[i])) {
-      s.turn[i] = {std::cos(angle), std::sin(angle)};
-      s.turned_by[i] = angle;
-    }
-  }
-  // As fill_circle_scene computes them (the same operations, so the same bits).
+  update_turns(q, s);
   for (std::uint32_t c : circles) {
     const std::size_t i = s.owner[c];
-    const double cs = s.turn[i].x(), sn = s.turn[i].y();
-    Eigen::Matrix2d R;
-    R << cs, -sn, sn, cs;
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
-    const LocalCircle& lc = local[i][c - s.first[i]];
-    const Eigen::Vector2d o = R * lc.offset;
-    s.circles[c] = {p + o, Eigen::Vector2d(-o.y(), o.x()), lc.radius};
+    s.circles[c] = place_circle(s, q, i, local[i][c - s.first[i]]);
   }
 }
 

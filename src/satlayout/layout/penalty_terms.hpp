@@ -106,7 +106,7 @@ struct ContactList {
   std::vector<std::uint32_t> circles;     // every circle either list names, ascending
   std::vector<unsigned char> named;       // scratch of the build
   Pose built_at;              // the pose it was built at
-  std::uint64_t problem = 0;  // LayoutProblem::id() it was built for (0: none yet)
+  std::uint64_t problem = 0;  // the id of the LayoutProblem it was built for (0: none yet)
   double skin = 0;
 };
 // Whether `list` still holds every circle pair that can touch at q: built
