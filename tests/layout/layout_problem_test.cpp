@@ -629,8 +629,9 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
-  // Chains: two from kManyParts to below kRefineFullParts on a products
-  // objective with one run, else one; a set value is kept.
+  // Chains with one run: two from kManyParts to below kRefineFullParts on a
+  // products objective and below kManyParts on the moments alone, else one;
+  // a set value is kept.
   auto chains = [&](int movable, const std::string& optimizer, const std::string& objective) {
     return LayoutProblem(parts_spec(movable, 0, optimizer, objective)).spec().settings.chains;
   };
@@ -639,6 +640,8 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), 1);
   EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), 1);
   EXPECT_EQ(chains(30, "", "moments"), 1);
+  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "moments"), kSmallMomentsChains);
+  EXPECT_EQ(chains(5, "optimizer: {runs: 10}\n", "moments"), 1);  // Teng's runs keep one chain each
   EXPECT_EQ(chains(30, "optimizer: {runs: 2}\n", "products"), 1);
   EXPECT_EQ(chains(80, "optimizer: {chains: 3}\n", "moments"), 3);
   // The stall window: at least one step per movable part.

@@ -282,6 +282,7 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   spec.settings.iterations = 400;
   spec.settings.patience = 400;
   spec.settings.stall_window = 0;
+  spec.settings.chains = 1;  // a run's steps are its chains' sum: one chain counts as the budget
   const LayoutRun plain = run_layouts(spec).runs.at(0);
   EXPECT_EQ(plain.stop_reason, "iterations");
   EXPECT_EQ(plain.annealing_steps, 400);

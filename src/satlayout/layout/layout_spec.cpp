@@ -126,7 +126,11 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.swap_doubles < 0) s.swap_doubles = short_runs && !moments_only ? kSwapDoubles : 0;
   if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
   if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
-  if (s.chains == 0) s.chains = short_runs && !moments_only && s.runs == 1 ? kProductsChains : 1;
+  if (s.chains == 0)
+    s.chains = s.runs != 1                     ? 1
+               : short_runs && !moments_only ? kProductsChains
+               : !many && moments_only       ? kSmallMomentsChains
+                                             : 1;
   return s;
 }
 

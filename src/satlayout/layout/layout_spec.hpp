@@ -253,12 +253,18 @@ void validate(const OptimizerSettings& settings);
 // short part of such a run (0.15-0.4 s of 0.7-1.3 s), so its wall time
 // hardly changes, while the draw of the arrangement is the best of two
 // (decks N = 20: gap to the 10x budget 8.9 -> 3.9 %, docs/benchmarks.md).
+// Below kManyParts, with one run, a moments objective gets
+// kSmallMomentsChains: its one chain stalls early in a draw (round plate
+// N = 10-19: gap 0.1-2.8 % -> -0.1-0.7 % for about 1.4 times the wall
+// time, 1.1 s), while a products objective's gap moved either way for up to
+// twice the time, and keeps one.
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
 inline constexpr int kProductsChains = 2;
+inline constexpr int kSmallMomentsChains = 2;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
