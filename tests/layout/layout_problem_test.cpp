@@ -575,8 +575,9 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {stall_tolerance: 0.005}\n")).spec().settings.stall_tolerance,
             0.005);
   EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
-  // Double exchanges: from kManyParts to below kRefineFullParts when the objective weighs the products.
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.swap_doubles, 0);
+  // Double exchanges: below kRefineFullParts when the objective weighs the products.
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.swap_doubles,
+            kSwapDoubles);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.swap_doubles,
             kSwapDoubles);
   EXPECT_EQ(LayoutProblem(parts_spec(39, 0, "", "products")).spec().settings.swap_doubles, kSwapDoubles);
@@ -629,21 +630,40 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
-  // Chains with one run: two from kManyParts to below kRefineFullParts on a
-  // products objective and below kManyParts on the moments alone, else one;
-  // a set value is kept.
+  // Chains with one run: two below kRefineFullParts, on a products objective
+  // or on the moments alone below kManyParts, else one; a set value is kept.
   auto chains = [&](int movable, const std::string& optimizer, const std::string& objective) {
     return LayoutProblem(parts_spec(movable, 0, optimizer, objective)).spec().settings.chains;
   };
   EXPECT_EQ(chains(static_cast<int>(kManyParts), "", "products"), kProductsChains);
   EXPECT_EQ(chains(static_cast<int>(kRefineFullParts) - 1, "", "{moments: 1, products: 0.1}"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), 1);
+  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), kProductsChains);
+  EXPECT_EQ(chains(3, "", "products"), kProductsChains);
   EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), 1);
   EXPECT_EQ(chains(30, "", "moments"), 1);
   EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "moments"), kSmallMomentsChains);
   EXPECT_EQ(chains(5, "optimizer: {runs: 10}\n", "moments"), 1);  // Teng's runs keep one chain each
   EXPECT_EQ(chains(30, "optimizer: {runs: 2}\n", "products"), 1);
   EXPECT_EQ(chains(80, "optimizer: {chains: 3}\n", "moments"), 3);
+  // A products objective takes the settings of many parts at every size,
+  // with a stall window of kSmallProductsStallWork / parts steps below kManyParts.
+  const LayoutProblem small_products(parts_spec(10, 0, "", "products"));
+  const auto& sp = small_products.spec().settings;
+  EXPECT_EQ(sp.screen_moves, 8);
+  EXPECT_EQ(sp.local_evaluations, 100);
+  EXPECT_EQ(sp.local_solver, LocalSolver::lbfgspp);
+  EXPECT_EQ(sp.refine_evaluations, 400);
+  EXPECT_EQ(sp.refine_work, 3e7 * 40 / 100);
+  EXPECT_EQ(sp.swap_tries, 480);
+  EXPECT_EQ(sp.anneal_violation_target, kViolationTarget);
+  EXPECT_EQ(sp.stall_window, 300);
+  EXPECT_EQ(sp.runs, 1);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.stall_window,
+            157);
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.stall_window, 100);
+  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.stall_window, 100);  // the moments alone
+  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 0}\n", "products")).spec().settings.stall_window,
+            0);
   // The stall window: at least one step per movable part.
   EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
   EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);

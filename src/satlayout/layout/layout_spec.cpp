@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -95,11 +96,20 @@ void validate(const OptimizerSettings& s) {
 }
 
 OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, const Objective& objective) {
-  const bool many = movable_parts >= kManyParts;
+  const bool moments_only = objective.w_products == 0;
+  // A products objective takes the settings of many parts at every size
+  // (docs/layout.md, "The decks below 20 parts").
+  const bool many = movable_parts >= kManyParts || !moments_only;
   const int long_solve = 400;  // L-BFGS evaluations of a step below kManyParts and in the refine stage
   if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : long_solve;
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
-  if (s.stall_window < 0) s.stall_window = static_cast<int>(std::max<std::size_t>(100, movable_parts));
+  if (s.stall_window < 0) {
+    // A products objective below kManyParts: its steps are cheap and its
+    // chains stall in a draw, so the window is bounded by work instead.
+    const std::size_t small_products =
+        !moments_only && movable_parts < kManyParts ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts) : 0;
+    s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, small_products}));
+  }
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
   if (s.refine_work < 0) {
@@ -108,7 +118,6 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
     const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
     s.refine_work = kRefineWork / parts * more;
   }
-  const bool moments_only = objective.w_products == 0;
   if (s.anneal_violation_target < 0)
     s.anneal_violation_target = many && moments_only ? kLooseViolationTarget : kViolationTarget;
   const bool long_descent = movable_parts >= kLongDescentParts;
@@ -129,7 +138,7 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.chains == 0)
     s.chains = s.runs != 1                     ? 1
                : short_runs && !moments_only ? kProductsChains
-               : !many && moments_only       ? kSmallMomentsChains
+               : !many                       ? kSmallMomentsChains
                                              : 1;
   return s;
 }

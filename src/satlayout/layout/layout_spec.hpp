@@ -265,6 +265,7 @@ inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
 inline constexpr int kProductsChains = 2;
 inline constexpr int kSmallMomentsChains = 2;
+inline constexpr std::size_t kSmallProductsStallWork = 3000;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
