@@ -256,8 +256,13 @@ void validate(const OptimizerSettings& settings);
 // Below kManyParts, with one run, a moments objective gets
 // kSmallMomentsChains: its one chain stalls early in a draw (round plate
 // N = 10-19: gap 0.1-2.8 % -> -0.1-0.7 % for about 1.4 times the wall
-// time, 1.1 s), while a products objective's gap moved either way for up to
-// twice the time, and keeps one.
+// time, 1.1 s).
+// A products objective takes the settings of kManyParts at every size
+// (the small sizes' settings were chosen on the round plate; on the decks
+// below 20 parts the gap to the 10x budget was 19-34 %), and below
+// kManyParts a stall window of kSmallProductsStallWork / movable parts
+// steps (its chains settle fast and stall in a draw: gap -0.1-0.0 %,
+// docs/layout.md, "The decks below 20 parts").
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
