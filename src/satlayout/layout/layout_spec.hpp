@@ -259,9 +259,9 @@ void validate(const OptimizerSettings& settings);
 // time, 1.1 s).
 // A products objective takes the settings of kManyParts at every size
 // (the small sizes' settings were chosen on the round plate; on the decks
-// below 20 parts the gap to the 10x budget was 19-34 %), and below
+// below 20 parts the gap to the 10x budget was 19-37 %), and below
 // kManyParts a stall window of kSmallProductsStallWork / movable parts
-// steps (its chains settle fast and stall in a draw: gap -0.1-0.0 %,
+// steps (its chains settle fast and stall in a draw: gap 0.0-6.8 %,
 // docs/layout.md, "The decks below 20 parts").
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
