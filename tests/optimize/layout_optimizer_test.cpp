@@ -249,8 +249,11 @@ TEST(LayoutOptimizer, AnExactCheckFailureOnTheInertiaAnglesIsPolishedAgain) {
     if (run.widened_polishes > 0) {
       ++widened;
       EXPECT_EQ(run.pose, optimize_layout_run(problem, seed).pose) << "reproducible";
-      for (const auto& c : run.report.constraints)
-        if (c.name.rfind("inertia angle", 0) == 0) EXPECT_LE(c.value, c.limit) << c.name;
+      for (const auto& c : run.report.constraints) {
+        if (c.name.rfind("inertia angle", 0) == 0) {
+          EXPECT_LE(c.value, c.limit) << c.name;
+        }
+      }
     }
   }
   EXPECT_GT(widened, 0) << "the premise: one of these seeds needs the wider margin";

@@ -255,8 +255,8 @@ void validate(const OptimizerSettings& settings);
 // (decks N = 20: gap to the 10x budget 8.9 -> 3.9 %, docs/benchmarks.md).
 // Below kManyParts, with one run, a moments objective gets
 // kSmallMomentsChains: its one chain stalls early in a draw (round plate
-// N = 10-19: gap 0.1-2.8 % -> -0.1-0.7 % for about 1.4 times the wall
-// time, 1.1 s).
+// N = 10-19: gap to the best 10x budget 1.6-5.2 % -> 0.8-2.1 % for about
+// 1.3 times the wall time, 1.0-1.1 s).
 // A products objective takes the settings of kManyParts at every size
 // (the small sizes' settings were chosen on the round plate; on the decks
 // below 20 parts the gap to the 10x budget was 19-37 %), and below
