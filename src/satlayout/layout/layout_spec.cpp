@@ -106,9 +106,9 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.stall_window < 0) {
     // A products objective below kManyParts: its steps are cheap and its
     // chains stall in a draw, so the window is bounded by work instead.
-    const std::size_t small_products =
-        !moments_only && movable_parts < kManyParts ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts) : 0;
-    s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, small_products}));
+    const bool small_products = !moments_only && movable_parts < kManyParts;
+    const std::size_t work_window = small_products ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts) : 0;
+    s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, work_window}));
   }
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
@@ -135,8 +135,8 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.swap_doubles < 0) s.swap_doubles = short_runs && !moments_only ? kSwapDoubles : 0;
   if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
   if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
-  if (s.chains == 0)
-    s.chains = s.runs != 1                     ? 1
+  if (s.chains == 0)  // (!many: the moments alone below kManyParts)
+    s.chains = s.runs != 1                   ? 1
                : short_runs && !moments_only ? kProductsChains
                : !many                       ? kSmallMomentsChains
                                              : 1;
