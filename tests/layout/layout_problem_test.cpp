@@ -656,10 +656,10 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(sp.refine_work, 3e7 * 40 / 100);
   EXPECT_EQ(sp.swap_tries, 480);
   EXPECT_EQ(sp.anneal_violation_target, kViolationTarget);
-  EXPECT_EQ(sp.stall_window, 300);
+  EXPECT_EQ(sp.stall_window, 250);
   EXPECT_EQ(sp.runs, 1);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.stall_window,
-            157);
+            131);
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.stall_window, 100);
   EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.stall_window, 100);  // the moments alone
   EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 0}\n", "products")).spec().settings.stall_window,

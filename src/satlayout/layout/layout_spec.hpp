@@ -261,7 +261,7 @@ void validate(const OptimizerSettings& settings);
 // (the small sizes' settings were chosen on the round plate; on the decks
 // below 20 parts the gap to the 10x budget was 19-37 %), and below
 // kManyParts a stall window of kSmallProductsStallWork / movable parts
-// steps (its chains settle fast and stall in a draw: gap 0.0-6.8 %,
+// steps (its chains settle fast and stall in a draw: gap 0.0-4.6 %,
 // docs/layout.md, "The decks below 20 parts").
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
@@ -270,7 +270,7 @@ inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
 inline constexpr int kProductsChains = 2;
 inline constexpr int kSmallMomentsChains = 2;
-inline constexpr std::size_t kSmallProductsStallWork = 3000;
+inline constexpr std::size_t kSmallProductsStallWork = 2500;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
