@@ -378,6 +378,17 @@ TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
     EXPECT_EQ(g_kept, g_fresh) << "step " << step;
     expect_same_as_reference(p, q, 100.0, 0, ("step " + std::to_string(step)).c_str());
   }
+  // A reference evaluation of another problem on this thread replaces the
+  // circles the kept list would refill: the next evaluation builds anew.
+  {
+    Rng r(2);
+    other.evaluate_reference(other.random_pose(r), 100.0, nullptr);
+    q[3] += 0.01 * accuracy;
+    Pose g_kept, g_fresh;
+    const double kept = p.evaluate(q, 100.0, &g_kept);
+    EXPECT_EQ(kept, fresh(q, g_fresh)) << "after another problem's reference evaluation";
+    EXPECT_EQ(g_kept, g_fresh);
+  }
   // Moves past the skin (a part relocated, one turned) rebuild the list.
   q[0] += 0.05;
   q[5] += 0.7;

@@ -284,7 +284,7 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       return true;
     };
   }
-  if (chain_count == 1) {
+  if (chain_count == 1) {  // on the run's thread, as its CPU time is counted
     Chain& c = *chains[0];
     c.result = optimize::anneal(problem.random_pose(rng), c.hooks, aopt, rng);
   } else {
@@ -525,9 +525,6 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
       e = fe;
     }
   }
-  run.circles = e;
-  run.final_penalty = r;
-  run.pose = q;
   run.report = verify_layout(problem.spec(), q);
   // The smooth model's inertia angles are planar (they neglect the coupling
   // of the three planes: "Inertia angles" in docs/layout.md), so a layout it
@@ -549,10 +546,10 @@ LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, 
     e = we;
     run.report = std::move(check);
     run.widened_polishes = round;
-    run.circles = e;
-    run.final_penalty = r;
-    run.pose = q;
   }
+  run.circles = e;
+  run.final_penalty = r;
+  run.pose = q;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.cpu_seconds = thread_cpu_seconds() - c0 + helper_cpu;
   return run;
