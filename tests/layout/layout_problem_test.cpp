@@ -8,6 +8,7 @@
 #include "satlayout/layout/layout_verifier.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -397,6 +398,92 @@ TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
   const double a = p.evaluate(q, 1e4, &g_a, nullptr, 1e-3);
   EXPECT_EQ(a, fresh(q, g_b, 1e4, 1e-3));
   EXPECT_EQ(g_a, g_b);
+}
+
+TEST(LayoutProblem, UpdatedContactListsGiveTheFreshEvaluationBitForBit) {
+  // As the annealing goes: a move relocates or swaps one or two parts (past
+  // the skin: the list is updated for them), then a local solve takes small
+  // steps of every part; now and then many parts jump (built whole).
+  const LayoutProblem p(mixed_spec(40, 0.2, 11));
+  const LayoutProblem other(mixed_spec(12, 0.1, 4));
+  const double accuracy = p.spec().settings.circle_accuracy;
+  Rng rng(5);
+  Pose q = p.random_pose(rng);
+  for (std::size_t i = 0; i < q.size(); i += 3) {
+    q[i] *= 0.8;
+    q[i + 1] *= 0.8;
+  }
+  Pose g0;
+  p.evaluate(q, 100.0, &g0);
+  const auto before = LayoutProblem::thread_contact_list_counts();
+  for (int step = 1; step <= 60; ++step) {
+    if (step % 20 == 0) {
+      for (std::size_t i = 0; i < q.size(); i += 3) q[i] += 0.3 * accuracy;  // every part past its allowance
+    } else if (step % 3 == 0) {
+      p.random_move(q, rng);
+    } else {
+      for (std::size_t i = 0; i < q.size(); i += 3) {
+        q[i] += 0.04 * accuracy * uniform(rng, -1, 1);
+        q[i + 1] += 0.04 * accuracy * uniform(rng, -1, 1);
+      }
+    }
+    const std::string what = "step " + std::to_string(step);
+    Pose g_listed, g_fresh;
+    const double listed = p.evaluate(q, 100.0, &g_listed);
+    expect_same_as_reference(p, q, 100.0, 0, what.c_str());  // the list kept: not touched
+    Pose g_other;
+    Rng r(1);
+    other.evaluate(other.random_pose(r), 100.0, &g_other);  // p's next evaluation builds its list whole
+    EXPECT_EQ(listed, p.evaluate(q, 100.0, &g_fresh)) << what;
+    EXPECT_EQ(g_listed, g_fresh) << what;
+  }
+  const auto after = LayoutProblem::thread_contact_list_counts();
+  EXPECT_GE(after.updated - before.updated, 15u) << "the moves must be met by updates";
+}
+
+TEST(LayoutProblem, AnUpdatedListWidensThePairsOfPartsThatStay) {
+  // Skin s = 1 cm. P1 drifts 0.45 s right, within its allowance (0.49 s);
+  // P0 jumps in to a gap of 1.3 s from it (the list is updated for P0).
+  // Then P1 drifts back 0.9 s towards P0 (still within its allowance of
+  // where its entries were built) and P0 0.45 s towards P1: they overlap by
+  // 0.05 s. Built with the skin alone the pair would have been left out;
+  // the skin plus P1's drift (1.45 s) keeps it.
+  const LayoutProblem p(spec_from(R"(domains:
+  - {face: plate, z: 0.1, side: above, outline: {shape: circle, radius: 1.0}}
+components:
+  - {name: P0, shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: plate}
+  - {name: P1, shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: plate}
+  - {name: P2, shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: plate}
+  - {name: P3, shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: plate}
+objective: moments
+optimizer: {circle_accuracy: 0.01}
+)"));
+  const double s = 0.01;
+  Pose q = {0.5, 0, 0, 0, 0, 0, 0, 0.5, 0, 0, -0.5, 0};
+  auto phase = [&](const char* what) {
+    const auto before = LayoutProblem::thread_contact_list_counts();
+    Pose g, g_ref;
+    Evaluation e, e_ref;
+    const double phi = p.evaluate(q, 100.0, &g, &e);
+    const double phi_ref = p.evaluate_reference(q, 100.0, &g_ref, &e_ref);
+    EXPECT_EQ(phi, phi_ref) << what;
+    EXPECT_EQ(e.max_overlap, e_ref.max_overlap) << what;
+    for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * std::abs(g_ref[k])) << what;
+    const auto after = LayoutProblem::thread_contact_list_counts();
+    return std::array<std::uint64_t, 3>{after.kept - before.kept, after.updated - before.updated,
+                                        after.built - before.built};
+  };
+  phase("built");
+  q[3] = 0.45 * s;
+  q[0] = q[3] - 0.1 - 1.3 * s;
+  EXPECT_EQ(phase("P0 jumps in"), (std::array<std::uint64_t, 3>{0, 1, 0}));
+  q[3] = -0.45 * s;
+  q[0] += 0.45 * s;
+  const auto counts = phase("both drift together");
+  EXPECT_EQ(counts, (std::array<std::uint64_t, 3>{1, 0, 0}));
+  Evaluation e;
+  p.evaluate(q, 100.0, nullptr, &e);
+  EXPECT_NEAR(e.max_overlap, 0.05 * s, 1e-12);
 }
 
 TEST(LayoutProblem, PrunedEvaluationIsExactWithoutOverlap) {

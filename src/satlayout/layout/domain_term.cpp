@@ -110,76 +110,114 @@ DomainFrames domain_frames(const LayoutSpec& spec) {
   return frames;
 }
 
-void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
-                         const Pose& q, const std::vector<double>& bound_radius,
-                         const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list) {
-  // Every circle of a part lies within bound_radius of its centre p and
-  // within its extent rectangle (half_extent in the part's frame): a part
-  // clear of a boundary (a side of a rectangular outline, a round rim, a
-  // keep-out) by more than the skin by either bound skips it for all its
-  // circles (the rectangle is what prunes a long box lying along a wall or
-  // beside a keep-out, whose bounding circle is wide); then each circle's
-  // own depths. Every boundary measure is 1-Lipschitz in the circle centre,
-  // so a boundary left out of a circle's entry is at least `skin` away.
-  list.boundary.clear();
-  const std::size_t n = spec.components.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t d = spec.components[i].domain;
-    const Domain& dom = spec.domains[d];
-    const Eigen::Matrix2d& R = frames.outline[d];
-    const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
-    const double b = bound_radius[i];
-    const Eigen::Vector2d& t = scene.turn[i];
-    const Eigen::Vector2d& h = half_extent[i];
-    const bool many_keep_outs = dom.keep_outs.size() > 64;
-    std::uint64_t near_keep_outs = 0;
-    for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
-      if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -skin &&
-          reaches_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], p, t, h, skin))
-        near_keep_outs |= std::uint64_t{1} << k;
-    const auto* oc = std::get_if<Circle>(&dom.outline);
-    bool near_rim = false;
-    if (oc) {
-      near_rim = (p - oc->center).norm() + b - oc->radius > -skin;
-    } else {
-      const auto& rc = std::get<Rect>(dom.outline);
-      const Eigen::Vector2d u = R.transpose() * (p - rc.center);
-      const Eigen::Vector2d ex(t.x() * h.x(), t.y() * h.x()), ey(-t.y() * h.y(), t.x() * h.y());
-      for (int axis = 0; axis < 2; ++axis) {
-        const double along = std::min(b, std::abs(R.col(axis).dot(ex)) + std::abs(R.col(axis).dot(ey)));
-        near_rim = near_rim || std::abs(u[axis]) + along - rc.half_size[axis] > -skin;
-      }
-    }
-    if (!near_rim && near_keep_outs == 0 && !many_keep_outs) continue;
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
-      const WorldCircle& c = scene.circles[a];
-      unsigned sides = 0;
-      if (oc) {
-        if ((c.w - oc->center).norm() + c.radius - oc->radius > -skin) sides = kAllSides;
-      } else {
-        const auto& rc = std::get<Rect>(dom.outline);
-        const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
-        for (int axis = 0; axis < 2; ++axis)
-          for (int side : {+1, -1})
-            if (side * u[axis] + c.radius - rc.half_size[axis] > -skin) sides |= side_bit(axis, side);
-      }
-      std::uint64_t keep_outs = 0;
-      for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
-        if ((near_keep_outs >> k & 1) &&
-            c.radius - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], c.w) > -skin)
-          keep_outs |= std::uint64_t{1} << k;
-      if (sides || keep_outs || many_keep_outs)
-        list.boundary.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(a), sides, keep_outs});
+namespace {
+
+// Part i's boundary entries at q onto `out`. Every circle of a part lies
+// within bound_radius of its centre p and within its extent rectangle
+// (half_extent in the part's frame): a part clear of a boundary (a side of
+// a rectangular outline, a round rim, a keep-out) by more than the skin by
+// either bound skips it for all its circles (the rectangle is what prunes a
+// long box lying along a wall or beside a keep-out, whose bounding circle
+// is wide); then each circle's own depths. Every boundary measure is
+// 1-Lipschitz in the circle centre, so a boundary left out of a circle's
+// entry is at least `skin` away.
+void append_part_boundary(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                          const Pose& q, const std::vector<double>& bound_radius,
+                          const std::vector<Eigen::Vector2d>& half_extent, double skin, std::size_t i,
+                          std::vector<BoundaryContact>& out) {
+  const std::size_t d = spec.components[i].domain;
+  const Domain& dom = spec.domains[d];
+  const Eigen::Matrix2d& R = frames.outline[d];
+  const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
+  const double b = bound_radius[i];
+  const Eigen::Vector2d& t = scene.turn[i];
+  const Eigen::Vector2d& h = half_extent[i];
+  const bool many_keep_outs = dom.keep_outs.size() > 64;
+  std::uint64_t near_keep_outs = 0;
+  for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
+    if (b - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], p) > -skin &&
+        reaches_keep_out(dom.keep_outs[k], frames.keep_outs[d][k], p, t, h, skin))
+      near_keep_outs |= std::uint64_t{1} << k;
+  const auto* oc = std::get_if<Circle>(&dom.outline);
+  bool near_rim = false;
+  if (oc) {
+    near_rim = (p - oc->center).norm() + b - oc->radius > -skin;
+  } else {
+    const auto& rc = std::get<Rect>(dom.outline);
+    const Eigen::Vector2d u = R.transpose() * (p - rc.center);
+    const Eigen::Vector2d ex(t.x() * h.x(), t.y() * h.x()), ey(-t.y() * h.y(), t.x() * h.y());
+    for (int axis = 0; axis < 2; ++axis) {
+      const double along = std::min(b, std::abs(R.col(axis).dot(ex)) + std::abs(R.col(axis).dot(ey)));
+      near_rim = near_rim || std::abs(u[axis]) + along - rc.half_size[axis] > -skin;
     }
   }
-  // The circles either list names, once each, ascending.
+  if (!near_rim && near_keep_outs == 0 && !many_keep_outs) return;
+  for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a) {
+    const WorldCircle& c = scene.circles[a];
+    unsigned sides = 0;
+    if (oc) {
+      if ((c.w - oc->center).norm() + c.radius - oc->radius > -skin) sides = kAllSides;
+    } else {
+      const auto& rc = std::get<Rect>(dom.outline);
+      const Eigen::Vector2d u = R.transpose() * (c.w - rc.center);
+      for (int axis = 0; axis < 2; ++axis)
+        for (int side : {+1, -1})
+          if (side * u[axis] + c.radius - rc.half_size[axis] > -skin) sides |= side_bit(axis, side);
+    }
+    std::uint64_t keep_outs = 0;
+    for (std::size_t k = 0; k < dom.keep_outs.size() && k < 64; ++k)
+      if ((near_keep_outs >> k & 1) &&
+          c.radius - centre_separation(dom.keep_outs[k], frames.keep_outs[d][k], c.w) > -skin)
+        keep_outs |= std::uint64_t{1} << k;
+    if (sides || keep_outs || many_keep_outs)
+      out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(a), sides, keep_outs});
+  }
+}
+
+// The circles either list names, once each, ascending.
+void name_listed_circles(std::size_t circles, ContactList& list) {
   auto& named = list.named;
-  named.assign(scene.circles.size(), 0);
+  named.assign(circles, 0);
   for (const auto& c : list.pairs) named[c.a] = named[c.b] = 1;
   for (const auto& c : list.boundary) named[c.circle] = 1;
   list.circles.clear();
   for (std::size_t k = 0; k < named.size(); ++k)
     if (named[k]) list.circles.push_back(static_cast<std::uint32_t>(k));
+}
+
+}  // namespace
+
+void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                         const Pose& q, const std::vector<double>& bound_radius,
+                         const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list) {
+  list.boundary.clear();
+  for (std::size_t i = 0; i < spec.components.size(); ++i)
+    append_part_boundary(spec, frames, scene, q, bound_radius, half_extent, skin, i, list.boundary);
+  name_listed_circles(scene.circles.size(), list);
+}
+
+void update_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                          const Pose& q, const std::vector<double>& bound_radius,
+                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<std::uint32_t>& drifted,
+                          ContactList& list) {
+  auto& fresh = list.fresh_boundary;
+  fresh.clear();
+  for (std::uint32_t i : drifted)
+    append_part_boundary(spec, frames, scene, q, bound_radius, half_extent, list.skin, i, fresh);
+  // Kept entries are those of parts not drifted: merged by part, in (part, circle) order.
+  auto& merged = list.merged_boundary;
+  merged.clear();
+  auto f = fresh.begin();
+  auto d = drifted.begin();
+  for (const BoundaryContact& c : list.boundary) {
+    while (d != drifted.end() && *d < c.part) ++d;
+    if (d != drifted.end() && *d == c.part) continue;
+    for (; f != fresh.end() && f->part < c.part; ++f) merged.push_back(*f);
+    merged.push_back(c);
+  }
+  merged.insert(merged.end(), f, fresh.end());
+  list.boundary.swap(merged);
+  name_listed_circles(scene.circles.size(), list);
 }
 
 void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,

@@ -28,6 +28,10 @@ bool contains_point(const Footprint& f, const Eigen::Vector2d& p) {
   return std::abs(u.x()) < r.half_size.x() && std::abs(u.y()) < r.half_size.y();
 }
 
+// A contact list is updated, not built whole, while at most this share of
+// the parts has left its drift allowance (docs/benchmarks.md).
+constexpr double kUpdatedShare = 0.5;
+
 // η of the smooth |.| in the objective and angle terms, a share of I_ref.
 constexpr double kSmoothing = 1e-6;
 
@@ -55,6 +59,12 @@ struct LayoutProblem::Workspace {
   std::vector<std::size_t> active;
   std::vector<std::size_t> near_circles;  // overlap term
   ContactList contacts;                   // overlap and domain terms, kept while it holds
+  // Of an update of the contact list (update_contacts).
+  std::vector<std::uint32_t> drifted, placed;
+  std::vector<unsigned char> is_drifted, is_placed;
+  std::vector<double> drift;
+  std::vector<PartPairSkin> update_pairs;
+  ContactListCounts counts;
   std::vector<Eigen::Matrix3d> own_inertia_B;
   Pose grad;
   Pose q, grad_q;  // of merit
@@ -171,6 +181,8 @@ std::size_t LayoutProblem::candidate_pairs(const Pose& q) const {
   return count;
 }
 
+LayoutProblem::ContactListCounts LayoutProblem::thread_contact_list_counts() { return thread_workspace().counts; }
+
 std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) const {
   const Eigen::Matrix2d R = rotation_2d(q[3 * i + 2]);
   const Eigen::Vector2d p(q[3 * i], q[3 * i + 1]);
@@ -260,6 +272,52 @@ SwapObjectives LayoutProblem::objective_after_swaps(const Pose& q,
   return out;
 }
 
+bool LayoutProblem::few_parts_drifted(const Pose& q, Workspace& ws) const {
+  const ContactList& list = ws.contacts;
+  if (list.problem != id_ || list.built_at.size() != q.size()) return false;
+  const std::size_t n = spec_.components.size();
+  const double limit = drift_allowance(list), most = kUpdatedShare * static_cast<double>(n);
+  ws.drifted.clear();
+  ws.is_drifted.assign(n, 0);
+  ws.drift.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ws.drift[i] = part_drift(list, q, bound_radius_, i);
+    if (ws.drift[i] <= limit) continue;
+    ws.drifted.push_back(static_cast<std::uint32_t>(i));
+    ws.is_drifted[i] = 1;
+    if (static_cast<double>(ws.drifted.size()) > most) return false;
+  }
+  return !ws.drifted.empty();
+}
+
+void LayoutProblem::update_contacts(const Pose& q, Workspace& ws) const {
+  // The part pairs of each drifted part whose bounding circles come within
+  // the pair's skin (a pair of two drifted parts once), as the full build's
+  // broad phase would pass them; the circles of both placed.
+  auto& pairs = ws.update_pairs;
+  pairs.clear();
+  ws.placed.assign(ws.drifted.begin(), ws.drifted.end());
+  ws.is_placed.assign(ws.is_drifted.begin(), ws.is_drifted.end());
+  for (std::uint32_t m : ws.drifted)
+    for (std::size_t u : by_face_[spec_.components[m].domain]) {
+      if (u == m || (ws.is_drifted[u] && u < m)) continue;
+      const double skin = contact_skin_ + (ws.is_drifted[u] ? 0.0 : ws.drift[u]);
+      const double dx = q[3 * m] - q[3 * u], dy = q[3 * m + 1] - q[3 * u + 1];
+      const double reach = bound_radius_[m] + bound_radius_[u] + skin;
+      if (dx * dx + dy * dy >= reach * reach) continue;
+      pairs.push_back({std::min<std::uint32_t>(m, u), std::max<std::uint32_t>(m, u), skin});
+      if (!ws.is_placed[u]) {
+        ws.is_placed[u] = 1;
+        ws.placed.push_back(static_cast<std::uint32_t>(u));
+      }
+    }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const PartPairSkin& a, const PartPairSkin& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  refill_part_circles(circles_, q, ws.placed, ws.scene);
+  update_contact_list(ws.scene, pairs, ws.is_drifted, q, bound_radius_, half_extent_, ws.contacts, ws.near_circles);
+  update_boundary_list(spec_, domain_frames_, ws.scene, q, bound_radius_, half_extent_, ws.drifted, ws.contacts);
+}
+
 double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
                                     double objective_weight, Workspace& ws, bool reference) const {
   const std::size_t n = spec_.components.size();
@@ -272,7 +330,9 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   // domain terms over the contact list while it holds (only its circles
   // placed), else over a new one (every circle placed).
   const bool listed = !reference && contact_list_holds(ws.contacts, id_, q, bound_radius_);
-  if (listed)
+  const bool update = !reference && !listed && few_parts_drifted(q, ws);
+  if (!reference) ++(listed ? ws.counts.kept : update ? ws.counts.updated : ws.counts.built);
+  if (listed || update)
     refill_circles(circles_, q, ws.contacts.circles, ws.scene);
   else
     fill_circle_scene(circles_, q, ws.scene);
@@ -285,7 +345,9 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
     add_overlap_term_reference(scene, ws.pairs, L, penalty, gq);
     add_domain_term_reference(spec_, scene, L, penalty, gq);
   } else {
-    if (!listed) {
+    if (update) {
+      update_contacts(q, ws);
+    } else if (!listed) {
       const double pad = 0.5 * contact_skin_;
       for_each_candidate_pair(q, ws, [&](std::size_t i, std::size_t j) { ws.pairs.emplace_back(i, j); }, pad);
       std::sort(ws.pairs.begin(), ws.pairs.end());

@@ -106,6 +106,13 @@ class LayoutProblem {
 
   // Number of part pairs the broad phase passed on to the circle test at q.
   std::size_t candidate_pairs(const Pose& q) const;
+  // How the evaluations on the calling thread (not the reference ones) came
+  // by their contact lists: kept, updated for a few drifted parts, built
+  // whole; counted over every problem since the thread started.
+  struct ContactListCounts {
+    std::uint64_t kept = 0, updated = 0, built = 0;
+  };
+  static ContactListCounts thread_contact_list_counts();
 
  private:
   void random_place(std::size_t i, Pose& q, Rng& rng) const;
@@ -114,6 +121,12 @@ class LayoutProblem {
   // Part pairs of a face whose bounding circles, each grown by `pad`, meet.
   template <class Visit>
   void for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&& visit, double pad = 0) const;
+  // Whether the thread's contact list, built for this problem, can be
+  // updated at q rather than built whole: few parts left their drift
+  // allowance (those into ws.drifted, every part's drift into ws.drift).
+  bool few_parts_drifted(const Pose& q, Workspace& ws) const;
+  // That update (update_contact_list, update_boundary_list) at q.
+  void update_contacts(const Pose& q, Workspace& ws) const;
   double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
                        double objective_weight, Workspace& ws, bool reference) const;
   // First moment F and inertia IO about the origin (fixed parts included) at

@@ -80,6 +80,13 @@ void refill_circles(const std::vector<std::vector<LocalCircle>>& local, const Po
   }
 }
 
+void refill_part_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
+                         const std::vector<std::uint32_t>& parts, CircleScene& s) {
+  update_turns(q, s);
+  for (std::uint32_t i : parts)
+    for (std::size_t k = 0; k < local[i].size(); ++k) s.circles[s.first[i] + k] = place_circle(s, q, i, local[i][k]);
+}
+
 CircleScene make_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const Pose& q) {
   CircleScene s;
   fill_circle_scene(local, q, s);
@@ -98,60 +105,96 @@ double circle_bound_radius(const std::vector<LocalCircle>& circles) {
   return b;
 }
 
+double part_drift(const ContactList& list, const Pose& q, const std::vector<double>& bound_radius, std::size_t i) {
+  const double dx = q[3 * i] - list.built_at[3 * i], dy = q[3 * i + 1] - list.built_at[3 * i + 1];
+  return std::sqrt(dx * dx + dy * dy) + bound_radius[i] * std::abs(q[3 * i + 2] - list.built_at[3 * i + 2]);
+}
+
 bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
                         const std::vector<double>& bound_radius) {
   if (list.problem != problem || list.built_at.size() != q.size()) return false;
-  // Below half the skin by a margin for the rounding of the distances.
-  const double limit = 0.49 * list.skin;
-  for (std::size_t i = 0; 3 * i < q.size(); ++i) {
-    const double dx = q[3 * i] - list.built_at[3 * i], dy = q[3 * i + 1] - list.built_at[3 * i + 1];
-    const double moved = std::sqrt(dx * dx + dy * dy) + bound_radius[i] * std::abs(q[3 * i + 2] - list.built_at[3 * i + 2]);
-    if (!(moved <= limit)) return false;
-  }
+  const double limit = drift_allowance(list);
+  for (std::size_t i = 0; 3 * i < q.size(); ++i)
+    if (!(part_drift(list, q, bound_radius, i) <= limit)) return false;
   return true;
 }
 
-void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
-                        const Pose& q, const std::vector<double>& bound_radius,
-                        const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
-                        ContactList& list, std::vector<std::size_t>& scratch) {
-  // A circle of i can touch a circle of j only if it reaches j's bounding
-  // circle and j's extent rectangle (every circle of j lies in both), each
-  // widened by the skin, and the same the other way round; two extent
-  // rectangles apart by more than the skin on one of their four axes
-  // (separating axes) skip the pair. So a circle pair left out has a gap of
-  // at least `skin` here. The pairs are visited in the given order.
+namespace {
+
+// The circle pairs of parts i < j with a gap below `skin` at q, in (a, b)
+// order, onto `out`. A circle of i can touch a circle of j only if it
+// reaches j's bounding circle and j's extent rectangle (every circle of j
+// lies in both), each widened by the skin, and the same the other way
+// round; two extent rectangles apart by more than the skin on one of their
+// four axes (separating axes) skip the pair. So a circle pair left out has
+// a gap of at least `skin` here.
+void append_pair_contacts(const CircleScene& scene, std::size_t i, std::size_t j, const Pose& q,
+                          const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                          double skin, std::vector<CirclePair>& out, std::vector<std::size_t>& near) {
   const auto& wc = scene.circles;
-  auto& near = scratch;
-  list.pairs.clear();
   auto reaches = [&](const WorldCircle& c, std::size_t part, const Eigen::Vector2d& p) {
     const Eigen::Vector2d d = c.w - p;
     const double reach = c.radius + bound_radius[part] + skin;
     if (d.squaredNorm() >= reach * reach) return false;
     return disc_reaches_rectangle(d, c.radius + skin, scene.turn[part], half_extent[part]);
   };
-  for (const auto& [i, j] : pairs) {
-    const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
-    if (rectangles_apart(pi - pj, scene.turn[i], half_extent[i], scene.turn[j], half_extent[j], skin)) continue;
-    near.clear();
-    for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
-      if (reaches(wc[a], j, pj)) near.push_back(a);
-    const std::size_t near_i = near.size();
-    if (near_i == 0) continue;
-    for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
-      if (reaches(wc[b], i, pi)) near.push_back(b);
-    for (std::size_t ka = 0; ka < near_i; ++ka)
-      for (std::size_t kb = near_i; kb < near.size(); ++kb) {
-        const WorldCircle &ca = wc[near[ka]], &cb = wc[near[kb]];
-        const double reach = ca.radius + cb.radius + skin;
-        if ((ca.w - cb.w).squaredNorm() < reach * reach)
-          list.pairs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
-                                static_cast<std::uint32_t>(near[ka]), static_cast<std::uint32_t>(near[kb])});
-      }
-  }
+  const Eigen::Vector2d pi(q[3 * i], q[3 * i + 1]), pj(q[3 * j], q[3 * j + 1]);
+  if (rectangles_apart(pi - pj, scene.turn[i], half_extent[i], scene.turn[j], half_extent[j], skin)) return;
+  near.clear();
+  for (std::size_t a = scene.first[i]; a < scene.first[i + 1]; ++a)
+    if (reaches(wc[a], j, pj)) near.push_back(a);
+  const std::size_t near_i = near.size();
+  if (near_i == 0) return;
+  for (std::size_t b = scene.first[j]; b < scene.first[j + 1]; ++b)
+    if (reaches(wc[b], i, pi)) near.push_back(b);
+  for (std::size_t ka = 0; ka < near_i; ++ka)
+    for (std::size_t kb = near_i; kb < near.size(); ++kb) {
+      const WorldCircle &ca = wc[near[ka]], &cb = wc[near[kb]];
+      const double reach = ca.radius + cb.radius + skin;
+      if ((ca.w - cb.w).squaredNorm() < reach * reach)
+        out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
+                       static_cast<std::uint32_t>(near[ka]), static_cast<std::uint32_t>(near[kb])});
+    }
+}
+
+bool before(const CirclePair& x, const CirclePair& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; }
+
+}  // namespace
+
+void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
+                        const Pose& q, const std::vector<double>& bound_radius,
+                        const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
+                        ContactList& list, std::vector<std::size_t>& scratch) {
+  list.pairs.clear();
+  for (const auto& [i, j] : pairs)
+    append_pair_contacts(scene, i, j, q, bound_radius, half_extent, skin, list.pairs, scratch);
   list.built_at.assign(q.begin(), q.end());
   list.problem = problem;
   list.skin = skin;
+}
+
+void update_contact_list(const CircleScene& scene, const std::vector<PartPairSkin>& pairs,
+                         const std::vector<unsigned char>& drifted, const Pose& q,
+                         const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                         ContactList& list, std::vector<std::size_t>& scratch) {
+  auto& fresh = list.fresh_pairs;
+  fresh.clear();
+  for (const PartPairSkin& p : pairs)
+    append_pair_contacts(scene, p.i, p.j, q, bound_radius, half_extent, p.skin, fresh, scratch);
+  // The kept entries (no drifted part) and the fresh ones name disjoint part
+  // pairs, each sorted: merged by part pair, they are in (i, j, a, b) order.
+  auto& merged = list.merged_pairs;
+  merged.clear();
+  auto f = fresh.begin();
+  for (const CirclePair& c : list.pairs) {
+    if (drifted[c.i] || drifted[c.j]) continue;
+    for (; f != fresh.end() && before(*f, c); ++f) merged.push_back(*f);
+    merged.push_back(c);
+  }
+  merged.insert(merged.end(), f, fresh.end());
+  list.pairs.swap(merged);
+  for (std::size_t k = 0; k < q.size(); ++k)
+    if (drifted[k / 3]) list.built_at[k] = q[k];
 }
 
 void add_overlap_term_listed(const CircleScene& scene, const ContactList& list, double L, ExteriorPenalty& penalty,

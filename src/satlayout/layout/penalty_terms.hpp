@@ -68,6 +68,9 @@ void fill_circle_scene(const std::vector<std::vector<LocalCircle>>& local, const
 // for the same problem: the others keep their earlier places.
 void refill_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
                     const std::vector<std::uint32_t>& circles, CircleScene& scene);
+// Every circle of the given parts (and every part's turn), the same way.
+void refill_part_circles(const std::vector<std::vector<LocalCircle>>& local, const Pose& q,
+                         const std::vector<std::uint32_t>& parts, CircleScene& scene);
 
 // Adds dw (∂φ/∂w of circle c of component i) to the pose gradient.
 inline void add_circle_gradient(Pose& grad, std::size_t i, const WorldCircle& c, const Eigen::Vector2d& dw) {
@@ -104,14 +107,22 @@ struct ContactList {
   std::vector<CirclePair> pairs;
   std::vector<BoundaryContact> boundary;  // in (part, circle) order
   std::vector<std::uint32_t> circles;     // every circle either list names, ascending
-  std::vector<unsigned char> named;       // scratch of the build
-  Pose built_at;              // the pose it was built at
+  std::vector<unsigned char> named;       // scratch of the builds
+  std::vector<CirclePair> fresh_pairs, merged_pairs;  // scratch of the updates
+  std::vector<BoundaryContact> fresh_boundary, merged_boundary;
+  Pose built_at;              // where each part was when its entries were last built
   std::uint64_t problem = 0;  // the id of the LayoutProblem it was built for (0: none yet)
   double skin = 0;
 };
+// How far part i's circles may have moved since its entries were built: its
+// centre's displacement plus bound_radius · |dθ| (a turn by dθ moves a
+// circle by at most that).
+double part_drift(const ContactList& list, const Pose& q, const std::vector<double>& bound_radius, std::size_t i);
+// The drift a part may take before its entries must be built anew: below
+// half the skin by a margin for the rounding of the distances.
+inline double drift_allowance(const ContactList& list) { return 0.49 * list.skin; }
 // Whether `list` still holds every circle pair that can touch at q: built
-// for this problem and each part within skin/2 of where it was (a turn by
-// dθ moves a circle by at most bound_radius · |dθ|).
+// for this problem and each part within its drift allowance.
 bool contact_list_holds(const ContactList& list, std::uint64_t problem, const Pose& q,
                         const std::vector<double>& bound_radius);
 // g1, penetration depth of circle pairs: rebuilds `list` at q from the
@@ -127,6 +138,27 @@ void build_contact_list(const CircleScene& scene, const std::vector<std::pair<st
                         const Pose& q, const std::vector<double>& bound_radius,
                         const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
                         ContactList& list, std::vector<std::size_t>& scratch);
+// A part pair (i < j) whose entries an update builds anew, with the skin to
+// build them with.
+struct PartPairSkin {
+  std::uint32_t i, j;
+  double skin;
+};
+// Brings `list` (valid for this problem but for the parts flagged in
+// `drifted`, which left their allowance) up to date at q without building
+// it whole: the entries of every part pair with a drifted part are built
+// anew from `pairs` (sorted; every part pair of a drifted part whose
+// bounding circles come within its skin), the others kept, in the same
+// (i, j, a, b) order, and the drifted parts' places are recorded. A pair of
+// a drifted part u and a part v that stays must be built with the skin plus
+// v's drift: v may move on by up to that drift plus its allowance before
+// its own entries are rebuilt, so a circle pair left out then still has a
+// gap. The circles of the drifted parts and of their partners must be
+// placed at q in `scene`.
+void update_contact_list(const CircleScene& scene, const std::vector<PartPairSkin>& pairs,
+                         const std::vector<unsigned char>& drifted, const Pose& q,
+                         const std::vector<double>& bound_radius, const std::vector<Eigen::Vector2d>& half_extent,
+                         ContactList& list, std::vector<std::size_t>& scratch);
 // g1 over the listed pairs: the value and gradient of every circle pair of
 // the part pairs it was built from, in their order (the pairs that touch are
 // all listed).
@@ -153,6 +185,14 @@ DomainFrames domain_frames(const LayoutSpec& spec);
 void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                          const Pose& q, const std::vector<double>& bound_radius,
                          const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list);
+// The boundary part of an update (update_contact_list, whose pair entries
+// come first): the entries of the `drifted` parts (ascending) built anew at
+// q with the list's skin (a boundary does not move), the others kept; then
+// the list's circles.
+void update_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
+                          const Pose& q, const std::vector<double>& bound_radius,
+                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<std::uint32_t>& drifted,
+                          ContactList& list);
 // The domain term over the listed circles, in the reference's order.
 void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                             const ContactList& list, double length_ref, ExteriorPenalty& penalty, Pose& grad);
