@@ -105,6 +105,8 @@ int usage() {
 int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string mode = argv[1];
+  // An option where the directory goes (`generate --help`) is no directory.
+  if (mode == "generate" && (argc < 3 || argv[2][0] == '-')) return usage();
   Grid grid;
   std::string dir, csv, reference;
   int runs = 0;  // 0: the problem's auto runs
@@ -123,7 +125,6 @@ int main(int argc, char** argv) {
   std::string local_solver;      // empty: the default
   int i = 2;
   if (mode == "generate") {
-    if (argc < 3) return usage();
     dir = argv[i++];
   } else if (mode != "run") {
     return usage();
