@@ -280,6 +280,16 @@ optimizer: {circle_accuracy: 0.005}
   return spec_from(y);
 }
 
+// A random pose drawn 20 % towards the faces' origin: its parts crowd.
+Pose drawn_inwards(const LayoutProblem& p, Rng& rng) {
+  Pose q = p.random_pose(rng);
+  for (std::size_t i = 0; i < q.size(); i += 3) {
+    q[i] *= 0.8;
+    q[i + 1] *= 0.8;
+  }
+  return q;
+}
+
 // The pruned evaluation against the straightforward one: φ, every summary
 // and every gradient entry to 1e-12 relative (of the largest entry).
 void expect_same_as_reference(const LayoutProblem& p, const Pose& q, double r, double margin, const char* what) {
@@ -350,11 +360,7 @@ TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
   const LayoutProblem other(mixed_spec(12, 0.1, 4));  // evaluated between: its lists replace p's
   const double accuracy = p.spec().settings.circle_accuracy;
   Rng rng(9);
-  Pose q = p.random_pose(rng);
-  for (std::size_t i = 0; i < q.size(); i += 3) {
-    q[i] *= 0.8;
-    q[i + 1] *= 0.8;
-  }
+  Pose q = drawn_inwards(p, rng);
   auto fresh = [&](const Pose& at, Pose& g, double weight = 100.0, double margin = 0) {
     Rng r(1);
     Pose g_other;
@@ -408,11 +414,7 @@ TEST(LayoutProblem, UpdatedContactListsGiveTheFreshEvaluationBitForBit) {
   const LayoutProblem other(mixed_spec(12, 0.1, 4));
   const double accuracy = p.spec().settings.circle_accuracy;
   Rng rng(5);
-  Pose q = p.random_pose(rng);
-  for (std::size_t i = 0; i < q.size(); i += 3) {
-    q[i] *= 0.8;
-    q[i + 1] *= 0.8;
-  }
+  Pose q = drawn_inwards(p, rng);
   Pose g0;
   p.evaluate(q, 100.0, &g0);
   const auto before = LayoutProblem::thread_contact_list_counts();
