@@ -255,8 +255,9 @@ void validate(const OptimizerSettings& settings);
 // (decks N = 20: gap to the 10x budget 8.9 -> 3.9 %, docs/benchmarks.md).
 // Below kManyParts, with one run, a moments objective gets
 // kSmallMomentsChains: its one chain stalls early in a draw (round plate
-// N = 10-19: gap to the best 10x budget 1.6-5.2 % -> 0.8-2.1 % for about
-// 1.3 times the wall time, 1.0-1.1 s).
+// N = 10-19: gap to the best 10x budget 1.6-5.2 % with one chain, 0.8-2.1 %
+// with two, 0.6-0.9 % with three over 20, 15 and 5 problems, median wall
+// 1.2-1.4 s).
 // A products objective takes the settings of kManyParts at every size
 // (the small sizes' settings were chosen on the round plate; on the decks
 // below 20 parts the gap to the 10x budget was 19-37 %), and below
@@ -269,7 +270,7 @@ inline constexpr double kLooseViolationTarget = 1e-2;
 inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
 inline constexpr int kProductsChains = 2;
-inline constexpr int kSmallMomentsChains = 2;
+inline constexpr int kSmallMomentsChains = 3;
 inline constexpr std::size_t kSmallProductsStallWork = 2500;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
