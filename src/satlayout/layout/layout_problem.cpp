@@ -328,6 +328,8 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
 
   // Geometric and placement terms, straight on the pose. The overlap and
   // domain terms over the contact list while it holds (only its circles
+  // placed), over the list updated for the drifted parts when few drifted
+  // (its circles and those of the drifted parts and their partners
   // placed), else over a new one (every circle placed).
   const bool listed = !reference && contact_list_holds(ws.contacts, id_, q, bound_radius_);
   const bool update = !reference && !listed && few_parts_drifted(q, ws);
