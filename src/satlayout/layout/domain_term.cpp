@@ -198,25 +198,16 @@ void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, con
 
 void update_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                           const Pose& q, const std::vector<double>& bound_radius,
-                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<std::uint32_t>& drifted,
+                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<unsigned char>& drifted,
                           ContactList& list) {
   auto& fresh = list.fresh_boundary;
   fresh.clear();
-  for (std::uint32_t i : drifted)
-    append_part_boundary(spec, frames, scene, q, bound_radius, half_extent, list.skin, i, fresh);
+  for (std::size_t i = 0; i < drifted.size(); ++i)
+    if (drifted[i]) append_part_boundary(spec, frames, scene, q, bound_radius, half_extent, list.skin, i, fresh);
   // Kept entries are those of parts not drifted: merged by part, in (part, circle) order.
-  auto& merged = list.merged_boundary;
-  merged.clear();
-  auto f = fresh.begin();
-  auto d = drifted.begin();
-  for (const BoundaryContact& c : list.boundary) {
-    while (d != drifted.end() && *d < c.part) ++d;
-    if (d != drifted.end() && *d == c.part) continue;
-    for (; f != fresh.end() && f->part < c.part; ++f) merged.push_back(*f);
-    merged.push_back(c);
-  }
-  merged.insert(merged.end(), f, fresh.end());
-  list.boundary.swap(merged);
+  merge_updated_entries(
+      list.boundary, fresh, list.merged_boundary, [&](const BoundaryContact& c) { return drifted[c.part] != 0; },
+      [](const BoundaryContact& x, const BoundaryContact& y) { return x.part < y.part; });
   name_listed_circles(scene.circles.size(), list);
 }
 

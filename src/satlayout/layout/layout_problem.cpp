@@ -315,7 +315,7 @@ void LayoutProblem::update_contacts(const Pose& q, Workspace& ws) const {
             [](const PartPairSkin& a, const PartPairSkin& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   refill_part_circles(circles_, q, ws.placed, ws.scene);
   update_contact_list(ws.scene, pairs, ws.is_drifted, q, bound_radius_, half_extent_, ws.contacts, ws.near_circles);
-  update_boundary_list(spec_, domain_frames_, ws.scene, q, bound_radius_, half_extent_, ws.drifted, ws.contacts);
+  update_boundary_list(spec_, domain_frames_, ws.scene, q, bound_radius_, half_extent_, ws.is_drifted, ws.contacts);
 }
 
 double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,

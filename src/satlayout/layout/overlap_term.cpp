@@ -157,8 +157,6 @@ void append_pair_contacts(const CircleScene& scene, std::size_t i, std::size_t j
     }
 }
 
-bool before(const CirclePair& x, const CirclePair& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; }
-
 }  // namespace
 
 void build_contact_list(const CircleScene& scene, const std::vector<std::pair<std::size_t, std::size_t>>& pairs,
@@ -183,16 +181,9 @@ void update_contact_list(const CircleScene& scene, const std::vector<PartPairSki
     append_pair_contacts(scene, p.i, p.j, q, bound_radius, half_extent, p.skin, fresh, scratch);
   // The kept entries (no drifted part) and the fresh ones name disjoint part
   // pairs, each sorted: merged by part pair, they are in (i, j, a, b) order.
-  auto& merged = list.merged_pairs;
-  merged.clear();
-  auto f = fresh.begin();
-  for (const CirclePair& c : list.pairs) {
-    if (drifted[c.i] || drifted[c.j]) continue;
-    for (; f != fresh.end() && before(*f, c); ++f) merged.push_back(*f);
-    merged.push_back(c);
-  }
-  merged.insert(merged.end(), f, fresh.end());
-  list.pairs.swap(merged);
+  merge_updated_entries(
+      list.pairs, fresh, list.merged_pairs, [&](const CirclePair& c) { return drifted[c.i] || drifted[c.j]; },
+      [](const CirclePair& x, const CirclePair& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
   for (std::size_t k = 0; k < q.size(); ++k)
     if (drifted[k / 3]) list.built_at[k] = q[k];
 }

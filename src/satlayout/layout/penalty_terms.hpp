@@ -138,6 +138,22 @@ void build_contact_list(const CircleScene& scene, const std::vector<std::pair<st
                         const Pose& q, const std::vector<double>& bound_radius,
                         const std::vector<Eigen::Vector2d>& half_extent, double skin, std::uint64_t problem,
                         ContactList& list, std::vector<std::size_t>& scratch);
+// An update's merge: `entries` without those `dropped` names, merged with
+// `fresh` (sorted by `before`, naming no kept entry's key) in that order,
+// through the scratch `merged`.
+template <class Entry, class Dropped, class Before>
+void merge_updated_entries(std::vector<Entry>& entries, const std::vector<Entry>& fresh, std::vector<Entry>& merged,
+                           Dropped&& dropped, Before&& before) {
+  merged.clear();
+  auto f = fresh.begin();
+  for (const Entry& e : entries) {
+    if (dropped(e)) continue;
+    for (; f != fresh.end() && before(*f, e); ++f) merged.push_back(*f);
+    merged.push_back(e);
+  }
+  merged.insert(merged.end(), f, fresh.end());
+  entries.swap(merged);
+}
 // A part pair (i < j) whose entries an update builds anew, with the skin to
 // build them with.
 struct PartPairSkin {
@@ -186,12 +202,12 @@ void build_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, con
                          const Pose& q, const std::vector<double>& bound_radius,
                          const std::vector<Eigen::Vector2d>& half_extent, double skin, ContactList& list);
 // The boundary part of an update (update_contact_list, whose pair entries
-// come first): the entries of the `drifted` parts (ascending) built anew at
+// come first): the entries of the parts flagged in `drifted` built anew at
 // q with the list's skin (a boundary does not move), the others kept; then
 // the list's circles.
 void update_boundary_list(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
                           const Pose& q, const std::vector<double>& bound_radius,
-                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<std::uint32_t>& drifted,
+                          const std::vector<Eigen::Vector2d>& half_extent, const std::vector<unsigned char>& drifted,
                           ContactList& list);
 // The domain term over the listed circles, in the reference's order.
 void add_domain_term_listed(const LayoutSpec& spec, const DomainFrames& frames, const CircleScene& scene,
