@@ -221,9 +221,9 @@ int main(int argc, char** argv) {
           layout::LayoutSpec spec = inst.spec;
           spec.settings.runs = runs;
           spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
-          spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
           // The budget scales the settings the problem would use (auto resolved).
           spec.settings = layout::LayoutProblem(spec).spec().settings;
+          spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
           spec.settings.stall_window = static_cast<int>(std::lround(spec.settings.stall_window * budget_scale));
           if (stall_window >= 0) spec.settings.stall_window = stall_window;
           if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;

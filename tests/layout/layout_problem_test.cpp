@@ -756,10 +756,19 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(sp.refine_work, 3e7 * 40 / 100);
   EXPECT_EQ(sp.swap_tries, 480);
   EXPECT_EQ(sp.anneal_violation_target, kViolationTarget);
-  EXPECT_EQ(sp.stall_window, 250);
+  EXPECT_EQ(sp.stall_window, 350);
   EXPECT_EQ(sp.runs, 1);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.stall_window,
-            131);
+  // Patience outlasts the window there (a chain out of patience would stop first), 300 elsewhere.
+  EXPECT_EQ(sp.patience, 450);
+  const LayoutProblem nineteen(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products"));
+  EXPECT_EQ(nineteen.spec().settings.stall_window, 184);
+  EXPECT_EQ(nineteen.spec().settings.patience, kPatience);
+  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.patience, kPatience);  // the moments alone
+  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.patience,
+            kPatience);
+  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {patience: 40}\n", "products")).spec().settings.patience, 40);
+  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 600}\n", "products")).spec().settings.patience,
+            700);  // follows a window set by hand
   EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.stall_window, 100);
   EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.stall_window, 100);  // the moments alone
   EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 0}\n", "products")).spec().settings.stall_window,

@@ -99,6 +99,9 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   EXPECT_EQ(written.candidates, 0);
   EXPECT_EQ(written.chains, 0);
   EXPECT_EQ(defaults.stall_window, -1);  // auto
+  EXPECT_EQ(defaults.patience, -1);  // auto
+  EXPECT_EQ(read("optimizer: {patience: auto}\n").patience, -1);
+  EXPECT_EQ(read("optimizer: {patience: 40}\n").patience, 40);
   EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);

@@ -181,7 +181,7 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
       if (!(st.circle_accuracy > 0)) v->fail("must be positive (m)");
     }
     if (const auto v = o->find("iterations")) st.iterations = integer_in(*v, 0, 100000000);
-    if (const auto v = o->find("patience")) st.patience = integer_in(*v, 1, 100000000);
+    st.patience = layout::read_count_or_auto(*o, "patience", st.patience, 1, 100000000, -1);
     st.local_evaluations = layout::read_count_or_auto(*o, "local_evaluations", st.local_evaluations, 10, 100000000);
   }
 }

@@ -40,7 +40,8 @@ void validate(const OptimizerSettings& s) {
   if (s.penalty_max < s.penalty_start)
     invalid_field(at + "penalty_max", value_text(s.penalty_max), "must not be below penalty_start");
   require_at_least(at + "iterations", s.iterations, 0);
-  require_at_least(at + "patience", s.patience, 1);
+  if (s.patience < 1 && s.patience != -1)
+    invalid_field(at + "patience", std::to_string(s.patience), "must be at least 1 or auto (-1)");
   if (s.local_evaluations != 0 && s.local_evaluations < 10)
     invalid_field(at + "local_evaluations", std::to_string(s.local_evaluations), "must be at least 10 (0: auto)");
   if (!((s.anneal_violation_target > 0 && std::isfinite(s.anneal_violation_target)) || s.anneal_violation_target == -1))
@@ -109,6 +110,12 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
     const bool small_products = !moments_only && movable_parts < kManyParts;
     const std::size_t work_window = small_products ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts) : 0;
     s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, work_window}));
+  }
+  if (s.patience < 0) {
+    // A chain out of patience stops before its stall window could: below
+    // kManyParts a products objective keeps the window's length.
+    const bool small_products = !moments_only && movable_parts < kManyParts;
+    s.patience = small_products ? std::max(kPatience, s.stall_window + kSmallProductsPatienceMargin) : kPatience;
   }
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
   if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;

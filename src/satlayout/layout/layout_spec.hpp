@@ -98,7 +98,7 @@ struct OptimizerSettings {
   double penalty_growth = 10;      // c of eq. 21
   double penalty_max = 1e12;
   int iterations = 3000;           // annealing steps (each a move + a local solve)
-  int patience = 300;              // stop after this many steps without a better layout
+  int patience = -1;               // stop after this many steps without a better layout (-1: auto, resolve_auto)
   int local_evaluations = 0;       // L-BFGS evaluations per annealing step (0: auto, below)
   // Tuning of the driver (optimize/layout_optimizer.cpp, docs/layout.md):
   double anneal_violation_target = -1;   // annealing stops growing r once the best violates by <= this
@@ -262,8 +262,12 @@ void validate(const OptimizerSettings& settings);
 // (the small sizes' settings were chosen on the round plate; on the decks
 // below 20 parts the gap to the 10x budget was 19-37 %), and below
 // kManyParts a stall window of kSmallProductsStallWork / movable parts
-// steps (its chains settle fast and stall in a draw: gap 0.0-4.6 %,
-// docs/layout.md, "The decks below 20 parts").
+// steps and a patience (-1) of that window plus
+// kSmallProductsPatienceMargin, at least kPatience, so that the chain is
+// not out of patience before its window ends (its chains settle fast and
+// stall in a draw; decks N = 10 and 15 over two seeds a problem: gap to
+// the best 10x budget 4.6 -> 2.8 % and 4.4 -> 3.3 %, docs/layout.md, "The
+// decks below 20 parts"). Elsewhere patience is kPatience.
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
@@ -271,7 +275,9 @@ inline constexpr double kLooseStallTolerancePerPart = 2.5e-4;
 inline constexpr int kSmallProblemRuns = 2;
 inline constexpr int kProductsChains = 2;
 inline constexpr int kSmallMomentsChains = 3;
-inline constexpr std::size_t kSmallProductsStallWork = 2500;
+inline constexpr std::size_t kSmallProductsStallWork = 3500;
+inline constexpr int kPatience = 300;
+inline constexpr int kSmallProductsPatienceMargin = 100;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;

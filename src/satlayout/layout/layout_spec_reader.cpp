@@ -259,7 +259,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.penalty_growth = read_positive_number(n, "penalty_growth", s.penalty_growth, 1);
   s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
-  s.patience = read_count(n, "patience", s.patience, 1, 100000000);
+  s.patience = read_count_or_auto(n, "patience", s.patience, 1, 100000000, -1);
   s.local_evaluations = read_count_or_auto(n, "local_evaluations", s.local_evaluations, 10, 100000000);
   s.anneal_violation_target = read_number_or_auto(n, "anneal_violation_target", s.anneal_violation_target,
                                                   [](double x) { return x > 0; }, "must be positive (normalised)");

@@ -114,7 +114,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                     {"penalty_growth", s.penalty_growth},
                     {"penalty_max", s.penalty_max},
                     {"iterations", s.iterations},
-                    {"patience", s.patience},
+                    {"patience", count_or_auto(s.patience, -1)},
                     {"local_evaluations", count_or_auto(s.local_evaluations)},
                     {"anneal_violation_target", count_or_auto(s.anneal_violation_target, -1.0)},
                     {"anneal_penalty_span", s.anneal_penalty_span},
