@@ -730,8 +730,9 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
   EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
-  // Chains with one run: two below kRefineFullParts, on a products objective
-  // or on the moments alone below kManyParts, else one; a set value is kept.
+  // Chains with one run: two below kLongDescentParts on a products
+  // objective, three on the moments alone below kManyParts, else one; a set
+  // value is kept.
   auto chains = [&](int movable, const std::string& optimizer, const std::string& objective) {
     return LayoutProblem(parts_spec(movable, 0, optimizer, objective)).spec().settings.chains;
   };
@@ -739,7 +740,28 @@ TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
   EXPECT_EQ(chains(static_cast<int>(kRefineFullParts) - 1, "", "{moments: 1, products: 0.1}"), kProductsChains);
   EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), kProductsChains);
   EXPECT_EQ(chains(3, "", "products"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), 1);
+  // From 40 to 79 parts a products objective gets two chains, a longer
+  // window and twice the refine work; from 80 on none of them.
+  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), kProductsChains);
+  EXPECT_EQ(chains(static_cast<int>(kLongDescentParts) - 1, "", "products"), kProductsChains);
+  EXPECT_EQ(chains(static_cast<int>(kLongDescentParts), "", "products"), 1);
+  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "moments"), 1);
+  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "optimizer: {runs: 3}\n", "products"), 1);
+  {
+    auto settings = [&](int movable, const char* objective) {
+      return LayoutProblem(parts_spec(movable, 0, "", objective)).spec().settings;
+    };
+    const auto mid = settings(static_cast<int>(kRefineFullParts), "products");
+    EXPECT_EQ(mid.stall_window, static_cast<int>(kMidProductsStallWindow));
+    EXPECT_EQ(mid.patience, kPatience);
+    EXPECT_DOUBLE_EQ(mid.refine_work, kRefineWork / static_cast<double>(kRefineFullParts) * kMidProductsRefineFactor);
+    const auto moments = settings(static_cast<int>(kRefineFullParts), "moments");
+    EXPECT_EQ(moments.stall_window, 100);
+    EXPECT_DOUBLE_EQ(moments.refine_work, kRefineWork / static_cast<double>(kRefineFullParts));
+    const auto large = settings(static_cast<int>(kLongDescentParts), "products");
+    EXPECT_EQ(large.stall_window, 100);
+    EXPECT_DOUBLE_EQ(large.refine_work, kRefineWork / static_cast<double>(kLongDescentParts));
+  }
   EXPECT_EQ(chains(30, "", "moments"), 1);
   EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "moments"), kSmallMomentsChains);
   EXPECT_EQ(chains(5, "optimizer: {runs: 10}\n", "moments"), 1);  // Teng's runs keep one chain each

@@ -104,17 +104,21 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   const int long_solve = 400;  // L-BFGS evaluations of a step below kManyParts and in the refine stage
   if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : long_solve;
   if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
+  const bool small_products = !moments_only && movable_parts < kManyParts;
+  // A products objective from kRefineFullParts to below kLongDescentParts:
+  // its runs are short, so two chains, a longer window and more refine work.
+  const bool mid_products = !moments_only && movable_parts >= kRefineFullParts && movable_parts < kLongDescentParts;
   if (s.stall_window < 0) {
     // A products objective below kManyParts: its steps are cheap and its
     // chains stall in a draw, so the window is bounded by work instead.
-    const bool small_products = !moments_only && movable_parts < kManyParts;
-    const std::size_t work_window = small_products ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts) : 0;
+    const std::size_t work_window = small_products ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts)
+                                    : mid_products ? kMidProductsStallWindow
+                                                   : 0;
     s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, work_window}));
   }
   if (s.patience < 0) {
     // A chain out of patience stops before its stall window could: below
     // kManyParts a products objective keeps the window's length.
-    const bool small_products = !moments_only && movable_parts < kManyParts;
     s.patience = small_products ? std::max(kPatience, s.stall_window + kSmallProductsPatienceMargin) : kPatience;
   }
   if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
@@ -122,7 +126,9 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.refine_work < 0) {
     const double parts = static_cast<double>(std::max<std::size_t>(1, movable_parts));
     // Below kManyParts the stage does not run; its value stays kRefineWork / parts.
-    const double more = many ? std::max(1.0, static_cast<double>(kRefineFullParts) / parts) : 1.0;
+    const double more = !many         ? 1.0
+                        : mid_products ? kMidProductsRefineFactor
+                                       : std::max(1.0, static_cast<double>(kRefineFullParts) / parts);
     s.refine_work = kRefineWork / parts * more;
   }
   if (s.anneal_violation_target < 0)
@@ -143,10 +149,10 @@ OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, c
   if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
   if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
   if (s.chains == 0)  // (!many: the moments alone below kManyParts)
-    s.chains = s.runs != 1                   ? 1
-               : short_runs && !moments_only ? kProductsChains
-               : !many                       ? kSmallMomentsChains
-                                             : 1;
+    s.chains = s.runs != 1                                    ? 1
+               : (short_runs && !moments_only) || mid_products ? kProductsChains
+               : !many                                        ? kSmallMomentsChains
+                                                              : 1;
   return s;
 }
 

@@ -268,6 +268,14 @@ void validate(const OptimizerSettings& settings);
 // stall in a draw; decks N = 10 and 15 over two seeds a problem: gap to
 // the best 10x budget 4.6 -> 2.8 % and 4.4 -> 3.3 %, docs/layout.md, "The
 // decks below 20 parts"). Elsewhere patience is kPatience.
+// From kRefineFullParts to below kLongDescentParts a products objective
+// with one run gets kProductsChains, a stall window of
+// kMidProductsStallWindow steps and kMidProductsRefineFactor times
+// kRefineWork / parts of refine work: its runs were short (1.3 s of CPU)
+// and their median gap to the best 10x budget 12.7 % (decks N = 40, ten
+// problems, two seeds); two chains alone took it to 9.8 %, with the
+// window 6.0 %, with the refine work as well 0.0 % (docs/layout.md, "The
+// decks from 40 to 79 parts").
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
@@ -278,6 +286,8 @@ inline constexpr int kSmallMomentsChains = 3;
 inline constexpr std::size_t kSmallProductsStallWork = 3500;
 inline constexpr int kPatience = 300;
 inline constexpr int kSmallProductsPatienceMargin = 100;
+inline constexpr std::size_t kMidProductsStallWindow = 150;
+inline constexpr double kMidProductsRefineFactor = 2;
 inline constexpr double kSwapDoubles = 1;
 inline constexpr std::size_t kLooseDescentWork = 76800;
 inline constexpr std::size_t kManyParts = 20;
