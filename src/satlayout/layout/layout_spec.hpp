@@ -265,9 +265,10 @@ void validate(const OptimizerSettings& settings);
 // steps and a patience (-1) of that window plus
 // kSmallProductsPatienceMargin, at least kPatience, so that the chain is
 // not out of patience before its window ends (its chains settle fast and
-// stall in a draw; decks N = 10 and 15 over two seeds a problem: gap to
-// the best 10x budget 4.6 -> 2.8 % and 4.4 -> 3.3 %, docs/layout.md, "The
-// decks below 20 parts"). Elsewhere patience is kPatience.
+// stall in a draw; decks N = 10 over five seeds a problem and N = 15 over
+// two: gap to the best 10x budget 4.6 -> 2.9 % and 4.8 -> 3.8 %,
+// docs/layout.md, "The decks below 20 parts, judged over seeds").
+// Elsewhere patience is kPatience.
 // From kRefineFullParts to below kLongDescentParts a products objective
 // with one run gets kProductsChains, a stall window of
 // kMidProductsStallWindow steps and kMidProductsRefineFactor times
@@ -275,7 +276,7 @@ void validate(const OptimizerSettings& settings);
 // and their median gap to the best 10x budget 12.7 % (decks N = 40, ten
 // problems, two seeds); two chains alone took it to 9.8 %, with the
 // window 6.0 %, with the refine work as well 0.0 % (docs/layout.md, "The
-// decks from 40 to 79 parts").
+// decks from 40 to 79 parts"; three seeds: 14.4 -> 0.0 %).
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
