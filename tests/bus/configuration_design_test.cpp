@@ -108,7 +108,7 @@ TEST(ConfigurationDesign, UnknownKeysAndBadPinsAreInputErrors) {
                InputError);
 }
 
-TEST(ConfigurationDesign, DetailLayoutEvaluationsAreAutoOrACount) {
+TEST(ConfigurationDesign, DetailLayoutEvaluationsAndPatienceAreAutoOrACount) {
   EXPECT_EQ(example().settings.local_evaluations, 0);  // auto
   const std::string opt = "iterations: 1000, patience: 150}";
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 250}"), "x.yaml"))
@@ -120,6 +120,11 @@ TEST(ConfigurationDesign, DetailLayoutEvaluationsAreAutoOrACount) {
   EXPECT_THROW(
       read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 5}"), "x.yaml")),
       InputError);
+  // Patience too: the example sets 150; auto is resolved by the layout problem.
+  EXPECT_EQ(example().settings.patience, 150);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: auto}"), "x.yaml")).settings.patience,
+            -1);
+  EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 0}"), "x.yaml")), InputError);
 }
 
 TEST(BusLayout, AllFloorsInOneSpecWithTheCylinderKeptOut) {
