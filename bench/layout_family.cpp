@@ -4,6 +4,7 @@
 //                                       `satlayout layout optimize`) and
 //                                       DIR/<name>.known.txt (the packing)
 //   layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE]
+//                     [--optimizer-seed S] (the files' seed: 1 otherwise)
 //                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
 //                     [--dense-move-share S] [--repair-iterations K]
 //                     [--local-solver auto|nlopt|lbfgspp]
@@ -91,6 +92,7 @@ int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
              "       layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
+             "                         [--optimizer-seed S]\n"
              "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
   Grid grid;
   std::string dir, csv, reference;
   int runs = 0;  // 0: the problem's auto runs
+  long long optimizer_seed = 0;  // 0: the instance's own (1)
   double budget_scale = 1;
   int stall_window = -1;         // -1: the default
   double stall_tolerance = -1;
@@ -148,6 +151,8 @@ int main(int argc, char** argv) {
       grid.first_seed = std::stoi(value);
     } else if (key == "--runs") {
       runs = std::stoi(value);
+    } else if (key == "--optimizer-seed" && std::stoll(value) > 0) {
+      optimizer_seed = std::stoll(value);
     } else if (key == "--budget-scale") {
       budget_scale = std::stod(value);
     } else if (key == "--stall-window") {
@@ -220,6 +225,7 @@ int main(int argc, char** argv) {
           }
           layout::LayoutSpec spec = inst.spec;
           spec.settings.runs = runs;
+          if (optimizer_seed > 0) spec.settings.seed = static_cast<std::uint64_t>(optimizer_seed);
           spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
           // The budget scales the settings the problem would use (auto resolved).
           spec.settings = layout::LayoutProblem(spec).spec().settings;
