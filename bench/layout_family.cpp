@@ -5,7 +5,7 @@
 //                                       DIR/<name>.known.txt (the packing)
 //   layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE]
 //                     [--optimizer-seed S] (the files' seed: 1 otherwise)
-//                     [--stall-window W] [--stall-tolerance T] [--reference CSV]
+//                     [--stall-window W] [--stall-tolerance T] [--reference CSV]...
 //                     [--dense-move-share S] [--repair-iterations K]
 //                     [--local-solver auto|nlopt|lbfgspp]
 //                     [--screen-moves K] [--local-evaluations K] (0: auto)
@@ -24,7 +24,8 @@
 // Per instance: feasible (exact verifier), objective, the known packing's
 // objective, wall and processor time (the whole process, so every thread).
 // "rel" = objective / best known - 1, best known = the lower of the known
-// packing's and the run's (or a --reference CSV's best for that instance).
+// packing's and the run's (and the best of every --reference CSV for that
+// instance); "within 1 %" counts the solved instances with rel <= 1 %.
 #include "family/layout_family.hpp"
 
 #include "satlayout/layout/layout_verifier.hpp"
@@ -91,7 +92,7 @@ std::string most_violated(const layout::VerificationReport& r) {
 int usage() {
   fmt::print(stderr,
              "usage: layout_family generate DIR [--shapes circ,rect] [--n 10,20] [--fill 0.5,0.7] [--seeds K] [--first-seed S]\n"
-             "       layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE] [--reference FILE]\n"
+             "       layout_family run [grid] [--runs R (0: auto)] [--budget-scale K] [--csv FILE] [--reference FILE]...\n"
              "                         [--optimizer-seed S]\n"
              "                         [--stall-window W] [--stall-tolerance T] [--dense-move-share S]\n"
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   // An option where the directory goes (`generate --help`) is no directory.
   if (mode == "generate" && (argc < 3 || argv[2][0] == '-')) return usage();
   Grid grid;
-  std::string dir, csv, reference;
+  std::string dir, csv;
+  std::vector<std::string> references;  // --reference, repeatable
   int runs = 0;  // 0: the problem's auto runs
   long long optimizer_seed = 0;  // 0: the instance's own (1)
   double budget_scale = 1;
@@ -182,7 +184,7 @@ int main(int argc, char** argv) {
     } else if (key == "--csv") {
       csv = value;
     } else if (key == "--reference") {
-      reference = value;
+      references.push_back(value);
     } else {
       return usage();
     }
@@ -190,15 +192,24 @@ int main(int argc, char** argv) {
 
   // Best objective per instance from an earlier (e.g. 10x budget) CSV.
   std::map<std::string, double> best_known;
-  if (!reference.empty()) {
+  for (const auto& reference : references) {
     std::ifstream in(reference);
+    if (!in) {
+      fmt::print(stderr, "layout_family: cannot read the reference CSV '{}'\n", reference);
+      return 2;
+    }
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {
       const auto f = split(line);
-      if (f.size() >= 7 && f[4] == "1") best_known[f[0]] = std::stod(f[5]);
+      if (f.size() >= 7 && f[4] == "1") {
+        const double v = std::stod(f[5]);
+        const auto [it, added] = best_known.emplace(f[0], v);
+        if (!added) it->second = std::min(it->second, v);
+      }
     }
   }
+
 
   std::ofstream csv_out;
   if (!csv.empty()) {
@@ -287,8 +298,8 @@ int main(int argc, char** argv) {
         }
   if (mode == "generate") return 0;
 
-  fmt::print("| shape | N | fill | solved | success | median rel. objective | median CPU [s] | median wall [s] |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|\n");
+  fmt::print("| shape | N | fill | solved | success | median rel. objective | within 1 % | median CPU [s] | median wall [s] |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|\n");
   for (const auto shape : grid.shapes)
     for (const int n : grid.n)
       for (const double fill : grid.fill) {
@@ -306,8 +317,10 @@ int main(int argc, char** argv) {
           rel.push_back(best > 0 ? o.objective / best - 1 : 0);
         }
         if (total == 0) continue;
-        fmt::print("| {} | {} | {:.2f} | {}/{} | {:.0f} % | {:+.2f} % | {:.2f} | {:.2f} |\n", family_shape_name(shape), n,
-                   fill, solved, total, 100.0 * solved / total, 100 * median(rel), median(cpu), median(wall));
+        const auto within = std::count_if(rel.begin(), rel.end(), [](double x) { return x <= 0.01; });
+        fmt::print("| {} | {} | {:.2f} | {}/{} | {:.0f} % | {:+.2f} % | {}/{} | {:.2f} | {:.2f} |\n",
+                   family_shape_name(shape), n, fill, solved, total, 100.0 * solved / total, 100 * median(rel), within,
+                   solved, median(cpu), median(wall));
       }
   return 0;
 }
