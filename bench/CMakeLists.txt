@@ -15,7 +15,7 @@ satlayout_add_bench(bench_attitude bench_attitude.cpp)
 target_compile_definitions(bench_attitude PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The layout benchmark family (issue 13): generator + runner.
-add_library(satlayout_layout_family STATIC family/layout_family.cpp)
+add_library(satlayout_layout_family STATIC family/layout_family.cpp family/family_table.cpp)
 target_include_directories(satlayout_layout_family PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(satlayout_layout_family PUBLIC satlayout satlayout_flags)
 add_executable(layout_family layout_family.cpp)

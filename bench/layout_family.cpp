@@ -19,15 +19,23 @@
 //                                       and `swap_tries` times K)
 //                                       and prints the
 //                                       table per (shape, N, fill)
+//   layout_family gap RUN.csv [--reference CSV]...
+//                                       prints the table of a run's --csv
+//                                       file again, against other references
 // grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 [--first-seed 1] (seeds 1..5)
 //
 // Per instance: feasible (exact verifier), objective, the known packing's
 // objective, wall and processor time (the whole process, so every thread).
 // "rel" = objective / best known - 1, best known = the lower of the known
 // packing's and the run's (and the best of every --reference CSV for that
-// instance); "within 1 %" counts the solved instances with rel <= 1 %.
+// instance), both raised to the instance's inertia resolution (2 m L tol,
+// the `resolution` column: a products objective's zero optimum is reached
+// at round-off, 1e-15 or 1e-12 kg*m^2 alike); "within 1 %" counts the
+// solved instances with rel <= 1 %.
+#include "family/family_table.hpp"
 #include "family/layout_family.hpp"
 
+#include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 
@@ -65,23 +73,6 @@ struct Grid {
   int first_seed = 1;  // seeds first_seed .. first_seed + seeds - 1
 };
 
-struct Outcome {
-  std::string name;
-  FamilyShape shape{};
-  int n = 0;
-  double fill = 0;
-  bool feasible = false;
-  double objective = NAN, known_objective = NAN, wall = 0, cpu = 0;
-  std::string stop, most_violated;
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t k = v.size();
-  return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
-}
-
 std::string most_violated(const layout::VerificationReport& r) {
   const layout::ConstraintCheck* worst = nullptr;
   for (const auto& c : r.constraints)
@@ -99,7 +90,8 @@ int usage() {
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
              "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n"
              "                         [--swap-tries K] [--swap-similar-area S]  (0: no swap descent)\n"
-             "                         [--reject-early F]  (0: off)\n");
+             "                         [--reject-early F]  (0: off)\n"
+             "       layout_family gap RUN.csv [--reference FILE]...\n");
   return 2;
 }
 
@@ -109,7 +101,7 @@ int main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string mode = argv[1];
   // An option where the directory goes (`generate --help`) is no directory.
-  if (mode == "generate" && (argc < 3 || argv[2][0] == '-')) return usage();
+  if ((mode == "generate" || mode == "gap") && (argc < 3 || argv[2][0] == '-')) return usage();
   Grid grid;
   std::string dir, csv;
   std::vector<std::string> references;  // --reference, repeatable
@@ -129,8 +121,8 @@ int main(int argc, char** argv) {
   double reject_early = -2;      // -2: the default (-1 is auto)
   std::string local_solver;      // empty: the default
   int i = 2;
-  if (mode == "generate") {
-    dir = argv[i++];
+  if (mode == "generate" || mode == "gap") {
+    dir = argv[i++];  // gap: the run's CSV
   } else if (mode != "run") {
     return usage();
   }
@@ -138,6 +130,7 @@ int main(int argc, char** argv) {
     const std::string key = argv[i];
     if (i + 1 >= argc) return usage();
     const std::string value = argv[++i];
+    if (mode == "gap" && key != "--reference") return usage();
     if (key == "--shapes") {
       grid.shapes.clear();
       for (const auto& s : split(value)) grid.shapes.push_back(s == "rect" ? FamilyShape::rect : FamilyShape::circ);
@@ -190,33 +183,27 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Best objective per instance from an earlier (e.g. 10x budget) CSV.
+  // Best objective per instance from earlier (e.g. 10x budget) CSVs.
   std::map<std::string, double> best_known;
-  for (const auto& reference : references) {
-    std::ifstream in(reference);
-    if (!in) {
-      fmt::print(stderr, "layout_family: cannot read the reference CSV '{}'\n", reference);
-      return 2;
+  try {
+    std::vector<std::vector<FamilyOutcome>> rows;
+    for (const auto& reference : references) rows.push_back(read_family_csv(reference));
+    best_known = best_feasible(rows);
+    if (mode == "gap") {
+      fmt::print("{}", family_table(read_family_csv(dir), best_known));
+      return 0;
     }
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      const auto f = split(line);
-      if (f.size() >= 7 && f[4] == "1") {
-        const double v = std::stod(f[5]);
-        const auto [it, added] = best_known.emplace(f[0], v);
-        if (!added) it->second = std::min(it->second, v);
-      }
-    }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "layout_family: {}\n", e.what());
+    return 2;
   }
-
 
   std::ofstream csv_out;
   if (!csv.empty()) {
     csv_out.open(csv);
-    csv_out << "name,shape,n,fill,feasible,objective,known_objective,wall_s,cpu_s,stop,most_violated\n";
+    csv_out << family_csv_header();
   }
-  std::vector<Outcome> outcomes;
+  std::vector<FamilyOutcome> outcomes;
   for (const auto shape : grid.shapes)
     for (const int n : grid.n)
       for (const double fill : grid.fill)
@@ -260,12 +247,13 @@ int main(int argc, char** argv) {
                 local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp
                 : local_solver == "nlopt" ? layout::LocalSolver::nlopt
                                           : layout::LocalSolver::automatic;
-          Outcome o;
+          FamilyOutcome o;
           o.name = inst.name;
           o.shape = shape;
           o.n = n;
           o.fill = fill;
           o.known_objective = layout::verify_layout(inst.spec, inst.known).objective;
+          o.resolution = layout::moment_resolution_base(inst.spec);
           const auto t0 = std::chrono::steady_clock::now();
           const std::clock_t c0 = std::clock();
           layout::LayoutRunSet set;
@@ -289,38 +277,11 @@ int main(int argc, char** argv) {
           fmt::print(stderr, "{:28s} {:10s} f {:.6g} (known {:.6g}) {:.2f} s wall {:.2f} s cpu {}\n", o.name,
                      o.feasible ? "feasible" : "INFEASIBLE", o.objective, o.known_objective, o.wall, o.cpu,
                      o.most_violated);
-          if (csv_out)
-            csv_out << fmt::format("{},{},{},{:.2f},{},{:.17g},{:.17g},{:.3f},{:.3f},{},\"{}\"\n", o.name,
-                                   family_shape_name(shape), n, fill, o.feasible ? 1 : 0, o.objective,
-                                   o.known_objective, o.wall, o.cpu, o.stop, o.most_violated)
-                    << std::flush;
+          if (csv_out) csv_out << family_csv_row(o) << std::flush;
           outcomes.push_back(o);
         }
   if (mode == "generate") return 0;
 
-  fmt::print("| shape | N | fill | solved | success | median rel. objective | within 1 % | median CPU [s] | median wall [s] |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|---|\n");
-  for (const auto shape : grid.shapes)
-    for (const int n : grid.n)
-      for (const double fill : grid.fill) {
-        int total = 0, solved = 0;
-        std::vector<double> rel, cpu, wall;
-        for (const auto& o : outcomes) {
-          if (o.shape != shape || o.n != n || o.fill != fill) continue;
-          ++total;
-          cpu.push_back(o.cpu);
-          wall.push_back(o.wall);
-          if (!o.feasible) continue;
-          ++solved;
-          double best = std::min(o.objective, o.known_objective);
-          if (const auto it = best_known.find(o.name); it != best_known.end()) best = std::min(best, it->second);
-          rel.push_back(best > 0 ? o.objective / best - 1 : 0);
-        }
-        if (total == 0) continue;
-        const auto within = std::count_if(rel.begin(), rel.end(), [](double x) { return x <= 0.01; });
-        fmt::print("| {} | {} | {:.2f} | {}/{} | {:.0f} % | {:+.2f} % | {}/{} | {:.2f} | {:.2f} |\n",
-                   family_shape_name(shape), n, fill, solved, total, 100.0 * solved / total, 100 * median(rel), within,
-                   solved, median(cpu), median(wall));
-      }
+  fmt::print("{}", family_table(outcomes, best_known));
   return 0;
 }
