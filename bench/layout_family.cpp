@@ -97,7 +97,7 @@ int usage() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int family_main(int argc, char** argv) {
   if (argc < 2) return usage();
   const std::string mode = argv[1];
   // An option where the directory goes (`generate --help`) is no directory.
@@ -284,4 +284,13 @@ int main(int argc, char** argv) {
 
   fmt::print("{}", family_table(outcomes, best_known));
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return family_main(argc, argv);
+  } catch (const std::logic_error& e) {  // std::stoi and std::stod on an option's value
+    fmt::print(stderr, "layout_family: an option's value does not read as a number ({})\n", e.what());
+    return usage();
+  }
 }
