@@ -10,6 +10,7 @@
 //                     [--local-solver auto|nlopt|lbfgspp]
 //                     [--screen-moves K] [--local-evaluations K] (0: auto)
 //                     [--refine-evaluations K] [--refine-work W] (0: no refine stage)
+//                     [--refine-cooling C]
 //                     [--swap-tries K] [--swap-similar-area S] (0: no swap descent)
 //                     [--reject-early F] (0: off)
 //                                       solves each instance with the
@@ -22,6 +23,11 @@
 //   layout_family gap RUN.csv [--reference CSV]...
 //                                       prints the table of a run's --csv
 //                                       file again, against other references
+//   layout_family gap RUN.csv --paired BASE.csv
+//                                       compares a run with a base instance
+//                                       by instance (family_table.hpp); RUN
+//                                       and BASE may be comma-separated
+//                                       lists (one file a seed), pooled
 // grid: --shapes circ,rect --n 10,20,40 --fill 0.5,0.7 --seeds 5 [--first-seed 1] (seeds 1..5)
 //
 // Per instance: feasible (exact verifier), objective, the known packing's
@@ -89,9 +95,10 @@ int usage() {
              "                         [--repair-iterations K] [--local-solver auto|nlopt|lbfgspp]\n"
              "                         [--screen-moves K] [--local-evaluations K]  (0: auto)\n"
              "                         [--refine-evaluations K] [--refine-work W]  (0: no refine stage)\n"
+             "                         [--refine-cooling C]\n"
              "                         [--swap-tries K] [--swap-similar-area S]  (0: no swap descent)\n"
              "                         [--reject-early F]  (0: off)\n"
-             "       layout_family gap RUN.csv [--reference FILE]...\n");
+             "       layout_family gap RUN.csv [--reference FILE]... | --paired BASE.csv\n");
   return 2;
 }
 
@@ -105,6 +112,7 @@ int family_main(int argc, char** argv) {
   Grid grid;
   std::string dir, csv;
   std::vector<std::string> references;  // --reference, repeatable
+  std::string paired;                    // gap --paired BASE.csv
   int runs = 0;  // 0: the problem's auto runs
   long long optimizer_seed = 0;  // 0: the instance's own (1)
   double budget_scale = 1;
@@ -116,6 +124,7 @@ int family_main(int argc, char** argv) {
   int local_evaluations = -1;
   int refine_evaluations = -1;   // -1: the default
   double refine_work = -1;
+  double refine_cooling = -1;    // -1: the default
   int swap_tries = -1;           // -1: the default
   double swap_similar_area = -1;
   double reject_early = -2;      // -2: the default (-1 is auto)
@@ -130,7 +139,7 @@ int family_main(int argc, char** argv) {
     const std::string key = argv[i];
     if (i + 1 >= argc) return usage();
     const std::string value = argv[++i];
-    if (mode == "gap" && key != "--reference") return usage();
+    if (mode == "gap" && key != "--reference" && key != "--paired") return usage();
     if (key == "--shapes") {
       grid.shapes.clear();
       for (const auto& s : split(value)) grid.shapes.push_back(s == "rect" ? FamilyShape::rect : FamilyShape::circ);
@@ -160,6 +169,10 @@ int family_main(int argc, char** argv) {
       repair_iterations = std::stoi(value);
     } else if (key == "--refine-evaluations") {
       refine_evaluations = std::stoi(value);
+    } else if (key == "--refine-cooling" && std::stod(value) > 0) {
+      refine_cooling = std::stod(value);
+    } else if (key == "--paired") {
+      paired = value;
     } else if (key == "--refine-work") {
       refine_work = std::stod(value);
     } else if (key == "--swap-tries") {
@@ -190,7 +203,21 @@ int family_main(int argc, char** argv) {
     for (const auto& reference : references) rows.push_back(read_family_csv(reference));
     best_known = best_feasible(rows);
     if (mode == "gap") {
-      fmt::print("{}", family_table(read_family_csv(dir), best_known));
+      if (!paired.empty() && !references.empty()) return usage();
+      // RUN (and BASE) may be comma-separated lists of files: pooled (paired by position).
+      auto read_all = [](const std::string& list) {
+        std::vector<std::vector<FamilyOutcome>> files;
+        for (const auto& path : split(list)) files.push_back(read_family_csv(path));
+        return files;
+      };
+      const auto run_files = read_all(dir);
+      if (paired.empty()) {
+        std::vector<FamilyOutcome> pooled;
+        for (const auto& f : run_files) pooled.insert(pooled.end(), f.begin(), f.end());
+        fmt::print("{}", family_table(pooled, best_known));
+      } else {
+        fmt::print("{}", paired_table(run_files, read_all(paired)));
+      }
       return 0;
     }
   } catch (const std::exception& e) {
@@ -238,6 +265,7 @@ int family_main(int argc, char** argv) {
           if (refine_evaluations >= 0) spec.settings.refine_evaluations = refine_evaluations;
           if (refine_work > 0) spec.settings.refine_work = refine_work;
           spec.settings.refine_work *= budget_scale;  // budgets like the others
+          if (refine_cooling > 0) spec.settings.refine_cooling = refine_cooling;
           if (swap_tries >= 0) spec.settings.swap_tries = swap_tries;
           spec.settings.swap_tries = static_cast<int>(std::lround(spec.settings.swap_tries * budget_scale));
           if (swap_similar_area >= 0) spec.settings.swap_similar_area = swap_similar_area;

@@ -56,7 +56,7 @@ std::vector<FamilyOutcome> read_family_csv(const std::string& path) {
   if (!in) throw std::runtime_error(fmt::format("{}: cannot be read", path));
   std::string line;
   std::getline(in, line);
-  if (csv_fields(line).size() < 11 || csv_fields(line)[0] != "name")
+  if (const auto header = csv_fields(line); header.size() < 11 || header[0] != "name")
     throw std::runtime_error(fmt::format("{}:1: not a layout_family CSV (its header is '{}')", path, line));
   std::vector<FamilyOutcome> out;
   for (int number = 2; std::getline(in, line); ++number) {
@@ -133,6 +133,57 @@ std::string family_table(const std::vector<FamilyOutcome>& outcomes, const std::
                        fill, solved, total, 100.0 * solved / total,
                        rel.empty() ? std::string("–") : fmt::format("{:+.2f} %", 100 * median(rel)), within, solved,
                        median(cpu), median(wall));
+  }
+  return out;
+}
+
+std::string paired_table(const std::vector<std::vector<FamilyOutcome>>& runs,
+                         const std::vector<std::vector<FamilyOutcome>>& bases) {
+  if (runs.size() != bases.size())
+    throw std::invalid_argument(fmt::format("{} run files against {} base files", runs.size(), bases.size()));
+  // (run, its base's row or nullptr), pooled over the files.
+  std::vector<std::pair<const FamilyOutcome*, const FamilyOutcome*>> rows;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    std::map<std::string, const FamilyOutcome*> by_name;
+    for (const auto& o : bases[k]) by_name[o.name] = &o;
+    for (const auto& o : runs[k]) {
+      const auto it = by_name.find(o.name);
+      rows.emplace_back(&o, it == by_name.end() ? nullptr : it->second);
+    }
+  }
+  std::string out =
+      "| shape | N | fill | pairs | median change | better / worse | median CPU base → run [s] | median wall base → "
+      "run [s] |\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::tuple<FamilyShape, int, double>> cells;
+  for (const auto& [o, b] : rows)
+    if (std::find(cells.begin(), cells.end(), std::tuple(o->shape, o->n, o->fill)) == cells.end())
+      cells.emplace_back(o->shape, o->n, o->fill);
+  for (const auto& [shape, n, fill] : cells) {
+    int pairs = 0, left_out = 0, better = 0, worse = 0;
+    std::vector<double> change, cpu_base, cpu_run, wall_base, wall_run;
+    for (const auto& [run_row, base_row] : rows) {
+      const FamilyOutcome& o = *run_row;
+      if (o.shape != shape || o.n != n || o.fill != fill) continue;
+      if (!base_row || !o.feasible || !base_row->feasible) {
+        ++left_out;
+        continue;
+      }
+      const FamilyOutcome& b = *base_row;
+      ++pairs;
+      const double c = relative_objective(o.objective, b.objective, o.resolution);
+      change.push_back(c);
+      better += c < -0.005;
+      worse += c > 0.005;
+      cpu_base.push_back(b.cpu);
+      cpu_run.push_back(o.cpu);
+      wall_base.push_back(b.wall);
+      wall_run.push_back(o.wall);
+    }
+    out += fmt::format("| {} | {} | {:.2f} | {}{} | {} | {} / {} | {:.2f} → {:.2f} | {:.2f} → {:.2f} |\n",
+                       family_shape_name(shape), n, fill, pairs,
+                       left_out ? fmt::format(" ({} left out)", left_out) : std::string(),
+                       change.empty() ? std::string("–") : fmt::format("{:+.2f} %", 100 * median(change)), better, worse,
+                       median(cpu_base), median(cpu_run), median(wall_base), median(wall_run));
   }
   return out;
 }

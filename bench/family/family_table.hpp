@@ -47,4 +47,15 @@ std::map<std::string, double> best_feasible(const std::vector<std::vector<Family
 // of the run's objective, the known packing's and best_known's.
 std::string family_table(const std::vector<FamilyOutcome>& outcomes, const std::map<std::string, double>& best_known);
 
+// A setting against a base, instance by instance: runs[k] against
+// bases[k] by name (so several optimizer seeds pool, each file a seed),
+// pairs feasible in both: a row per (shape, N, fill) with the pairs, the median of
+// (f - f_base) / f_base (both raised to the resolution first, as
+// relative_objective does), how many are better / worse by more than
+// 0.5 %, and the median CPU and wall of base and run. Instances in one file
+// only, or infeasible in either, are left out (and counted).
+// Throws std::invalid_argument unless there are as many runs as bases.
+std::string paired_table(const std::vector<std::vector<FamilyOutcome>>& runs,
+                         const std::vector<std::vector<FamilyOutcome>>& bases);
+
 }  // namespace satlayout::bench

@@ -128,4 +128,23 @@ TEST(FamilyTable, TableCountsAgainstTheBestOfRunKnownAndReferences) {
   EXPECT_NE(alone.find("| 3/4 | 75 % | +0.00 % | 2/3 |"), std::string::npos) << alone;
 }
 
+TEST(FamilyTable, PairedTablePoolsFilesByPositionAndCountsBetterAndWorse) {
+  // Seed 1: a 10 % better, b 0.3 % worse (neither), c missing from the
+  // base; seed 2: a 2 % worse, b at the zero optimum in both (no change).
+  FamilyOutcome infeasible = outcome("b", 1, 9, 1e-4);
+  infeasible.feasible = false;
+  const std::vector<std::vector<FamilyOutcome>> runs{
+      {outcome("a", 0.9, 5, 1e-4), outcome("b", 2.006, 5, 1e-4), outcome("c", 1, 5, 1e-4)},
+      {outcome("a", 1.02, 5, 1e-4), outcome("b", 1e-13, 5, 1e-4)}};
+  const std::vector<std::vector<FamilyOutcome>> bases{{outcome("a", 1.0, 5), outcome("b", 2.0, 5)},
+                                                      {outcome("a", 1.0, 5), outcome("b", 1e-15, 5)}};
+  const std::string table = paired_table(runs, bases);
+  // Changes -10 %, +0.3 %, +2 %, 0 %: median +0.15 %; 1 better, 1 worse.
+  EXPECT_NE(table.find("| rect | 20 | 0.65 | 4 (1 left out) | +0.15 % | 1 / 1 |"), std::string::npos) << table;
+  // An infeasible base leaves its pair out.
+  const std::string one = paired_table({{outcome("b", 2.0, 5, 1e-4)}}, {{infeasible}});
+  EXPECT_NE(one.find("| 0 (1 left out) | – | 0 / 0 |"), std::string::npos) << one;
+  EXPECT_THROW(paired_table(runs, {bases[0]}), std::invalid_argument);
+}
+
 }  // namespace
