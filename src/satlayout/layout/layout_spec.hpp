@@ -273,10 +273,12 @@ void validate(const OptimizerSettings& settings);
 // with one run gets kProductsChains, a stall window of
 // kMidProductsStallWindow steps and kMidProductsRefineFactor times
 // kRefineWork / parts of refine work: its runs were short (1.3 s of CPU)
-// and their median gap to the best 10x budget 12.7 % (decks N = 40, ten
-// problems, two seeds); two chains alone took it to 9.8 %, with the
-// window 6.0 %, with the refine work as well 0.0 % (docs/layout.md, "The
-// decks from 40 to 79 parts"; three seeds: 14.4 -> 0.0 %).
+// and their median gap to the old defaults' 10x budget 12.7 % (decks N =
+// 40, ten problems, two seeds); two chains alone took it to 9.8 %, with
+// the window 6.0 %, with the refine work as well 0.0 % (docs/layout.md,
+// "The decks from 40 to 79 parts"; three seeds: 14.4 -> 0.0 %). Against
+// the new defaults' own 10x they are +7.9 % (docs/benchmarks.md, "The
+// decks against two 10x references").
 // Set values are kept.
 inline constexpr double kViolationTarget = 1e-3;
 inline constexpr double kLooseViolationTarget = 1e-2;
