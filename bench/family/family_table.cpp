@@ -37,6 +37,15 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return out;
 }
 
+// The (shape, N, fill) cells in the order they first appear.
+std::vector<std::tuple<FamilyShape, int, double>> cells_in_order(const std::vector<FamilyOutcome>& outcomes) {
+  std::vector<std::tuple<FamilyShape, int, double>> cells;
+  for (const auto& o : outcomes)
+    if (std::find(cells.begin(), cells.end(), std::tuple(o.shape, o.n, o.fill)) == cells.end())
+      cells.emplace_back(o.shape, o.n, o.fill);
+  return cells;
+}
+
 }  // namespace
 
 std::string family_csv_header() {
@@ -110,11 +119,7 @@ std::string family_table(const std::vector<FamilyOutcome>& outcomes, const std::
   std::string out =
       "| shape | N | fill | solved | success | median rel. objective | within 1 % | median CPU [s] | median wall [s] |\n"
       "|---|---|---|---|---|---|---|---|---|\n";
-  std::vector<std::tuple<FamilyShape, int, double>> cells;
-  for (const auto& o : outcomes)
-    if (std::find(cells.begin(), cells.end(), std::tuple(o.shape, o.n, o.fill)) == cells.end())
-      cells.emplace_back(o.shape, o.n, o.fill);
-  for (const auto& [shape, n, fill] : cells) {
+  for (const auto& [shape, n, fill] : cells_in_order(outcomes)) {
     int total = 0, solved = 0;
     std::vector<double> rel, cpu, wall;
     for (const auto& o : outcomes) {
@@ -154,11 +159,9 @@ std::string paired_table(const std::vector<std::vector<FamilyOutcome>>& runs,
   std::string out =
       "| shape | N | fill | pairs | median change | better / worse | median CPU base → run [s] | median wall base → "
       "run [s] |\n|---|---|---|---|---|---|---|---|\n";
-  std::vector<std::tuple<FamilyShape, int, double>> cells;
-  for (const auto& [o, b] : rows)
-    if (std::find(cells.begin(), cells.end(), std::tuple(o->shape, o->n, o->fill)) == cells.end())
-      cells.emplace_back(o->shape, o->n, o->fill);
-  for (const auto& [shape, n, fill] : cells) {
+  std::vector<FamilyOutcome> run_rows;
+  for (const auto& [o, b] : rows) run_rows.push_back(*o);
+  for (const auto& [shape, n, fill] : cells_in_order(run_rows)) {
     int pairs = 0, left_out = 0, better = 0, worse = 0;
     std::vector<double> change, cpu_base, cpu_run, wall_base, wall_run;
     for (const auto& [run_row, base_row] : rows) {
