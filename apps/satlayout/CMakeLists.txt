@@ -1,6 +1,7 @@
 # CLI11 headers are slow to compile: only main.cpp includes them.
 add_executable(satlayout_cli
   main.cpp
+  command_support.cpp
   design_command.cpp
   massprops_command.cpp
   layout_command.cpp

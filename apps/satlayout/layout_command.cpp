@@ -1,133 +1,77 @@
 #include "layout_command.hpp"
 
-#include "satlayout/core/error.hpp"
+#include "satlayout/api/layout_check.hpp"
+#include "satlayout/api/layout_optimize.hpp"
+#include "satlayout/api/output_folder.hpp"
 #include "satlayout/core/interrupt.hpp"
-#include "satlayout/core/progress.hpp"
-#include "satlayout/io/atomic_file.hpp"
-#include "satlayout/io/text_table.hpp"
-#include "satlayout/layout/layout_problem.hpp"
-#include "satlayout/optimize/layout_runs.hpp"
-#include "satlayout/report/layout_result_check.hpp"
-#include "satlayout/report/layout_run_files.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
+#include "satlayout/report/layout_run_files.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace satlayout::cli {
 namespace {
 
-using namespace satlayout::layout;
-
-std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "-"; }
-
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string constraints_table(const VerificationReport& report) {
-  TextTable t({"constraint", "value", "sense", "limit", "margin", "unit", "ok"});
-  for (const auto& c : report.constraints)
-    t.add_row({c.name, number(c.value), c.at_most ? "<=" : ">=", number(c.limit), number(c.margin()),
-               c.unit.empty() ? "-" : c.unit, c.satisfied ? "yes" : "NO"});
-  return t.render();
+api::LayoutOptimizeRequest layout_request(const LayoutOptimizeOptions& options) {
+  api::LayoutOptimizeRequest req;
+  req.spec = layout::read_layout_spec_file(options.spec_file);
+  req.spec_file = options.spec_file;
+  req.seed = options.seed;
+  req.runs = options.runs;
+  req.time_limit = options.time_limit;
+  req.max_evaluations = options.max_evaluations;
+  req.stall_window = options.stall_window;
+  req.stall_tolerance = options.stall_tolerance;
+  req.threads = options.threads;
+  try {
+    req.validate();
+  } catch (const InputError& e) {
+    // The settings may come from the command line or the file.
+    if (e.where().key == "threads" || e.where().key.rfind("optimizer.", 0) == 0)
+      throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
+    throw;
+  }
+  return req;
 }
 
 }  // namespace
 
 int run_layout_optimize(const LayoutOptimizeOptions& options) {
-  LayoutSpec spec = read_layout_spec_file(options.spec_file);
-  if (options.seed) spec.settings.seed = *options.seed;
-  if (options.runs) {
-    if (*options.runs < 1 || *options.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
-    spec.settings.runs = *options.runs;
-  }
-  if (options.time_limit) spec.settings.time_limit = *options.time_limit;
-  if (options.max_evaluations) spec.settings.max_evaluations = *options.max_evaluations;
-  if (options.stall_window) spec.settings.stall_window = *options.stall_window;
-  if (options.stall_tolerance) spec.settings.stall_tolerance = *options.stall_tolerance;
-  if (options.threads < 0) throw UsageError("--threads must not be negative (0: all hardware threads)");
-  try {
-    validate(spec.settings);
-  } catch (const InputError& e) {
-    throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
-  }
-  const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
-
-  validate(spec);
-  // The problem resolves the auto settings: the progress counts its runs.
-  const auto problem = std::make_shared<const LayoutProblem>(spec);
-  const int runs = problem->spec().settings.runs;
-  const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
-  Progress progress(fmt::format("layout {}", std::filesystem::path(options.spec_file).filename().string()),
-                    static_cast<std::size_t>(runs) * steps, progress_wanted(options.quiet));
+  const api::LayoutOptimizeRequest req = layout_request(options);
+  const std::filesystem::path dir = api::prepare_output_folder(options.out_dir);
+  ProgressDisplay display(options.quiet);
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: keep the finished runs (core/interrupt.hpp)
-  LayoutRunOptions run_options;
-  run_options.stop = interrupt_requested;
-  run_options.threads = options.threads;
-  run_options.progress = [&](int k, int step, double merit) {
-    progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
-                    fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
-  };
-  const LayoutRunSet set = run_layouts(problem, run_options);
-  progress.finish(fmt::format("{}/{} feasible", set.statistics.feasible, set.statistics.runs));
-  if (set.empty()) {
+  const auto r = api::run_layout_optimize(req, interruptible_hooks(display));
+  if (r.empty()) {
     fmt::print(stderr, "satlayout: interrupted before the first run finished; nothing written\n");
     return kExitInterrupted;
   }
-
-  write_layout_run_files(set, dir, LayoutFileOptions{options.circles});
-  if (set.interrupted) {
+  OutputSet out(dir, "result.json");
+  api::write_layout_optimize_files(r, out, options.circles);
+  out.commit();
+  if (r.interrupted()) {
     fmt::print(stderr, "satlayout: interrupted: wrote the best of the {} of {} runs that finished to {}\n",
-               set.runs.size(), set.requested_runs, (dir / "result.json").string());
-    if (!options.quiet) std::fputs(layout_run_summary(set).c_str(), stdout);
+               r.set.runs.size(), r.set.requested_runs, (dir / "result.json").string());
+    if (!options.quiet) std::fputs(layout::layout_run_summary(r.set).c_str(), stdout);
     return kExitInterrupted;
   }
   if (!options.quiet) {
-    std::fputs(layout_run_summary(set).c_str(), stdout);
+    std::fputs(layout::layout_run_summary(r.set).c_str(), stdout);
     fmt::print("wrote {}, timing.json and one SVG plan per face (best run, seed {})\n",
-               (dir / "result.json").string(), set.best().seed);
+               (dir / "result.json").string(), r.set.best().seed);
   }
-  return set.best().report.feasible ? 0 : kExitInfeasible;
+  return r.feasible() ? kExitOk : kExitInfeasible;
 }
 
 int run_layout_check(const LayoutCheckOptions& options) {
-  const SpecNode root = load_spec_file(options.result_file);
-  // The claims, read strictly as JSON (types matter: feasible must be a
-  // boolean, not the string "yes").
-  nlohmann::json file;
-  try {
-    file = nlohmann::json::parse(read_text_file(options.result_file));
-  } catch (const nlohmann::json::exception& e) {
-    root.fail(fmt::format("a layout result must be JSON ({})", e.what()));
-  }
-  check_result_claim_types(file, root);
-  // Everything reported is recomputed from the geometry and masses.
-  const LayoutSpec spec = read_layout_spec(root, SpecForm::result);
-  const VerificationReport report = verify_layout(spec, spec_pose(spec));
-  const std::vector<std::string> disagreements = result_disagreements(file, report);
-  if (!options.quiet) std::fputs(constraints_table(report).c_str(), stdout);
-  for (const auto& d : disagreements) fmt::print("{}\n", d);
-  const bool ok = report.feasible && disagreements.empty();
-  const auto failed = std::count_if(report.constraints.begin(), report.constraints.end(),
-                                    [](const ConstraintCheck& c) { return !c.satisfied; });
-  fmt::print("{}: {} ({} constraints, {} violated), objective {} kg*m^2{}\n", options.result_file,
-             ok ? "feasible" : "NOT feasible", report.constraints.size(), failed, number(report.objective),
-             disagreements.empty() ? "" : fmt::format("; {} stored claims disagree", disagreements.size()));
-  return ok ? 0 : kExitInfeasible;
+  const auto r = api::run_layout_check({options.result_file});
+  if (!options.quiet) std::fputs(api::layout_check_table(r).c_str(), stdout);
+  for (const auto& d : r.disagreements) fmt::print("{}\n", d);
+  std::fputs(api::layout_check_verdict(r).c_str(), stdout);
+  return r.ok() ? kExitOk : kExitInfeasible;
 }
 
 }  // namespace satlayout::cli

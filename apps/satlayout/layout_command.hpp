@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "command_support.hpp"
+
 namespace satlayout::cli {
 
 struct LayoutOptimizeOptions {
@@ -26,8 +28,6 @@ struct LayoutCheckOptions {
 
 // Exit status: 0 the (best) layout is exactly feasible, 3 it is not, 130
 // interrupted (core/interrupt.hpp; the finished runs are written).
-inline constexpr int kExitInfeasible = 3;
-
 int run_layout_optimize(const LayoutOptimizeOptions& options);
 int run_layout_check(const LayoutCheckOptions& options);
 

@@ -1,4 +1,4 @@
-// satlayout command-line program: parse -> validate -> run -> write.
+// satlayout command-line program: parse -> build the request -> run -> write.
 // The only translation unit that includes CLI11 (its headers are slow).
 
 #include <CLI/CLI.hpp>
@@ -7,8 +7,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <functional>
+#include <memory>
 #include <optional>
+#include <vector>
 
+#include "command_support.hpp"
 #include "design_command.hpp"
 #include "layout_command.hpp"
 #include "layout_design_command.hpp"
@@ -16,18 +20,243 @@
 #include "thrusters_command.hpp"
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
-#include "satlayout/core/error.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
+using namespace satlayout;
+
+// A sub-command and what runs it once parsed.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+using Commands = std::vector<Command>;
+
+constexpr long long kMaxSeed = 9000000000000000LL;
+const char* const kThrusterAlgorithms = "de, ga, sade, pso, cmaes (one objective), nsga2 (pareto)";
+
+// An option stored in `target` only when given, so an absent one leaves the file's value.
+template <class T, class V = T>
+CLI::Option* optional_option(CLI::App* cmd, const std::string& name, std::optional<T>& target, const std::string& help) {
+  return cmd->add_option_function<V>(name, [&target](const V& v) { target = static_cast<T>(v); }, help);
+}
+
+// Each command's options live as long as the program: owned here.
+template <class T>
+T& keep(std::vector<std::shared_ptr<void>>& store) {
+  auto p = std::make_shared<T>();
+  store.push_back(p);
+  return *p;
+}
+
+void add_massprops(CLI::App& app, std::vector<std::shared_ptr<void>>& store, Commands& commands) {
+  auto& o = keep<cli::MasspropsOptions>(store);
+  auto* cmd = app.add_subcommand("massprops", "Mass, CoM, inertia, principal axes of a parts file");
+  cmd->add_option("PARTS", o.parts_file, "Parts file (YAML)")->required();
+  cmd->add_option("-o,--out", o.out, "Output file (default: stdout), written atomically");
+  cmd->add_option("--format", o.format, "Output format")->check(CLI::IsMember({"json", "table"}));
+  commands.push_back({cmd, [&o] { return cli::run_massprops(o); }});
+}
+
+void add_layout_optimize(CLI::App* layout, const bool& quiet, std::vector<std::shared_ptr<void>>& store,
+                         Commands& commands) {
+  auto& o = keep<cli::LayoutOptimizeOptions>(store);
+  auto* cmd = layout->add_subcommand("optimize", "Optimise a layout; writes DIR/result.json and DIR/<face>.svg");
+  cmd->add_option("SPEC", o.spec_file, "Layout input file (YAML)")->required();
+  optional_option<std::uint64_t, long long>(cmd, "--seed", o.seed, "Random seed (run k uses seed + k)")
+      ->check(CLI::Range(0LL, kMaxSeed));
+  optional_option(cmd, "--runs", o.runs,
+                  "Independent runs; the best is written (default: the file's; its auto is 2 from 20 to 39 movable "
+                  "parts on a moments objective, else 1)")
+      ->check(CLI::Range(1, 10000));
+  optional_option(cmd, "--time-limit", o.time_limit,
+                  "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent)");
+  optional_option(cmd, "--max-evaluations", o.max_evaluations,
+                  "L-BFGS evaluation budget of each run's annealing (0: none)");
+  optional_option(cmd, "--stall-window", o.stall_window,
+                  "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; "
+                  "default: max(100, movable parts))");
+  optional_option(cmd, "--stall-tolerance", o.stall_tolerance,
+                  "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, "
+                  "parts x 1.25e-4, x 2.5e-4 at the loose annealing target of a moments objective)");
+  cmd->add_option("--threads", o.threads, "Worker threads for the runs (0: all; same results)");
+  cmd->add_option("--out", o.out_dir, "Output folder (default: current folder)");
+  cmd->add_flag("--circles", o.circles, "Draw the finite circles in the SVG plans");
+  cmd->add_flag("--quiet", o.quiet, "No progress and no summary table");
+  commands.push_back({cmd, [&o, &quiet] {
+                        o.quiet = o.quiet || quiet;
+                        return cli::run_layout_optimize(o);
+                      }});
+}
+
+void add_layout(CLI::App& app, const bool& quiet, std::vector<std::shared_ptr<void>>& store, Commands& commands) {
+  auto* layout = app.add_subcommand("layout", "Component detail layout on the floors (finite circles, SA + L-BFGS)");
+  layout->require_subcommand(1);
+  add_layout_optimize(layout, quiet, store, commands);
+
+  auto& check = keep<cli::LayoutCheckOptions>(store);
+  auto* check_cmd = layout->add_subcommand("check", "Re-verify a layout result exactly (exit 3 if violated)");
+  check_cmd->add_option("RESULT", check.result_file, "result.json of layout optimize")->required();
+  check_cmd->add_flag("--quiet", check.quiet, "Only the verdict line");
+  commands.push_back({check_cmd, [&check] { return cli::run_layout_check(check); }});
+
+  auto& d = keep<cli::LayoutDesignOptions>(store);
+  auto* design = layout->add_subcommand(
+      "design", "Bus configuration design, floor assignment (MILP), detail layout of all floors, two conditions; "
+                "writes DIR/result.json, timing.json, bus.svg, summary.md, floor*.svg");
+  design->add_option("SPEC", d.spec_file, "Bus design file (YAML)")->required();
+  optional_option<std::uint64_t, long long>(design, "--seed", d.seed, "Random seed (run k uses seed + k)")
+      ->check(CLI::Range(0LL, 2000000000LL));
+  optional_option(design, "--runs", d.runs, "Detail-layout runs per attempt; the best is kept")->check(CLI::Range(1, 10000));
+  design->add_option("--out", d.out_dir, "Output folder (default: current folder)");
+  design->add_flag("--quiet", d.quiet, "No progress and no summary lines");
+  commands.push_back({design, [&d, &quiet] {
+                        d.quiet = d.quiet || quiet;
+                        return cli::run_layout_design(d);
+                      }});
+}
+
+void add_thrusters_analysis(CLI::App* thrusters, std::vector<std::shared_ptr<void>>& store, Commands& commands) {
+  auto& a = keep<cli::ThrustersAnalyzeOptions>(store);
+  auto* analyze = thrusters->add_subcommand(
+      "analyze", "Torque matrix, e_min, impulse bits, positive spanning, AMS, max torques, capability radius, "
+                 "parasitic force, single failures, per CoM");
+  analyze->add_option("CONFIG", a.config_file, "Thruster configuration (YAML)")->required();
+  analyze->add_option("-o,--out", a.out, "Output file (default: stdout), written atomically");
+  analyze->add_option("--format", a.format, "Output format")->check(CLI::IsMember({"json", "table"}));
+  analyze->add_option("--svg", a.svgs,
+                      "Also write the configuration picture (SVG) here; given k times, picture k is about CoM k "
+                      "(nominal first)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);  // one file per --svg: a positional after it stays one
+  commands.push_back({analyze, [&a] { return cli::run_thrusters_analyze(a); }});
+
+  auto& l = keep<cli::ThrustersAllocateOptions>(store);
+  auto* allocate = thrusters->add_subcommand("allocate", "Allocate one torque demand and fire it");
+  allocate->add_option("CONFIG", l.config_file, "Thruster configuration (YAML)")->required();
+  allocate->add_option("--torque", l.torque, "Demand TX,TY,TZ [N*m], body axes")->required();
+  allocate->add_option("--method", l.method, "Allocation method")->check(CLI::IsMember({"pinv", "redistributed", "lp"}));
+  allocate->add_option("--lp-solver", l.lp_solver, "Solver for --method lp")->check(CLI::IsMember({"fast", "clp"}));
+  allocate->add_option("--min-on-time", l.policy, "Minimum-on-time policy")
+      ->check(CLI::IsMember({"drop", "round_up", "carry"}));
+  allocate->add_option("--com", l.com_index, "Index of the CoM in the file (0 = nominal)");
+  allocate->add_option("-o,--out", l.out, "Output file (default: stdout), written atomically");
+  commands.push_back({allocate, [&l] { return cli::run_thrusters_allocate(l); }});
+}
+
+// --seed, --threads, --population, --generations of the thruster optimiser.
+template <class Options>
+void add_optimizer_budget(CLI::App* cmd, Options& o, const std::string& seed_help, const std::string& threads_help) {
+  optional_option<std::uint64_t, long long>(cmd, "--seed", o.seed, seed_help)->check(CLI::Range(0LL, kMaxSeed));
+  optional_option(cmd, "--threads", o.threads, threads_help)->check(CLI::Range(1, 256));
+  optional_option(cmd, "--population", o.population, "Population size")->check(CLI::Range(5, 100000));
+  optional_option(cmd, "--generations", o.generations, "Generations")->check(CLI::Range(1, 1000000));
+}
+
+void add_thrusters_design(CLI::App* thrusters, const bool& quiet, std::vector<std::shared_ptr<void>>& store,
+                          Commands& commands) {
+  auto& o = keep<cli::ThrustersOptimizeOptions>(store);
+  auto* opt = thrusters->add_subcommand(
+      "optimize", "Design a thruster configuration; writes DIR/best.yaml, result.json, convergence.svg, config.svg, "
+                  "timing.json (+ front.* for pareto, compare.json and fig5-on-time.svg with a reference)");
+  opt->add_option("DESIGN", o.design_file, "Thruster design file (YAML)")->required();
+  opt->add_option("--algorithm", o.algorithm, kThrusterAlgorithms)
+      ->check(CLI::IsMember({"de", "ga", "sade", "pso", "cmaes", "nsga2"}));
+  add_optimizer_budget(opt, o, "Random seed", "Evaluation threads");
+  opt->add_flag("--polish", o.polish, "NLopt derivative-free polish of the best individual");
+  opt->add_option("--out", o.out_dir, "Output folder (default: current folder)");
+  opt->add_flag("--quiet", o.quiet, "No progress and no summary");
+  commands.push_back({opt, [&o, &quiet] {
+                        o.quiet = o.quiet || quiet;
+                        return cli::run_thrusters_optimize(o);
+                      }});
+
+  auto& s = keep<cli::ThrustersStudyOptions>(store);
+  auto* study = thrusters->add_subcommand(
+      "study", "Study T's comparison: counts x algorithms x runs; writes DIR/study.json, study.md, fig3-time.svg, "
+               "fig4-fitness.svg, timing.json");
+  study->add_option("DESIGN", s.design_file, "Thruster design file (YAML)")->required();
+  study->add_option("--counts", s.counts, "Thruster counts, comma-separated (default 4,6,8,12)");
+  study->add_option("--algorithms", s.algorithms, "Algorithms, comma-separated (default de,ga)");
+  study->add_option("--runs", s.runs, "Runs per count and algorithm (run k uses seed + k)")->check(CLI::Range(1, 10000));
+  add_optimizer_budget(study, s, "First seed", "Runs in parallel");
+  study->add_option("--out", s.out_dir, "Output folder (default: current folder)");
+  study->add_flag("--quiet", s.quiet, "No progress and no table");
+  commands.push_back({study, [&s, &quiet] {
+                        s.quiet = s.quiet || quiet;
+                        return cli::run_thrusters_study(s);
+                      }});
+
+  auto& c = keep<cli::ThrustersCompareOptions>(store);
+  auto* compare = thrusters->add_subcommand(
+      "compare", "On-time of each thruster of two configurations for the same demands (study T Fig. 5); writes "
+                 "DIR/compare.json, fig5-on-time.svg");
+  compare->add_option("FIRST", c.first, "Thruster configuration (YAML), e.g. the reference")->required();
+  compare->add_option("SECOND", c.second, "Thruster configuration (YAML), e.g. the optimised one")->required();
+  compare->add_option("--demands", c.demands, "Design file giving the demands, CoMs, allocation")->required();
+  compare->add_option("--out", c.out_dir, "Output folder (default: current folder)");
+  commands.push_back({compare, [&c] { return cli::run_thrusters_compare(c); }});
+}
+
+void add_thrusters_simulate(CLI::App* thrusters, const bool& quiet, std::vector<std::shared_ptr<void>>& store,
+                            Commands& commands) {
+  auto& o = keep<cli::ThrustersSimulateOptions>(store);
+  auto* cmd = thrusters->add_subcommand(
+      "simulate", "Closed-loop attitude simulation of a manoeuvre; writes DIR/summary.json, timeseries.csv, SVG plots");
+  cmd->add_option("CONFIG", o.config_file, "Thruster configuration with mass_properties (YAML)")->required();
+  cmd->add_option("MANEUVER", o.maneuver_file, "Manoeuvre (YAML)")->required();
+  cmd->add_option("--out", o.out_dir, "Output folder (default: current folder)");
+  cmd->add_option("--compare", o.compare_file, "Second configuration on the same manoeuvre (DIR/compare/, DIR/compare.txt)");
+  cmd->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo cases (DIR/monte_carlo.*)")->check(CLI::Range(1, 1000000));
+  cmd->add_option_function<long long>(
+         "--seed", [&o](const long long& v) { o.seed = static_cast<std::uint64_t>(v); }, "Monte Carlo seed")
+      ->check(CLI::Range(0LL, kMaxSeed));
+  cmd->add_option("--threads", o.threads, "Monte Carlo threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("--quiet", o.quiet, "No progress and no summary line");
+  commands.push_back({cmd, [&o, &quiet] {
+                        o.quiet = o.quiet || quiet;
+                        return cli::run_thrusters_simulate(o);
+                      }});
+}
+
+void add_design(CLI::App& app, const bool& quiet, std::vector<std::shared_ptr<void>>& store, Commands& commands) {
+  auto& o = keep<cli::DesignOptions>(store);
+  auto* cmd = app.add_subcommand(
+      "design", "The whole chain on one mission file: bus, layout, CoM path, thrusters, closed loop, one HTML report");
+  cmd->add_option("MISSION", o.mission_file, "Mission file (YAML)")->required();
+  optional_option<std::uint64_t, long long>(cmd, "--seed", o.seed, "Random seed (overrides the mission's)")
+      ->check(CLI::Range(0LL, 2000000000LL));
+  cmd->add_option("--out", o.out_dir, "Output folder; the stage cache lives here (default: out/design)");
+  cmd->add_flag("--quiet", o.quiet, "No progress and no summary; only where the report is");
+  commands.push_back({cmd, [&o, &quiet] {
+                        o.quiet = o.quiet || quiet;
+                        return cli::run_design(o);
+                      }});
+}
+
+// Runs a parsed command; errors become exit codes (README, "Exit status").
+int run_command(const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const InputError& e) {
+    fmt::print(stderr, "satlayout: error: {}\n", e.what());
+  } catch (const UsageError& e) {
+    fmt::print(stderr, "satlayout: error: {}\n", e.what());
+  } catch (const OutputFolderError& e) {
+    fmt::print(stderr, "satlayout: error: --out {}\n", e.what());
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "satlayout: failed: {}\n", e.what());
+    return cli::kExitFailure;
+  } catch (...) {
+    fmt::print(stderr, "satlayout: failed: unknown error\n");
+    return cli::kExitFailure;
+  }
+  return cli::kExitBadInput;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace satlayout;
   CLI::App app{"satlayout: configuration design of a geostationary communication satellite\n"
                "(thruster configuration and component layout)",
                "satlayout"};
@@ -36,237 +265,24 @@ int main(int argc, char** argv) {
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "No progress output");
 
-  cli::MasspropsOptions massprops;
-  auto* massprops_cmd = app.add_subcommand("massprops", "Mass, CoM, inertia, principal axes of a parts file");
-  massprops_cmd->add_option("PARTS", massprops.parts_file, "Parts file (YAML)")->required();
-  massprops_cmd->add_option("-o,--out", massprops.out, "Output file (default: stdout), written atomically");
-  massprops_cmd->add_option("--format", massprops.format, "Output format")
-      ->check(CLI::IsMember({"json", "table"}));
-
-  // --- layout (component detail layout, SPEC §3.3) ---
-  cli::LayoutOptimizeOptions layout_opt;
-  cli::LayoutCheckOptions layout_check;
-  long long layout_seed = 0;
-  int layout_runs = 0;
-  auto* layout_cmd = app.add_subcommand("layout", "Component detail layout on the floors (finite circles, SA + L-BFGS)");
-  layout_cmd->require_subcommand(1);
-  auto* layout_opt_cmd = layout_cmd->add_subcommand("optimize", "Optimise a layout; writes DIR/result.json and DIR/<face>.svg");
-  layout_opt_cmd->add_option("SPEC", layout_opt.spec_file, "Layout input file (YAML)")->required();
-  auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)")
-                              ->check(CLI::Range(0LL, 9000000000000000LL));
-  auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs,
-                                                     "Independent runs; the best is written (default: the file's; its "
-                                                     "auto is 2 from 20 to 39 movable parts on a moments "
-                                                     "objective, else 1)")
-                              ->check(CLI::Range(1, 10000));
-  double layout_time_limit = 0, layout_stall_tolerance = 0;
-  long long layout_max_evaluations = 0;
-  int layout_stall_window = 0;
-  auto* layout_time_opt = layout_opt_cmd->add_option("--time-limit", layout_time_limit,
-      "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent)");
-  auto* layout_evals_opt = layout_opt_cmd->add_option("--max-evaluations", layout_max_evaluations,
-      "L-BFGS evaluation budget of each run's annealing (0: none)");
-  auto* layout_stall_opt = layout_opt_cmd->add_option("--stall-window", layout_stall_window,
-      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; default: max(100, movable parts))");
-  auto* layout_stall_tol_opt = layout_opt_cmd->add_option("--stall-tolerance", layout_stall_tolerance,
-      "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, parts x 1.25e-4, "
-      "x 2.5e-4 at the loose annealing target of a moments objective)");
-  layout_opt_cmd->add_option("--threads", layout_opt.threads, "Worker threads for the runs (0: all; same results)");
-  layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
-  layout_opt_cmd->add_flag("--circles", layout_opt.circles, "Draw the finite circles in the SVG plans");
-  layout_opt_cmd->add_flag("--quiet", layout_opt.quiet, "No progress and no summary table");
-  auto* layout_check_cmd = layout_cmd->add_subcommand("check", "Re-verify a layout result exactly (exit 3 if violated)");
-  layout_check_cmd->add_option("RESULT", layout_check.result_file, "result.json of layout optimize")->required();
-  layout_check_cmd->add_flag("--quiet", layout_check.quiet, "Only the verdict line");
-
-  // --- layout design (bus configuration, primary + detail layout, issue 10) ---
-  cli::LayoutDesignOptions design_opt;
-  long long design_seed = 0;
-  int design_runs = 0;
-  auto* design_cmd = layout_cmd->add_subcommand(
-      "design", "Bus configuration design, floor assignment (MILP), detail layout of all floors, two conditions; "
-                "writes DIR/result.json, timing.json, bus.svg, summary.md, floor*.svg");
-  design_cmd->add_option("SPEC", design_opt.spec_file, "Bus design file (YAML)")->required();
-  auto* design_seed_opt = design_cmd->add_option("--seed", design_seed, "Random seed (run k uses seed + k)")
-                              ->check(CLI::Range(0LL, 2000000000LL));
-  auto* design_runs_opt = design_cmd->add_option("--runs", design_runs, "Detail-layout runs per attempt; the best is kept")
-                              ->check(CLI::Range(1, 10000));
-  design_cmd->add_option("--out", design_opt.out_dir, "Output folder (default: current folder)");
-  design_cmd->add_flag("--quiet", design_opt.quiet, "No progress and no summary lines");
-  auto run_design = [&] {
-    if (*design_seed_opt) design_opt.seed = static_cast<std::uint64_t>(design_seed);
-    if (*design_runs_opt) design_opt.runs = design_runs;
-    design_opt.quiet = design_opt.quiet || quiet;
-    return cli::run_layout_design(design_opt);
-  };
-
-  // thrusters analyze | allocate
-  cli::ThrustersAnalyzeOptions thr_analyze;
-  cli::ThrustersAllocateOptions thr_allocate;
-  auto* thrusters_cmd = app.add_subcommand("thrusters", "Thruster configuration: analysis and control allocation");
-  thrusters_cmd->require_subcommand(1);
-  auto* thr_analyze_cmd = thrusters_cmd->add_subcommand(
-      "analyze", "Torque matrix, e_min, impulse bits, positive spanning, AMS, max torques, capability radius, "
-                 "parasitic force, single failures, per CoM");
-  thr_analyze_cmd->add_option("CONFIG", thr_analyze.config_file, "Thruster configuration (YAML)")->required();
-  thr_analyze_cmd->add_option("-o,--out", thr_analyze.out, "Output file (default: stdout), written atomically");
-  thr_analyze_cmd->add_option("--format", thr_analyze.format, "Output format")->check(CLI::IsMember({"json", "table"}));
-  thr_analyze_cmd->add_option("--svg", thr_analyze.svg, "Also write the configuration picture (SVG) here");
-  auto* thr_allocate_cmd = thrusters_cmd->add_subcommand("allocate", "Allocate one torque demand and fire it");
-  thr_allocate_cmd->add_option("CONFIG", thr_allocate.config_file, "Thruster configuration (YAML)")->required();
-  thr_allocate_cmd->add_option("--torque", thr_allocate.torque, "Demand TX,TY,TZ [N*m], body axes")->required();
-  thr_allocate_cmd->add_option("--method", thr_allocate.method, "Allocation method")
-      ->check(CLI::IsMember({"pinv", "redistributed", "lp"}));
-  thr_allocate_cmd->add_option("--lp-solver", thr_allocate.lp_solver, "Solver for --method lp")
-      ->check(CLI::IsMember({"fast", "clp"}));
-  thr_allocate_cmd->add_option("--min-on-time", thr_allocate.policy, "Minimum-on-time policy")
-      ->check(CLI::IsMember({"drop", "round_up", "carry"}));
-  thr_allocate_cmd->add_option("--com", thr_allocate.com_index, "Index of the CoM in the file (0 = nominal)");
-  thr_allocate_cmd->add_option("-o,--out", thr_allocate.out, "Output file (default: stdout), written atomically");
-
-  // --- thrusters optimize | study | compare (thruster configuration design, issue 8) ---
-  cli::ThrustersOptimizeOptions thr_optimize;
-  cli::ThrustersStudyOptions thr_study;
-  cli::ThrustersCompareOptions thr_compare;
-  long long thr_seed = 0, thr_study_seed = 0;
-  int thr_threads = 1, thr_population = 0, thr_generations = 0;
-  int thr_study_threads = 1, thr_study_population = 0, thr_study_generations = 0;
-  const char* thr_algorithms = "de, ga, sade, pso, cmaes (one objective), nsga2 (pareto)";
-  auto* thr_opt_cmd = thrusters_cmd->add_subcommand(
-      "optimize", "Design a thruster configuration; writes DIR/best.yaml, result.json, convergence.svg, config.svg, "
-                  "timing.json (+ front.* for pareto, compare.json and fig5-on-time.svg with a reference)");
-  thr_opt_cmd->add_option("DESIGN", thr_optimize.design_file, "Thruster design file (YAML)")->required();
-  thr_opt_cmd->add_option("--algorithm", thr_optimize.algorithm, thr_algorithms)
-      ->check(CLI::IsMember({"de", "ga", "sade", "pso", "cmaes", "nsga2"}));
-  auto* thr_seed_opt = thr_opt_cmd->add_option("--seed", thr_seed, "Random seed")->check(CLI::Range(0LL, 9000000000000000LL));
-  auto* thr_threads_opt = thr_opt_cmd->add_option("--threads", thr_threads, "Evaluation threads")->check(CLI::Range(1, 256));
-  auto* thr_pop_opt = thr_opt_cmd->add_option("--population", thr_population, "Population size")->check(CLI::Range(5, 100000));
-  auto* thr_gen_opt = thr_opt_cmd->add_option("--generations", thr_generations, "Generations")->check(CLI::Range(1, 1000000));
-  thr_opt_cmd->add_flag("--polish", thr_optimize.polish, "NLopt derivative-free polish of the best individual");
-  thr_opt_cmd->add_option("--out", thr_optimize.out_dir, "Output folder (default: current folder)");
-  thr_opt_cmd->add_flag("--quiet", thr_optimize.quiet, "No progress and no summary");
-  auto* thr_study_cmd = thrusters_cmd->add_subcommand(
-      "study", "Study T's comparison: counts x algorithms x runs; writes DIR/study.json, study.md, fig3-time.svg, "
-               "fig4-fitness.svg, timing.json");
-  thr_study_cmd->add_option("DESIGN", thr_study.design_file, "Thruster design file (YAML)")->required();
-  thr_study_cmd->add_option("--counts", thr_study.counts, "Thruster counts, comma-separated (default 4,6,8,12)");
-  thr_study_cmd->add_option("--algorithms", thr_study.algorithms, "Algorithms, comma-separated (default de,ga)");
-  thr_study_cmd->add_option("--runs", thr_study.runs, "Runs per count and algorithm (run k uses seed + k)")
-      ->check(CLI::Range(1, 10000));
-  auto* thr_study_seed_opt =
-      thr_study_cmd->add_option("--seed", thr_study_seed, "First seed")->check(CLI::Range(0LL, 9000000000000000LL));
-  auto* thr_study_threads_opt =
-      thr_study_cmd->add_option("--threads", thr_study_threads, "Runs in parallel")->check(CLI::Range(1, 256));
-  auto* thr_study_pop_opt =
-      thr_study_cmd->add_option("--population", thr_study_population, "Population size")->check(CLI::Range(5, 100000));
-  auto* thr_study_gen_opt =
-      thr_study_cmd->add_option("--generations", thr_study_generations, "Generations")->check(CLI::Range(1, 1000000));
-  thr_study_cmd->add_option("--out", thr_study.out_dir, "Output folder (default: current folder)");
-  thr_study_cmd->add_flag("--quiet", thr_study.quiet, "No progress and no table");
-  auto* thr_compare_cmd = thrusters_cmd->add_subcommand(
-      "compare", "On-time of each thruster of two configurations for the same demands (study T Fig. 5); writes "
-                 "DIR/compare.json, fig5-on-time.svg");
-  thr_compare_cmd->add_option("FIRST", thr_compare.first, "Thruster configuration (YAML), e.g. the reference")->required();
-  thr_compare_cmd->add_option("SECOND", thr_compare.second, "Thruster configuration (YAML), e.g. the optimised one")->required();
-  thr_compare_cmd->add_option("--demands", thr_compare.demands, "Design file giving the demands, CoMs, allocation")->required();
-  thr_compare_cmd->add_option("--out", thr_compare.out_dir, "Output folder (default: current folder)");
-  auto run_thrusters_design = [&]() -> std::optional<int> {
-    if (*thr_opt_cmd) {
-      if (*thr_seed_opt) thr_optimize.seed = static_cast<std::uint64_t>(thr_seed);
-      if (*thr_threads_opt) thr_optimize.threads = thr_threads;
-      if (*thr_pop_opt) thr_optimize.population = thr_population;
-      if (*thr_gen_opt) thr_optimize.generations = thr_generations;
-      thr_optimize.quiet = thr_optimize.quiet || quiet;
-      return cli::run_thrusters_optimize(thr_optimize);
-    }
-    if (*thr_study_cmd) {
-      if (*thr_study_seed_opt) thr_study.seed = static_cast<std::uint64_t>(thr_study_seed);
-      if (*thr_study_threads_opt) thr_study.threads = thr_study_threads;
-      if (*thr_study_pop_opt) thr_study.population = thr_study_population;
-      if (*thr_study_gen_opt) thr_study.generations = thr_study_generations;
-      thr_study.quiet = thr_study.quiet || quiet;
-      return cli::run_thrusters_study(thr_study);
-    }
-    if (*thr_compare_cmd) return cli::run_thrusters_compare(thr_compare);
-    return std::nullopt;
-  };
-  // --- thrusters simulate (closed-loop attitude simulation, issue 9) ---
-  cli::ThrustersSimulateOptions thr_simulate;
-  long long thr_simulate_seed = 1;
-  auto* thr_simulate_cmd = thrusters_cmd->add_subcommand(
-      "simulate", "Closed-loop attitude simulation of a manoeuvre; writes DIR/summary.json, timeseries.csv, SVG plots");
-  thr_simulate_cmd->add_option("CONFIG", thr_simulate.config_file, "Thruster configuration with mass_properties (YAML)")
-      ->required();
-  thr_simulate_cmd->add_option("MANEUVER", thr_simulate.maneuver_file, "Manoeuvre (YAML)")->required();
-  thr_simulate_cmd->add_option("--out", thr_simulate.out_dir, "Output folder (default: current folder)");
-  thr_simulate_cmd->add_option("--compare", thr_simulate.compare_file,
-                               "Second configuration on the same manoeuvre (DIR/compare/, DIR/compare.txt)");
-  thr_simulate_cmd->add_option("--monte-carlo", thr_simulate.monte_carlo, "Monte Carlo cases (DIR/monte_carlo.*)")
-      ->check(CLI::Range(1, 1000000));
-  thr_simulate_cmd->add_option("--seed", thr_simulate_seed, "Monte Carlo seed")
-      ->check(CLI::Range(0LL, 9000000000000000LL));
-  thr_simulate_cmd->add_option("--threads", thr_simulate.threads, "Monte Carlo threads (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
-  thr_simulate_cmd->add_flag("--quiet", thr_simulate.quiet, "No progress and no summary line");
-
-  // --- design (the whole pipeline on one mission file, issue 12) ---
-  cli::DesignOptions mission_design;
-  long long mission_design_seed = 0;
-  auto* mission_design_cmd = app.add_subcommand(
-      "design", "The whole chain on one mission file: bus, layout, CoM path, thrusters, closed loop, one HTML report");
-  mission_design_cmd->add_option("MISSION", mission_design.mission_file, "Mission file (YAML)")->required();
-  auto* mission_design_seed_opt = mission_design_cmd->add_option("--seed", mission_design_seed, "Random seed (overrides the mission's)")
-                                      ->check(CLI::Range(0LL, 2000000000LL));
-  mission_design_cmd->add_option("--out", mission_design.out_dir, "Output folder; the stage cache lives here (default: out/design)");
-  mission_design_cmd->add_flag("--quiet", mission_design.quiet, "No progress and no summary; only where the report is");
-  const auto run_mission_design = [&]() {
-    if (*mission_design_seed_opt) mission_design.seed = static_cast<std::uint64_t>(mission_design_seed);
-    mission_design.quiet = mission_design.quiet || quiet;
-    return cli::run_design(mission_design);
-  };
+  std::vector<std::shared_ptr<void>> store;
+  Commands commands;
+  add_massprops(app, store, commands);
+  add_layout(app, quiet, store, commands);
+  auto* thrusters = app.add_subcommand("thrusters", "Thruster configuration: analysis and control allocation");
+  thrusters->require_subcommand(1);
+  add_thrusters_analysis(thrusters, store, commands);
+  add_thrusters_design(thrusters, quiet, store, commands);
+  add_thrusters_simulate(thrusters, quiet, store, commands);
+  add_design(app, quiet, store, commands);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    return code == 0 ? cli::kExitOk : cli::kExitBadInput;
   }
-
-  try {
-    if (*mission_design_cmd) return run_mission_design();
-    if (*massprops_cmd) return cli::run_massprops(massprops);
-    if (*layout_opt_cmd) {
-      if (*layout_seed_opt) layout_opt.seed = static_cast<std::uint64_t>(layout_seed);
-      if (*layout_runs_opt) layout_opt.runs = layout_runs;
-      if (*layout_time_opt) layout_opt.time_limit = layout_time_limit;
-      if (*layout_evals_opt) layout_opt.max_evaluations = layout_max_evaluations;
-      if (*layout_stall_opt) layout_opt.stall_window = layout_stall_window;
-      if (*layout_stall_tol_opt) layout_opt.stall_tolerance = layout_stall_tolerance;
-      layout_opt.quiet = layout_opt.quiet || quiet;
-      return cli::run_layout_optimize(layout_opt);
-    }
-    if (*layout_check_cmd) return cli::run_layout_check(layout_check);
-    if (*design_cmd) return run_design();
-    if (*thr_analyze_cmd) return cli::run_thrusters_analyze(thr_analyze);
-    if (*thr_allocate_cmd) return cli::run_thrusters_allocate(thr_allocate);
-    if (const auto code = run_thrusters_design()) return *code;
-    if (*thr_simulate_cmd) {
-      thr_simulate.seed = static_cast<std::uint64_t>(thr_simulate_seed);
-      thr_simulate.quiet = thr_simulate.quiet || quiet;
-      return cli::run_thrusters_simulate(thr_simulate);
-    }
-    return kExitBadInput;
-  } catch (const InputError& e) {
-    fmt::print(stderr, "satlayout: error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    fmt::print(stderr, "satlayout: error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "satlayout: failed: {}\n", e.what());
-    return kExitFailure;
-  } catch (...) {
-    fmt::print(stderr, "satlayout: failed: unknown error\n");
-    return kExitFailure;
-  }
+  for (const auto& c : commands)
+    if (*c.app) return run_command(c.run);
+  return cli::kExitBadInput;
 }

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include "command_support.hpp"
+
 namespace satlayout::cli {
 
 struct MasspropsOptions {

@@ -1,16 +1,9 @@
 #include "thrusters_command.hpp"
 
-#include "satlayout/core/error.hpp"
-#include "satlayout/core/physical_limits.hpp"
+#include "satlayout/api/thrusters_allocate.hpp"
+#include "satlayout/api/thrusters_analyze.hpp"
 #include "satlayout/io/atomic_file.hpp"
-#include "satlayout/io/json_output.hpp"
-#include "satlayout/io/output_set.hpp"
-#include "satlayout/report/thruster_svg.hpp"
-#include "satlayout/thrusters/allocation.hpp"
-#include "satlayout/thrusters/firing.hpp"
-#include "satlayout/thrusters/thruster_analysis.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
-#include "satlayout/report/thruster_report.hpp"
 
 #include <fmt/format.h>
 
@@ -21,7 +14,8 @@
 namespace satlayout::cli {
 namespace {
 
-// "TX,TY,TZ" in N*m: exactly three finite plain numbers.
+// "TX,TY,TZ" in N*m: exactly three finite plain numbers (their bound is the
+// request's rule).
 Eigen::Vector3d parse_torque(const std::string& text) {
   std::vector<std::string> items;
   std::size_t start = 0;
@@ -40,9 +34,6 @@ Eigen::Vector3d parse_torque(const std::string& text) {
     while (*end == ' ') ++end;
     if (end == item.c_str() || *end != '\0' || !std::isfinite(v[k]))
       throw UsageError(fmt::format("--torque '{}': '{}' is not a finite number (N*m)", text, item));
-    if (!(std::abs(v[k]) <= kMaxTorque))
-      throw UsageError(fmt::format("--torque '{}': '{}' must not exceed {:g} N*m in magnitude (the physical bound)",
-                                   text, item, kMaxTorque));
   }
   return v;
 }
@@ -50,44 +41,30 @@ Eigen::Vector3d parse_torque(const std::string& text) {
 }  // namespace
 
 int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
-  const auto config = thrusters::read_thruster_config_file(options.config_file);
-  const auto analyses = thrusters::analyze(config);
-  auto j = thrusters::analysis_to_json(config, analyses);
-  j["config_file"] = options.config_file;
-  // The table shows the same numbers: the guard runs for both formats.
-  require_finite_json(j, "the thruster analysis");
-  const std::string text = options.format == "table" ? thrusters::analysis_table(config, analyses) : j.dump(2) + "\n";
-  // Both files are staged before either is renamed, the report last: a
-  // report never stands beside a missing or stale picture.
-  StagedFiles files;
-  if (!options.svg.empty()) files.stage(options.svg, thruster_config_svg(config, analyses.front()));
+  const auto result = api::run_thruster_analysis(api::read_thruster_analysis_request(options.config_file));
+  const bool table = options.format == "table";
+  // Rendered (and guarded) before anything is written.
+  const std::string text = table ? api::thruster_analysis_table_text(result) : api::thruster_analysis_json_text(result);
   const bool to_stdout = options.out.empty() || options.out == "-";
-  if (!to_stdout) files.stage(options.out, text);
-  files.commit();
+  const api::ThrusterAnalysisFiles files{to_stdout ? "" : options.out, table, options.svgs};
+  validate_request([&] { api::check_thruster_analysis_files(result, files); }, {{"svg", "--svg"}});
+  api::write_thruster_analysis_files(result, files);
   if (to_stdout) write_output(options.out, text);
-  return 0;
+  return kExitOk;
 }
 
 int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
-  const Eigen::Vector3d demand = parse_torque(options.torque);
-  const auto method = thrusters::parse_allocation_method(options.method);
-  const auto policy = thrusters::parse_min_on_time_policy(options.policy);
-  const auto config = thrusters::read_thruster_config_file(options.config_file);
-  if (options.com_index < 0 || options.com_index >= static_cast<int>(config.com_B.size()))
-    throw UsageError(fmt::format("--com {}: the file gives {} CoM(s), indices 0..{}", options.com_index,
-                                 config.com_B.size(), config.com_B.size() - 1));
-  const Eigen::Vector3d com = config.com_B[static_cast<std::size_t>(options.com_index)];
-  thrusters::AllocatorOptions ao;
-  ao.lp_solver = options.lp_solver == "clp" ? thrusters::LpSolver::clp : thrusters::LpSolver::fast;
-  const auto allocator =
-      thrusters::make_allocator(method, thrusters::torque_matrix(config, com), thrusters::max_thrusts(config), ao);
-  const auto result = allocator->allocate(demand);
-  thrusters::Firing firing(config, com, policy);
-  const auto fired = firing.fire(result.thrust);
-  auto j = thrusters::allocation_to_json(config, method, com, demand, result, policy, fired);
-  j["config_file"] = options.config_file;
-  write_output(options.out, dump_checked_json(j, "the allocation"));
-  return 0;
+  api::ThrusterAllocationRequest req;
+  req.torque = parse_torque(options.torque);
+  req.method = thrusters::parse_allocation_method(options.method);
+  req.policy = thrusters::parse_min_on_time_policy(options.policy);
+  req.lp_solver = options.lp_solver == "clp" ? thrusters::LpSolver::clp : thrusters::LpSolver::fast;
+  req.com_index = options.com_index;
+  req.config = thrusters::read_thruster_config_file(options.config_file);
+  req.source = options.config_file;
+  validate_request([&] { req.validate(); }, {{"torque", "--torque"}, {"com_index", "--com"}});
+  write_output(options.out, api::thruster_allocation_json_text(api::run_thruster_allocation(req)));
+  return kExitOk;
 }
 
 }  // namespace satlayout::cli

@@ -1,5 +1,8 @@
 #pragma once
 #include <string>
+#include <vector>
+
+#include "command_support.hpp"
 
 namespace satlayout::cli {
 
@@ -7,7 +10,7 @@ struct ThrustersAnalyzeOptions {
   std::string config_file;
   std::string out;              // empty: stdout
   std::string format = "json";  // json | table
-  std::string svg;              // picture of the configuration about the nominal CoM; empty: none
+  std::vector<std::string> svgs;  // --svg, once per CoM: picture k about CoM k (nominal first)
 };
 
 struct ThrustersAllocateOptions {

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "command_support.hpp"
+
 namespace satlayout::cli {
 
 struct ThrustersOptimizeOptions {

@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <string>
 
+#include "command_support.hpp"
+
 namespace satlayout::cli {
 
 struct ThrustersSimulateOptions {

@@ -1,6 +1,6 @@
 # One static library per folder, linked as a DAG in the order below:
 #   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus}
-#        -> optimize -> report -> design (the pipeline) -> (apps)
+#        -> optimize -> report -> api (one typed call per capability) -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
 function(satlayout_add_layer name)
@@ -20,6 +20,7 @@ add_subdirectory(attitude)
 add_subdirectory(bus)
 add_subdirectory(optimize)
 add_subdirectory(report)
+add_subdirectory(api)
 add_subdirectory(design)
 
 # Everything, for the app, the tests and the benchmarks.

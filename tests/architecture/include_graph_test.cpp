@@ -18,12 +18,13 @@ namespace {
 
 // Lower number = lower layer. Folders of equal rank must not include each other.
 // Models of one rank (thrusters, layout; attitude, thruster_design, bus) are
-// independent of each other; the pipeline (design) sits above the writers.
+// independent of each other; the typed API (api) sits above the writers and
+// the pipeline (design) above it.
 const std::map<std::string, int> kLayer = {
     {"core", 0},      {"io", 1},     {"mass", 2},
     {"thrusters", 3}, {"layout", 3},
     {"attitude", 4},  {"thruster_design", 4}, {"bus", 4},
-    {"optimize", 5},  {"report", 6}, {"design", 7},
+    {"optimize", 5},  {"report", 6}, {"api", 7}, {"design", 8},
 };
 
 struct Edge {

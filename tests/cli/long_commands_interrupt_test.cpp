@@ -1,6 +1,6 @@
 // SIGINT/SIGTERM during the long commands other than `layout optimize`
 // (issue 11 item 4): `thrusters optimize`, `thrusters study`, `thrusters
-// simulate` (one run and --monte-carlo) and `design`. The first signal stops
+// simulate` (one run and --monte-carlo), `layout design` and `design`. The first signal stops
 // at the next safe point, writes what finished as one complete output set
 // marked "interrupted": true, and exits 130; a second signal exits 130 at
 // once, writing nothing. Budgets are far beyond what the test waits for, so
@@ -197,6 +197,41 @@ TEST(LongCommandInterrupt, MonteCarloKeepsTheFinishedCasesAndSecondSignalWritesN
   EXPECT_EQ(wait_exit_code(pid), 130);
   EXPECT_EQ(read_text(out / "monte_carlo.csv"), before);
   expect_complete_set(out, {}, true);
+}
+
+TEST(LongCommandInterrupt, LayoutDesignKeepsTheFinishedDetailRuns) {
+  const auto out = fresh_dir("int-layout-design");
+  // 200 detail-layout runs of some 0.3 s of processor time each (several
+  // times that in the sanitizer build): after 3 s some have finished, most not.
+  const pid_t pid = start_satlayout({"layout", "design", example("layout/geo-comsat.yaml"), "--runs", "200", "--quiet",
+                                     "--out", out.string()});
+  ASSERT_TRUE(wait_cpu(pid, 3.0));
+  kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit_code(pid), 130);
+  const auto j = read_json(out / "result.json");
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_EQ(j["runs_requested"].get<int>(), 200);
+  const auto& runs = j["design"]["detail_runs"];
+  EXPECT_GE(runs.size(), 1u);
+  EXPECT_LT(runs.size(), 200u);
+  for (std::size_t k = 0; k < runs.size(); ++k) EXPECT_EQ(runs[k]["seed"].get<std::size_t>(), k + 1);  // seeds 1, 2, ...
+  EXPECT_NE(read_text(out / "summary.md").find("Interrupted"), std::string::npos);
+  expect_complete_set(out);
+  for (const char* f : {"bus.svg", "timing.json", "floor1.svg"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  // What was kept is a layout result `layout check` verifies from the file alone.
+  const auto check = run_satlayout("layout check '" + (out / "result.json").string() + "' --quiet");
+  EXPECT_TRUE(check.exit_code == 0 || check.exit_code == 3) << check.out << check.err;
+  EXPECT_EQ(check.out.find("disagree"), std::string::npos) << check.out;
+}
+
+TEST(LongCommandInterrupt, LayoutDesignSecondSignalExitsAtOnceWithoutWriting) {
+  const auto out = fresh_dir("int-layout-design2");
+  const pid_t pid = start_satlayout({"layout", "design", example("layout/geo-comsat.yaml"), "--runs", "200", "--quiet",
+                                     "--out", out.string()});
+  ASSERT_TRUE(wait_cpu(pid, 0.5));
+  signal_twice(pid);
+  EXPECT_EQ(wait_exit_code(pid), 130);
+  EXPECT_FALSE(fs::exists(out / "result.json"));
 }
 
 // --- design: stage folders are output sets; design.json is the main file of the whole.

@@ -65,3 +65,21 @@ TEST(BusDesign, RetriesBoundTheAttempts) {
   EXPECT_EQ(d.attempts.size(), 2u);
   EXPECT_TRUE(d.attempts.back().tightened.empty());  // the last attempt tightens nothing
 }
+
+TEST(BusDesign, AStopKeepsTheFinishedRunsOfTheAttemptAndMakesNoOtherAttempt) {
+  const BusSpec spec = edited_example({{"iterations: 1000", "iterations: 20"}});
+  BusDesignOptions opt;
+  opt.runs = 3;
+  int run_seen = -1;
+  opt.progress = [&](int, int run, int, double) { run_seen = run; };
+  opt.stop = [&] { return run_seen >= 1; };  // during the second run
+  const BusDesign d = design_bus(spec, opt);
+  EXPECT_TRUE(d.interrupted);
+  EXPECT_EQ(d.runs_requested, 3);
+  ASSERT_EQ(d.runs.size(), 1u);
+  EXPECT_EQ(d.runs[0].seed, opt.seed);
+  EXPECT_EQ(d.attempts.size(), 1u);
+  EXPECT_EQ(d.stop_reason, "interrupted");
+  EXPECT_EQ(d.statistics.runs, 1);
+  EXPECT_EQ(d.best().seed, opt.seed);
+}

@@ -29,4 +29,8 @@ InputError::InputError(SourceLocation where, std::string value, std::string rule
       value_(std::move(value)),
       rule_(std::move(rule)) {}
 
+OutputFolderError::OutputFolderError(std::string folder, const std::string& reason)
+    : std::runtime_error(fmt::format("{}: cannot create the output folder ({})", folder, reason)),
+      folder_(std::move(folder)) {}
+
 }  // namespace satlayout

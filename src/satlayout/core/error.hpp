@@ -37,6 +37,17 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output folder that cannot be made or used (a bad `--out` for the CLI,
+// exit 2): the library throws this, never a CLI error.
+class OutputFolderError : public std::runtime_error {
+ public:
+  OutputFolderError(std::string folder, const std::string& reason);
+  const std::string& folder() const { return folder_; }
+
+ private:
+  std::string folder_;
+};
+
 // Formats "file:line:column: key = value: rule" leaving out the parts that
 // are unknown.
 std::string format_input_error(const SourceLocation& where, const std::string& value,

@@ -6,5 +6,5 @@ satlayout_add_layer(design
     stage_cache.cpp
     pipeline.cpp
     design_report.cpp
-  DEPS satlayout_report
+  DEPS satlayout_api
   PRIVATE_DEPS yaml-cpp)

@@ -246,8 +246,8 @@ class Pipeline {
     opt.progress = [&](int attempt, int run, int step, double merit) {
       progress.update(static_cast<std::size_t>(run) * per_run + static_cast<std::size_t>(step),
                       fmt::format("attempt {}, run {}/{}, merit {:.6g}", attempt + 1, run + 1, opt.runs, merit));
-      return !stop_requested();  // false ends the layout run at this annealing step
     };
+    opt.stop = [this] { return stop_requested(); };  // ends the layout run at this annealing step
     const bus::BusDesign d = bus::design_bus(spec, opt);
     if (stop_requested()) throw StageInterrupted{};  // runs cut short: not a result to keep
     progress.finish(fmt::format("{}/{} runs feasible", d.statistics.feasible, d.statistics.runs));

@@ -31,6 +31,23 @@ std::set<int> failed_floors(const layout::LayoutSpec& ls, const layout::LayoutRu
   return floors;
 }
 
+// The detail-layout runs of one attempt, run k with seed + k. A stop ends
+// them: the run it cut is dropped, the finished ones are kept.
+std::vector<layout::LayoutRun> detail_runs(const layout::LayoutProblem& lp, int attempt, const BusDesignOptions& options,
+                                           bool& interrupted) {
+  std::vector<layout::LayoutRun> runs;
+  const auto stopped = [&] { return interrupted = interrupted || (options.stop && options.stop()); };
+  for (int k = 0; k < options.runs && !stopped(); ++k) {
+    layout::RunProgress progress = [&, k](int step, double merit) {
+      if (options.progress) options.progress(attempt, k, step, merit);
+      return !stopped();
+    };
+    layout::LayoutRun run = layout::optimize_layout_run(lp, options.seed + static_cast<std::uint64_t>(k), progress);
+    if (!interrupted) runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
 }  // namespace
 
 Assignment solve_assignment(const BusSpec& spec, const AssignmentProblem& problem, std::uint64_t seed,
@@ -47,6 +64,7 @@ Assignment solve_assignment(const BusSpec& spec, const AssignmentProblem& proble
 BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
   if (options.runs < 1) throw std::invalid_argument("design_bus: at least one run");
   BusDesign d;
+  d.runs_requested = options.runs;
   d.config = design_configuration(spec);
   const double gamma_max = spec.primary.gamma0 + 0.2;
   std::vector<double> gamma(d.config.floors.size(), gamma_max);
@@ -71,21 +89,20 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     d.layout.settings.runs = options.runs;
     const layout::LayoutProblem lp(d.layout);
     d.layout.settings = lp.spec().settings;  // the "auto" settings as the runs use them
-    d.runs.clear();
     t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < options.runs; ++k) {
-      layout::RunProgress progress;
-      if (options.progress)
-        progress = [&, k, attempt](int step, double merit) { return options.progress(attempt, k, step, merit); };
-      d.runs.push_back(layout::optimize_layout_run(lp, options.seed + static_cast<std::uint64_t>(k), progress));
-    }
+    d.runs = detail_runs(lp, attempt, options, d.interrupted);
     d.detail_seconds += seconds_since(t0);
     d.statistics = layout::run_statistics(d.runs);
     at.feasible_runs = d.statistics.feasible;
     d.assignment = at.assignment;
+    if (d.runs.empty()) {  // stopped before the first run of this attempt finished
+      d.stop_reason = "interrupted";
+      d.attempts.push_back(at);
+      return d;
+    }
     d.feasible = d.best().report.feasible;
-    if (d.feasible || attempt == spec.primary.retries) {
-      d.stop_reason = d.feasible ? "exactly feasible" : "retries exhausted";
+    if (d.interrupted || d.feasible || attempt == spec.primary.retries) {
+      d.stop_reason = d.interrupted ? "interrupted" : d.feasible ? "exactly feasible" : "retries exhausted";
       d.attempts.push_back(at);
       break;
     }

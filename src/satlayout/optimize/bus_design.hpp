@@ -39,17 +39,25 @@ struct BusDesign {
   Conditions conditions;                // of the best run
   bool feasible = false;
   std::string stop_reason;  // why the loop ended
+  // `stop` ended the design: `runs` holds the runs of the last attempt that
+  // had finished (a run cut short is dropped; none when it was the first).
+  bool interrupted = false;
+  int runs_requested = 0;  // detail-layout runs an attempt asks for
   double primary_seconds = 0;      //!< [s] wall time of the assignment solves of every attempt (timing.json only)
   double alternative_seconds = 0;  //!< [s] wall time of the other method's solve
   double detail_seconds = 0;   //!< [s] wall time of all detail-layout runs
-  const layout::LayoutRun& best() const { return runs[statistics.best_run]; }
+  bool empty() const { return runs.empty(); }
+  const layout::LayoutRun& best() const { return runs.at(statistics.best_run); }
 };
 
 struct BusDesignOptions {
   std::uint64_t seed = 1;
   int runs = 1;
-  // attempt (0-based), run (0-based), annealing step, best merit -> false stops the run early.
-  std::function<bool(int, int, int, double)> progress;
+  // attempt (0-based), run (0-based), annealing step, best merit.
+  std::function<void(int, int, int, double)> progress;
+  // Polled between annealing steps and before each run: true ends the
+  // design (BusDesign::interrupted), with no further attempt.
+  std::function<bool()> stop;
 };
 
 BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options);

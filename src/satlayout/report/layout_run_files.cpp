@@ -1,17 +1,11 @@
 #include "satlayout/report/layout_run_files.hpp"
 
 #include "satlayout/io/json_output.hpp"
-#include "satlayout/io/output_set.hpp"
-
-#include "satlayout/core/error.hpp"
 #include "satlayout/io/text_table.hpp"
 #include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/report/layout_svg.hpp"
 
 #include <fmt/format.h>
-
-#include <memory>
-#include <stdexcept>
 
 #include <cmath>
 #include <set>
@@ -75,23 +69,15 @@ std::vector<std::pair<std::string, std::string>> layout_plans(const LayoutProble
   return plans;
 }
 
-void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path& dir,
-                            const LayoutFileOptions& options) {
+void add_layout_run_files(const LayoutRunSet& set, OutputSet& out, const LayoutFileOptions& options) {
   const LayoutRun& best = set.best();
-  // Serialise first, so that a failure there writes nothing.
+  // Serialise first, so that a failure there adds nothing.
   const std::string result = dump_checked_json(layout_run_set_json(set), "the layout result");
   const std::string timing = dump_checked_json(layout_timing_json(set), "the layout timing");
   const auto plans = layout_plans(*set.problem, best.pose, best.report, options);
-  std::unique_ptr<OutputSet> out;
-  try {
-    out = std::make_unique<OutputSet>(dir, "result.json");
-  } catch (const std::runtime_error& e) {
-    throw UsageError(fmt::format("{}: cannot create the output folder ({})", dir.string(), e.what()));
-  }
-  for (const auto& [name, svg] : plans) out->add(name, svg);
-  out->add("timing.json", timing);
-  out->add("result.json", result);
-  out->commit();
+  for (const auto& [name, svg] : plans) out.add(name, svg);
+  out.add("timing.json", timing);
+  out.add("result.json", result);
 }
 
 std::string layout_run_summary(const LayoutRunSet& set) {

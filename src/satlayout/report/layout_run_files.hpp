@@ -9,11 +9,11 @@
 // renamed last, a manifest so that a later run removes this run's stale plans).
 // For the same spec and seed every file but timing.json is byte-identical.
 
+#include "satlayout/io/output_set.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,9 +35,9 @@ nlohmann::json layout_timing_json(const LayoutRunSet& set);
 std::vector<std::pair<std::string, std::string>> layout_plans(const LayoutProblem& problem, const Pose& pose,
                                                               const VerificationReport& report,
                                                               const LayoutFileOptions& options = {});
-// All of the above into `dir` (created if missing); the set must not be empty.
-void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path& dir,
-                            const LayoutFileOptions& options = {});
+// All of the above, rendered (a failure there adds nothing), added to `out`
+// (result.json is the main file of the command's set); the set must not be empty.
+void add_layout_run_files(const LayoutRunSet& set, OutputSet& out, const LayoutFileOptions& options = {});
 // The per-run table and the summary lines the CLI prints.
 std::string layout_run_summary(const LayoutRunSet& set);
 

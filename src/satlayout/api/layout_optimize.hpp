@@ -1,0 +1,54 @@
+#pragma once
+// Component detail layout (docs/layout.md): multi-start finite-circle
+// annealing + L-BFGS runs, verified exactly. What `satlayout layout
+// optimize` computes and writes (<face>.svg, timing.json, result.json).
+//
+//   api::LayoutOptimizeRequest req;
+//   req.spec = layout::read_layout_spec_file("examples/layout/teng-2010.yaml");
+//   req.runs = 4;                                  // overrides optimizer.runs
+//   const auto r = api::run_layout_optimize(req, hooks);
+//   if (!r.empty()) { OutputSet out("out/teng", "result.json"); api::write_layout_optimize_files(r, out); out.commit(); }
+//   r.feasible();                                  // the best run is exactly feasible
+
+#include "satlayout/api/run_hooks.hpp"
+#include "satlayout/io/output_set.hpp"
+#include "satlayout/layout/layout_spec.hpp"
+#include "satlayout/optimize/layout_runs.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace satlayout::api {
+
+struct LayoutOptimizeRequest {
+  layout::LayoutSpec spec;
+  std::string spec_file;  //!< names the progress stage; may be empty
+  // Overrides of spec.settings; empty: the spec's.
+  std::optional<std::uint64_t> seed;          //!< run k uses seed + k
+  std::optional<int> runs;                    //!< [1, 10000]
+  std::optional<double> time_limit;           //!< [s] of each run's annealing
+  std::optional<long long> max_evaluations;   //!< L-BFGS evaluations of each run's annealing
+  std::optional<int> stall_window;            //!< steps
+  std::optional<double> stall_tolerance;      //!< relative fall of the best merit
+  int threads = 0;  //!< worker threads for the runs (0: all); results do not depend on it
+
+  layout::LayoutSpec resolved_spec() const;  //!< spec with the overrides
+  void validate() const;  //!< runs, threads, the settings, then the whole spec
+};
+
+struct LayoutOptimizeResult {
+  layout::LayoutRunSet set;  //!< the finished runs (set.interrupted: the stop hook cut the set)
+
+  bool empty() const { return set.empty(); }
+  bool interrupted() const { return set.interrupted; }
+  bool feasible() const { return !set.empty() && set.best().report.feasible; }
+};
+
+LayoutOptimizeResult run_layout_optimize(const LayoutOptimizeRequest& request, const RunHooks& hooks = {});
+
+// <face>.svg (with the finite circles when `circles`), timing.json,
+// result.json into `out`; the result must not be empty.
+void write_layout_optimize_files(const LayoutOptimizeResult& result, OutputSet& out, bool circles = false);
+
+}  // namespace satlayout::api

@@ -1,0 +1,45 @@
+#pragma once
+// Shared by the API tests: example paths, the field an InputError names,
+// and hooks that stop after a given number of progress events.
+#include <gtest/gtest.h>
+
+#include "satlayout/api/run_hooks.hpp"
+#include "satlayout/core/error.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace satlayout::testing {
+
+inline std::string example(const std::string& relative) {
+  return std::string(SATLAYOUT_SOURCE_DIR) + "/examples/" + relative;
+}
+
+// The key an InputError thrown by f names ("" when f does not throw one).
+inline std::string rejected_field(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.where().key;
+  }
+  return "";
+}
+
+// Hooks whose stop turns true once `events` progress events have arrived
+// (and stays true); `seen` counts them.
+struct StopAfter {
+  explicit StopAfter(std::size_t events) : limit(events) {}
+  std::size_t limit;
+  std::shared_ptr<std::size_t> seen = std::make_shared<std::size_t>(0);
+  api::RunHooks hooks() const {
+    api::RunHooks h;
+    h.progress = [seen = seen](const api::ProgressEvent& e) {
+      if (!e.finished) ++*seen;
+    };
+    h.stop = [seen = seen, limit = limit] { return *seen >= limit; };
+    return h;
+  }
+};
+
+}  // namespace satlayout::testing
