@@ -1,19 +1,27 @@
 #include "design_command.hpp"
 
-#include "satlayout/core/error.hpp"
 #include "satlayout/core/interrupt.hpp"
 #include "satlayout/design/mission.hpp"
 #include "satlayout/design/pipeline.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace satlayout::cli {
-
 namespace {
-constexpr int kExitBadInput = 2;
-constexpr int kExitRequirementFailed = 3;
+
+void print_summary(const design::DesignOutcome& outcome) {
+  const auto reused = std::count_if(outcome.stages.begin(), outcome.stages.end(),
+                                    [](const design::StageRun& s) { return s.reused; });
+  fmt::print("{} requirements, {} not met; {} of {} stages reused\n", outcome.requirements.size(), outcome.failed,
+             reused, outcome.stages.size());
+  for (const auto& r : outcome.requirements)
+    if (!r.satisfied)
+      fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit);
+}
+
 }  // namespace
 
 int run_design(const DesignOptions& options) {
@@ -21,18 +29,20 @@ int run_design(const DesignOptions& options) {
   design::DesignOptions o;
   o.out_dir = options.out_dir;
   o.seed = options.seed;
-  o.quiet = options.quiet;
   o.tool_version = SATLAYOUT_VERSION;
+  ProgressDisplay display(options.quiet);
   // SIGINT/SIGTERM: keep the finished stages, mark design.json (core/interrupt.hpp).
   const InterruptGuard interrupt_guard;
-  o.stop = interrupt_requested;
   design::DesignOutcome outcome;
   try {
-    outcome = design::run_design(mission, o);
+    outcome = design::run_design(mission, o, interruptible_hooks(display));
   } catch (const design::StageError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
     return kExitBadInput;
   }
+  for (const auto& s : outcome.stages)
+    if (!s.cache_note.empty())
+      fmt::print(stderr, "satlayout: stage {}: its stage.json was not reused ({}); recomputed\n", s.name, s.cache_note);
   if (outcome.interrupted) {
     std::string done;
     for (const auto& s : outcome.stages) done += (done.empty() ? "" : ", ") + s.name;
@@ -40,17 +50,9 @@ int run_design(const DesignOptions& options) {
                outcome.stages.size(), done.empty() ? "none" : done, outcome.design_file);
     return kExitInterrupted;
   }
-  if (!options.quiet) {
-    int reused = 0;
-    for (const auto& s : outcome.stages) reused += s.reused ? 1 : 0;
-    fmt::print("{} requirements, {} not met; {} of {} stages reused\n", outcome.requirements.size(), outcome.failed,
-               reused, outcome.stages.size());
-    for (const auto& r : outcome.requirements)
-      if (!r.satisfied)
-        fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit);
-  }
+  if (!options.quiet) print_summary(outcome);
   fmt::print("report: {}\n", outcome.report_file);
-  return outcome.failed == 0 ? 0 : kExitRequirementFailed;
+  return outcome.failed == 0 ? kExitOk : kExitInfeasible;
 }
 
 }  // namespace satlayout::cli

@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "command_support.hpp"
+
 namespace satlayout::cli {
 
 struct DesignOptions {

@@ -1,2 +1,8 @@
 satlayout_add_test(design_pipeline_test design_pipeline_test.cpp)
 add_dependencies(design_pipeline_test satlayout_cli)
+satlayout_add_test(stage_data_test stage_data_test.cpp)
+satlayout_add_test(requirements_test requirements_test.cpp)
+satlayout_add_test(stage_inputs_test stage_inputs_test.cpp)
+satlayout_add_test(com_path_test com_path_test.cpp)
+satlayout_add_test(readme_main_job_test readme_main_job_test.cpp)
+add_dependencies(readme_main_job_test satlayout_cli)

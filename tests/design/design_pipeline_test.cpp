@@ -1,14 +1,19 @@
 // End-to-end: satlayout design on a small mission (study L's bus with small
 // budgets, 8 thrusters): the report renders in headless Chromium with every
 // section; the written stage files re-check through `layout check` and
-// `thrusters analyze` alone; the CoM path obeys the propellant budget; the
-// chain is byte-identical for a seed; the stage cache reuses what has not
-// changed and recomputes exactly the changed stage and those after it.
+// `thrusters analyze` alone; each stage's recorded command, run alone on the
+// stage's input files, writes that stage's files byte for byte; the CoM path
+// obeys the propellant budget; the chain is byte-identical for a seed; the
+// stage cache reuses what has not changed and recomputes exactly the
+// changed stage and those after it, and a damaged stage.json.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <set>
+#include <vector>
 
 #include "../support/headless_browser.hpp"
 #include "../support/run_command.hpp"
@@ -44,6 +49,30 @@ std::map<std::string, std::string> files_of(const fs::path& dir) {
     if (e.is_regular_file() && e.path().filename() != "timing.json")
       f[fs::relative(e.path(), dir).generic_string()] = read_text(e.path());
   return f;
+}
+
+// Every regular file under dir, relative, except hidden ones (manifest, staging).
+std::set<std::string> visible_files(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) {
+      const auto rel = fs::relative(e.path(), dir).generic_string();
+      if (rel.front() != '.' && rel.find("/.") == std::string::npos) names.insert(rel);
+    }
+  return names;
+}
+
+// The parts of a command chained with " && ", each without its leading "satlayout ".
+std::vector<std::string> command_parts(const std::string& command) {
+  std::vector<std::string> parts;
+  for (std::size_t at = 0;;) {
+    const std::size_t end = command.find(" && ", at);
+    std::string part = command.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    EXPECT_EQ(part.rfind("satlayout ", 0), 0u) << part;
+    parts.push_back(part.substr(10));
+    if (end == std::string::npos) return parts;
+    at = end + 4;
+  }
 }
 
 class DesignPipeline : public ::testing::Test {
@@ -111,6 +140,67 @@ TEST_F(DesignPipeline, WrittenFilesAloneConfirmLayoutAndCapabilityAtBothCoMEnds)
     EXPECT_GE(c["capability_radius"].get<double>(), d["thrusters"]["max_demand"].get<double>()) << k;
     EXPECT_DOUBLE_EQ(c["capability_radius"].get<double>(), d["analyze"]["ends"][k]["capability_radius"].get<double>());
   }
+}
+
+TEST_F(DesignPipeline, EachStageRunAloneWritesTheStageFilesByteForByte) {
+  const auto out = root_ / "a";
+  const auto d = json::parse(read_text(out / "design.json"));
+  ASSERT_EQ(d["stages"].size(), 4u);
+  for (const auto& s : d["stages"]) {
+    const std::string name = s["name"];
+    const fs::path stage = out / "stages" / name;
+    const auto record = json::parse(read_text(stage / "stage.json"));
+    // A fresh out folder holding only the stage's input files, where the command reads them.
+    const fs::path fresh = root_ / ("alone-" + name);
+    fs::remove_all(fresh);
+    fs::create_directories(fresh / "stages" / name);
+    std::set<std::string> inputs;
+    for (const auto& f : record["inputs"]) {
+      inputs.insert(f.get<std::string>());
+      fs::copy_file(stage / f.get<std::string>(), fresh / "stages" / name / f.get<std::string>());
+    }
+    ASSERT_TRUE(inputs.count("input.yaml")) << name;
+    for (const auto& part : command_parts(s["command"])) {
+      const auto r = run_satlayout_in("cd '" + fresh.string() + "' && ", part);
+      ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << name << ": " << part << "\n" << r.err;
+    }
+    // Every file of the stage but its record and its inputs is the command's: the same
+    // names, and the same bytes except the timings (the one file that differs from run to run).
+    std::set<std::string> expected, written;
+    for (const auto& f : visible_files(stage))
+      if (f != "stage.json" && !inputs.count(f)) expected.insert(f);
+    for (const auto& f : visible_files(fresh / "stages" / name))
+      if (!inputs.count(f)) written.insert(f);
+    EXPECT_EQ(expected, written) << name;
+    EXPECT_GE(expected.size(), 3u) << name;
+    for (const auto& f : expected) {
+      if (fs::path(f).filename() == "timing.json") continue;
+      EXPECT_TRUE(read_text(stage / f) == read_text(fresh / "stages" / name / f)) << name << ": " << f << " differs";
+    }
+  }
+}
+
+TEST_F(DesignPipeline, ADamagedStageRecordIsRecomputedAndSaysSo) {
+  const auto out = root_ / "damaged";
+  fs::remove_all(out);
+  fs::copy(root_ / "a", out, fs::copy_options::recursive);
+  auto record = json::parse(read_text(out / "stages/analyze/stage.json"));
+  record["data"].erase("ends");  // the key still matches: only the data is broken
+  std::ofstream(out / "stages/analyze/stage.json") << record.dump(2);
+  const auto r = design(mission_, out);
+  ASSERT_EQ(r.exit_code, first_.exit_code) << r.err;
+  EXPECT_NE(r.err.find("stage analyze: its stage.json was not reused"), std::string::npos) << r.err;
+  const auto reused = reused_stages(out);
+  EXPECT_TRUE(reused.at("bus"));
+  EXPECT_TRUE(reused.at("thrusters"));
+  EXPECT_FALSE(reused.at("analyze"));
+  EXPECT_TRUE(reused.at("simulate"));
+  const auto d = json::parse(read_text(out / "design.json"));
+  EXPECT_NE(d["stages"][2]["cache_note"].get<std::string>().find("ends"), std::string::npos) << d["stages"][2];
+  // The recomputed stage is the same as before.
+  EXPECT_EQ(read_text(out / "stages/analyze/analysis.json"), read_text(root_ / "a/stages/analyze/analysis.json"));
+  EXPECT_EQ(json::parse(read_text(out / "stages/analyze/stage.json"))["data"],
+            json::parse(read_text(root_ / "a/stages/analyze/stage.json"))["data"]);
 }
 
 TEST_F(DesignPipeline, CoMPathFollowsThePropellantBudget) {

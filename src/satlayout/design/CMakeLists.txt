@@ -3,7 +3,11 @@
 satlayout_add_layer(design
   SOURCES
     mission.cpp
+    stage_data.cpp
     stage_cache.cpp
+    stage_inputs.cpp
+    com_path.cpp
+    requirements.cpp
     pipeline.cpp
     design_report.cpp
   DEPS satlayout_api

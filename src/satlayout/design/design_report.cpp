@@ -27,15 +27,10 @@ std::string mm(const json& v) {
 }
 std::string deg(double rad) { return fmt::format("{:.4g} deg", rad * 180 / 3.141592653589793); }
 
-}  // namespace
-
-std::string design_report_html(const json& d, const std::vector<bool>& reused, const fs::path& out) {
-  const fs::path st = out / "stages";
-  // Sections: summary, requirements, stages, bus, mass, thrusters, capability, simulation.
-  HtmlDocument doc(fmt::format("satlayout design: {}", d["mission"].get<std::string>()));
+// Sections: summary, requirements, stages, bus, mass, thrusters, capability, simulation.
+void summary_section(HtmlDocument& doc, const json& d, const std::vector<bool>& reused) {
   const int failed = d["failed_requirements"];
   const auto& req = d["requirements"];
-
   doc.begin_section("summary", "Summary");
   doc.verdict_line(failed == 0 ? Verdict::pass : Verdict::fail,
                    failed == 0 ? fmt::format("All {} requirements met.", req.size())
@@ -54,10 +49,12 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
   doc.note(fmt::format("{} of {} stages reused from the cache of this out folder (their inputs had not changed).",
                        n_reused, reused.size()));
   doc.end_section();
+}
 
+void requirements_section(HtmlDocument& doc, const json& d) {
   doc.begin_section("requirements", "Requirements");
   HtmlTable rt{{"stage", "requirement", "value", "limit", "margin", "unit", "verdict"}, {}, {}};
-  for (const auto& r : req) {
+  for (const auto& r : d["requirements"]) {
     const bool pass = r["verdict"] == "pass";
     rt.rows.push_back({r["stage"], r["name"], r["value"].is_string() ? r["value"].get<std::string>() : g(r["value"]),
                        r["relation"].get<std::string>() + " " + g(r["limit"]),
@@ -66,7 +63,9 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
   }
   doc.table(rt, "Every requirement with its value, limit, margin (positive = met with room) and verdict.");
   doc.end_section();
+}
 
+void stages_section(HtmlDocument& doc, const json& d, const std::vector<bool>& reused) {
   doc.begin_section("stages", "Stages and the cache");
   HtmlTable ct{{"stage", "cache", "key", "input", "re-run alone"}, {}, {}};
   for (std::size_t k = 0; k < d["stages"].size(); ++k) {
@@ -77,7 +76,9 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
   }
   doc.table(ct, "Paths relative to the out folder, commands run from it; the key hashes the stage input, seed, tool version and upstream keys.");
   doc.end_section();
+}
 
+void bus_sections(HtmlDocument& doc, const json& b, const fs::path& st) {
   doc.begin_section("bus", "Bus configuration and layout");
   doc.paragraph(fmt::format("Primary layout by {}; {}/{} detail-layout runs exactly feasible. Launch mass margin {:.2f} % "
                             "(required {:.2f} %); first modes {:.2f} Hz lateral, {:.2f} Hz axial.",
@@ -96,7 +97,10 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
                        g(p["inertia"][0][0]), g(p["inertia"][1][1]), g(p["inertia"][2][2])});
   doc.table(mt, "Bus frame (origin at the launcher-interface centre). The thrusters are optimised about every point.");
   doc.end_section();
+}
 
+void thruster_sections(HtmlDocument& doc, const json& d, const fs::path& st) {
+  const auto& t = d["thrusters"];
   doc.begin_section("thrusters", "Thruster configuration");
   doc.paragraph(fmt::format("{} generations of {} (population {}), {} evaluations; objective {}; e_min {}.",
                             t["generations"].get<int>(), t["algorithm"].get<std::string>(), t["population"].get<int>(),
@@ -115,7 +119,9 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
   doc.table(at, "From stages/analyze/input.yaml (satlayout thrusters analyze).");
   doc.figure(svg_file(st / "analyze" / "end-of-life.svg"), "Thrusters about the end-of-life CoM.");
   doc.end_section();
+}
 
+void simulation_section(HtmlDocument& doc, const json& d, const fs::path& st) {
   doc.begin_section("simulation", "Closed-loop simulation");
   HtmlTable sm{{"run", "fuel [g]", "on-time [s]", "pulses", "settling [s]", "max error after settling", "final error"}, {}, {}};
   const double budget = d["pointing_requirement"];
@@ -133,6 +139,19 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
     doc.figure(svg_file(dir / "firing.svg"), "Firing timeline, " + r["name"].get<std::string>() + ".");
   }
   doc.end_section();
+}
+
+}  // namespace
+
+std::string design_report_html(const json& d, const std::vector<bool>& reused, const fs::path& out) {
+  const fs::path st = out / "stages";
+  HtmlDocument doc(fmt::format("satlayout design: {}", d["mission"].get<std::string>()));
+  summary_section(doc, d, reused);
+  requirements_section(doc, d);
+  stages_section(doc, d, reused);
+  bus_sections(doc, d["bus"], st);
+  thruster_sections(doc, d, st);
+  simulation_section(doc, d, st);
   return doc.str();
 }
 

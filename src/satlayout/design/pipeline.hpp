@@ -3,14 +3,23 @@
 // and layout with the mass properties along the CoM path -> thruster
 // configuration optimised (`fuel`) about every CoM of the path -> capability
 // analysis at both ends -> closed-loop simulation at both ends -> the report
-// (report.html, design.json, timing.json). Each stage writes the input file
-// that re-runs it alone with its sub-command, and is reused when its key has
+// (report.html, design.json, timing.json). Each stage is the library call of
+// its sub-command (api/): its folder holds that command's files for the
+// stage's input file, the input itself and stage.json; the recorded command
+// re-runs it alone with the same result. A stage is reused when its key has
 // not changed (stage_cache.hpp).
+//
+//   const design::Mission m = design::read_mission_file("examples/geo-comsat.yaml");
+//   design::DesignOptions o;
+//   o.out_dir = "out/example";
+//   const design::DesignOutcome r = design::run_design(m, o, hooks);   // hooks.stop: keep the finished stages
+//   r.failed;                                                          // requirements not met
 
+#include "satlayout/api/run_hooks.hpp"
 #include "satlayout/design/mission.hpp"
+#include "satlayout/design/requirements.hpp"
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -32,13 +41,7 @@ class StageError : public std::runtime_error {
 struct DesignOptions {
   std::string out_dir = "out/design";
   std::optional<std::uint64_t> seed;  //!< overrides the mission's
-  bool quiet = false;
   std::string tool_version;           //!< part of every stage key
-  // Polled at safe points (before each stage; inside: between annealing
-  // steps, generations, control periods). True ends the design: finished
-  // stages are kept, the stage under way is dropped, design.json is written
-  // marked "interrupted" (DesignOutcome::interrupted), without report.html.
-  std::function<bool()> stop;
 };
 
 struct StageRun {
@@ -46,15 +49,9 @@ struct StageRun {
   std::string key;
   bool reused = false;
   std::string input;    //!< relative to the out folder
-  std::string command;  //!< re-runs the stage alone
+  std::string command;  //!< re-runs the stage alone, from the out folder
   double wall_seconds = 0;
-};
-
-struct Requirement {
-  std::string stage, name;
-  double value = 0, limit = 0, margin = 0;  //!< margin > 0 (or = 0 for >=/<=) holds
-  std::string relation, unit;
-  bool satisfied = false;
+  std::string cache_note;  //!< why a stage.json with this key was not reused (damaged); empty otherwise
 };
 
 struct DesignOutcome {
@@ -63,9 +60,14 @@ struct DesignOutcome {
   std::string report_file;  //!< empty when interrupted
   std::string design_file;
   int failed = 0;  //!< requirements not met (not judged when interrupted)
+  // hooks.stop ended the design (polled before each stage and inside at the
+  // capabilities' safe points): finished stages are kept, the stage under way
+  // is dropped, design.json is written marked "interrupted", no report.html.
   bool interrupted = false;
 };
 
-DesignOutcome run_design(const Mission& mission, const DesignOptions& options);
+// Throws StageError for a stage that cannot run, InputError for a bad
+// mission, OutputFolderError for an out folder that cannot be made.
+DesignOutcome run_design(const Mission& mission, const DesignOptions& options, const api::RunHooks& hooks = {});
 
 }  // namespace satlayout::design

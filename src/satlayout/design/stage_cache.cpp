@@ -1,7 +1,6 @@
 #include "satlayout/design/stage_cache.hpp"
 
 #include "satlayout/core/content_hash.hpp"
-#include "satlayout/io/atomic_file.hpp"
 
 #include <fmt/format.h>
 
@@ -21,30 +20,32 @@ std::string stage_key(const std::string& stage, const std::vector<std::string>& 
   return h.hex();
 }
 
-std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key) {
+std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key,
+                                             std::string* why) {
+  const auto miss = [&](const std::string& reason) -> std::optional<nlohmann::json> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
   std::ifstream in(dir / "stage.json");
-  if (!in) return std::nullopt;
+  if (!in) return miss("");
   std::ostringstream text;
   text << in.rdbuf();
   // A damaged record only means the stage runs again.
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("key", std::string()) != key || !j.contains("files") ||
-      !j.contains("data"))
-    return std::nullopt;
+  if (j.is_discarded() || !j.is_object()) return miss("stage.json is not a JSON object");
+  if (!j.contains("key") || !j["key"].is_string() || j["key"].get<std::string>() != key) return miss("");
+  if (!j.contains("files") || !j["files"].is_array() || !j.contains("data"))
+    return miss("stage.json lacks its files or data");
   for (const auto& f : j["files"])
-    if (!f.is_string() || !std::filesystem::is_regular_file(dir / f.get<std::string>())) return std::nullopt;
+    if (!f.is_string() || !std::filesystem::is_regular_file(dir / f.get<std::string>()))
+      return miss(fmt::format("a file stage.json lists is missing ({})", f.dump()));
   return j["data"];
 }
 
 std::string stage_record_text(const std::string& stage, const std::string& key, const std::vector<std::string>& files,
-                              const nlohmann::json& data) {
-  const nlohmann::json j{{"stage", stage}, {"key", key}, {"files", files}, {"data", data}};
+                              const std::vector<std::string>& inputs, const nlohmann::json& data) {
+  const nlohmann::json j{{"stage", stage}, {"key", key}, {"files", files}, {"inputs", inputs}, {"data", data}};
   return j.dump(2) + "\n";
-}
-
-void record_stage(const std::filesystem::path& dir, const std::string& stage, const std::string& key,
-                  const std::vector<std::string>& files, const nlohmann::json& data) {
-  write_file_atomically((dir / "stage.json").string(), stage_record_text(stage, key, files, data));
 }
 
 }  // namespace satlayout::design

@@ -20,15 +20,18 @@ namespace satlayout::design {
 std::string stage_key(const std::string& stage, const std::vector<std::string>& inputs, std::uint64_t seed,
                       const std::string& tool_version, const std::vector<std::string>& upstream_keys);
 
-// The stored data of the stage in `dir` if its key is `key` and its files exist.
-std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key);
+// The stored data of the stage in `dir` if its key is `key` and its files
+// exist. Otherwise nullopt; `why` (when given) is left empty for a plain miss
+// (no record, another key) and says what is wrong with a record that holds
+// this key but cannot be used (not JSON, a listed file missing): the stage
+// then runs again.
+std::optional<nlohmann::json> reusable_stage(const std::filesystem::path& dir, const std::string& key,
+                                             std::string* why = nullptr);
 
 // The text of stage.json: the main file of the stage folder's output set,
-// renamed after the outputs (`files`, relative to the folder).
+// renamed after the outputs. `files`: every file of the stage, relative to
+// the folder; `inputs`: those of them the stage's command reads.
 std::string stage_record_text(const std::string& stage, const std::string& key, const std::vector<std::string>& files,
-                              const nlohmann::json& data);
-// Writes dir/stage.json (atomically, after the outputs); `files` relative to dir.
-void record_stage(const std::filesystem::path& dir, const std::string& stage, const std::string& key,
-                  const std::vector<std::string>& files, const nlohmann::json& data);
+                              const std::vector<std::string>& inputs, const nlohmann::json& data);
 
 }  // namespace satlayout::design
