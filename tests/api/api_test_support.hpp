@@ -26,6 +26,18 @@ inline std::string rejected_field(const std::function<void()>& f) {
   return "";
 }
 
+// Hooks whose stop turns true (and stays true) once a progress message
+// contains `fragment`, e.g. "run 2/3": a stop during that run.
+inline api::RunHooks stop_at_message(const std::string& fragment) {
+  auto seen = std::make_shared<bool>(false);
+  api::RunHooks h;
+  h.progress = [seen, fragment](const api::ProgressEvent& e) {
+    *seen = *seen || e.message.find(fragment) != std::string::npos;
+  };
+  h.stop = [seen] { return *seen; };
+  return h;
+}
+
 // Hooks whose stop turns true once `events` progress events have arrived
 // (and stays true); `seen` counts them.
 struct StopAfter {

@@ -49,12 +49,7 @@ TEST(BusDesignApi, WritesTheCommandsFiles) {
 
 TEST(BusDesignApi, AStopKeepsTheFinishedDetailRuns) {
   const auto req = short_annealing(3);
-  bool second_run = false;
-  api::RunHooks hooks;
-  hooks.progress = [&](const api::ProgressEvent& e) {
-    second_run = second_run || e.message.find("run 2/3") != std::string::npos;
-  };
-  hooks.stop = [&] { return second_run; };  // during the second run
+  const api::RunHooks hooks = satlayout::testing::stop_at_message("run 2/3");  // during the second run
   const auto r = api::run_bus_design(req, hooks);
   ASSERT_TRUE(r.configured());
   EXPECT_TRUE(r.interrupted());

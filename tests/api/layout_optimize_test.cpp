@@ -49,12 +49,7 @@ TEST(LayoutOptimizeApi, TheBestRunIsTheExactVerificationOfItsPose) {
 TEST(LayoutOptimizeApi, AStopKeepsTheFinishedRuns) {
   auto req = small();
   req.runs = 6;
-  bool third_run = false;
-  api::RunHooks hooks;
-  hooks.progress = [&](const api::ProgressEvent& e) {
-    third_run = third_run || e.message.find("run 3/6") != std::string::npos;
-  };
-  hooks.stop = [&] { return third_run; };  // during the third run
+  const api::RunHooks hooks = satlayout::testing::stop_at_message("run 3/6");  // during the third run
   const auto r = api::run_layout_optimize(req, hooks);
   EXPECT_TRUE(r.interrupted());
   EXPECT_EQ(r.set.runs.size(), 2u);
