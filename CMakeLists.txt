@@ -14,8 +14,14 @@ option(SATLAYOUT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SATLAYOUT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SATLAYOUT_FUZZ "Build the libFuzzer programs in fuzz/ (clang only; instruments the whole build)" OFF)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 # Every target of the project gets the same warnings and sanitizer flags.
+# Exported (its link options reach the users of a sanitized build).
 add_library(satlayout_flags INTERFACE)
+set_target_properties(satlayout_flags PROPERTIES EXPORT_NAME flags)
+install(TARGETS satlayout_flags EXPORT satlayoutTargets)
 target_compile_options(satlayout_flags INTERFACE -Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict inside libstdc++'s std::string at -O2 (GCC bug
 # 105651), a false positive in code that only concatenates strings.
@@ -59,6 +65,8 @@ find_path(LBFGSPP_INCLUDE_DIR LBFGSpp/Param.h REQUIRED)
 add_library(satlayout_lbfgspp INTERFACE IMPORTED)
 target_include_directories(satlayout_lbfgspp INTERFACE ${LBFGSPP_INCLUDE_DIR})
 target_link_libraries(satlayout_lbfgspp INTERFACE Eigen3::Eigen)
+# Header-only and private: users of the installed library need nothing of it.
+set(SATLAYOUT_LBFGSPP_TARGET $<BUILD_INTERFACE:satlayout_lbfgspp>)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
@@ -70,6 +78,18 @@ endif()
 
 add_subdirectory(src/satlayout)
 add_subdirectory(apps/satlayout)
+
+# The installable package (docs/install.md): cmake --install BUILD --prefix P
+# gives P/include/satlayout, P/lib/libsatlayout_*.a, P/bin/satlayout and
+# P/lib/cmake/satlayout; find_package(satlayout CONFIG REQUIRED) +
+# target_link_libraries(app satlayout::satlayout).
+install(EXPORT satlayoutTargets NAMESPACE satlayout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/satlayout)
+configure_package_config_file(cmake/satlayoutConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/satlayout)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/satlayout)
 add_subdirectory(fuzz)
 
 if(SATLAYOUT_BUILD_TESTS)

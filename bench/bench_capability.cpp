@@ -40,10 +40,6 @@ void BM_AmsVolume(benchmark::State& state) {
   const Config c = random_config(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(thrusters::ams_volume(c.A, c.f_max));
 }
-void BM_AmsVolumeByHull(benchmark::State& state) {
-  const Config c = random_config(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(thrusters::ams_volume_by_hull(c.A, c.f_max));
-}
 void BM_MaxTorqueAlong(benchmark::State& state) {
   const Config c = random_config(static_cast<int>(state.range(0)));
   const Eigen::Vector3d u(0.3, -0.5, 0.8);
@@ -52,7 +48,6 @@ void BM_MaxTorqueAlong(benchmark::State& state) {
 BENCHMARK(BM_PositivelySpans)->Arg(6)->Arg(12)->Arg(16);
 BENCHMARK(BM_CapabilityRadius)->Arg(6)->Arg(12)->Arg(16);
 BENCHMARK(BM_AmsVolume)->Arg(6)->Arg(12)->Arg(16);
-BENCHMARK(BM_AmsVolumeByHull)->Arg(6)->Arg(12)->Arg(16);
 BENCHMARK(BM_MaxTorqueAlong)->Arg(6)->Arg(12)->Arg(16);
 
 }  // namespace

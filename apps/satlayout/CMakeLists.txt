@@ -11,3 +11,4 @@ add_executable(satlayout_cli
 )
 set_target_properties(satlayout_cli PROPERTIES OUTPUT_NAME satlayout)
 target_link_libraries(satlayout_cli PRIVATE satlayout satlayout_flags CLI11::CLI11)
+install(TARGETS satlayout_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,11 +3,16 @@
 #        -> optimize -> report -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
+# Every layer is installed and exported as satlayout::<name> (docs/install.md).
 function(satlayout_add_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(satlayout_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(satlayout_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  add_library(satlayout::${name} ALIAS satlayout_${name})
+  set_target_properties(satlayout_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(satlayout_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(satlayout_${name} PUBLIC ${ARG_DEPS} PRIVATE satlayout_flags ${ARG_PRIVATE_DEPS})
+  install(TARGETS satlayout_${name} EXPORT satlayoutTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 add_subdirectory(core)
@@ -22,6 +27,11 @@ add_subdirectory(optimize)
 add_subdirectory(report)
 add_subdirectory(design)
 
-# Everything, for the app, the tests and the benchmarks.
+# Everything, for the app, the tests, the benchmarks and installed users
+# (satlayout::satlayout, the same name in-tree and installed).
 add_library(satlayout INTERFACE)
+add_library(satlayout::satlayout ALIAS satlayout)
 target_link_libraries(satlayout INTERFACE satlayout_design)
+install(TARGETS satlayout EXPORT satlayoutTargets)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/satlayout
+        FILES_MATCHING PATTERN "*.hpp")

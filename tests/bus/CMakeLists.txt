@@ -1,3 +1,3 @@
 satlayout_add_test(modal_estimate_test modal_estimate_test.cpp)
-satlayout_add_test(floor_assignment_test floor_assignment_test.cpp)
+satlayout_add_test(floor_assignment_test floor_assignment_test.cpp LIBS satlayout_test_support)
 satlayout_add_test(configuration_design_test configuration_design_test.cpp)

@@ -4,12 +4,14 @@
 #include "satlayout/bus/bus_spec.hpp"
 #include "satlayout/bus/floor_assignment.hpp"
 #include "satlayout/optimize/bus_assignment.hpp"
+#include "support/assignment_enumeration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 using namespace satlayout::bus;
+using satlayout::test::enumerate_assignments;
 
 namespace {
 

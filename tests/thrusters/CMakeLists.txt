@@ -3,8 +3,9 @@ satlayout_add_test(thruster_reader_test thruster_reader_test.cpp)
 satlayout_add_test(pinv_allocator_test pinv_allocator_test.cpp)
 satlayout_add_test(redistributed_allocator_test redistributed_allocator_test.cpp)
 satlayout_add_test(lp_allocator_test lp_allocator_test.cpp)
-# Clp is the independent LP reference for the maximum torque along a direction.
-satlayout_add_test(capability_test capability_test.cpp LIBS PkgConfig::CLP)
+# Clp is the independent LP reference for the maximum torque along a
+# direction, Qhull (tests/support/ams_hull) for the volume and the radius.
+satlayout_add_test(capability_test capability_test.cpp LIBS PkgConfig::CLP satlayout_test_ams_hull)
 satlayout_add_test(firing_test firing_test.cpp)
 satlayout_add_test(thruster_analysis_test thruster_analysis_test.cpp)
 satlayout_add_test(allocation_no_heap_test allocation_no_heap_test.cpp LIBS satlayout_test_heap_counter)

@@ -7,6 +7,7 @@
 #include "satlayout/thrusters/capability.hpp"
 
 #include "satlayout/core/rng.hpp"
+#include "support/ams_hull.hpp"
 
 #include <coin/ClpSimplex.hpp>
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@
 
 using namespace satlayout;
 using namespace satlayout::thrusters;
+using satlayout::test::ams_volume_by_hull;
+using satlayout::test::capability_radius_by_hull;
 
 namespace {
 

@@ -5,8 +5,8 @@
 // S_j = Σ s_i <= γ_j S_floor,j (eq. 3, 6, 7), pins, and a unit fitting the
 // clear height of its floor. The total mass does not depend on the
 // assignment, so z_m is linear in the binary x_ij and the problem is a small
-// MILP (optimize/bus_assignment_milp); enumerate_assignments is the
-// brute-force reference for small cases.
+// MILP (optimize/bus_assignment_milp); the tests' brute-force reference is
+// tests/support/assignment_enumeration.
 
 #include <cstddef>
 #include <string>
@@ -57,10 +57,5 @@ struct Assignment {
 
 // Throws std::invalid_argument on a malformed problem (bug, not user input).
 void validate(const AssignmentProblem& problem);
-
-// Every admissible combination (at most `limit` of them, else
-// std::invalid_argument): the exact optimum by enumeration. Ties go to the
-// first in lexicographic order. Throws InfeasibleDesign when none is feasible.
-Assignment enumerate_assignments(const AssignmentProblem& problem, long long limit = 5'000'000);
 
 }  // namespace satlayout::bus

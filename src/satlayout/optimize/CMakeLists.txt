@@ -15,4 +15,4 @@ satlayout_add_layer(optimize
     bus_assignment_pso.cpp
     bus_design.cpp
   DEPS satlayout_layout satlayout_thrusters satlayout_thruster_design satlayout_bus
-  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} satlayout_lbfgspp Pagmo::pagmo PkgConfig::CBC TBB::tbb)
+  PRIVATE_DEPS ${SATLAYOUT_NLOPT_TARGET} ${SATLAYOUT_LBFGSPP_TARGET} Pagmo::pagmo PkgConfig::CBC TBB::tbb)

@@ -15,12 +15,4 @@ satlayout_add_layer(thrusters
   capability.cpp
   DEPS satlayout_mass)
 
-# Qhull (Debian libqhull-dev, reentrant C API) gives the independent convex
-# hull of the attainable moment set in capability.cpp. A plain library path
-# (not Debian's Qhull:: imported targets, which find_package would make local
-# to this folder) is what the static satlayout passes on to its consumers.
-find_path(QHULL_R_INCLUDE_DIR libqhull_r/libqhull_r.h REQUIRED)
-find_library(QHULL_R_LIBRARY NAMES qhull_r REQUIRED)
-target_include_directories(satlayout_thrusters SYSTEM PRIVATE ${QHULL_R_INCLUDE_DIR})
-target_link_libraries(satlayout_thrusters PRIVATE ${QHULL_R_LIBRARY})
 target_link_libraries(satlayout_thrusters PRIVATE PkgConfig::CLP)

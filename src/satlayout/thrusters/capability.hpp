@@ -23,12 +23,6 @@ bool positively_spans(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
 // 0 when the usable columns have rank < 3. [(N*m)^3]
 double ams_volume(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
 
-// The same volume by an independent route: the convex hull of the AMS
-// vertices (Qhull), built one generator at a time as a Minkowski sum; 0 when
-// the set is flat. For tests and cross-checks, not for hot loops.
-// Throws std::runtime_error if Qhull fails for another reason.
-double ams_volume_by_hull(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
-
 // Largest t >= 0 such that t * u / |u| is in the AMS: the maximum pure torque
 // along direction u (u != 0, else std::invalid_argument). [N*m]
 // Flat AMS (rank 2): the in-plane answer for u within 1e-9 rad of its plane,
@@ -39,10 +33,5 @@ double max_torque_along(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max,
 // the AMS boundary, the largest torque magnitude attainable in every
 // direction; 0 when the origin is not inside the AMS. [N*m]
 double capability_radius(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
-
-// The same radius by an independent route: the distance from the origin to
-// the nearest facet plane of the Qhull hull of the AMS (0 when the origin is
-// on the boundary, up to Qhull's roundoff). For tests and cross-checks. [N*m]
-double capability_radius_by_hull(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max);
 
 }  // namespace satlayout::thrusters
