@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/mission.schema.json
 # The main job (README quick start): study L's GEO communication satellite
 # through the whole design chain in one run:
 #   satlayout design examples/geo-comsat.yaml --out out/example

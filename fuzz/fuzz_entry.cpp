@@ -44,9 +44,7 @@ SpecNode load(std::string_view bytes) {
 
 Verdict parts_reader(std::string_view bytes) {
   return guarded([&] {
-    const SpecNode root = load(bytes);
-    root.allow_keys({"parts", "description"});
-    const auto parts = read_parts(root.at("parts"));
+    const auto parts = read_parts_spec(load(bytes));
     require_finite_json(to_json(compute_mass_properties(parts)), "the mass properties");
   });
 }

@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev coinor-libclp-dev coinor-libcbc-dev libqhull-dev libboost-dev
   chromium clang libfuzzer-14-dev
+  python3 python3-jsonschema python3-yaml
 )
 
 missing=()

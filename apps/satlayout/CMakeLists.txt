@@ -3,6 +3,7 @@ add_executable(satlayout_cli
   main.cpp
   design_command.cpp
   massprops_command.cpp
+  schema_command.cpp
   layout_command.cpp
   layout_design_command.cpp
   thrusters_command.cpp

@@ -13,6 +13,7 @@
 #include "layout_command.hpp"
 #include "layout_design_command.hpp"
 #include "massprops_command.hpp"
+#include "schema_command.hpp"
 #include "thrusters_command.hpp"
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
@@ -42,6 +43,12 @@ int main(int argc, char** argv) {
   massprops_cmd->add_option("-o,--out", massprops.out, "Output file (default: stdout), written atomically");
   massprops_cmd->add_option("--format", massprops.format, "Output format")
       ->check(CLI::IsMember({"json", "table"}));
+
+  cli::SchemaOptions schema;
+  auto* schema_cmd = app.add_subcommand("schema", "JSON Schema (2020-12) of an input file kind, for editors and checks");
+  schema_cmd->add_option("KIND", schema.kind, "Input kind (see --list)");
+  schema_cmd->add_flag("--list", schema.list, "List the input kinds");
+  schema_cmd->add_option("-o,--out", schema.out, "Output file (default: stdout), written atomically");
 
   // --- layout (component detail layout, SPEC §3.3) ---
   cli::LayoutOptimizeOptions layout_opt;
@@ -235,6 +242,7 @@ int main(int argc, char** argv) {
   try {
     if (*mission_design_cmd) return run_mission_design();
     if (*massprops_cmd) return cli::run_massprops(massprops);
+    if (*schema_cmd) return cli::run_schema(schema);
     if (*layout_opt_cmd) {
       if (*layout_seed_opt) layout_opt.seed = static_cast<std::uint64_t>(layout_seed);
       if (*layout_runs_opt) layout_opt.runs = layout_runs;

@@ -70,8 +70,8 @@ int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
 
 int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
   const Eigen::Vector3d demand = parse_torque(options.torque);
-  const auto method = thrusters::parse_allocation_method(options.method);
-  const auto policy = thrusters::parse_min_on_time_policy(options.policy);
+  const auto method = parse_enum<thrusters::AllocationMethod>(options.method);
+  const auto policy = parse_enum<thrusters::MinOnTimePolicy>(options.policy);
   const auto config = thrusters::read_thruster_config_file(options.config_file);
   if (options.com_index < 0 || options.com_index >= static_cast<int>(config.com_B.size()))
     throw UsageError(fmt::format("--com {}: the file gives {} CoM(s), indices 0..{}", options.com_index,

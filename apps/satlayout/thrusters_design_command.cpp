@@ -59,7 +59,7 @@ void check_algorithm(const td::DesignSpec& spec) {
     throw UsageError(fmt::format("--algorithm {}: not one of de, ga, sade, pso, cmaes, nsga2", spec.optimizer.algorithm));
   if ((spec.optimizer.algorithm == "nsga2") != (spec.objective == td::Objective::pareto))
     throw UsageError(fmt::format("--algorithm {}: the `{}` objective needs {}", spec.optimizer.algorithm,
-                                 to_string(spec.objective),
+                                 enum_name(spec.objective),
                                  spec.objective == td::Objective::pareto ? "nsga2" : "a single-objective algorithm"));
 }
 
@@ -155,7 +155,7 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
   }
   if (!options.quiet) {
     fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
-               to_string(spec.objective), run.best.objectives.front(), run.best.total_on_time, run.best.e_min,
+               enum_name(spec.objective), run.best.objectives.front(), run.best.total_on_time, run.best.e_min,
                run.best.error, run.evaluations);
     if (ref_eval)
       fmt::print("reference {}: total on-time {:.6g} s -> {:.1f} % less\n", spec.reference_file, ref_eval->total_on_time,

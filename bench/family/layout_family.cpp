@@ -360,7 +360,7 @@ std::string layout_spec_yaml(const LayoutSpec& spec) {
     if (c.shape == ComponentShape::box)
       y += fmt::format("  - {{name: {}, shape: box, size: [{}, {}, {}], mass: {}, face: {}, rotation: {}}}\n", c.name,
                        number(c.size.x()), number(c.size.y()), number(c.size.z()), number(c.mass), face,
-                       rotation_name(c.rotation));
+                       enum_name(c.rotation));
     else
       y += fmt::format("  - {{name: {}, shape: cylinder, radius: {}, height: {}, mass: {}, face: {}}}\n", c.name,
                        number(c.radius), number(c.height), number(c.mass), face);

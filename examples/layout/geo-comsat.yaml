@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/bus-design.schema.json
 # Study L's communication satellite (SPEC §3.1, §3.5) from its launcher and
 # equipment list (Table 4): configuration design, primary layout (which
 # floor), detail layout of all floors (Table 7's rules), launch and nominal

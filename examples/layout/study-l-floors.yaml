@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/layout.schema.json
 # Study L's communication satellite (SPEC §3.5): detail layout of floors 2 and
 # 3 with Table 8's primary layout and Table 7's rules (distances of Tables 13
 # and 14). Launch mode (tanks full).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/layout.schema.json
 # Teng et al. 2010 layout benchmark, container R = 500 mm
 # Teng et al. 2010 via study L (SPEC §3.4): a cylindrical module with one bearing
 # plate at mid-height (zero thickness, z = 0); 18 solid cylinders, h = R/2,

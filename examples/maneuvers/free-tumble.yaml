@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/maneuver.schema.json
 # Free tumble (controller: none), the validation case: angular momentum in
 # the inertial frame and kinetic energy are conserved. 0.05 s RK4 steps.
 name: free-tumble

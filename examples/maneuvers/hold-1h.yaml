@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/maneuver.schema.json
 # The Monte Carlo case of the benchmark: the 24 h hold's disturbances and
 # controller, for 1 h.
 name: hold-1h

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/maneuver.schema.json
 # 24 h station-keeping attitude hold at GEO, inertially fixed (the nadir
 # turns once a sidereal day in the body frame), under gravity gradient and
 # solar radiation pressure on the solar arrays, at study T's t_s = 0.2 s and

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/maneuver.schema.json
 # Rate damping after separation from the launcher: 2 deg/s about each axis,
 # damped by the rate term alone (K_d = 2 zeta omega_n J), then an attitude
 # hold where the damping left the satellite.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/maneuver.schema.json
 # A 5 deg roll slew (about body X) of study T's satellite with study T's gain
 # K = 600 N*m/rad (Table 6) and zeta = 0.7, then 60 s of hold to see the
 # pointing after settling. No disturbances: the thrusters alone.

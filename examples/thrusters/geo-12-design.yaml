@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thruster-design.schema.json
 # A 12-thruster GEO attitude set designed for least on-time, robust to the
 # CoM moving 60 mm along Z (propellant depletion) and single-failure
 # tolerant at both CoMs (issue 8). Body, thrusters and arrays as in

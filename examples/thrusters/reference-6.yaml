@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thrusters.schema.json
 # Reference 6-thruster configuration of study T (Sanchez Pena, Alonso,
 # Anigstein 2000), SPEC §2.6. On the 2 m cube with the CoM at the centre this
 # geometry gives exactly

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thruster-design.schema.json
 # Study T's thruster design set-up (SPEC §2.6): 2 x 2 x 2 m cube, CoM at the
 # geometric centre, 10 N thrusters with mdot = 3.5 g/s and t_min = 3 ms
 # (Table 5), t_s = 0.2 s and K = 600 N*m/rad (Table 6), DE with 400

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thrusters.schema.json
 # Four thrusters at the corners of the anti-Earth (-Z) face of study T's
 # 2 m cube, thrust +Z canted 20 deg tangentially, alternately clockwise and
 # counter-clockwise. Their torque vectors are the vertices of a tetrahedron

@@ -90,3 +90,24 @@ TEST(ManeuverReader, BadInputNamesKeyAndRule) {
   EXPECT_NE(seq.find("m.yaml:"), std::string::npos) << seq;
   EXPECT_NE(seq.find("sequence"), std::string::npos) << seq;
 }
+
+TEST(ManeuverValidate, ReportsEveryInconsistencyAtOnce) {
+  // Read from a file the form is right; against the configuration three
+  // rules break: two unknown thruster names and a sample interval below the
+  // control period.
+  const auto m = parse(
+      "controller: {natural_frequency: 0.1}\n"
+      "disturbances: {thruster_errors: [{name: T9}, {name: T8}]}\n"
+      "sample_interval: 0.01 s\n"
+      "sequence: [{type: hold, duration: 1 s}]\n");
+  try {
+    m.validate(attitude_testing::study_t_reference());
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(e.issues()[0].where.key, "sample_interval");
+    EXPECT_EQ(e.issues()[1].where.key, "disturbances.thruster_errors[0].name");
+    EXPECT_EQ(e.issues()[2].value, "T8");
+    EXPECT_EQ(e.issues()[2].where.file, "m.yaml");
+  }
+}

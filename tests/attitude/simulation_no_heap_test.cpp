@@ -35,6 +35,6 @@ TEST(SimulationNoHeap, RunLoopDoesNotAllocate) {
     };
     const long short_run = count(60);
     EXPECT_GT(short_run, 0) << "the counter must see the set-up's allocations";
-    EXPECT_EQ(count(600), short_run) << thrusters::to_string(method);
+    EXPECT_EQ(count(600), short_run) << enum_name(method);
   }
 }

@@ -108,7 +108,8 @@ std::vector<std::string> run_all(const std::vector<Case>& cases, const Scratch& 
 TEST(BadInputs, CorpusHasAtLeast300CasesOverEveryReader) {
   const auto cases = read_manifest();
   EXPECT_GE(cases.size(), 300u);
-  for (const char* kind : {"-parts-", "-thrusters-", "-allocate-", "-layout-", "-result-"})
+  for (const char* kind : {"-parts-", "-thrusters-", "-allocate-", "-layout-", "-result-", "-maneuver-", "-design-", "-bus-",
+                           "-mission-"})
     EXPECT_TRUE(std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.id.find(kind) != std::string::npos; }))
         << kind;
 }

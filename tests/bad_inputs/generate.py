@@ -442,6 +442,105 @@ for label, body, frag in [("mass-1e308", '{"mass": 1e308, "com": [0, 0, 0], "ine
         f.write(body + "\n")
     add("thrusters", "massfile-" + label, sub1(ref_full, MP_ONLY, MPF % os.path.basename(jpath)), 2, frag, AN)
 
+# ---------------------------------------------------------------- manoeuvre, thruster design, bus design, mission
+# (appended: earlier ids stay stable). Mostly what the JSON Schemas catch too
+# (tests/schema/bad_inputs.tsv says which); every case is read and refused
+# before anything runs. Paths to other examples are rewritten relative to
+# this folder's subfolders.
+slew = example("maneuvers/slew-5deg.yaml")
+SIM = "thrusters simulate {src}/examples/thrusters/reference-6.yaml FILE --out {tmp}/sim --quiet"
+for old, new, frag in [
+        ("settling_band: 0.1 deg", "settling_band: 0.1 kg", "dimension"),
+        ("settling_band: 0.1 deg", "settling_band: -1", "must be positive"),
+        ("settling_band: 0.1 deg", "settle_band: 0.1 deg", "unknown key"),
+        ("preset: study_t", "preset: study_x", "must be one of"),
+        ("damping_ratio: 0.7", "damping_ratio: -0.7", "must not be negative"),
+        ("allocation: redistributed", "allocation: magic", "must be one of"),
+        ("min_on_time: drop", "min_on_time: never", "must be one of"),
+        ("{type: hold, duration: 60 s,", "{type: wait, duration: 60 s,", "must be one of"),
+        ("{type: hold, duration: 60 s,", "{type: hold, duration: 60 N,", "dimension"),
+        ("{type: hold, duration: 60 s,", "{type: hold,", "required key"),
+        ("rates: [0, 0, 0]", "rates: [0, 0]", "list of 3"),
+        ("rates: [0, 0, 0]", "rates: [0, 0, 1 m]", "dimension"),
+        ("attitude: {euler_deg: [0, 0, 0],", "attitude: {euler_deg: [0, 0],", "three angles"),
+        ("attitude: {euler_deg: [0, 0, 0], sequence: ZYX}", "attitude: {euler_deg: [0, 0, 0], sequence: ZZY}", "no two neighbours"),
+        ("attitude: {euler_deg: [0, 0, 0], sequence: ZYX}", "attitude: {quaternion: [1, 0, 0]}", "[w, x, y, z]"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\nmonte_carlo: {inertia: 0.5}", "[0, 0.3)"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\nmonte_carlo: {thrust: -0.1}", "[0, 0.3)"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {solar_pressure: {reflectivity: 2}}", "[0, 1]"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {gravity_gradient: perhaps}", "true or false"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {thruster_errors: [{name: T1, thrust_error: -2}]}",
+         "above -1"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {solar_pressure: {sun_declination: 40 deg}}",
+         "23.5"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {thruster_errors: [{name: T9}]}", "no thruster"),
+        ("settling_band: 0.1 deg", "settling_band: 0.1 deg\nintegration_step: 0", "must be positive"),
+        ("  preset: study_t", "  natural_frequency: 0.1\n  preset: study_t", "exactly one"),
+        ("  preset: study_t", "  proportional_gain: [600, -1, 600]", "positive on every axis")]:
+    add("maneuver", re.sub(r"\W", "_", new)[:40], sub1(slew, old, new), 2, frag, SIM)
+
+design = sub1(sub1(example("thrusters/study-t.yaml"), "initial: [reference-6.yaml]",
+                   "initial: [../../../examples/thrusters/reference-6.yaml]"),
+              "reference: reference-6.yaml", "reference: ../../../examples/thrusters/reference-6.yaml")
+OPT_T = "thrusters optimize FILE --out {tmp}/thr --quiet"
+for old, new, frag in [
+        ("thrusters: 6", "thrusters: 40", "1..32"), ("thrusters: 6", "thrusters: 6.5", "whole number"),
+        ("thrusters: 6", "thrusters: 5", "even"),
+        ("faces: any", "faces: up", "must be one of"), ("faces: any", "faces: []", "non-empty list"),
+        ("max_exhaust_angle: 90 deg", "max_exhaust_angle: 2", "[0, 90] deg"),
+        ("max_exhaust_angle: 90 deg", "max_exhaust_angle: 120 deg", "[0, 90] deg"),
+        ("symmetry: z", "symmetry: w", "must be one of"), ("objective: study", "objective: cost", "must be one of"),
+        ("study_weights: {k1: 100,", "study_weights: {k4: 100,", "unknown key"),
+        ("axes_and_diagonals: 5 N*m", "axes_and_diagonals: -5", "positive torque"),
+        ("axes_and_diagonals: 5 N*m", "axes_and_diagonals: 5 N", "dimension"),
+        ("algorithm: de", "algorithm: sgd", "must be one of"), ("population: 50", "population: 2", "5..100000"),
+        ("threads: 1", "threads: 0", "1..256"), ("polish: true", "polish: sure", "true or false"),
+        ("seed: 1,", "seed: -3,", "non-negative"), ("edge_margin: 0 m", "edge_margin: 1.5 m", "half the shortest"),
+        ("  min_on_time: 3 ms", "  min_on_time: -0.003", "must not be negative"),
+        ("design:\n  thrusters: 6", "designs:\n  thrusters: 6", "unknown key"),
+        ("allocation: redistributed", "allocation: greedy", "must be one of"),
+        ("size: [2 m, 2 m, 2 m]", "size: [2 m, 2 m]", "list of 3"),
+        ("frame_origin: body_centre", "frame_origin: top", "must be one of")]:
+    add("design", re.sub(r"\W", "_", new)[:40], sub1(design, old, new), 2, frag, OPT_T)
+
+bus_file = example("layout/geo-comsat.yaml")
+BUS = "layout design FILE --out {tmp}/bus --quiet --runs 1"
+for old, new, frag in [
+        ("capacity: 2600 kg", "capacity: 2600 N", "dimension"), ("capacity: 2600 kg", "capacity: -5", "must be positive"),
+        ("mass_margin: 0.05", "mass_margin: 1.5", "[0, 0.99]"), ("first_lateral_min: 10 Hz", "first_lateral_min: 10 s", "dimension"),
+        ("floors: 3", "floors: 9", "[1, 8]"), ("floors: 3", "floors: three", "number"),
+        ("stowed_clearance: [221.5 mm, 371.5 mm]", "stowed_clearance: [221.5 mm]", "list of 2"),
+        ("young_modulus: 70 GPa", "young_modulus: 70 kg", "dimension"),
+        ("wall_areal_mass: 4.5 kg/m^2", "wall_areal_mass: -4.5", "must not be negative"),
+        ("{name: PRO, volume: 749 L,", "{name: PRO, volume: 749 m,", "dimension"),
+        ("{name: PRO, volume: 749 L, propellant_mass: 970 kg,", "{name: PRO, volume: 749 L,", "exactly one"),
+        ("{name: PLR, subsystem: payload, shape: box,", "{name: PLR, subsystem: payload, shape: sphere,", "must be one of"),
+        ("{name: PLR, subsystem: payload, shape: box,", "{name: PLR, subsystem: payload, colour: red, shape: box,", "unknown key"),
+        ("{name: PWB, count: 2,", "{name: PWB, count: 0,", "[1, 1000]"),
+        ("{name: ACSE, count: 2, subsystem: aocs, mount: wall,", "{name: ACSE, count: 2, subsystem: aocs, mount: ceiling,",
+         "must be one of"),
+        ("  stowed: {size:", "  folded: {size:", "unknown key"),
+        ("expected_com_z: 1346 mm", "expected_com_z: 1346 deg", "dimension"),
+        ("tanks:", "tanks: []\nold_tanks:", "unknown key"),
+        ("{name: PLR, subsystem: payload,", "{name: PLT, subsystem: payload,", "duplicate unit name"),
+        ("{name: PLR, subsystem: payload,", "{name: P LR, subsystem: payload,", "without spaces")]:
+    add("bus", re.sub(r"\W", "_", new)[:40], sub1(bus_file, old, new), 2, frag, BUS)
+
+mission = sub1(sub1(example("geo-comsat.yaml"), "bus: layout/geo-comsat.yaml", "bus: ../../../examples/layout/geo-comsat.yaml"),
+               "  - maneuvers/slew-5deg.yaml", "  - ../../../examples/maneuvers/slew-5deg.yaml")
+MIS = "design FILE --out {tmp}/mission --quiet"
+for old, new, frag in [
+        ("seed: 1\n", "seed: -1\n", "[0, 2000000000]"), ("com_points: 4", "com_points: 50", "[2, 20]"),
+        ("bus_runs: 4", "bus_runs: 0", "[1, 1000]"), ("bus_runs: 4", "bus_rounds: 4", "unknown key"),
+        ("pointing_after_settling: 0.1 deg", "pointing_after_settling: 0.1 m", "dimension"),
+        ("pointing_after_settling: 0.1 deg", "pointing_limit: 0.1 deg", "unknown key"),
+        ("name: geo-comsat\n", "name: geo-comsat\ncolour: blue\n", "unknown key"),
+        ("  - ../../../examples/maneuvers/slew-5deg.yaml", "  - 5", "no such file"),
+        ("maneuvers:", "maneuvers: []\nold_maneuvers:", "unknown key"),
+        ("  name: geo-comsat-12\n", "  name: geo-comsat-12\n  body: {size: [2, 2, 2], frame_origin: body_centre}\n",
+         "comes from the bus")]:
+    add("mission", re.sub(r"\W", "_", new)[:40], sub1(mission, old, new), 2, frag, MIS)
+
 with open(os.path.join(HERE, "manifest.tsv"), "w") as f:
     f.write("# id\texit\tfragment\targuments\tnote  (generated by generate.py)\n")
     for c in cases:

@@ -108,6 +108,23 @@ TEST(ConfigurationDesign, UnknownKeysAndBadPinsAreInputErrors) {
                InputError);
 }
 
+TEST(ConfigurationDesign, ABusSpecNamesEveryRuleItBreaksAtOnce) {
+  BusSpec spec = example();
+  spec.launcher.mass_margin = 2;
+  spec.primary.retries = 50;
+  spec.arrays.mass = -1;
+  try {
+    validate(spec);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(e.issues()[0].where.key, "launcher.mass_margin");
+    EXPECT_EQ(e.issues()[1].where.key, "primary_layout.retries");
+    EXPECT_EQ(e.issues()[2].where.key, "solar_arrays.mass");
+    EXPECT_EQ(e.issues()[2].where.file, "geo-comsat.yaml");
+  }
+}
+
 TEST(ConfigurationDesign, DetailLayoutEvaluationsAndPatienceAreAutoOrACount) {
   EXPECT_EQ(example().settings.local_evaluations, 0);  // auto
   const std::string opt = "iterations: 1000, patience: 150}";

@@ -1,5 +1,7 @@
 satlayout_add_test(units_test units_test.cpp)
 satlayout_add_test(error_test error_test.cpp)
+satlayout_add_test(enum_names_test enum_names_test.cpp)
+satlayout_add_test(validation_test validation_test.cpp)
 satlayout_add_test(content_hash_test content_hash_test.cpp)
 satlayout_add_test(input_file_test input_file_test.cpp)
 satlayout_add_test(vector_math_test vector_math_test.cpp)

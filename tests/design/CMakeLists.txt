@@ -1,2 +1,5 @@
 satlayout_add_test(design_pipeline_test design_pipeline_test.cpp)
 add_dependencies(design_pipeline_test satlayout_cli)
+satlayout_add_test(input_kinds_test input_kinds_test.cpp)
+add_dependencies(input_kinds_test satlayout_cli)
+satlayout_add_test(mission_test mission_test.cpp)

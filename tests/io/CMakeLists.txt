@@ -1,4 +1,6 @@
 satlayout_add_test(spec_node_test spec_node_test.cpp)
+satlayout_add_test(spec_fields_test spec_fields_test.cpp)
+satlayout_add_test(spec_schema_test spec_schema_test.cpp)
 satlayout_add_test(atomic_file_test atomic_file_test.cpp)
 satlayout_add_test(html_document_test html_document_test.cpp)
 satlayout_add_test(yaml_subset_test yaml_subset_test.cpp)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 using namespace satlayout;
 
 namespace {
@@ -29,16 +31,77 @@ TEST(SpecNode, WrongDimensionNamesFileLineKeyAndExpectedUnit) {
   EXPECT_EQ(msg, "t.yaml:2:9: top.size = 90 deg: unit 'deg' has dimension rad, expected m (m)");
 }
 
+// A small definition: a is a positive length, b a number in [0, 1], c a
+// choice, d a list of at least two lengths, e a nested map.
+const MapDef& inner_fields() {
+  static const MapDef def{"inner", "inner", {req("x", fields::integer().in(1, 3, "must lie in [1, 3]"), "x")}};
+  return def;
+}
+const MapDef& test_fields() {
+  static const MapDef def{"test",
+                          "test",
+                          {req("a", fields::quantity(dim::length).positive(), "a length"),
+                           opt("b", fields::number().in(0, 1, "must lie in [0, 1]"), "a share"),
+                           opt("c", fields::choice({"pinv", "lp"}), "a method"),
+                           opt("d", fields::list(fields::quantity(dim::length)).items(2, std::nullopt, "at least two"), "lengths"),
+                           opt("e", fields::map(inner_fields()), "nested")}};
+  return def;
+}
+
 TEST(SpecNode, UnknownKeyIsAnErrorListingAllowedKeys) {
   const auto root = load_spec_text("a: 1\nbogus: 2\n", "t.yaml");
-  const std::string msg = error_of([&] { root.allow_keys({"a", "b"}); });
-  EXPECT_EQ(msg, "t.yaml:2:1: bogus: unknown key (allowed here: a, b)");
+  const std::string msg = error_of([&] { root.allow_keys(test_fields()); });
+  EXPECT_EQ(msg, "t.yaml:2:1: bogus: unknown key (allowed here: a, b, c, d, e)");
 }
 
 TEST(SpecNode, DuplicateKeyIsAnError) {
   const auto root = load_spec_text("a: 1\na: 2\n", "t.yaml");
-  const std::string msg = error_of([&] { root.allow_keys({"a"}); });
+  const std::string msg = error_of([&] { root.allow_keys(test_fields()); });
   EXPECT_NE(msg.find("duplicate key"), std::string::npos) << msg;
+}
+
+TEST(SpecNode, ADefinedNodeEnforcesTheDeclaredBoundsWithTheDeclaredRule) {
+  const auto root = load_spec_text("a: -2 mm\nb: 1.5\nd: [1]\ne: {x: 4}\n", "t.yaml").typed(test_fields());
+  EXPECT_EQ(error_of([&] { root.at("a").quantity(dim::length); }), "t.yaml:1:4: a = -2 mm: must be positive (m)");
+  EXPECT_EQ(error_of([&] { root.at("b").number(); }), "t.yaml:2:4: b = 1.5: must lie in [0, 1]");
+  EXPECT_EQ(error_of([&] { root.at("d").items(); }), "t.yaml:3:4: d = [1]: at least two");
+  EXPECT_EQ(error_of([&] { root.at("e").at("x").integer(); }), "t.yaml:4:8: e.x = 4: must lie in [1, 3]");
+  // The same node read without definitions takes any value.
+  EXPECT_DOUBLE_EQ(load_spec_text("b: 1.5\n", "t.yaml").at("b").number(), 1.5);
+}
+
+TEST(SpecNode, AReaderThatDriftsFromItsDefinitionsFailsAsABug) {
+  const auto root = load_spec_text("a: 1 m\nb: 0.5\nc: lp\ne: {x: 2}\n", "t.yaml").typed(test_fields());
+  EXPECT_THROW(root.at("zz"), std::logic_error);                          // a key not declared
+  EXPECT_THROW(root.has("zz"), std::logic_error);
+  EXPECT_THROW(root.at("a").number(), std::logic_error);                  // a quantity read as a number
+  EXPECT_THROW(root.at("a").quantity(dim::mass), std::logic_error);       // of another dimension
+  EXPECT_THROW(root.at("b").integer(), std::logic_error);
+  EXPECT_THROW(root.at("c").choice({"pinv", "lp", "qp"}), std::logic_error);  // other words
+  EXPECT_THROW(root.at("e").at("y"), std::logic_error);
+  EXPECT_THROW(root.at("b").allow_keys(inner_fields()), std::logic_error);
+  EXPECT_THROW(root.at("e").allow_keys(test_fields()), std::logic_error);  // another map
+  EXPECT_THROW(root.positive("b", dim::none), std::logic_error);
+  // Read as declared, all is well.
+  EXPECT_DOUBLE_EQ(root.positive("a", dim::length), 1.0);
+  EXPECT_EQ(root.at("c").choice({"pinv", "lp"}), "lp");
+  EXPECT_TRUE(root.declares("d"));
+  EXPECT_FALSE(root.declares("zz"));
+}
+
+TEST(SpecNode, AVariantMapAllowsTheKeysOfItsDiscriminatorsWord) {
+  static const MapDef def{"shape",
+                          "shape",
+                          {req("shape", fields::choice({"circle", "square"}), "which"),
+                           opt("radius", fields::quantity(dim::length), "r"), opt("side", fields::quantity(dim::length), "s")},
+                          "shape",
+                          {{"circle", {"shape", "radius"}, {"radius"}}, {"square", {"shape", "side"}, {"side"}}}};
+  const auto ok = load_spec_text("shape: circle\nradius: 1\n", "t.yaml");
+  EXPECT_EQ(ok.allow_variant_keys(def), "circle");
+  EXPECT_EQ(error_of([&] { load_spec_text("shape: circle\nside: 1\n", "t.yaml").allow_variant_keys(def); }),
+            "t.yaml:2:1: side: unknown key (allowed here: shape, radius)");
+  EXPECT_EQ(error_of([&] { load_spec_text("shape: oval\n", "t.yaml").allow_variant_keys(def); }),
+            "t.yaml:1:8: shape = oval: must be one of: circle, square");
 }
 
 TEST(SpecNode, MissingKeyNamesThePath) {

@@ -73,3 +73,50 @@ TEST(ValidateLayoutSpec, TheReaderReportsAModelRuleAtItsLine) {
     EXPECT_NE(e.rule().find("duplicate component name"), std::string::npos) << e.what();
   }
 }
+
+TEST(ValidateLayoutSpec, ReportsEveryBrokenRuleAtOnceAndEachAtItsLine) {
+  // Two model rules broken (a duplicate name, a wall the circle does not
+  // have) and one of the optimiser's settings: three lines, each located.
+  const std::string yaml =
+      "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 1}}]\n"
+      "components:\n"
+      "  - {name: A, shape: box, size: [0.1, 0.1, 0.1], mass: 1, face: f}\n"
+      "  - {name: A, shape: box, size: [0.1, 0.1, 0.1], mass: 1, face: f}\n"
+      "constraints:\n"
+      "  near_wall: [{part: A, wall: +x, distance: 0.1}]\n"
+      "objective: moments\n"
+      "optimizer: {penalty_start: 10, penalty_max: 1}\n";
+  try {
+    read_layout_spec(load_spec_text(yaml, "many.yaml"));
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(e.issues()[0].where.line, 4) << e.what();
+    EXPECT_NE(e.issues()[0].rule.find("duplicate component name"), std::string::npos);
+    EXPECT_EQ(e.issues()[1].where.line, 6) << e.what();
+    EXPECT_NE(e.issues()[1].rule.find("only wall is 'outline'"), std::string::npos);
+    EXPECT_EQ(e.issues()[2].where.key, "optimizer.penalty_max");
+    EXPECT_EQ(e.issues()[2].where.line, 8);
+    const std::string what = e.what();
+    EXPECT_EQ(what.substr(0, what.find('\n')).rfind("many.yaml:4:", 0), 0u) << what;
+  }
+}
+
+TEST(ValidateLayoutSpec, ACodeBuiltSpecWithSeveralBrokenRulesNamesThemAll) {
+  auto s = satlayout::testing::two_symmetric_boxes();
+  s.components[0].mass = 0;
+  s.components[1].domain = 7;
+  s.near_wall.push_back({5, Wall::outline, -1});  // no such component, negative distance
+  s.objective = {0, 0};
+  try {
+    validate(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    std::vector<std::string> keys;
+    for (const auto& issue : e.issues()) keys.push_back(issue.where.key);
+    EXPECT_EQ(keys, (std::vector<std::string>{"components[0].mass", "components[1].face",
+                                              "constraints.near_wall[0].distance", "constraints.near_wall[0].part",
+                                              "objective"}))
+        << e.what();
+  }
+}

@@ -77,3 +77,20 @@ TEST(DesignSpec, ValidateNamesFieldValueAndRule) {
     EXPECT_NE(std::string(e.what()).find("5..100000"), std::string::npos);
   }
 }
+
+TEST(DesignReader, SeveralModelRulesAtOnce) {
+  DesignSpec s = satlayout::testing::study_t_spec();
+  s.optimizer.population = 2;
+  s.optimizer.threads = 0;
+  s.constraints.pointing_budget = 0;
+  try {
+    validate(s);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(e.issues()[0].where.key, "design.constraints.pointing_budget");
+    EXPECT_EQ(e.issues()[1].where.key, "design.optimizer.population");
+    EXPECT_EQ(e.issues()[2].where.key, "design.optimizer.threads");
+    EXPECT_EQ(e.issues()[2].where.file, s.file);
+  }
+}

@@ -31,7 +31,7 @@ TEST(AllocationNoHeap, AllocateAndFireDoNotAllocate) {
       firing.fire(r.thrust, f);
       exact += r.status == AllocationStatus::exact;
     }
-    EXPECT_EQ(satlayout::testing::heap_allocations() - before, 0) << to_string(method);
+    EXPECT_EQ(satlayout::testing::heap_allocations() - before, 0) << enum_name(method);
     if (method != AllocationMethod::pinv) {
       EXPECT_GT(exact, 0);  // the loop did real work, not only early exits
     }

@@ -127,6 +127,6 @@ TEST(Firing, BadArgumentsThrow) {
   EXPECT_THROW(Firing(A, ok, ok, ok, 0.0, MinOnTimePolicy::drop), std::invalid_argument);
   EXPECT_THROW(Firing(A, -ok, ok, ok, 0.2, MinOnTimePolicy::drop), std::invalid_argument);
   EXPECT_THROW(Firing(A, Eigen::VectorXd::Ones(2), ok, ok, 0.2, MinOnTimePolicy::drop), std::invalid_argument);
-  EXPECT_THROW(parse_min_on_time_policy("sometimes"), std::invalid_argument);
-  EXPECT_EQ(parse_min_on_time_policy("round_up"), MinOnTimePolicy::round_up);
+  EXPECT_THROW(parse_enum<MinOnTimePolicy>("sometimes"), std::invalid_argument);
+  EXPECT_EQ(parse_enum<MinOnTimePolicy>("round_up"), MinOnTimePolicy::round_up);
 }

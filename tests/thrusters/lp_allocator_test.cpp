@@ -225,9 +225,9 @@ TEST(Allocation, AnyFiniteDemandGivesADefinedAnswerWithEveryMethod) {
       const auto r = alloc->allocate(M);
       EXPECT_TRUE(r.thrust.allFinite() && (r.thrust.array() >= 0).all() && (r.thrust.array() <= c.f_max.array()).all());
       EXPECT_TRUE(std::isfinite(r.error)) << M.transpose();
-      EXPECT_EQ(r.status, AllocationStatus::unattainable) << to_string(method) << " " << M.transpose();
+      EXPECT_EQ(r.status, AllocationStatus::unattainable) << enum_name(method) << " " << M.transpose();
       // The answer points along the demand: A F has a positive component along M.
-      EXPECT_GT(r.achieved.dot(*safe_normalized(M)), 0.0) << to_string(method) << " " << M.transpose();
+      EXPECT_GT(r.achieved.dot(*safe_normalized(M)), 0.0) << enum_name(method) << " " << M.transpose();
     }
   }
 }
@@ -241,6 +241,6 @@ TEST(Allocation, FarDemandAnswerEqualsTheAnswerForTheScaledDemand) {
     const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
     const auto a = alloc->allocate(1e12 * dir);
     const auto b = alloc->allocate(1e300 * dir);
-    EXPECT_LE((a.thrust - b.thrust).cwiseAbs().maxCoeff(), 1e-9 * c.f_max.maxCoeff()) << to_string(method);
+    EXPECT_LE((a.thrust - b.thrust).cwiseAbs().maxCoeff(), 1e-9 * c.f_max.maxCoeff()) << enum_name(method);
   }
 }

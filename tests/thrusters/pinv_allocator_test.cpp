@@ -55,9 +55,9 @@ TEST(PinvAllocator, RankDeficientSetStillAllocates) {
 }
 
 TEST(AllocationInterface, MethodsByNameAndBadArguments) {
-  EXPECT_EQ(parse_allocation_method("lp"), AllocationMethod::lp);
-  EXPECT_EQ(to_string(AllocationMethod::redistributed), "redistributed");
-  EXPECT_THROW(parse_allocation_method("qp"), std::invalid_argument);
+  EXPECT_EQ(parse_enum<AllocationMethod>("lp"), AllocationMethod::lp);
+  EXPECT_EQ(enum_name(AllocationMethod::redistributed), "redistributed");
+  EXPECT_THROW(parse_enum<AllocationMethod>("qp"), std::invalid_argument);
   const Eigen::Matrix3Xd A = Eigen::Matrix3Xd::Identity(3, 3);
   for (auto m : {AllocationMethod::pinv, AllocationMethod::redistributed, AllocationMethod::lp}) {
     EXPECT_THROW(make_allocator(m, A, Eigen::VectorXd::Ones(2)), std::invalid_argument);
@@ -70,7 +70,7 @@ TEST(AllocationInterface, MethodsByNameAndBadArguments) {
     EXPECT_THROW(a->allocate(Eigen::Vector3d(std::nan(""), 0, 0)), std::invalid_argument);
     // Identity torque matrix, unit bounds: (0.5, 0.2, 0.1) is exact for every method.
     const auto r = a->allocate(Eigen::Vector3d(0.5, 0.2, 0.1));
-    EXPECT_EQ(r.status, AllocationStatus::exact) << to_string(m);
+    EXPECT_EQ(r.status, AllocationStatus::exact) << enum_name(m);
     EXPECT_LE(r.error, 1e-15);
   }
 }

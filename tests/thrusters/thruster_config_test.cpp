@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 using namespace satlayout::thrusters;
 
 TEST(TorqueMatrix, ReferenceGeometryGivesAref) {
@@ -106,4 +110,25 @@ TEST(ThrusterConfig, ComRuleAcceptsTheBodyAndAStatedMarginOnly) {
   EXPECT_NE(rule->find("100 m outside the 2 x 2 x 2 m body box"), std::string::npos) << *rule;
   c.body_center_B = Eigen::Vector3d(0, 0, 1);  // interface-centre origin
   EXPECT_EQ(distance_outside_body(c, Eigen::Vector3d(0, 0, 1.9)), 0);
+}
+
+TEST(ValidateThrusterConfig, ReportsEveryBrokenRuleAtOnce) {
+  auto c = two_thrusters();
+  c.thrusters[0].isp = -1;
+  c.thrusters[1].max_thrust = 0;
+  c.thrusters[1].name = "A";
+  c.control_period = 0;
+  try {
+    validate(c);
+    FAIL() << "accepted";
+  } catch (const satlayout::InputError& e) {
+    std::vector<std::string> keys;
+    for (const auto& issue : e.issues()) keys.push_back(issue.where.key);
+    EXPECT_EQ(keys, (std::vector<std::string>{"control.period", "thrusters[0].isp", "thrusters[1].name",
+                                              "thrusters[1].max_thrust"}));
+    // One line per issue; the first line is what the first rule alone says.
+    const std::string what = e.what();
+    EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 3);
+    EXPECT_EQ(what.substr(0, what.find('\n')), "control.period = 0: must be positive (s)");
+  }
 }

@@ -136,3 +136,26 @@ TEST(ThrusterReader, TooManyThrustersIsAnError) {
     yaml += "  - {name: t" + std::to_string(i) + ", position: [1, 0, 0], direction: [0, 1, 0]}\n";
   expect_error(yaml, "case.yaml:5:", "at most");
 }
+
+TEST(ThrusterReader, EveryModelRuleBrokenIsReportedAtItsOwnLine) {
+  const std::string yaml =
+      "thrusters:\n"
+      "  - {name: T1, position: [5, 0, 0], direction: [1, 0, 0]}\n"
+      "  - {name: T1, position: [0, 0, 1], direction: [0, 1, 0]}\n"
+      "  - {name: T3, position: [0, 0, -9], direction: [0, 0, 1]}\n"
+      "appendages: [{name: A, center: [0, 3, 0], half_edge_u: [0, 0, 0], half_edge_v: [0, 0, 1]}]\n";
+  try {
+    read_text(yaml);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    ASSERT_EQ(e.issues().size(), 4u) << what;
+    EXPECT_EQ(what,
+              "case.yaml:5:26: thrusters[0].position = [5, 0, 0]: the thruster lies outside the 2 x 2 x 2 m body box "
+              "by more than 0.01 m\n"
+              "case.yaml:6:12: thrusters[1].name = T1: duplicate thruster name\n"
+              "case.yaml:7:26: thrusters[2].position = [0, 0, -9]: the thruster lies outside the 2 x 2 x 2 m body box "
+              "by more than 0.01 m\n"
+              "case.yaml:8:56: appendages[0].half_edge_u = [0, 0, 0]: must not be a zero-length vector");
+  }
+}

@@ -1,6 +1,7 @@
 #include "satlayout/attitude/maneuver.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/validation.hpp"
 
 #include <fmt/format.h>
 
@@ -9,16 +10,6 @@
 
 namespace satlayout::attitude {
 
-std::string_view to_string(SegmentType t) {
-  switch (t) {
-    case SegmentType::slew: return "slew";
-    case SegmentType::hold: return "hold";
-    case SegmentType::damp: return "damp";
-    case SegmentType::coast: return "coast";
-  }
-  return "?";
-}
-
 double Maneuver::duration() const {
   double d = 0;
   for (const auto& s : segments) d += s.duration;
@@ -26,8 +17,9 @@ double Maneuver::duration() const {
 }
 
 void Maneuver::validate(const thrusters::ThrusterConfig& config) const {
+  Violations v(file.empty() ? name : file);
   const auto fail = [&](const std::string& key, double value, const std::string& rule) {
-    throw InputError(SourceLocation{file.empty() ? name : file, 0, 0, key}, fmt::format("{}", value), rule);
+    v.add(key, fmt::format("{}", value), rule);
   };
   const auto unit = [&](const std::string& key, const Quaternion& q) {
     if (!q.allFinite() || std::abs(q.norm() - 1) > 1e-9) fail(key, q.norm(), "must be a unit quaternion [w, x, y, z]");
@@ -73,8 +65,7 @@ void Maneuver::validate(const thrusters::ThrusterConfig& config) const {
     const std::string key = fmt::format("disturbances.thruster_errors[{}]", i);
     if (std::none_of(config.thrusters.begin(), config.thrusters.end(),
                      [&](const thrusters::Thruster& t) { return t.name == e.name; }))
-      throw InputError(SourceLocation{file.empty() ? name : file, 0, 0, key + ".name"}, e.name,
-                       fmt::format("no thruster of that name in configuration '{}'", config.name));
+      v.add(key + ".name", e.name, fmt::format("no thruster of that name in configuration '{}'", config.name));
     if (!(e.thrust_error > -1)) fail(key + ".thrust_error", e.thrust_error, "must be above -1 (relative)");
   }
   const auto& m = monte_carlo;
@@ -82,6 +73,7 @@ void Maneuver::validate(const thrusters::ThrusterConfig& config) const {
   if (!(m.com >= 0)) fail("monte_carlo.com", m.com, "must not be negative (m)");
   if (!(m.misalignment >= 0)) fail("monte_carlo.misalignment", m.misalignment, "must not be negative (rad)");
   if (!(m.thrust >= 0 && m.thrust < 0.3)) fail("monte_carlo.thrust", m.thrust, "must be in [0, 0.3) (relative 1 sigma)");
+  v.throw_if_any();
 }
 
 }  // namespace satlayout::attitude

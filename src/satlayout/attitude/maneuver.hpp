@@ -7,6 +7,7 @@
 
 #include "satlayout/attitude/environment.hpp"
 #include "satlayout/core/quaternion.hpp"
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
 
@@ -24,7 +25,10 @@ enum class SegmentType {
   damp,   //!< rate damping only (no attitude term); the target becomes the attitude reached
   coast,  //!< no commands: free motion
 };
-std::string_view to_string(SegmentType t);
+inline constexpr EnumNames<SegmentType, 4> kSegmentTypeNames{
+    "segment type",
+    {{{SegmentType::slew, "slew"}, {SegmentType::hold, "hold"}, {SegmentType::damp, "damp"}, {SegmentType::coast, "coast"}}}};
+constexpr const auto& enum_names(SegmentType) { return kSegmentTypeNames; }
 
 struct Segment {
   SegmentType type = SegmentType::hold;
@@ -89,8 +93,9 @@ struct Maneuver {
   MonteCarloSigmas monte_carlo;
 
   double duration() const;  //!< [s] of all segments
-  // Throws InputError (field, value, rule) on any inconsistency, also against
-  // the configuration (thruster names of thruster_errors).
+  // Throws one InputError (field, value, rule of each) naming every
+  // inconsistency, also against the configuration (thruster names of
+  // thruster_errors).
   void validate(const thrusters::ThrusterConfig& config) const;
 };
 

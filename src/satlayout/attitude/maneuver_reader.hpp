@@ -9,6 +9,9 @@
 
 namespace satlayout::attitude {
 
+// The field definitions (io/spec_fields.hpp) of a manoeuvre file.
+const MapDef& maneuver_file_fields();
+
 Maneuver read_maneuver(const SpecNode& root);
 Maneuver read_maneuver_file(const std::string& path);
 

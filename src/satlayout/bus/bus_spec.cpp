@@ -1,5 +1,7 @@
 #include "satlayout/bus/bus_spec.hpp"
 
+#include "satlayout/core/validation.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,10 +10,6 @@
 
 namespace satlayout::bus {
 namespace {
-
-[[noreturn]] void fail(const SourceLocation& where, const std::string& value, const std::string& rule) {
-  throw InputError(where, value, rule);
-}
 
 SourceLocation field(const std::string& source, const std::string& key) {
   SourceLocation w;
@@ -35,53 +33,55 @@ int pinned_floor(const BusSpec& spec, const Equipment& unit) {
 }
 
 void validate(const BusSpec& spec) {
+  Violations v;
   const auto& s = spec.source;
   const auto& l = spec.launcher;
-  if (!(l.capacity > 0)) fail(l.where_capacity, fmt::format("{}", l.capacity), "the launcher capacity must be positive (kg)");
+  if (!(l.capacity > 0)) v.add(l.where_capacity, fmt::format("{}", l.capacity), "the launcher capacity must be positive (kg)");
   if (!(l.mass_margin >= 0 && l.mass_margin < 1))
-    fail(field(s, "launcher.mass_margin"), fmt::format("{}", l.mass_margin), "must lie in [0, 1)");
+    v.add(field(s, "launcher.mass_margin"), fmt::format("{}", l.mass_margin), "must lie in [0, 1)");
   const auto& f = l.fairing;
   if (!(f.usable_diameter > 0 && f.cylinder_height > 0 && f.total_height >= f.cylinder_height))
-    fail(l.where_fairing, fmt::format("{} / {} / {}", f.usable_diameter, f.cylinder_height, f.total_height),
+    v.add(l.where_fairing, fmt::format("{} / {} / {}", f.usable_diameter, f.cylinder_height, f.total_height),
          "fairing: diameter and cylinder height positive, total height >= cylinder height");
   if (spec.sizing.floors < 1 || spec.sizing.floors > 8)
-    fail(field(s, "bus.floors"), std::to_string(spec.sizing.floors), "must lie in [1, 8]");
-  if (spec.tanks.empty()) fail(field(s, "tanks"), "[]", "at least one propellant tank");
+    v.add(field(s, "bus.floors"), std::to_string(spec.sizing.floors), "must lie in [1, 8]");
+  if (spec.tanks.empty()) v.add(field(s, "tanks"), "[]", "at least one propellant tank");
   for (const auto& t : spec.tanks)
     if (!(t.volume > 0 && t.radius > 0 && t.propellant_mass >= 0 && t.shell_mass >= 0))
-      fail(t.where, t.name, "a tank needs positive volume and radius, non-negative masses");
+      v.add(t.where, t.name, "a tank needs positive volume and radius, non-negative masses");
   std::set<std::string> names;
   bool any_floor_unit = false;
   for (const auto& e : spec.equipment) {
-    if (!names.insert(e.name).second) fail(e.where, e.name, "duplicate unit name");
-    if (!(e.mass >= 0)) fail(e.where, e.name, "mass must not be negative");
+    if (!names.insert(e.name).second) v.add(e.where, e.name, "duplicate unit name");
+    if (!(e.mass >= 0)) v.add(e.where, e.name, "mass must not be negative");
     if (e.mount == Mount::floor) {
       any_floor_unit = true;
-      if (e.point) fail(e.where, e.name, "a floor unit needs a shape (box or cylinder), not a point");
+      if (e.point) v.add(e.where, e.name, "a floor unit needs a shape (box or cylinder), not a point");
       const int pin = pinned_floor(spec, e);
       if (pin < 0 || pin > spec.sizing.floors)
-        fail(e.where, std::to_string(pin), fmt::format("pinned floor must lie in [1, {}]", spec.sizing.floors));
+        v.add(e.where, std::to_string(pin), fmt::format("pinned floor must lie in [1, {}]", spec.sizing.floors));
     }
   }
-  if (!any_floor_unit) fail(field(s, "equipment"), "", "at least one unit must be mounted on a floor");
+  if (!any_floor_unit) v.add(field(s, "equipment"), "", "at least one unit must be mounted on a floor");
   for (const auto& p : spec.primary.pins)
     if (p.floor < 1 || p.floor > spec.sizing.floors)
-      fail(field(s, "primary_layout.pins"), std::to_string(p.floor),
+      v.add(field(s, "primary_layout.pins"), std::to_string(p.floor),
            fmt::format("pinned floor must lie in [1, {}]", spec.sizing.floors));
   const auto& pr = spec.primary;
   if (!(pr.gamma0 > 0 && pr.gamma0 + 0.2 <= 1))
-    fail(field(s, "primary_layout.gamma0"), fmt::format("{}", pr.gamma0), "γ0 must lie in (0, 0.8] so that γ0 + 0.2 <= 1");
+    v.add(field(s, "primary_layout.gamma0"), fmt::format("{}", pr.gamma0), "γ0 must lie in (0, 0.8] so that γ0 + 0.2 <= 1");
   if (!(pr.gamma_step > 0 && pr.gamma_step <= 0.2))
-    fail(field(s, "primary_layout.gamma_step"), fmt::format("{}", pr.gamma_step), "must lie in (0, 0.2]");
+    v.add(field(s, "primary_layout.gamma_step"), fmt::format("{}", pr.gamma_step), "must lie in (0, 0.2]");
   if (pr.retries < 0 || pr.retries > 20)
-    fail(field(s, "primary_layout.retries"), std::to_string(pr.retries), "must lie in [0, 20]");
+    v.add(field(s, "primary_layout.retries"), std::to_string(pr.retries), "must lie in [0, 20]");
   const auto& st = spec.structure;
   if (!(st.young_modulus > 0 && st.cylinder_thickness > 0))
-    fail(field(s, "structure.young_modulus"), fmt::format("{}", st.young_modulus),
+    v.add(field(s, "structure.young_modulus"), fmt::format("{}", st.young_modulus),
          "the central cylinder needs a positive modulus and wall thickness");
   if (!(spec.com_tolerance.minCoeff() > 0))
-    fail(field(s, "detail_layout.com_tolerance"), "", "both tolerances must be positive");
-  if (!(spec.arrays.mass >= 0)) fail(field(s, "solar_arrays.mass"), "", "must not be negative");
+    v.add(field(s, "detail_layout.com_tolerance"), "", "both tolerances must be positive");
+  if (!(spec.arrays.mass >= 0)) v.add(field(s, "solar_arrays.mass"), "", "must not be negative");
+  v.throw_if_any();
 }
 
 }  // namespace satlayout::bus

@@ -6,6 +6,7 @@
 // the rules of the primary and detail layouts. Plain structs filled by
 // bus_spec_reader; validate() checks what any builder must respect.
 
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/mass/part.hpp"
@@ -54,6 +55,8 @@ struct Tank {
 };
 
 enum class Mount { floor, wall };
+inline constexpr EnumNames<Mount, 2> kMountNames{"mount", {{{Mount::floor, "floor"}, {Mount::wall, "wall"}}}};
+constexpr const auto& enum_names(Mount) { return kMountNames; }
 
 // One unit of the equipment list (counts already expanded: PWB -> PWB1, PWB2).
 struct Equipment {
@@ -110,6 +113,9 @@ struct Pin {
 };
 
 enum class AssignmentMethod { milp, pso };
+inline constexpr EnumNames<AssignmentMethod, 2> kAssignmentMethodNames{
+    "assignment method", {{{AssignmentMethod::milp, "milp"}, {AssignmentMethod::pso, "pso"}}}};
+constexpr const auto& enum_names(AssignmentMethod) { return kAssignmentMethodNames; }
 
 struct PrimaryLayoutRules {
   double expected_com_z = 0;  //!< [m] z_e of eq. 2 (launch condition)

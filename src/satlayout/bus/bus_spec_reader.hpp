@@ -9,6 +9,9 @@
 
 namespace satlayout::bus {
 
+// The field definitions (io/spec_fields.hpp) of a bus design file.
+const MapDef& bus_file_fields();
+
 BusSpec read_bus_spec(const SpecNode& root);
 BusSpec read_bus_spec_file(const std::string& path);
 

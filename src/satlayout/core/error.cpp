@@ -3,6 +3,19 @@
 #include <fmt/format.h>
 
 namespace satlayout {
+namespace {
+
+std::string format_all(const std::vector<InputIssue>& issues) {
+  if (issues.empty()) throw std::logic_error("InputError without an issue");
+  std::string out;
+  for (const auto& issue : issues) {
+    if (!out.empty()) out += '\n';
+    out += format_input_error(issue);
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string format_input_error(const SourceLocation& where, const std::string& value,
                                const std::string& rule) {
@@ -23,10 +36,14 @@ std::string format_input_error(const SourceLocation& where, const std::string& v
   return out;
 }
 
+std::string format_input_error(const InputIssue& issue) {
+  return format_input_error(issue.where, issue.value, issue.rule);
+}
+
 InputError::InputError(SourceLocation where, std::string value, std::string rule)
-    : std::runtime_error(format_input_error(where, value, rule)),
-      where_(std::move(where)),
-      value_(std::move(value)),
-      rule_(std::move(rule)) {}
+    : InputError(std::vector<InputIssue>{{std::move(where), std::move(value), std::move(rule)}}) {}
+
+InputError::InputError(std::vector<InputIssue> issues)
+    : std::runtime_error(format_all(issues)), issues_(std::move(issues)) {}
 
 }  // namespace satlayout

@@ -15,12 +15,7 @@
 namespace satlayout {
 namespace {
 
-struct NamedUnit {
-  std::string_view name;
-  double factor;
-  Dimension dimension;
-  bool takes_prefix;
-};
+using NamedUnit = KnownUnit;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -78,7 +73,16 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+constexpr std::array<std::string_view, kPrefixes.size()> kPrefixSymbols = [] {
+  std::array<std::string_view, kPrefixes.size()> out{};
+  for (std::size_t i = 0; i < kPrefixes.size(); ++i) out[i] = kPrefixes[i].symbol;
+  return out;
+}();
+
 }  // namespace
+
+std::span<const KnownUnit> known_units() { return kUnits; }
+std::span<const std::string_view> unit_prefixes() { return kPrefixSymbols; }
 
 std::string to_string(const Dimension& d) {
   std::string out;

@@ -4,6 +4,7 @@
 // dimension against the one the key expects. Angle is kept as its own base
 // dimension so that "90 deg" cannot be given where a length is expected.
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -53,6 +54,18 @@ std::string to_string(const Dimension& d);
 // The SI unit an engineer would write for a dimension ("N*m/rad"), or the
 // base-unit form when it has no common name.
 std::string si_unit_name(const Dimension& d);
+
+// The unit names a quantity may carry and the SI prefixes of those that take
+// one ("kg" is "k" + "g"): what parse_unit knows, for the JSON Schema's
+// pattern of a quantity.
+struct KnownUnit {
+  std::string_view name;
+  double factor;  //!< SI value of one of this unit
+  Dimension dimension;
+  bool takes_prefix;
+};
+std::span<const KnownUnit> known_units();
+std::span<const std::string_view> unit_prefixes();
 
 struct UnitValue {
   double factor = 1.0;  // SI value of one of this unit

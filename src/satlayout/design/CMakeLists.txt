@@ -6,5 +6,6 @@ satlayout_add_layer(design
     stage_cache.cpp
     pipeline.cpp
     design_report.cpp
+    input_kinds.cpp
   DEPS satlayout_report
   PRIVATE_DEPS yaml-cpp)

@@ -1,7 +1,12 @@
 #include "satlayout/design/mission.hpp"
 
+#include "satlayout/attitude/maneuver_reader.hpp"
+#include "satlayout/bus/bus_spec_reader.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/validation.hpp"
+#include "satlayout/io/spec_locate.hpp"
 #include "satlayout/io/spec_node.hpp"
+#include "satlayout/thruster_design/design_reader.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -38,32 +43,76 @@ StageSource stage_source(const SpecNode& node, const YAML::Node& raw, const std:
   return {std::string(e.c_str()) + "\n", mission_file};
 }
 
+const MapDef& thruster_block_fields() {
+  static const MapDef def{"mission_thrusters", "a thruster design block without body and com (the bus gives them)",
+                          thruster_design::design_file_fields().fields_without({"body", "com"})};
+  return def;
+}
+
+const MapDef& budget_fields() {
+  static const MapDef def{
+      "budget",
+      "the bus stage's budget",
+      {opt("bus_runs", fields::integer().in(1, 1000, "must lie in [1, 1000]"), "detail-layout runs; default 1"),
+       opt("bus_iterations", fields::integer().at_least(1, "must be >= 1"),
+           "annealing iterations; default the bus file's")}};
+  return def;
+}
+
+const MapDef& requirements_fields() {
+  static const MapDef def{
+      "requirements",
+      "what the design must meet",
+      {req("pointing_after_settling", fields::quantity(dim::angle), "largest pointing error after settling [rad; \"0.1 deg\"]")}};
+  return def;
+}
+
+FieldType path_or(const MapDef& inline_block) { return fields::one_of({fields::text(), fields::map(inline_block)}); }
+
 }  // namespace
 
+const MapDef& mission_file_fields() {
+  static const MapDef def{
+      "mission_file",
+      "a mission file (satlayout design)",
+      {opt("name", fields::text(), "name of the mission; default the file's stem"),
+       opt("description", fields::text(), "free text"),
+       opt("seed", fields::integer().in(0, 2000000000, "a seed must lie in [0, 2000000000]"), "random seed; default 1"),
+       req("bus", path_or(bus::bus_file_fields()), "a bus design file (relative to this file) or the block itself"),
+       req("thrusters", path_or(thruster_block_fields()),
+           "a thruster design file without body and com (relative to this file) or the block itself"),
+       opt("com_points", fields::integer().in(2, 20, "must lie in [2, 20]"), "deployed points on the CoM path; default 4"),
+       req("maneuvers",
+           fields::list(path_or(attitude::maneuver_file_fields()))
+               .items(1, std::nullopt, "a list of manoeuvre files or inline blocks, at least one"),
+           "the manoeuvres to simulate: files (relative to this file) or blocks"),
+       req("requirements", fields::map(requirements_fields()), "the requirements"),
+       opt("budget", fields::map(budget_fields()), "the bus stage's budget")}};
+  return def;
+}
+
 void validate(const Mission& m) {
-  const auto fail = [&](const std::string& key, const std::string& value, const std::string& rule) {
-    throw InputError(SourceLocation{m.file, 0, 0, key}, value, rule);
-  };
-  if (m.bus.yaml.empty()) fail("bus", "", "required: a bus design file or an inline block");
-  if (m.thrusters.yaml.empty()) fail("thrusters", "", "required: a thruster design block");
-  if (m.bus_runs < 1 || m.bus_runs > 1000) fail("budget.bus_runs", std::to_string(m.bus_runs), "must lie in [1, 1000]");
-  if (m.bus_iterations < 0) fail("budget.bus_iterations", std::to_string(m.bus_iterations), "must be >= 0 (0 = the bus file's)");
-  if (m.com_points < 2 || m.com_points > 20) fail("com_points", std::to_string(m.com_points), "must lie in [2, 20]");
-  if (m.maneuvers.empty()) fail("maneuvers", "", "at least one manoeuvre to simulate");
-  if (!(m.pointing_requirement > 0)) fail("requirements.pointing_after_settling", fmt::format("{}", m.pointing_requirement), "must be > 0");
+  Violations v(m.file);
+  if (m.bus.yaml.empty()) v.add("bus", "", "required: a bus design file or an inline block");
+  if (m.thrusters.yaml.empty()) v.add("thrusters", "", "required: a thruster design block");
+  if (m.bus_runs < 1 || m.bus_runs > 1000) v.add("budget.bus_runs", std::to_string(m.bus_runs), "must lie in [1, 1000]");
+  if (m.bus_iterations < 0)
+    v.add("budget.bus_iterations", std::to_string(m.bus_iterations), "must be >= 0 (0 = the bus file's)");
+  if (m.com_points < 2 || m.com_points > 20) v.add("com_points", std::to_string(m.com_points), "must lie in [2, 20]");
+  if (m.maneuvers.empty()) v.add("maneuvers", "", "at least one manoeuvre to simulate");
+  if (!(m.pointing_requirement > 0))
+    v.add("requirements.pointing_after_settling", fmt::format("{}", m.pointing_requirement), "must be > 0");
+  v.throw_if_any();
 }
 
 Mission read_mission_file(const std::string& path) {
-  const SpecNode root = load_spec_file(path);
-  root.allow_keys({"name", "description", "seed", "bus", "thrusters", "com_points", "maneuvers", "requirements", "budget"});
+  const SpecNode root = load_spec_file(path).typed(mission_file_fields());
+  root.allow_keys(mission_file_fields());
   const YAML::Node raw = YAML::LoadFile(path);
   Mission m;
   m.file = path;
   m.name = root.string_or("name", fs::path(path).stem().string());
-  if (auto s = root.find("seed")) {
-    if (s->integer() < 0 || s->integer() > 2000000000) s->fail("a seed must lie in [0, 2000000000]");
-    m.seed = static_cast<std::uint64_t>(s->integer());
-  }
+  if (auto s = root.find("seed")) m.seed = static_cast<std::uint64_t>(s->integer());  // bounds: declared
   m.bus = stage_source(root.at("bus"), raw["bus"], path);
   m.thrusters = stage_source(root.at("thrusters"), raw["thrusters"], path);
   {
@@ -72,21 +121,11 @@ Mission read_mission_file(const std::string& path) {
     for (const char* key : {"body", "com"})
       if (t[key]) root.at("thrusters").fail(fmt::format("`{}` comes from the bus (the pipeline sets it); leave it out", key));
   }
-  if (auto c = root.find("com_points")) {
-    const long long v = c->integer();
-    if (v < 2 || v > 20) c->fail("must lie in [2, 20]");
-    m.com_points = static_cast<int>(v);
-  }
+  if (auto c = root.find("com_points")) m.com_points = static_cast<int>(c->integer());
   if (auto b = root.find("budget")) {
-    b->allow_keys({"bus_runs", "bus_iterations"});
-    if (auto r = b->find("bus_runs")) {
-      if (r->integer() < 1 || r->integer() > 1000) r->fail("must lie in [1, 1000]");
-      m.bus_runs = static_cast<int>(r->integer());
-    }
-    if (auto r = b->find("bus_iterations")) {
-      if (r->integer() < 1) r->fail("must be >= 1");
-      m.bus_iterations = static_cast<int>(r->integer());
-    }
+    b->allow_keys(budget_fields());
+    if (auto r = b->find("bus_runs")) m.bus_runs = static_cast<int>(r->integer());
+    if (auto r = b->find("bus_iterations")) m.bus_iterations = static_cast<int>(r->integer());
   }
   const SpecNode man = root.at("maneuvers");
   if (!man.is_sequence() || man.size() == 0) man.fail("a list of manoeuvre files or inline blocks, at least one");
@@ -101,9 +140,9 @@ Mission read_mission_file(const std::string& path) {
     m.maneuvers.push_back(ms);
   }
   const SpecNode req = root.at("requirements");
-  req.allow_keys({"pointing_after_settling"});
+  req.allow_keys(requirements_fields());
   m.pointing_requirement = req.at("pointing_after_settling").quantity(dim::angle);
-  validate(m);
+  check_at_source(root, [&] { validate(m); });
   return m;
 }
 

@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+namespace satlayout {
+struct MapDef;
+}
+
 namespace satlayout::design {
 
 struct StageSource {
@@ -35,8 +39,11 @@ struct Mission {
   double pointing_requirement = 0;  //!< [rad] max pointing error after settling, every simulated run
 };
 
-// Throws InputError naming the field, its value and the rule.
+// Throws InputError naming, for every broken rule, the field, its value and the rule.
 void validate(const Mission& mission);
+
+// The field definitions (io/spec_fields.hpp) of a mission file.
+const MapDef& mission_file_fields();
 
 Mission read_mission_file(const std::string& path);
 

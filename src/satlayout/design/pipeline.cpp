@@ -343,7 +343,7 @@ class Pipeline {
     const td::DesignSpec spec = td::read_design_spec(load_spec_text(text, rel(input)));
     td::validate(spec);
     if (spec.objective != td::Objective::fuel)
-      throw InputError(SourceLocation{input.string(), 0, 0, "design.objective"}, std::string(to_string(spec.objective)),
+      throw InputError(SourceLocation{input.string(), 0, 0, "design.objective"}, std::string(enum_name(spec.objective)),
                        "the design pipeline optimises the `fuel` objective about every CoM of the path");
     const td::ThrusterDesignProblem problem(spec);
     auto opts = optimize::optimizer_options_from(spec);

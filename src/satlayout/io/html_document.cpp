@@ -15,15 +15,6 @@ bool valid_id(const std::string& id) {
   return true;
 }
 
-std::string verdict_class(Verdict v) {
-  switch (v) {
-    case Verdict::pass: return "pass";
-    case Verdict::fail: return "fail";
-    case Verdict::info: return "info";
-  }
-  return "info";
-}
-
 // Kept short and print-friendly; no web fonts, no scripts.
 constexpr const char* kStyle = R"css(
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;margin:2em auto;max-width:1100px;color:#222;line-height:1.4}
@@ -92,7 +83,7 @@ void HtmlDocument::table(const HtmlTable& t, const std::string& caption) {
   for (const auto& h : t.header) body_ += "<th>" + html_escape(h) + "</th>";
   body_ += "</tr>\n";
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    body_ += t.verdicts.empty() ? "<tr>" : "<tr class=\"" + verdict_class(t.verdicts[r]) + "\">";
+    body_ += t.verdicts.empty() ? "<tr>" : "<tr class=\"" + std::string(enum_name(t.verdicts[r])) + "\">";
     for (const auto& cell : t.rows[r]) body_ += "<td>" + html_escape(cell) + "</td>";
     body_ += "</tr>\n";
   }
@@ -109,7 +100,7 @@ void HtmlDocument::figure(const std::string& svg, const std::string& caption) {
 }
 
 void HtmlDocument::verdict_line(Verdict v, const std::string& text) {
-  body_ += "<p class=\"verdict " + verdict_class(v) + "\">" + verdict_word(v) + ": " + html_escape(text) + "</p>\n";
+  body_ += "<p class=\"verdict " + std::string(enum_name(v)) + "\">" + verdict_word(v) + ": " + html_escape(text) + "</p>\n";
 }
 
 std::string HtmlDocument::str() const {

@@ -4,12 +4,18 @@
 // SVG figures are embedded inline; tables are plain <table>s; every section
 // has an id so a test (or a reader) can find it.
 
+#include "satlayout/core/enum_names.hpp"
+
 #include <string>
 #include <vector>
 
 namespace satlayout {
 
 enum class Verdict { pass, fail, info };
+// The words are the CSS classes of a row or line (verdict_word gives its label).
+inline constexpr EnumNames<Verdict, 3> kVerdictNames{
+    "verdict", {{{Verdict::pass, "pass"}, {Verdict::fail, "fail"}, {Verdict::info, "info"}}}};
+constexpr const auto& enum_names(Verdict) { return kVerdictNames; }
 
 struct HtmlTable {
   std::vector<std::string> header;

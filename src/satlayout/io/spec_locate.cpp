@@ -32,20 +32,33 @@ SpecNode locate(const SpecNode& root, std::string_view path) {
   return node;
 }
 
+namespace {
+
+// One issue of a model's validate() at the node of its key.
+InputIssue at_source(const SpecNode& root, const InputIssue& issue,
+                     const std::function<std::string(const std::string&)>& rename) {
+  // Located already (a field that kept its own file line), or in another file.
+  if (issue.where.line > 0 || (!issue.where.file.empty() && issue.where.file != root.file())) return issue;
+  const std::string key = rename ? rename(issue.where.key) : issue.where.key;
+  const SpecNode node = locate(root, key);
+  // A field the file leaves to a default (or derives) has no node of its
+  // own: name the field and its value at the nearest node there is.
+  if (node.key_path() != key && !key.empty())
+    return node.issue(key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1) + " = " + issue.value +
+                      ": " + issue.rule);
+  return node.issue(issue.rule);
+}
+
+}  // namespace
+
 void check_at_source(const SpecNode& root, const std::function<void()>& check,
                      const std::function<std::string(const std::string&)>& rename) {
   try {
     check();
   } catch (const InputError& e) {
-    if (!e.where().file.empty()) throw;  // already located
-    const std::string key = rename ? rename(e.where().key) : e.where().key;
-    const SpecNode node = locate(root, key);
-    // A field the file leaves to a default (or derives) has no node of its
-    // own: name the field and its value at the nearest node there is.
-    if (node.key_path() != key && !key.empty())
-      node.fail(key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1) + " = " + e.value() +
-                ": " + e.rule());
-    node.fail(e.rule());
+    std::vector<InputIssue> located;
+    for (const auto& issue : e.issues()) located.push_back(at_source(root, issue, rename));
+    throw InputError(std::move(located));
   }
 }
 

@@ -15,8 +15,9 @@ namespace satlayout {
 // itself when not even the first key is there.
 SpecNode locate(const SpecNode& root, std::string_view key_path);
 
-// Runs `check` (a validate call); an InputError it throws is re-thrown at
-// the located node with the same rule. `rename` may map the model's first
+// Runs `check` (a validate call); an InputError it throws is re-thrown with
+// every issue at its located node, with the same rule. An issue that names a
+// file other than root's, or a line, is kept as it is. `rename` may map the model's first
 // key to the file's (e.g. "constraints" -> "requirements" in a result file).
 void check_at_source(const SpecNode& root, const std::function<void()>& check,
                      const std::function<std::string(const std::string&)>& rename = {});

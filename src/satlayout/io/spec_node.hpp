@@ -1,15 +1,18 @@
 #pragma once
 // Validated reading of YAML input files. A SpecNode is a YAML node that knows
 // its file, its position and its key path, so every error it raises names
-// "file:line:column: key.path = value: rule". Maps must declare the keys they
-// accept (allow_keys); anything else is an error, as are duplicate keys.
+// "file:line:column: key.path = value: rule". Maps accept the keys of their
+// field definitions (allow_keys, io/spec_fields.hpp); anything else is an
+// error, as are duplicate keys. A node read from a defined map knows its
+// field: each accessor checks that the field was declared with that kind (a
+// std::logic_error, a bug, otherwise) and enforces the declared bounds.
 
 #include "satlayout/core/error.hpp"
 #include "satlayout/core/units.hpp"
+#include "satlayout/io/spec_fields.hpp"
 
 #include <Eigen/Dense>
 
-#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,7 +29,8 @@ inline constexpr std::size_t kMaxNameBytes = 64;
 
 class SpecNode {
  public:
-  SpecNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path);
+  SpecNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path,
+           const FieldType* type = nullptr);
   ~SpecNode();
   SpecNode(const SpecNode&);
   SpecNode& operator=(const SpecNode&);
@@ -34,6 +38,12 @@ class SpecNode {
   const std::string& key_path() const { return key_path_; }
   const std::string& file() const { return *file_; }
   SourceLocation location() const;
+  // The declared field of this node; nullptr when read without definitions.
+  const FieldType* type() const { return type_; }
+  // This node read as `type` (an entry point of a reader: the root of an
+  // input kind); a node that has its declaration already keeps it.
+  SpecNode typed(const FieldType& type) const;
+  SpecNode typed(const MapDef& def) const;
 
   bool is_map() const;
   bool is_sequence() const;
@@ -42,11 +52,18 @@ class SpecNode {
 
   // Map access. at() requires the key; find() returns nullopt when absent or null.
   bool has(std::string_view key) const;
+  // Whether this map's definition has `key` (always, without definitions):
+  // for a reader shared by kinds of which only some have the key.
+  bool declares(std::string_view key) const;
   SpecNode at(std::string_view key) const;
   std::optional<SpecNode> find(std::string_view key) const;
-  // Errors on keys outside `allowed` (naming them and the allowed set) and on
-  // duplicate keys. Requires a map.
-  void allow_keys(std::initializer_list<std::string_view> allowed) const;
+  // Errors on keys outside `def` (naming them and the allowed set) and on
+  // duplicate keys. Requires a map. A node without definitions takes `def`.
+  void allow_keys(const MapDef& def) const;
+  // For a map whose keys depend on its discriminator (def.variants): reads
+  // the discriminator (one of the variants' words), checks the keys of that
+  // variant and returns the word.
+  std::string allow_variant_keys(const MapDef& def) const;
   std::vector<std::string> keys() const;
 
   // Sequence access.
@@ -66,8 +83,14 @@ class SpecNode {
   // An angle for keys named *_deg: a bare number is in degrees, as the key
   // says; a string carries its unit ("0.5 rad"). Returns radians.
   double angle_deg() const;
-  // One of `choices`; the error lists them.
-  std::string choice(std::initializer_list<std::string_view> choices) const;
+  // One of `choices` (which must be the declared ones); the error lists them.
+  std::string choice(const std::vector<std::string_view>& choices) const;
+  // One of the words of E's name table (core/enum_names.hpp).
+  template <NamedEnum E>
+  E choice_of() const {
+    return *find_enum<E>(choice(enum_choices<E>()));
+  }
+  Eigen::Vector2d vec2(const Dimension& expected) const;
   Eigen::Vector3d vec3(const Dimension& expected) const;
   Eigen::Matrix3d mat3(const Dimension& expected) const;
   std::vector<double> quantities(const Dimension& expected) const;
@@ -82,12 +105,27 @@ class SpecNode {
 
   // Throws InputError at this node with its value and the rule.
   [[noreturn]] void fail(const std::string& rule) const;
+  // The same, as an issue to collect.
+  InputIssue issue(const std::string& rule) const;
 
  private:
   std::string value_for_message() const;
+  // The declared type to read this node as a `kind` (of dimension `d`):
+  // this node's, or the matching alternative of its one_of; nullptr without
+  // definitions; std::logic_error when the definitions say otherwise.
+  const FieldType* declared(FieldKind kind, const Dimension* d, std::string_view what) const;
+  const Field& declared_key(std::string_view key) const;
+  void check_keys(const std::vector<std::string_view>& allowed) const;
+  void check_bounds(const FieldType* t, double v) const;
+  std::string raw_text() const;
+  double raw_number() const;
+  double raw_quantity(const Dimension& expected) const;
+  std::vector<SpecNode> raw_items(const FieldType* item) const;
+  std::vector<double> raw_quantities(const Dimension& expected) const;
   std::unique_ptr<YAML::Node> node_;
   std::shared_ptr<const std::string> file_;
   std::string key_path_;
+  mutable const FieldType* type_ = nullptr;  // set by allow_keys on a node read without definitions
 };
 
 // Loads and parses a YAML file; a syntax error or a missing file is an

@@ -4,6 +4,7 @@
 // optimiser settings. Plain structs, filled by layout_spec_reader and read by
 // the problem (layout_problem), the optimiser and the verifier.
 
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/layout/shapes2d.hpp"
 #include "satlayout/mass/part.hpp"
 
@@ -19,11 +20,18 @@
 namespace satlayout::layout {
 
 enum class ComponentShape { box, cylinder };
+inline constexpr EnumNames<ComponentShape, 2> kComponentShapeNames{
+    "component shape", {{{ComponentShape::box, "box"}, {ComponentShape::cylinder, "cylinder"}}}};
+constexpr const auto& enum_names(ComponentShape) { return kComponentShapeNames; }
 enum class RotationMode {
   fixed,   // keeps angle_rad
   free,    // any angle about Z (a continuous variable)
   steps90  // multiples of 90 deg from angle_rad (a discrete variable)
 };
+inline constexpr EnumNames<RotationMode, 3> kRotationModeNames{
+    "rotation mode",
+    {{{RotationMode::fixed, "fixed"}, {RotationMode::free, "free"}, {RotationMode::steps90, "steps90"}}}};
+constexpr const auto& enum_names(RotationMode) { return kRotationModeNames; }
 
 struct Component {
   std::string name;
@@ -51,6 +59,10 @@ struct PairRule {
 // Walls of a face's outline: the four sides of a rectangle (in the
 // rectangle's own axes) or the circle itself.
 enum class Wall { plus_x, minus_x, plus_y, minus_y, outline };
+inline constexpr EnumNames<Wall, 5> kWallNames{
+    "wall",
+    {{{Wall::plus_x, "+x"}, {Wall::minus_x, "-x"}, {Wall::plus_y, "+y"}, {Wall::minus_y, "-y"}, {Wall::outline, "outline"}}}};
+constexpr const auto& enum_names(Wall) { return kWallNames; }
 
 // Distance from a component's centre to a wall <= distance.
 struct WallRule {
@@ -73,6 +85,9 @@ struct InertiaAngleRule {
 // Passive-stability inequalities (SPEC §3.3, study L eq. 15-17). Region A
 // uses g7 with eq. 16's g8-g10, region B g7 with eq. 17's g8-g11.
 enum class StabilityRegion { none, a, b };
+inline constexpr EnumNames<StabilityRegion, 3> kStabilityRegionNames{
+    "stability region", {{{StabilityRegion::none, "none"}, {StabilityRegion::a, "A"}, {StabilityRegion::b, "B"}}}};
+constexpr const auto& enum_names(StabilityRegion) { return kStabilityRegionNames; }
 struct StabilityRule {
   StabilityRegion region = StabilityRegion::none;
   std::array<bool, 5> include{true, true, true, true, true};  // g7 .. g11
@@ -357,7 +372,5 @@ Footprint component_footprint(const Component& c, double x, double y, double ang
 // Every component (at `pose`) and every fixed part.
 std::vector<Part> all_parts(const LayoutSpec& spec, const Pose& pose);
 
-const char* wall_name(Wall wall);
-const char* rotation_name(RotationMode mode);
 
 }  // namespace satlayout::layout

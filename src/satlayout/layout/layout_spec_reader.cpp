@@ -15,36 +15,276 @@
 namespace satlayout::layout {
 namespace {
 
-Eigen::Vector2d vec2(const SpecNode& n, const Dimension& d) {
-  if (!n.is_sequence() || n.size() != 2) n.fail("must be a list of 2 values [x, y]");
-  const auto v = n.quantities(d);
-  return {v[0], v[1]};
+const MapDef& footprint_fields() {
+  static const MapDef def{
+      "footprint",
+      "a circle or a rectangle in the face plane (body X, Y)",
+      {req("shape", fields::choice({"circle", "rectangle"}), "circle or rectangle"),
+       opt("radius", fields::quantity(dim::length).positive(), "circle radius [m]"),
+       opt("size", fields::vec2(dim::length).above(0, "both sides must be positive (m)"),
+           "rectangle sides [x, y] before rotation [m]"),
+       opt("center", fields::vec2(dim::length), "centre [x, y] [m]; default [0, 0]"),
+       opt("rotation_deg", fields::angle_deg(), "rectangle rotation about Z [deg unless a unit is given]; default 0"),
+       note_field()},
+      "shape",
+      {{"circle", {"shape", "radius", "center", "note"}, {"radius"}},
+       {"rectangle", {"shape", "size", "center", "rotation_deg", "note"}, {"size"}}}};
+  return def;
+}
+
+const MapDef& domain_fields() {
+  static const MapDef def{
+      "domain",
+      "one face (floor side) where components stand",
+      {req("face", fields::name(), "name of the face, no spaces or slashes (it names the SVG file)"),
+       req("z", fields::quantity(dim::length), "height of the face plane along body Z [m]"),
+       req("side", fields::choice({"above", "below"}), "which side of the plane the parts stand on"),
+       req("outline", fields::map(footprint_fields()), "the usable area"),
+       opt("keep_outs", fields::list(fields::map(footprint_fields())), "areas no part may overlap"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& component_fields() {
+  static const MapDef def{
+      "component",
+      "one box or cylinder to place on a face",
+      {req("name", fields::name(), "unique name of the component"),
+       req("shape", fields::choice_of<ComponentShape>(), "box or cylinder"),
+       opt("size", fields::vec3(dim::length).above(0, "every side must be positive (m)"), "box [a, b, h] [m]"),
+       opt("radius", fields::quantity(dim::length).positive(), "cylinder radius [m]"),
+       opt("height", fields::quantity(dim::length).positive(), "cylinder height [m]"),
+       req("mass", fields::quantity(dim::mass).positive(), "mass [kg]"),
+       req("face", fields::name(), "the domain's face it stands on"),
+       opt("position", fields::one_of({fields::vec2(dim::length), fields::vec3(dim::length)}),
+           "start (or fixed) CoM [x, y] in the face plane [m], or [x, y, z] with z where the face puts it"),
+       opt("fixed", fields::boolean(), "keeps position and rotation; default false"),
+       opt("rotation", fields::choice_of<RotationMode>(),
+           "fixed, free (any angle) or steps90 (multiples of 90 deg); default fixed; a cylinder is fixed"),
+       opt("rotation_deg", fields::angle_deg(), "rotation about Z [deg unless a unit is given]; default 0"),
+       note_field()},
+      "shape",
+      {{"box", {"name", "shape", "size", "mass", "face", "position", "fixed", "rotation", "rotation_deg", "note"},
+        {"size"}},
+       {"cylinder",
+        {"name", "shape", "radius", "height", "mass", "face", "position", "fixed", "rotation", "rotation_deg", "note"},
+        {"radius", "height"}}}};
+  return def;
+}
+
+const MapDef& wall_rule_fields() {
+  static const MapDef def{
+      "wall_rule",
+      "a component's centre within a distance of a wall of its face",
+      {req("part", fields::name(), "the component"),
+       req("wall", fields::choice_of<Wall>(), "+x, -x, +y, -y (a rectangle's own axes) or outline (a circle)"),
+       req("distance", fields::quantity(dim::length).non_negative(), "largest distance centre-wall [m]"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& com_box_fields() {
+  static const MapDef def{
+      "com_box",
+      "the CoM within a box around an expected point",
+      {opt("expected", fields::vec2(dim::length), "expected CoM [x, y] [m]; default [0, 0]"),
+       req("tolerance", fields::vec2(dim::length).at_least(0, "tolerances must not be negative (m)"),
+           "tolerance [dx, dy] [m]"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& inertia_angle_fields() {
+  static const MapDef def{
+      "inertia_angle",
+      "the principal axes within an angle of the body axes",
+      {req("max",
+           fields::quantity(dim::angle).with_bounds(
+               {0.0, std::numbers::pi / 4, true, true, "must lie between 0 and 45 deg (exclusive)"}),
+           "largest angle [rad; \"5 deg\"], between 0 and 45 deg"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& stability_fields() {
+  static const MapDef def{
+      "stability",
+      "passive-stability inequalities g7-g11 (study L eq. 15-17)",
+      {req("region", fields::choice_of<StabilityRegion>(), "none, A or B"),
+       opt("include", fields::list(fields::choice({"g7", "g8", "g9", "g10", "g11"})),
+           "the inequalities to hold; default g7-g10 (A), g7-g11 (B)"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& constraints_fields() {
+  static const MapDef def{
+      "constraints",
+      "the layout's constraints",
+      {opt("com", fields::map(com_box_fields()), "CoM box"),
+       opt("near", fields::list(fields::map(pair_rule_fields())), "pairs whose centres are at most distance apart"),
+       opt("far", fields::list(fields::map(pair_rule_fields())), "pairs whose centres are at least distance apart"),
+       opt("near_wall", fields::list(fields::map(wall_rule_fields())), "components near a wall"),
+       opt("inertia_angle", fields::map(inertia_angle_fields()), "largest inertia angle"),
+       opt("stability", fields::map(stability_fields()), "passive stability"),
+       note_field()}};
+  return def;
+}
+
+const MapDef& objective_weights_fields() {
+  static const MapDef def{
+      "objective_weights",
+      "weights of the objective f = products (|Ixy| + |Iyz| + |Izx|) + moments (Ix + Iy + Iz)",
+      {opt("products", fields::number().at_least(0, "weights must not be negative"), "weight of the products; default 0"),
+       opt("moments", fields::number().at_least(0, "weights must not be negative"), "weight of the moments; default 0")}};
+  return def;
+}
+
+FieldType objective_type() {
+  return fields::one_of({fields::choice({"products", "moments"}), fields::map(objective_weights_fields())});
+}
+
+FieldType number_or_auto(FieldType number) { return fields::one_of({std::move(number), fields::choice({"auto"})}); }
+
+const MapDef& optimizer_fields() {
+  using fields::integer;
+  using fields::integer_or_auto;
+  using fields::number;
+  static const MapDef def{
+      "layout_optimizer",
+      "the layout optimiser's settings (docs/layout.md); `auto`: chosen by the problem's size",
+      {opt("seed", integer().at_least(0, "must not be negative"), "first run's seed; default 1"),
+       opt("runs", integer_or_auto(1, 10000, "must lie in [1, 10000] or be auto"), "independent runs; default auto"),
+       opt("circle_accuracy", fields::quantity(dim::length).positive(), "largest bulge of the circles beyond a box [m]"),
+       opt("tolerance", fields::quantity(dim::length).non_negative(), "overlap and distance tolerance [m]"),
+       opt("penalty_start", number().above(0, "must be greater than 0"), "first penalty weight"),
+       opt("penalty_growth", number().above(1, "must be greater than 1"), "penalty weight factor per round"),
+       opt("penalty_max", number().above(0, "must be greater than 0"), "largest penalty weight"),
+       opt("iterations", integer().in(0, 100000000, "must lie in [0, 100000000]"), "annealing iterations"),
+       opt("patience", integer_or_auto(1, 100000000, "must lie in [1, 100000000] or be auto"), "iterations without gain"),
+       opt("local_evaluations", integer_or_auto(10, 100000000, "must lie in [10, 100000000] or be auto"),
+           "evaluations of a local solve"),
+       opt("anneal_violation_target", number_or_auto(number().above(0, "must be positive (normalised) or auto")),
+           "violation the annealing aims at (normalised)"),
+       opt("anneal_penalty_span", number(), "penalty span of the annealing (>= 1)"),
+       opt("polish_rounds", integer().in(1, 100000, "must lie in [1, 100000]"), "polish rounds"),
+       opt("polish_evaluation_factor", integer().in(1, 100000, "must lie in [1, 100000]"), "polish evaluation factor"),
+       opt("polish_margin", number(), "polish margin (>= 0)"),
+       opt("polish_overlap", number(), "polish overlap, a share of tolerance in (0, 1]"),
+       opt("dense_move_share", number(), "share of dense moves in [0, 1]"),
+       opt("similar_area", number(), "areas alike within this share in [0, 1)"),
+       opt("screen_moves", integer_or_auto(1, 1000, "must lie in [1, 1000] or be auto"), "moves screened per step"),
+       opt("repair_iterations", integer().in(0, 100000000, "must lie in [0, 100000000]"), "repair iterations"),
+       opt("repair_patience", integer().in(1, 100000000, "must lie in [1, 100000000]"), "repair patience"),
+       opt("repair_relocations", integer().in(0, 100000, "must lie in [0, 100000]"), "repair relocations"),
+       opt("refine_circles", integer().in(1, 16, "must lie in [1, 16]"), "circles per box in the refine stage"),
+       opt("candidates", integer_or_auto(1, 64, "must lie in [1, 64] or be auto"), "candidates per step"),
+       opt("chains", integer_or_auto(1, 64, "must lie in [1, 64] or be auto"), "annealing chains"),
+       opt("local_solver", fields::choice({"auto", "nlopt", "lbfgspp"}), "the L-BFGS of the local solves"),
+       opt("time_limit", fields::quantity(dim::time).at_least(0, "must not be negative (s; 0: no limit)"),
+           "wall-time limit [s]; 0: none"),
+       opt("max_evaluations", integer().at_least(0, "must not be negative (0: no limit)"), "evaluation limit; 0: none"),
+       opt("stall_window", integer_or_auto(0, 100000000, "must lie in [0, 100000000] or be auto"),
+           "steps of the stall stop; 0: off"),
+       opt("stall_tolerance", number_or_auto(number().in_open_right(0, 1, "must lie in [0, 1) or auto")),
+           "relative gain below which a window stalls"),
+       opt("refine_evaluations", integer_or_auto(0, 100000000, "must lie in [0, 100000000] or be auto"),
+           "evaluations of the refine stage; 0: none"),
+       opt("refine_cooling", number(), "refine cooling in (0, 1]"),
+       opt("refine_work", number_or_auto(number().above(0, "must be positive (evaluations x parts) or auto")),
+           "refine work (evaluations x parts)"),
+       opt("swap_tries", integer_or_auto(0, 100000000, "must lie in [0, 100000000] or be auto"),
+           "swap descent tries; 0: none"),
+       opt("swap_similar_area", number(), "swap areas alike within this share in [0, 1)"),
+       opt("swap_doubles", number_or_auto(number().at_least(0, "must be at least 0 (CoM-box tolerances; 0: off) or auto")),
+           "double swaps (CoM-box tolerances); 0: off"),
+       opt("reject_early", number_or_auto(number().at_least(0, "must be at least 0 (0: off) or auto")),
+           "early rejection; 0: off"),
+       note_field()}};
+  return def;
+}
+
+// The fields a layout input and a layout result have alike.
+std::vector<Field> common_layout_fields() {
+  return {opt("description", fields::text(), "free text"),
+          req("domains", fields::list(fields::map(domain_fields())).items(1, std::nullopt, "must list at least one domain"),
+              "the faces"),
+          req("components",
+              fields::list(fields::map(component_fields())).items(1, std::nullopt, "must list at least one component"),
+              "the components to place, names unique"),
+          opt("fixed_parts", parts_list_type(), "parts that do not move (structure, tanks), as in a parts file"),
+          opt("optimizer", fields::map(optimizer_fields()), "optimiser settings")};
+}
+
+}  // namespace
+
+const MapDef& pair_rule_fields() {
+  static const MapDef def{"pair_rule",
+                          "a centre-distance rule between two components",
+                          {req("a", fields::name(), "a component"), req("b", fields::name(), "another component"),
+                           req("distance", fields::quantity(dim::length).positive(), "centre distance [m]"),
+                           note_field()}};
+  return def;
+}
+
+const MapDef& layout_file_fields() {
+  static const MapDef def{"layout_file", "a layout input (satlayout layout optimize)", [] {
+                            auto f = common_layout_fields();
+                            f.push_back(opt("constraints", fields::map(constraints_fields()), "the constraints"));
+                            f.push_back(req("objective", objective_type(),
+                                            "products, moments or weights {products, moments}"));
+                            return f;
+                          }()};
+  return def;
+}
+
+const MapDef& layout_result_fields() {
+  static const MapDef def{
+      "layout_result", "a layout result (result.json of satlayout layout optimize, read by layout check)", [] {
+        auto f = common_layout_fields();
+        f.push_back(req("format", fields::any(), "satlayout-layout-result-1"));
+        f.push_back(opt("source", fields::any(), "the input file"));
+        f.push_back(opt("requirements", fields::map(constraints_fields()), "the constraints as given"));
+        f.push_back(req("objective_terms", objective_type(), "the objective's weights"));
+        for (const char* key : {"objective", "feasible", "constraints", "mass_properties", "runs", "statistics", "units",
+                                "interrupted", "runs_requested", "design"})
+          f.push_back(opt(key, fields::any(), "written by the optimiser; recomputed, not read"));
+        return f;
+      }()};
+  return def;
+}
+
+namespace {
+
+// A helper given the bounds of a declared field checks they are the declared ones.
+void check_declared_range(const SpecNode& v, double lo, double hi) {
+  const FieldType* t = v.type();
+  if (!t) return;
+  const FieldType* n = t->kind == FieldKind::one_of ? &t->parts.front() : t;
+  if (!(n->bounds.min == lo && n->bounds.max == hi))
+    throw std::logic_error(fmt::format("field definitions: {} is read in [{}, {}] but declared otherwise", v.key_path(),
+                                       lo, hi));
 }
 
 Footprint read_footprint(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map {shape: circle|rectangle, ...}");
-  const std::string shape = n.at("shape").choice({"circle", "rectangle"});
+  const std::string shape = n.allow_variant_keys(footprint_fields());
   if (shape == "circle") {
-    n.allow_keys({"shape", "radius", "center", "note"});
     Circle c;
     c.radius = n.positive("radius", dim::length);
-    if (const auto cn = n.find("center")) c.center = vec2(*cn, dim::length);
+    if (const auto cn = n.find("center")) c.center = cn->vec2(dim::length);
     return c;
   }
-  n.allow_keys({"shape", "size", "center", "rotation_deg", "note"});
   Rect r;
-  const auto sn = n.at("size");
-  const Eigen::Vector2d size = vec2(sn, dim::length);
-  if (!(size.x() > 0 && size.y() > 0)) sn.fail("both sides must be positive (m)");
-  r.half_size = 0.5 * size;
-  if (const auto cn = n.find("center")) r.center = vec2(*cn, dim::length);
+  r.half_size = 0.5 * n.at("size").vec2(dim::length);  // both sides positive: the declared bound
+  if (const auto cn = n.find("center")) r.center = cn->vec2(dim::length);
   if (const auto an = n.find("rotation_deg")) r.angle = an->angle_deg();
   return r;
 }
 
 Domain read_domain(const SpecNode& n) {
   if (!n.is_map()) n.fail("each domain must be a map");
-  n.allow_keys({"face", "z", "side", "outline", "keep_outs", "note"});
+  n.allow_keys(domain_fields());
   Domain d;
   d.face = n.at("face").name();
   if (d.face.empty() || d.face.find_first_of("/\\ ") != std::string::npos)
@@ -64,17 +304,10 @@ Component read_component(const SpecNode& n, const std::map<std::string, std::siz
   if (!n.is_map()) n.fail("each component must be a map");
   Component c;
   c.name = n.at("name").name();
-  const std::string shape = n.at("shape").choice({"box", "cylinder"});
-  if (shape == "box") {
-    n.allow_keys({"name", "shape", "size", "mass", "face", "position", "fixed", "rotation", "rotation_deg", "note"});
-    c.shape = ComponentShape::box;
-    const auto sn = n.at("size");
-    c.size = sn.vec3(dim::length);
-    if (!(c.size.minCoeff() > 0)) sn.fail("every side must be positive (m)");
+  c.shape = parse_enum<ComponentShape>(n.allow_variant_keys(component_fields()));
+  if (c.shape == ComponentShape::box) {
+    c.size = n.at("size").vec3(dim::length);  // every side positive: the declared bound
   } else {
-    n.allow_keys({"name", "shape", "radius", "height", "mass", "face", "position", "fixed", "rotation",
-                  "rotation_deg", "note"});
-    c.shape = ComponentShape::cylinder;
     c.radius = n.positive("radius", dim::length);
     c.height = n.positive("height", dim::length);
   }
@@ -96,14 +329,11 @@ Component read_component(const SpecNode& n, const std::map<std::string, std::siz
                              d.normal_sign > 0 ? "plus" : "minus"));
       c.xy = p.head<2>();
     } else {
-      c.xy = vec2(*pn, dim::length);
+      c.xy = pn->vec2(dim::length);
     }
   }
   c.rotation = RotationMode::fixed;
-  if (const auto rn = n.find("rotation")) {
-    const std::string mode = rn->choice({"fixed", "free", "steps90"});
-    c.rotation = mode == "free" ? RotationMode::free : mode == "steps90" ? RotationMode::steps90 : RotationMode::fixed;
-  }
+  if (const auto rn = n.find("rotation")) c.rotation = rn->choice_of<RotationMode>();
   if (const auto an = n.find("rotation_deg")) c.angle_rad = an->angle_deg();
   // A cylinder looks the same at every angle: its rotation is no variable.
   if (c.shape == ComponentShape::cylinder) c.rotation = RotationMode::fixed;
@@ -121,7 +351,7 @@ std::vector<PairRule> read_pairs(const SpecNode& list, const std::map<std::strin
   std::vector<PairRule> out;
   for (const auto& item : list.items()) {
     if (!item.is_map()) item.fail("must be a map {a, b, distance}");
-    item.allow_keys({"a", "b", "distance", "note"});
+    item.allow_keys(pair_rule_fields());
     PairRule r;
     r.a = component_index(item.at("a"), names);
     r.b = component_index(item.at("b"), names);
@@ -136,13 +366,10 @@ std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::strin
   std::vector<WallRule> out;
   for (const auto& item : list.items()) {
     if (!item.is_map()) item.fail("must be a map {part, wall, distance}");
-    item.allow_keys({"part", "wall", "distance", "note"});
+    item.allow_keys(wall_rule_fields());
     WallRule r;
     r.component = component_index(item.at("part"), names);
-    const auto wn = item.at("wall");
-    const std::string w = wn.choice({"+x", "-x", "+y", "-y", "outline"});
-    r.wall = w == "+x" ? Wall::plus_x : w == "-x" ? Wall::minus_x : w == "+y" ? Wall::plus_y
-             : w == "-y" ? Wall::minus_y : Wall::outline;
+    r.wall = item.at("wall").choice_of<Wall>();
     r.distance = item.non_negative("distance", dim::length);
     out.push_back(r);
   }
@@ -151,29 +378,25 @@ std::vector<WallRule> read_walls(const SpecNode& list, const std::map<std::strin
 
 void read_constraints(const SpecNode& n, LayoutSpec& spec, const std::map<std::string, std::size_t>& names) {
   if (!n.is_map()) n.fail("must be a map");
-  n.allow_keys({"com", "near", "far", "near_wall", "inertia_angle", "stability", "note"});
+  n.allow_keys(constraints_fields());
   if (const auto c = n.find("com")) {
-    c->allow_keys({"expected", "tolerance", "note"});
+    c->allow_keys(com_box_fields());
     spec.com.enabled = true;
-    if (const auto e = c->find("expected")) spec.com.expected = vec2(*e, dim::length);
-    const auto tn = c->at("tolerance");
-    spec.com.tolerance = vec2(tn, dim::length);
-    if (!(spec.com.tolerance.minCoeff() >= 0)) tn.fail("tolerances must not be negative (m)");
+    if (const auto e = c->find("expected")) spec.com.expected = e->vec2(dim::length);
+    spec.com.tolerance = c->at("tolerance").vec2(dim::length);  // not negative: the declared bound
   }
   if (const auto p = n.find("near")) spec.near = read_pairs(*p, names);
   if (const auto p = n.find("far")) spec.far = read_pairs(*p, names);
   if (const auto p = n.find("near_wall")) spec.near_wall = read_walls(*p, names);
   if (const auto a = n.find("inertia_angle")) {
-    a->allow_keys({"max", "note"});
+    a->allow_keys(inertia_angle_fields());
     spec.inertia_angle.enabled = true;
     const auto mn = a->at("max");
     spec.inertia_angle.max_rad = mn.quantity(dim::angle);
   }
   if (const auto s = n.find("stability")) {
-    s->allow_keys({"region", "include", "note"});
-    const std::string region = s->at("region").choice({"none", "A", "B"});
-    spec.stability.region = region == "A" ? StabilityRegion::a : region == "B" ? StabilityRegion::b
-                                                                               : StabilityRegion::none;
+    s->allow_keys(stability_fields());
+    spec.stability.region = s->at("region").choice_of<StabilityRegion>();
     spec.stability.include = {true, true, true, true, spec.stability.region == StabilityRegion::b};
     if (const auto inc = s->find("include")) {
       if (!inc->is_sequence()) inc->fail("must be a list of g7, g8, g9, g10, g11");
@@ -196,7 +419,7 @@ Objective read_objective(const SpecNode& n) {
     return o;
   }
   if (!n.is_map()) n.fail("must be products, moments or a map {products: weight, moments: weight}");
-  n.allow_keys({"products", "moments"});
+  n.allow_keys(objective_weights_fields());
   o.w_products = n.has("products") ? n.at("products").number() : 0;
   o.w_moments = n.has("moments") ? n.at("moments").number() : 0;
   if (!(o.w_products >= 0 && o.w_moments >= 0)) n.fail("weights must not be negative");
@@ -207,6 +430,7 @@ Objective read_objective(const SpecNode& n) {
 int read_count(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi) {
   const auto v = n.find(key);
   if (!v) return fallback;
+  check_declared_range(*v, static_cast<double>(lo), static_cast<double>(hi));
   const long long k = v->integer();
   if (k < lo || k > hi) v->fail(fmt::format("must lie in [{}, {}]", lo, hi));
   return static_cast<int>(k);
@@ -215,6 +439,8 @@ int read_count(const SpecNode& n, std::string_view key, int fallback, long long 
 double read_positive_number(const SpecNode& n, std::string_view key, double fallback, double lo) {
   const auto v = n.find(key);
   if (!v) return fallback;
+  if (v->type() && !(v->type()->bounds.min == lo && v->type()->bounds.min_exclusive))
+    throw std::logic_error(fmt::format("field definitions: {} is read above {} but declared otherwise", v->key_path(), lo));
   const double x = v->number();
   if (!(x > lo)) v->fail(fmt::format("must be greater than {}", lo));
   return x;
@@ -234,12 +460,7 @@ double read_number_or_auto(const SpecNode& n, std::string_view key, double fallb
 
 OptimizerSettings read_settings(const SpecNode& n) {
   if (!n.is_map()) n.fail("must be a map");
-  n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
-                "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
-                "polish_rounds", "polish_evaluation_factor", "polish_margin", "polish_overlap", "dense_move_share", "similar_area", "screen_moves", "repair_iterations",
-                "repair_patience", "repair_relocations", "refine_circles", "candidates", "chains", "local_solver", "time_limit", "max_evaluations", "stall_window",
-                "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
-                "swap_tries", "swap_similar_area", "swap_doubles", "reject_early", "note"});
+  n.allow_keys(optimizer_fields());
   OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
@@ -314,6 +535,7 @@ int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, lo
   const auto v = n.find(key);
   if (!v) return fallback;
   if (v->is_scalar() && v->text() == "auto") return auto_value;
+  check_declared_range(*v, static_cast<double>(lo), static_cast<double>(hi));
   const std::string rule = fmt::format("must lie in [{}, {}] or be auto", lo, hi);
   long long k = 0;
   try {
@@ -325,14 +547,11 @@ int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, lo
   return static_cast<int>(k);
 }
 
-LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
+LayoutSpec read_layout_spec(const SpecNode& file_root, SpecForm form) {
+  const MapDef& def = form == SpecForm::input ? layout_file_fields() : layout_result_fields();
+  const SpecNode root = file_root.typed(def);
   if (!root.is_map()) root.fail("a layout file must be a map");
-  if (form == SpecForm::input)
-    root.allow_keys({"description", "domains", "components", "fixed_parts", "constraints", "objective", "optimizer"});
-  else
-    root.allow_keys({"format", "source", "description", "domains", "components", "fixed_parts", "requirements",
-                     "objective_terms", "optimizer", "objective", "feasible", "constraints", "mass_properties",
-                     "runs", "statistics", "units", "interrupted", "runs_requested", "design"});
+  root.allow_keys(def);
   LayoutSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");

@@ -15,6 +15,13 @@ namespace satlayout::layout {
 
 enum class SpecForm { input, result };
 
+// The field definitions (io/spec_fields.hpp) of a layout input and of a
+// layout result (what `layout check` reads of it).
+const MapDef& layout_file_fields();
+const MapDef& layout_result_fields();
+// A centre-distance rule {a, b, distance} (the bus design's too).
+const MapDef& pair_rule_fields();
+
 LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form = SpecForm::input);
 LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form = SpecForm::input);
 

@@ -134,7 +134,7 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
     const Eigen::Vector2d p = centre(r.component);
     const Domain& dom = spec.domains[spec.components[r.component].domain];
     const double dist = near_wall_distance(dom, r.wall, p);
-    rep.constraints.push_back(make(fmt::format("near wall {} {}", spec.components[r.component].name, wall_name(r.wall)),
+    rep.constraints.push_back(make(fmt::format("near wall {} {}", spec.components[r.component].name, enum_name(r.wall)),
                                    dist, r.distance, true, "m"));
   }
   if (spec.inertia_angle.enabled) {

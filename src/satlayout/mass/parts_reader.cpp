@@ -10,6 +10,78 @@
 #include <set>
 
 namespace satlayout {
+
+const MapDef& rotation_fields() {
+  static const MapDef def{"rotation",
+                          "a rotation part -> body: {axis, angle} or {matrix}",
+                          {opt("axis", fields::vec3(dim::none), "rotation axis [x, y, z] in body axes (any length but 0)"),
+                           opt("angle", fields::quantity(dim::angle), "rotation angle about axis [rad; \"45 deg\"]"),
+                           opt("matrix", fields::mat3(dim::none), "rotation matrix part -> body, 3 rows (orthonormal, det +1)")}};
+  return def;
+}
+
+namespace {
+
+const MapDef& inertia_components_fields() {
+  const auto moment = [](const char* what) { return std::string(what) + " [kg*m^2]"; };
+  static const MapDef def{"inertia_components",
+                          "an inertia tensor about the part's CoM in part axes, by components",
+                          {req("xx", fields::quantity(dim::inertia), moment("Ixx")),
+                           req("yy", fields::quantity(dim::inertia), moment("Iyy")),
+                           req("zz", fields::quantity(dim::inertia), moment("Izz")),
+                           opt("xy", fields::quantity(dim::inertia), moment("product Ixy (positive-sum form; default 0)")),
+                           opt("yz", fields::quantity(dim::inertia), moment("product Iyz (positive-sum form; default 0)")),
+                           opt("xz", fields::quantity(dim::inertia), moment("product Ixz (positive-sum form; default 0)"))}};
+  return def;
+}
+
+}  // namespace
+
+const MapDef& part_fields() {
+  static const MapDef def{
+      "part",
+      "one part: a solid, panel, point mass or given inertia at a position",
+      {req("name", fields::name(), "unique name of the part"),
+       req("shape", fields::choice({"box", "cylinder", "panel", "hollow_cylinder", "point", "given"}),
+           "box, cylinder, panel, hollow_cylinder, point or given (inertia)"),
+       req("mass", fields::quantity(dim::mass).positive(), "mass [kg]"),
+       req("position", fields::vec3(dim::length), "CoM of the part in body axes [x, y, z] [m]"),
+       opt("rotation_deg", fields::angle_deg(), "rotation about body Z [deg unless a unit is given]; default 0"),
+       opt("rotation", fields::map(rotation_fields()), "rotation part -> body: {axis, angle} or {matrix}"),
+       opt("size", fields::vec3(dim::length), "box or panel edges [a, b, h] along part x, y, z [m] (a panel's h may be 0)"),
+       opt("radius", fields::quantity(dim::length).positive(), "outer radius [m] (cylinder, hollow_cylinder)"),
+       opt("inner_radius", fields::quantity(dim::length).non_negative(), "inner radius [m] (hollow_cylinder), below radius"),
+       opt("height", fields::quantity(dim::length).positive(), "height along part z [m] (cylinder, hollow_cylinder)"),
+       opt("inertia", fields::one_of({fields::map(inertia_components_fields()), fields::mat3(dim::inertia)}),
+           "inertia about the part's CoM in part axes [kg*m^2]: 3 rows or {xx, yy, zz, xy, yz, xz} (shape given)"),
+       note_field()},
+      "shape",
+      {{"box", {"name", "shape", "mass", "position", "rotation_deg", "rotation", "size", "note"}, {"size"}},
+       {"cylinder", {"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "height", "note"},
+        {"radius", "height"}},
+       {"panel", {"name", "shape", "mass", "position", "rotation_deg", "rotation", "size", "note"}, {"size"}},
+       {"hollow_cylinder",
+        {"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "inner_radius", "height", "note"},
+        {"radius", "inner_radius", "height"}},
+       {"point", {"name", "shape", "mass", "position", "note"}, {}},
+       {"given", {"name", "shape", "mass", "position", "rotation_deg", "rotation", "inertia", "note"}, {"inertia"}}}};
+  return def;
+}
+
+const FieldType& parts_list_type() {
+  static const FieldType t =
+      fields::list(fields::map(part_fields())).items(1, std::nullopt, "must list at least one part");
+  return t;
+}
+
+const MapDef& parts_file_fields() {
+  static const MapDef def{"parts_file",
+                          "a parts file (satlayout massprops)",
+                          {req("parts", parts_list_type(), "the parts; names unique"),
+                           opt("description", fields::text(), "free text")}};
+  return def;
+}
+
 namespace {
 
 Eigen::Vector3d positive_size(const SpecNode& node, bool thickness_may_be_zero) {
@@ -27,7 +99,7 @@ Eigen::Matrix3d read_given_inertia(const SpecNode& node) {
   const auto n = node.at("inertia");
   Eigen::Matrix3d I;
   if (n.is_map()) {
-    n.allow_keys({"xx", "yy", "zz", "xy", "yz", "xz"});
+    n.allow_keys(inertia_components_fields());
     const double xy = n.quantity_or("xy", dim::inertia, 0);
     const double yz = n.quantity_or("yz", dim::inertia, 0);
     const double xz = n.quantity_or("xz", dim::inertia, 0);
@@ -56,7 +128,7 @@ Eigen::Matrix3d read_rotation(const SpecNode& map) {
   if (deg && rot) rot->fail("give either rotation_deg or rotation, not both");
   if (deg) return rotation_about_z(deg->angle_deg());
   if (!rot) return Eigen::Matrix3d::Identity();
-  rot->allow_keys({"axis", "angle", "matrix"});
+  rot->allow_keys(rotation_fields());
   if (rot->has("matrix")) {
     if (rot->has("axis") || rot->has("angle")) rot->fail("give either matrix or axis and angle");
     const auto mnode = rot->at("matrix");
@@ -76,18 +148,7 @@ Part read_part(const SpecNode& node) {
   if (!node.is_map()) node.fail("each part must be a map");
   Part part;
   part.name = node.at("name").name();
-  const std::string shape = node.at("shape").choice({"box", "cylinder", "panel", "hollow_cylinder", "point", "given"});
-  if (shape == "box" || shape == "panel")
-    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "size", "note"});
-  else if (shape == "cylinder")
-    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "height", "note"});
-  else if (shape == "hollow_cylinder")
-    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "radius", "inner_radius",
-                     "height", "note"});
-  else if (shape == "point")
-    node.allow_keys({"name", "shape", "mass", "position", "note"});
-  else
-    node.allow_keys({"name", "shape", "mass", "position", "rotation_deg", "rotation", "inertia", "note"});
+  const std::string shape = node.allow_variant_keys(part_fields());
 
   part.mass = node.positive("mass", dim::mass);
   part.position_B = node.at("position").vec3(dim::length);
@@ -113,7 +174,8 @@ Part read_part(const SpecNode& node) {
   return part;
 }
 
-std::vector<Part> read_parts(const SpecNode& list) {
+std::vector<Part> read_parts(const SpecNode& list_node) {
+  const SpecNode list = list_node.typed(parts_list_type());
   std::vector<Part> parts;
   std::set<std::string> names;
   for (const auto& item : list.items()) {
@@ -121,14 +183,15 @@ std::vector<Part> read_parts(const SpecNode& list) {
     if (!names.insert(parts.back().name).second)
       item.at("name").fail("duplicate part name (names must be unique)");
   }
-  if (parts.empty()) list.fail("must list at least one part");
   return parts;
 }
 
-std::vector<Part> read_parts_file(const std::string& path) {
-  const SpecNode root = load_spec_file(path);
-  root.allow_keys({"parts", "description"});
+std::vector<Part> read_parts_spec(const SpecNode& file_root) {
+  const SpecNode root = file_root.typed(parts_file_fields());
+  root.allow_keys(parts_file_fields());
   return read_parts(root.at("parts"));
 }
+
+std::vector<Part> read_parts_file(const std::string& path) { return read_parts_spec(load_spec_file(path)); }
 
 }  // namespace satlayout

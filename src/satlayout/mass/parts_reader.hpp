@@ -14,10 +14,18 @@
 
 namespace satlayout {
 
+// The field definitions (io/spec_fields.hpp): a part, a rotation, a list of
+// parts (layout fixed_parts, bus other_masses) and a parts file.
+const MapDef& part_fields();
+const MapDef& rotation_fields();
+const FieldType& parts_list_type();
+const MapDef& parts_file_fields();
+
 Part read_part(const SpecNode& node);
 // A list of parts; names must be unique.
 std::vector<Part> read_parts(const SpecNode& list);
-// A whole parts file: a map with the single key `parts`.
+// A whole parts file: a map with the keys `parts` and `description`.
+std::vector<Part> read_parts_spec(const SpecNode& root);
 std::vector<Part> read_parts_file(const std::string& path);
 
 // Reads a rotation from `rotation_deg` (about Z, degrees when a bare number)

@@ -12,7 +12,7 @@ nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*
 
 nlohmann::json segment_json(const SegmentSummary& s) {
   const bool rate = s.type == SegmentType::damp;
-  return {{"type", std::string(to_string(s.type))},
+  return {{"type", std::string(enum_name(s.type))},
           {"label", s.label},
           {"start", s.start},
           {"duration", s.duration},
@@ -69,8 +69,8 @@ nlohmann::json summary_to_json(const thrusters::ThrusterConfig& config, const Ma
     j["controller"] = {{"proportional_gain", to_json(gains.kp)},
                        {"derivative_gain", to_json(gains.kd)},
                        {"dead_band", c.dead_band},
-                       {"allocation", std::string(thrusters::to_string(c.allocation))},
-                       {"min_on_time", std::string(thrusters::to_string(c.min_on_time_policy))}};
+                       {"allocation", std::string(enum_name(c.allocation))},
+                       {"min_on_time", std::string(enum_name(c.min_on_time_policy))}};
   } else {
     j["controller"] = "none";
   }

@@ -66,7 +66,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
     cj["face"] = spec.domains[c.domain].face;
     cj["position"] = {q[3 * i], q[3 * i + 1], component_z(spec, i)};
     cj["rotation_deg"] = degrees(q[3 * i + 2]);
-    cj["rotation"] = rotation_name(c.rotation);
+    cj["rotation"] = enum_name(c.rotation);
     cj["fixed"] = c.position_fixed;
     comps.push_back(cj);
   }
@@ -88,7 +88,7 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
   if (!spec.near_wall.empty()) {
     auto a = nlohmann::json::array();
     for (const auto& r : spec.near_wall)
-      a.push_back({{"part", spec.components[r.component].name}, {"wall", wall_name(r.wall)}, {"distance", r.distance}});
+      a.push_back({{"part", spec.components[r.component].name}, {"wall", enum_name(r.wall)}, {"distance", r.distance}});
     req["near_wall"] = a;
   }
   if (spec.inertia_angle.enabled) req["inertia_angle"] = {{"max", spec.inertia_angle.max_rad}};

@@ -48,11 +48,11 @@ double median(std::vector<double> v) {
 json design_evaluation_json(const td::DesignSpec& spec, const thrusters::ThrusterConfig& config,
                             const td::DesignEvaluation& e) {
   json j;
-  j["objective"] = std::string(to_string(spec.objective));
+  j["objective"] = std::string(enum_name(spec.objective));
   j["objective_value"] = e.objectives;
   j["feasible"] = e.feasible;
   j["terms"] = terms_json(e);
-  j["com_aggregate"] = std::string(to_string(spec.com_aggregate));
+  j["com_aggregate"] = std::string(enum_name(spec.com_aggregate));
   json per = json::array();
   for (const auto& t : e.per_com) {
     per.push_back({{"com", vec(t.com_B)},
@@ -83,7 +83,7 @@ json optimization_result_json(const td::DesignSpec& spec, const td::ThrusterDesi
   j["design_file"] = spec.file;
   j["name"] = spec.base.name;
   j["units"] = "SI: m, N, N*m, s, kg, rad";
-  j["objective"] = std::string(to_string(spec.objective));
+  j["objective"] = std::string(enum_name(spec.objective));
   if (spec.objective == td::Objective::study)
     j["study_weights"] = {{"k1", spec.weights.k1}, {"k2", spec.weights.k2}, {"k3", spec.weights.k3}};
   j["algorithm"] = run.algorithm;
@@ -96,7 +96,7 @@ json optimization_result_json(const td::DesignSpec& spec, const td::ThrusterDesi
   j["evaluations"] = run.evaluations;
   j["polish"] = {{"done", run.polished}, {"evaluations", run.polish_evaluations}, {"gain", run.polish_gain}};
   j["design_space"] = {{"thrusters", spec.count},
-                       {"symmetry", std::string(to_string(spec.symmetry))},
+                       {"symmetry", std::string(enum_name(spec.symmetry))},
                        {"edge_margin", spec.edge_margin},
                        {"max_exhaust_angle", spec.max_exhaust_angle},
                        {"dimension", problem.encoding().dimension()}};
@@ -145,7 +145,7 @@ json study_json(const td::DesignSpec& spec, const optimize::StudyOptions& option
                 const std::vector<optimize::StudyCell>& cells) {
   json j;
   j["design_file"] = spec.file;
-  j["objective"] = std::string(to_string(spec.objective));
+  j["objective"] = std::string(enum_name(spec.objective));
   j["counts"] = options.counts;
   j["algorithms"] = options.algorithms;
   j["runs"] = options.runs;
@@ -186,7 +186,7 @@ std::string study_markdown(const td::DesignSpec& spec, const optimize::StudyOpti
   std::string s = fmt::format("# Thruster design study: {}\n\n", spec.base.name);
   s += fmt::format("Objective `{}`, {} runs per cell (seeds {}..{}), population {}, {} generations; "
                    "CPU times are in timing.json.\n\n",
-                   to_string(spec.objective), options.runs, spec.optimizer.seed,
+                   enum_name(spec.objective), options.runs, spec.optimizer.seed,
                    spec.optimizer.seed + static_cast<std::uint64_t>(options.runs) - 1, spec.optimizer.population,
                    spec.optimizer.generations);
   s += "| thrusters | algorithm | best | median | worst | feasible runs | e_min of best [rad] | on-time of best [s] | fuel of best [kg] |\n";

@@ -56,7 +56,7 @@ void check_geometry(const DesignSpec& spec, const thrusters::ThrusterConfig& con
     const int a = face_axis(f);
     const double plane = spec.base.body_center_B[a] + face_sign(f) * 0.5 * spec.base.body_size[a];
     const double off_plane = std::abs(t.position_B[a] - plane);
-    sink.add(fmt::format("{} on an allowed face ({})", t.name, to_string(f)), -1, "<=", off_plane, kGeometryTolerance,
+    sink.add(fmt::format("{} on an allowed face ({})", t.name, enum_name(f)), -1, "<=", off_plane, kGeometryTolerance,
              "m", off_plane <= kGeometryTolerance, 1 + off_plane);
     double outside = -INFINITY;  // beyond the edge margin, largest over the two in-plane axes
     for (int k = 0; k < 3; ++k) {

@@ -12,6 +12,9 @@
 
 namespace satlayout::thruster_design {
 
+// The field definitions (io/spec_fields.hpp) of a thruster design file.
+const MapDef& design_file_fields();
+
 DesignSpec read_design_spec(const SpecNode& root);
 DesignSpec read_design_spec_file(const std::string& path);
 

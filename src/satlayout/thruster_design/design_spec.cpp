@@ -1,6 +1,7 @@
 #include "satlayout/thruster_design/design_spec.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/validation.hpp"
 
 #include <fmt/format.h>
 
@@ -8,18 +9,6 @@
 #include <numbers>
 
 namespace satlayout::thruster_design {
-namespace {
-
-[[noreturn]] void fail(const DesignSpec& s, const std::string& key, const std::string& value, const std::string& rule) {
-  throw InputError(SourceLocation{s.file, 0, 0, key}, value, rule);
-}
-
-}  // namespace
-
-std::string_view to_string(Face f) {
-  static constexpr std::array<std::string_view, 6> names{"+x", "-x", "+y", "-y", "+z", "-z"};
-  return names[static_cast<std::size_t>(f)];
-}
 int face_axis(Face f) { return static_cast<int>(f) / 2; }
 double face_sign(Face f) { return static_cast<int>(f) % 2 == 0 ? 1.0 : -1.0; }
 Eigen::Vector3d face_normal(Face f) {
@@ -28,24 +17,6 @@ Eigen::Vector3d face_normal(Face f) {
   return n;
 }
 
-std::string_view to_string(Objective o) {
-  switch (o) {
-    case Objective::study: return "study";
-    case Objective::fuel: return "fuel";
-    case Objective::pareto: return "pareto";
-  }
-  return "?";
-}
-std::string_view to_string(ComAggregate a) { return a == ComAggregate::worst ? "worst" : "mean"; }
-std::string_view to_string(Symmetry s) {
-  switch (s) {
-    case Symmetry::none: return "none";
-    case Symmetry::x: return "x";
-    case Symmetry::y: return "y";
-    case Symmetry::z: return "z";
-  }
-  return "?";
-}
 
 std::vector<Eigen::Vector3d> axes_and_diagonals(double m) {
   std::vector<Eigen::Vector3d> out;
@@ -62,47 +33,49 @@ std::vector<Eigen::Vector3d> axes_and_diagonals(double m) {
 }
 
 void validate(const DesignSpec& s) {
+  Violations v(s.file);
   if (s.count < 1 || s.count > thrusters::kMaxThrusters)
-    fail(s, "design.thrusters", std::to_string(s.count), fmt::format("must be in 1..{}", thrusters::kMaxThrusters));
+    v.add("design.thrusters", std::to_string(s.count), fmt::format("must be in 1..{}", thrusters::kMaxThrusters));
   if (s.symmetry != Symmetry::none && s.count % 2 != 0)
-    fail(s, "design.symmetry", std::string(to_string(s.symmetry)),
+    v.add("design.symmetry", std::string(enum_name(s.symmetry)),
          fmt::format("mirror pairs need an even thruster count (design.thrusters = {})", s.count));
   if (static_cast<int>(s.faces.size()) != s.free_thrusters())
-    fail(s, "design.thruster_faces", std::to_string(s.faces.size()),
+    v.add("design.thruster_faces", std::to_string(s.faces.size()),
          fmt::format("give one entry per {} ({})", s.symmetry == Symmetry::none ? "thruster" : "mirror pair",
                      s.free_thrusters()));
   for (std::size_t i = 0; i < s.faces.size(); ++i)
-    if (s.faces[i].empty()) fail(s, fmt::format("design.thruster_faces[{}]", i), "[]", "at least one face must be allowed");
+    if (s.faces[i].empty()) v.add(fmt::format("design.thruster_faces[{}]", i), "[]", "at least one face must be allowed");
   if (!(s.edge_margin >= 0) ||
       !(2 * s.edge_margin < s.base.body_size.minCoeff()))
-    fail(s, "design.edge_margin", fmt::format("{} m", s.edge_margin),
+    v.add("design.edge_margin", fmt::format("{} m", s.edge_margin),
          "must be >= 0 and leave room on every face (2 x margin < the shortest body edge)");
   if (!(s.max_exhaust_angle >= 0 && s.max_exhaust_angle <= 0.5 * std::numbers::pi + 1e-12))
-    fail(s, "design.max_exhaust_angle", fmt::format("{} rad", s.max_exhaust_angle), "must be in [0, 90] deg");
-  if (s.demands.empty()) fail(s, "design.demands", "[]", "give at least one torque demand");
+    v.add("design.max_exhaust_angle", fmt::format("{} rad", s.max_exhaust_angle), "must be in [0, 90] deg");
+  if (s.demands.empty()) v.add("design.demands", "[]", "give at least one torque demand");
   for (std::size_t k = 0; k < s.demands.size(); ++k)
     if (!s.demands[k].allFinite() || !(s.demands[k].norm() > 0))
-      fail(s, fmt::format("design.demands[{}]", k), "", "a demand must be a finite, non-zero torque (N*m)");
+      v.add(fmt::format("design.demands[{}]", k), "", "a demand must be a finite, non-zero torque (N*m)");
   if (!(s.constraints.demand_tolerance >= 0))
-    fail(s, "design.constraints.demand_tolerance", std::to_string(s.constraints.demand_tolerance), "must be >= 0 (N*m)");
+    v.add("design.constraints.demand_tolerance", std::to_string(s.constraints.demand_tolerance), "must be >= 0 (N*m)");
   if (!(s.constraints.pointing_budget > 0))
-    fail(s, "design.constraints.pointing_budget", std::to_string(s.constraints.pointing_budget), "must be > 0 (rad)");
+    v.add("design.constraints.pointing_budget", std::to_string(s.constraints.pointing_budget), "must be > 0 (rad)");
   if (!std::isfinite(s.weights.k1) || !std::isfinite(s.weights.k2) || !std::isfinite(s.weights.k3))
-    fail(s, "design.study_weights", "", "K1, K2, K3 must be finite");
+    v.add("design.study_weights", "", "K1, K2, K3 must be finite");
   const auto& o = s.optimizer;
   if (o.population < 5 || o.population > 100000)
-    fail(s, "design.optimizer.population", std::to_string(o.population), "must be in 5..100000");
+    v.add("design.optimizer.population", std::to_string(o.population), "must be in 5..100000");
   if (o.generations < 1 || o.generations > 1000000)
-    fail(s, "design.optimizer.generations", std::to_string(o.generations), "must be in 1..1000000");
-  if (o.threads < 1 || o.threads > 256) fail(s, "design.optimizer.threads", std::to_string(o.threads), "must be in 1..256");
-  if (o.polish_evaluations < 1) fail(s, "design.optimizer.polish_evaluations", std::to_string(o.polish_evaluations), "must be >= 1");
+    v.add("design.optimizer.generations", std::to_string(o.generations), "must be in 1..1000000");
+  if (o.threads < 1 || o.threads > 256) v.add("design.optimizer.threads", std::to_string(o.threads), "must be in 1..256");
+  if (o.polish_evaluations < 1) v.add("design.optimizer.polish_evaluations", std::to_string(o.polish_evaluations), "must be >= 1");
   for (std::size_t i = 0; i < s.initial.size(); ++i)
     if (static_cast<int>(s.initial[i].thrusters.size()) != s.count)
-      fail(s, fmt::format("design.initial[{}]", i), s.initial_files.size() > i ? s.initial_files[i] : "",
+      v.add(fmt::format("design.initial[{}]", i), s.initial_files.size() > i ? s.initial_files[i] : "",
            fmt::format("a seed configuration must have design.thrusters = {} thrusters, it has {}", s.count,
                        s.initial[i].thrusters.size()));
   if (!(s.thruster_template.max_thrust > 0 && s.thruster_template.isp > 0 && s.thruster_template.min_on_time >= 0))
-    fail(s, "thruster_defaults", "", "max_thrust > 0, isp > 0 and min_on_time >= 0 are required");
+    v.add("thruster_defaults", "", "max_thrust > 0, isp > 0 and min_on_time >= 0 are required");
+  v.throw_if_any();
 }
 
 }  // namespace satlayout::thruster_design

@@ -5,6 +5,7 @@
 // margin, exhaust cone, mirror symmetry), the demands, the objective and its
 // constraints, and the optimiser's settings. Input format: docs/thruster-design.md.
 
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
 #include "satlayout/thrusters/thruster_config.hpp"
@@ -24,21 +25,30 @@ namespace satlayout::thruster_design {
 // The six faces of the body box, in the order of kAxisNames (+x, -x, +y, -y, +z, -z).
 enum class Face { px, nx, py, ny, pz, nz };
 inline constexpr std::array<Face, 6> kAllFaces{Face::px, Face::nx, Face::py, Face::ny, Face::pz, Face::nz};
-std::string_view to_string(Face f);                 //!< "+x" ... "-z"
+inline constexpr EnumNames<Face, 6> kFaceNames{
+    "face",
+    {{{Face::px, "+x"}, {Face::nx, "-x"}, {Face::py, "+y"}, {Face::ny, "-y"}, {Face::pz, "+z"}, {Face::nz, "-z"}}}};
+constexpr const auto& enum_names(Face) { return kFaceNames; }  //!< "+x" ... "-z"
 int face_axis(Face f);                              //!< 0, 1, 2
 double face_sign(Face f);                           //!< +1 or -1
 Eigen::Vector3d face_normal(Face f);                //!< outward unit normal
 
 enum class Objective { study, fuel, pareto };
-std::string_view to_string(Objective o);
+inline constexpr EnumNames<Objective, 3> kObjectiveNames{
+    "objective", {{{Objective::study, "study"}, {Objective::fuel, "fuel"}, {Objective::pareto, "pareto"}}}};
+constexpr const auto& enum_names(Objective) { return kObjectiveNames; }
 
 // How the objective of several CoMs is combined (constraints hold at every CoM).
 enum class ComAggregate { worst, mean };
-std::string_view to_string(ComAggregate a);
+inline constexpr EnumNames<ComAggregate, 2> kComAggregateNames{
+    "CoM aggregate", {{{ComAggregate::worst, "worst"}, {ComAggregate::mean, "mean"}}}};
+constexpr const auto& enum_names(ComAggregate) { return kComAggregateNames; }
 
 // Mirror plane through the body centre, normal to this axis; none = no pairs.
 enum class Symmetry { none, x, y, z };
-std::string_view to_string(Symmetry s);
+inline constexpr EnumNames<Symmetry, 4> kSymmetryNames{
+    "symmetry", {{{Symmetry::none, "none"}, {Symmetry::x, "x"}, {Symmetry::y, "y"}, {Symmetry::z, "z"}}}};
+constexpr const auto& enum_names(Symmetry) { return kSymmetryNames; }
 
 // Study T's eq. 18 weights; the defaults are its published Table 7 preset.
 struct StudyWeights {
@@ -96,8 +106,8 @@ struct DesignSpec {
   int free_thrusters() const { return symmetry == Symmetry::none ? count : count / 2; }
 };
 
-// Every rule of a design spec, whoever built it; throws InputError naming the
-// file, the field, its value and the rule.
+// Every rule of a design spec, whoever built it; throws one InputError naming
+// the file, the field, its value and the rule of every rule broken.
 void validate(const DesignSpec& spec);
 
 // Study T's shorthand: magnitude m about +-X, +-Y, +-Z and along the eight

@@ -15,31 +15,6 @@
 
 namespace satlayout::thrusters {
 
-std::string_view to_string(AllocationMethod m) {
-  switch (m) {
-    case AllocationMethod::pinv: return "pinv";
-    case AllocationMethod::redistributed: return "redistributed";
-    case AllocationMethod::lp: return "lp";
-  }
-  return "?";
-}
-
-std::string_view to_string(AllocationStatus s) {
-  switch (s) {
-    case AllocationStatus::exact: return "exact";
-    case AllocationStatus::approximate: return "approximate";
-    case AllocationStatus::unattainable: return "unattainable";
-  }
-  return "?";
-}
-
-AllocationMethod parse_allocation_method(std::string_view text) {
-  if (text == "pinv") return AllocationMethod::pinv;
-  if (text == "redistributed") return AllocationMethod::redistributed;
-  if (text == "lp") return AllocationMethod::lp;
-  throw std::invalid_argument(fmt::format("unknown allocation method '{}' (pinv, redistributed, lp)", text));
-}
-
 Allocator::Allocator(AllocationMethod method, const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max)
     : method_(method) {
   if (A.cols() != f_max.size()) throw std::invalid_argument("allocator: A and f_max sizes differ");

@@ -7,6 +7,8 @@
 
 #include "satlayout/thrusters/thruster_config.hpp"
 
+#include "satlayout/core/enum_names.hpp"
+
 #include <Eigen/Dense>
 
 #include <memory>
@@ -33,10 +35,16 @@ struct AllocationResult {
   AllocationStatus status = AllocationStatus::exact;
 };
 
-std::string_view to_string(AllocationMethod m);
-std::string_view to_string(AllocationStatus s);
-// "pinv" | "redistributed" | "lp"; throws std::invalid_argument otherwise.
-AllocationMethod parse_allocation_method(std::string_view text);
+inline constexpr EnumNames<AllocationMethod, 3> kAllocationMethodNames{
+    "allocation method",
+    {{{AllocationMethod::pinv, "pinv"}, {AllocationMethod::redistributed, "redistributed"}, {AllocationMethod::lp, "lp"}}}};
+constexpr const auto& enum_names(AllocationMethod) { return kAllocationMethodNames; }
+inline constexpr EnumNames<AllocationStatus, 3> kAllocationStatusNames{
+    "allocation status",
+    {{{AllocationStatus::exact, "exact"},
+      {AllocationStatus::approximate, "approximate"},
+      {AllocationStatus::unattainable, "unattainable"}}}};
+constexpr const auto& enum_names(AllocationStatus) { return kAllocationStatusNames; }
 
 // Which solver the lp method uses: the dense bounded simplex written for
 // three rows (fast path, default) or COIN-OR Clp (reference).

@@ -6,22 +6,6 @@
 
 namespace satlayout::thrusters {
 
-std::string_view to_string(MinOnTimePolicy p) {
-  switch (p) {
-    case MinOnTimePolicy::drop: return "drop";
-    case MinOnTimePolicy::round_up: return "round_up";
-    case MinOnTimePolicy::carry: return "carry";
-  }
-  return "?";
-}
-
-MinOnTimePolicy parse_min_on_time_policy(std::string_view text) {
-  if (text == "drop") return MinOnTimePolicy::drop;
-  if (text == "round_up") return MinOnTimePolicy::round_up;
-  if (text == "carry") return MinOnTimePolicy::carry;
-  throw std::invalid_argument(fmt::format("unknown minimum-on-time policy '{}' (drop, round_up, carry)", text));
-}
-
 Firing::Firing(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max, const Eigen::VectorXd& mass_flow,
                const Eigen::VectorXd& min_on_time, double period, MinOnTimePolicy policy)
     : period_(period), policy_(policy) {

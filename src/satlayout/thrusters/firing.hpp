@@ -8,6 +8,8 @@
 
 #include "satlayout/thrusters/allocation.hpp"
 
+#include "satlayout/core/enum_names.hpp"
+
 #include <string_view>
 
 namespace satlayout::thrusters {
@@ -18,9 +20,10 @@ enum class MinOnTimePolicy {
   carry,     //!< commands below t_min accumulate until they reach t_min, then fire (sigma-delta)
 };
 
-std::string_view to_string(MinOnTimePolicy p);
-// "drop" | "round_up" | "carry"; throws std::invalid_argument otherwise.
-MinOnTimePolicy parse_min_on_time_policy(std::string_view text);
+inline constexpr EnumNames<MinOnTimePolicy, 3> kMinOnTimePolicyNames{
+    "minimum-on-time policy",
+    {{{MinOnTimePolicy::drop, "drop"}, {MinOnTimePolicy::round_up, "round_up"}, {MinOnTimePolicy::carry, "carry"}}}};
+constexpr const auto& enum_names(MinOnTimePolicy) { return kMinOnTimePolicyNames; }
 
 struct FiringResult {
   ThrustVector commanded_on_time;                      //!< [s] F t_s / F_max, capped at t_s

@@ -10,57 +10,73 @@
 
 namespace satlayout::thrusters {
 
-void validate(const ThrusterConfig& c) {
-  const std::size_t n = c.thrusters.size();
-  require_finite("body.size", c.body_size);
-  if (!(c.body_size.minCoeff() > 0)) invalid_field("body.size", value_text(c.body_size), "every edge of the body box must be positive (m)");
-  if (c.com_B.empty()) invalid_field("com", "[]", "must be a point [x, y, z] or a non-empty list of points");
-  for (std::size_t k = 0; k < c.com_B.size(); ++k) {
-    const std::string key = c.com_B.size() == 1 ? std::string("com") : fmt::format("com[{}]", k);
-    require_finite(key, c.com_B[k]);
-    if (const auto rule = com_rule_violation(c, c.com_B[k])) invalid_field(key, value_text(c.com_B[k]), *rule);
-  }
-  if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
-    invalid_field("plume_half_angle", value_text(c.plume_half_angle) + " rad", "must be in [0, 90) deg");
-  require_positive("control.period", c.control_period, "s");
-  require_positive("control.gain", c.gain, "N*m/rad");
+namespace {
 
+void validate_thrusters(const ThrusterConfig& c, Violations& v) {
+  const std::size_t n = c.thrusters.size();
   if (n == 0 || n > static_cast<std::size_t>(kMaxThrusters))
-    invalid_field("thrusters", std::to_string(n) + " thrusters",
-                  fmt::format("must be a non-empty list of at most {} thrusters", kMaxThrusters));
+    v.add("thrusters", std::to_string(n) + " thrusters",
+          fmt::format("must be a non-empty list of at most {} thrusters", kMaxThrusters));
   std::set<std::string> names;
   const Eigen::Vector3d half = 0.5 * c.body_size;
   for (std::size_t i = 0; i < n; ++i) {
     const Thruster& t = c.thrusters[i];
     const std::string at = fmt::format("thrusters[{}]", i);
-    if (t.name.empty()) invalid_field(at + ".name", "''", "must not be empty");
-    if (!names.insert(t.name).second) invalid_field(at + ".name", t.name, "duplicate thruster name");
-    require_finite(at + ".position", t.position_B);
-    require_finite(at + ".direction", t.direction_B);
-    if (!(std::abs(t.direction_B.norm() - 1) <= 1e-9))
-      invalid_field(at + ".direction", value_text(t.direction_B), "must be a unit vector");
-    require_positive(at + ".max_thrust", t.max_thrust, "N");
-    require_positive(at + ".isp", t.isp, "N*s/kg");
-    require_non_negative(at + ".min_on_time", t.min_on_time, "s");
+    if (t.name.empty()) v.add(at + ".name", "''", "must not be empty");
+    if (!names.insert(t.name).second) v.add(at + ".name", t.name, "duplicate thruster name");
+    const bool finite_position = v.require_finite(at + ".position", t.position_B);
+    if (v.require_finite(at + ".direction", t.direction_B) && !(std::abs(t.direction_B.norm() - 1) <= 1e-9))
+      v.add(at + ".direction", value_text(t.direction_B), "must be a unit vector");
+    v.require_positive(at + ".max_thrust", t.max_thrust, "N");
+    v.require_positive(at + ".isp", t.isp, "N*s/kg");
+    v.require_non_negative(at + ".min_on_time", t.min_on_time, "s");
     const Eigen::Vector3d rel = (t.position_B - c.body_center_B).cwiseAbs();
-    if ((rel - half).maxCoeff() > kBoxTolerance)
-      invalid_field(at + ".position", value_text(t.position_B),
-                    fmt::format("the thruster lies outside the {} x {} x {} m body box by more than {} m",
-                                c.body_size.x(), c.body_size.y(), c.body_size.z(), kBoxTolerance));
+    if (finite_position && (rel - half).maxCoeff() > kBoxTolerance)
+      v.add(at + ".position", value_text(t.position_B),
+            fmt::format("the thruster lies outside the {} x {} x {} m body box by more than {} m", c.body_size.x(),
+                        c.body_size.y(), c.body_size.z(), kBoxTolerance));
   }
+}
+
+void validate_appendages(const ThrusterConfig& c, Violations& v) {
   std::set<std::string> appendage_names;
   for (std::size_t i = 0; i < c.appendages.size(); ++i) {
     const Appendage& a = c.appendages[i];
     const std::string at = fmt::format("appendages[{}]", i);
-    if (!appendage_names.insert(a.name).second) invalid_field(at + ".name", a.name, "duplicate appendage name");
-    require_finite(at + ".center", a.center_B);
-    require_finite(at + ".half_edge_u", a.half_edge_u_B);
-    require_finite(at + ".half_edge_v", a.half_edge_v_B);
-    if (!(a.half_edge_u_B.norm() > 0)) invalid_field(at + ".half_edge_u", value_text(a.half_edge_u_B), "must not be a zero-length vector");
-    if (!(a.half_edge_v_B.norm() > 0)) invalid_field(at + ".half_edge_v", value_text(a.half_edge_v_B), "must not be a zero-length vector");
-    if (!(a.half_edge_u_B.cross(a.half_edge_v_B).norm() > 1e-9 * a.half_edge_u_B.norm() * a.half_edge_v_B.norm()))
-      invalid_field(at + ".half_edge_v", value_text(a.half_edge_v_B), "the two half edges must not be parallel");
+    if (!appendage_names.insert(a.name).second) v.add(at + ".name", a.name, "duplicate appendage name");
+    v.require_finite(at + ".center", a.center_B);
+    const bool u_ok = v.require_finite(at + ".half_edge_u", a.half_edge_u_B);
+    const bool v_ok = v.require_finite(at + ".half_edge_v", a.half_edge_v_B);
+    const bool u_nonzero = a.half_edge_u_B.norm() > 0;
+    const bool v_nonzero = a.half_edge_v_B.norm() > 0;
+    if (!u_nonzero) v.add(at + ".half_edge_u", value_text(a.half_edge_u_B), "must not be a zero-length vector");
+    if (!v_nonzero) v.add(at + ".half_edge_v", value_text(a.half_edge_v_B), "must not be a zero-length vector");
+    if (u_ok && v_ok && u_nonzero && v_nonzero &&
+        !(a.half_edge_u_B.cross(a.half_edge_v_B).norm() > 1e-9 * a.half_edge_u_B.norm() * a.half_edge_v_B.norm()))
+      v.add(at + ".half_edge_v", value_text(a.half_edge_v_B), "the two half edges must not be parallel");
   }
+}
+
+}  // namespace
+
+void validate(const ThrusterConfig& c) {
+  Violations v;
+  const bool finite_body = v.require_finite("body.size", c.body_size);
+  if (finite_body && !(c.body_size.minCoeff() > 0))
+    v.add("body.size", value_text(c.body_size), "every edge of the body box must be positive (m)");
+  if (c.com_B.empty()) v.add("com", "[]", "must be a point [x, y, z] or a non-empty list of points");
+  for (std::size_t k = 0; k < c.com_B.size(); ++k) {
+    const std::string key = c.com_B.size() == 1 ? std::string("com") : fmt::format("com[{}]", k);
+    if (!v.require_finite(key, c.com_B[k])) continue;
+    if (const auto rule = com_rule_violation(c, c.com_B[k])) v.add(key, value_text(c.com_B[k]), *rule);
+  }
+  if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
+    v.add("plume_half_angle", value_text(c.plume_half_angle) + " rad", "must be in [0, 90) deg");
+  v.require_positive("control.period", c.control_period, "s");
+  v.require_positive("control.gain", c.gain, "N*m/rad");
+  validate_thrusters(c, v);
+  validate_appendages(c, v);
+  v.throw_if_any();
 }
 
 double distance_outside_body(const ThrusterConfig& config, const Eigen::Vector3d& point_B) {

@@ -3,6 +3,7 @@
 // the CoM (or CoMs) about which torques are taken, appendages the plumes must
 // miss, and the control loop's period and gain.
 
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 #include <Eigen/Dense>
@@ -38,6 +39,9 @@ enum class FrameOrigin {
   body_centre,       //!< geometric centre of the body box (study T)
   interface_centre,  //!< centre of the launcher-interface cross-section, box spans z in [0, size_z] (study L)
 };
+inline constexpr EnumNames<FrameOrigin, 2> kFrameOriginNames{
+    "frame origin", {{{FrameOrigin::body_centre, "body_centre"}, {FrameOrigin::interface_centre, "interface_centre"}}}};
+constexpr const auto& enum_names(FrameOrigin) { return kFrameOriginNames; }
 
 // Largest thruster count the allocation kernels handle (fixed-size storage,
 // no heap allocation in the allocation loop).
@@ -64,7 +68,8 @@ struct ThrusterConfig {
 // mounting brackets and nozzle throats stand a little proud of the panels. [m]
 inline constexpr double kBoxTolerance = 0.01;
 
-// The model's rules (InputError naming field, value and rule): 1 to
+// The model's rules (one InputError naming field, value and rule of every
+// rule broken): 1 to
 // kMaxThrusters thrusters with unique non-empty names, each inside the body
 // box (within kBoxTolerance), a unit direction, positive thrust and Isp, a
 // non-negative minimum on-time; positive body edges; at least one CoM; a

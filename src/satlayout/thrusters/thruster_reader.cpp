@@ -17,6 +17,123 @@
 namespace satlayout::thrusters {
 namespace {
 
+// F_max, Isp or mass flow, t_min: of a thruster or of thruster_defaults.
+std::vector<Field> thruster_property_fields(const char* fallback) {
+  return {opt("max_thrust", fields::quantity(dim::force).positive(), std::string("F_max [N]") + fallback),
+          opt("isp", fields::quantity(dim::specific_impulse).positive(),
+              std::string("specific impulse [N*s/kg = m/s]; or mass_flow") + fallback),
+          opt("mass_flow", fields::quantity(dim::mass_flow).positive(),
+              std::string("mass flow at full thrust [kg/s]; or isp") + fallback),
+          opt("min_on_time", fields::quantity(dim::time).non_negative(), std::string("minimum on-time [s]") + fallback)};
+}
+
+std::vector<Field> with(std::vector<Field> a, const std::vector<Field>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+const MapDef& thruster_fields() {
+  static const MapDef def{
+      "thruster", "one thruster: position, direction (or study T's angles), performance",
+      with({req("name", fields::name(), "unique name of the thruster"),
+            req("position", fields::vec3(dim::length), "nozzle position in body axes [x, y, z] [m]"),
+            opt("direction", fields::vec3(dim::none), "thrust direction in body axes (normalised; not 0); or alpha, beta"),
+            opt("alpha", fields::quantity(dim::angle), "study T's angle out of the XZ plane toward +Y [rad; \"10 deg\"]"),
+            opt("beta", fields::quantity(dim::angle), "study T's angle in the XZ plane from +X [rad; \"10 deg\"]")},
+           thruster_property_fields("; default: thruster_defaults'"))};
+  return def;
+}
+
+const MapDef& thruster_defaults_fields() {
+  static const MapDef def{"thruster_defaults", "the performance every thruster has unless it says otherwise",
+                          thruster_property_fields("")};
+  return def;
+}
+
+const MapDef& body_fields() {
+  static const MapDef def{
+      "body",
+      "the body box",
+      {req("size", fields::vec3(dim::length).above(0, "every edge of the body box must be positive (m)"),
+           "edges of the body box along X, Y, Z [m]"),
+       req("frame_origin", fields::choice_of<FrameOrigin>(),
+           "body_centre (box centred on the origin) or interface_centre (box spans z in [0, size_z])")}};
+  return def;
+}
+
+const MapDef& control_fields() {
+  static const MapDef def{"control",
+                          "the attitude controller's period and gain",
+                          {opt("period", fields::quantity(dim::time).positive(), "control period t_s [s]; default 0.2 s"),
+                           opt("gain", fields::quantity(dim::torque_per_angle).positive(),
+                               "proportional gain K [N*m/rad]; default 600")}};
+  return def;
+}
+
+const MapDef& appendage_fields() {
+  static const MapDef def{"appendage",
+                          "a flat appendage (solar array) as a rectangle",
+                          {req("name", fields::name(), "unique name of the appendage"),
+                           req("center", fields::vec3(dim::length), "centre of the rectangle in body axes [m]"),
+                           req("half_edge_u", fields::vec3(dim::length), "half edge vector u [m] (not 0)"),
+                           req("half_edge_v", fields::vec3(dim::length), "half edge vector v [m] (not 0, not parallel to u)")}};
+  return def;
+}
+
+const MapDef& mass_properties_fields() {
+  static const MapDef def{
+      "mass_properties",
+      "the satellite's mass properties: inline or the file `satlayout massprops` wrote",
+      {opt("mass", fields::quantity(dim::mass).positive(), "mass [kg]"),
+       opt("com", fields::vec3(dim::length), "CoM in body axes [m]"),
+       opt("inertia", fields::mat3(dim::inertia), "inertia about the CoM in body axes, 3 rows [kg*m^2]"),
+       opt("file", fields::text(), "a `satlayout massprops` JSON file, relative to this file; or mass, com, inertia")}};
+  return def;
+}
+
+FieldType com_type() {
+  return fields::one_of({fields::vec3(dim::length),
+                         fields::list(fields::vec3(dim::length))
+                             .items(1, std::nullopt, "must be a point [x, y, z] or a non-empty list of points")});
+}
+
+}  // namespace
+
+std::vector<Field> shared_block_fields() {
+  return {opt("name", fields::text(), "name of the configuration"),
+          opt("source", fields::text(), "where the data come from"),
+          req("body", fields::map(body_fields()), "the body box"),
+          opt("com", com_type(),
+              "CoM [x, y, z] [m], or a list of CoMs (the first is the nominal one); default: mass_properties' CoM"),
+          opt("control", fields::map(control_fields()), "control period and gain"),
+          opt("plume_half_angle",
+              fields::quantity(dim::angle).in_open_right(0, 0.5 * std::numbers::pi, "must be in [0, 90) deg"),
+              "half angle of the plume cone [rad; \"15 deg\"], in [0, 90) deg"),
+          opt("appendages", fields::list(fields::map(appendage_fields())), "flat appendages (solar arrays)")};
+}
+
+const MapDef& thruster_file_fields() {
+  static const MapDef def{
+      "thrusters_file", "a thruster configuration (satlayout thrusters analyze, allocate, simulate)",
+      with(shared_block_fields(),
+           {opt("thruster_defaults", fields::map(thruster_defaults_fields()), "performance shared by the thrusters"),
+            req("thrusters", fields::list(fields::map(thruster_fields()))
+                                 .items(1, kMaxThrusters,
+                                        fmt::format("must be a non-empty list of at most {} thrusters", kMaxThrusters)),
+                "the thrusters, names unique"),
+            opt("mass_properties", fields::map(mass_properties_fields()), "mass, CoM, inertia (closed-loop simulation)")})};
+  return def;
+}
+
+Field thruster_defaults_field(bool required) {
+  Field f = opt("thruster_defaults", fields::map(thruster_defaults_fields()),
+                "performance of the thrusters: max_thrust, isp or mass_flow, min_on_time");
+  f.required = required;
+  return f;
+}
+
+namespace {
+
 // Thruster properties that may come from `thruster_defaults`.
 struct ThrusterDefaults {
   std::optional<SpecNode> max_thrust, isp, mass_flow, min_on_time;
@@ -58,8 +175,7 @@ Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& def
   if (isp) {
     th.isp = isp->quantity(dim::specific_impulse);
   } else {
-    const double m = mdot->quantity(dim::mass_flow);
-    if (!(m > 0)) mdot->fail("must be positive (kg/s)");
+    const double m = mdot->quantity(dim::mass_flow);  // positive: its declared bound
     th.isp = th.max_thrust / m;  // mass flow at full thrust: mdot = F_max / Isp
     if (!(th.isp <= kMaxOtherQuantity))
       mdot->fail(fmt::format("gives an Isp of {:g} N*s/kg, beyond the bound of {:g}", th.isp, kMaxOtherQuantity));
@@ -72,7 +188,7 @@ Thruster read_thruster_properties(const SpecNode& t, const ThrusterDefaults& def
 }
 
 Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
-  t.allow_keys({"name", "position", "direction", "alpha", "beta", "max_thrust", "isp", "mass_flow", "min_on_time"});
+  t.allow_keys(thruster_fields());
   Thruster th = read_thruster_properties(t, defaults);
   th.name = t.at("name").name();
   th.position_B = t.at("position").vec3(dim::length);
@@ -81,7 +197,7 @@ Thruster read_thruster(const SpecNode& t, const ThrusterDefaults& defaults) {
 }
 
 Appendage read_appendage(const SpecNode& a) {
-  a.allow_keys({"name", "center", "half_edge_u", "half_edge_v"});
+  a.allow_keys(appendage_fields());
   Appendage ap;
   ap.name = a.at("name").name();
   ap.center_B = a.at("center").vec3(dim::length);
@@ -103,7 +219,7 @@ std::vector<Eigen::Vector3d> read_coms(const SpecNode& n) {
 ThrusterDefaults read_defaults(const SpecNode& root) {
   ThrusterDefaults defaults;
   if (const auto d = root.find("thruster_defaults")) {
-    d->allow_keys({"max_thrust", "isp", "mass_flow", "min_on_time"});
+    d->allow_keys(thruster_defaults_fields());
     defaults = {d->find("max_thrust"), d->find("isp"), d->find("mass_flow"), d->find("min_on_time")};
     if (defaults.isp && defaults.mass_flow) defaults.mass_flow->fail("give either isp or mass_flow, not both");
   }
@@ -132,7 +248,7 @@ std::string inertia_rule_broken(const Eigen::Matrix3d& I) {
 // Mass properties given inline or as the path of a `satlayout massprops` JSON
 // file (relative to the configuration file).
 MassProperties read_mass_properties(const SpecNode& n) {
-  n.allow_keys({"mass", "com", "inertia", "file"});
+  n.allow_keys(mass_properties_fields());
   double mass = 0;
   Eigen::Vector3d com;
   Eigen::Matrix3d inertia;
@@ -197,17 +313,16 @@ ThrusterConfig read_shared_blocks(const SpecNode& root) {
   c.source = root.string_or("source", "");
 
   const auto body = root.at("body");
-  body.allow_keys({"size", "frame_origin"});
-  const auto size_node = body.at("size");
-  c.body_size = size_node.vec3(dim::length);
-  const std::string origin = body.at("frame_origin").choice({"body_centre", "interface_centre"});
-  c.frame_origin = origin == "body_centre" ? FrameOrigin::body_centre : FrameOrigin::interface_centre;
+  body.allow_keys(body_fields());
+  c.body_size = body.at("size").vec3(dim::length);
+  c.frame_origin = body.at("frame_origin").choice_of<FrameOrigin>();
   c.body_center_B = c.frame_origin == FrameOrigin::body_centre ? Eigen::Vector3d::Zero()
                                                                 : Eigen::Vector3d(0, 0, 0.5 * c.body_size.z());
 
   // The nominal CoM is one quantity: with a mass_properties block, `com` may
   // be left out, and when given its first point must be that CoM.
-  if (const auto mp = root.find("mass_properties")) c.mass_properties = read_mass_properties(*mp);
+  if (root.declares("mass_properties"))
+    if (const auto mp = root.find("mass_properties")) c.mass_properties = read_mass_properties(*mp);
   if (const auto com = root.find("com")) {
     c.com_B = read_coms(*com);
     if (c.mass_properties && (c.com_B.front() - c.mass_properties->com_B).norm() > 1e-6)
@@ -226,7 +341,7 @@ ThrusterConfig read_shared_blocks(const SpecNode& root) {
 
 
   if (const auto ctl = root.find("control")) {
-    ctl->allow_keys({"period", "gain"});
+    ctl->allow_keys(control_fields());
     if (ctl->has("period")) c.control_period = ctl->positive("period", dim::time);
     if (ctl->has("gain")) c.gain = ctl->positive("gain", dim::torque_per_angle);
   }
@@ -243,17 +358,15 @@ Thruster read_default_thruster(const SpecNode& root) {
   return read_thruster_properties(*d, defaults);
 }
 
-ThrusterConfig read_thruster_config(const SpecNode& root) {
+ThrusterConfig read_thruster_config(const SpecNode& file_root) {
+  const SpecNode root = file_root.typed(thruster_file_fields());
   if (!root.is_map()) root.fail("a thruster configuration must be a map");
-  root.allow_keys({"name", "source", "body", "com", "control", "plume_half_angle", "thruster_defaults", "thrusters",
-                   "appendages", "mass_properties"});
+  root.allow_keys(thruster_file_fields());
   ThrusterConfig c = read_shared_blocks(root);
   const ThrusterDefaults defaults = read_defaults(root);
 
   const auto list = root.at("thrusters");
   if (!list.is_sequence()) list.fail("must be a non-empty list of thrusters");
-  if (list.size() > static_cast<std::size_t>(kMaxThrusters))
-    list.fail(fmt::format("at most {} thrusters are supported", kMaxThrusters));
   for (const auto& t : list.items()) c.thrusters.push_back(read_thruster(t, defaults));
 
   // The model's rules, reported at the line of the offending key.

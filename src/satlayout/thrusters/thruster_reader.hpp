@@ -8,8 +8,15 @@
 #include "satlayout/thrusters/thruster_config.hpp"
 
 #include <string>
+#include <vector>
 
 namespace satlayout::thrusters {
+
+// The field definitions (io/spec_fields.hpp) of a thruster file; the blocks
+// it shares with a thruster design file; its thruster_defaults field.
+const MapDef& thruster_file_fields();
+std::vector<Field> shared_block_fields();
+Field thruster_defaults_field(bool required);
 
 ThrusterConfig read_thruster_config(const SpecNode& root);
 ThrusterConfig read_thruster_config_file(const std::string& path);

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/layout.schema.json
 # A small layout example (used by the CLI tests): four boxes and a wheel on a
 # rectangular deck with the central-cylinder hole as a keep-out, a fixed
 # bracket, and a tank below; products objective with a CoM box and one near

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/parts.schema.json
 # A small GEO bus for the massprops command: every shape kind once.
 # Body frame: origin at the centre of the launcher interface, +Z along the
 # long axis. Masses are illustrative (study L, Table 4 where given).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thrusters.schema.json
 # A 12-thruster GEO attitude-control set: two redundant branches (A, B) of six
 # 10 N thrusters on study T's 2 m cube. Derived for satlayout (not from a
 # published bus), following the pattern of GEO platforms: attitude thrusters
