@@ -42,7 +42,7 @@ void validate(const BusSpec& spec) {
   const auto& f = l.fairing;
   if (!(f.usable_diameter > 0 && f.cylinder_height > 0 && f.total_height >= f.cylinder_height))
     v.add(l.where_fairing, fmt::format("{} / {} / {}", f.usable_diameter, f.cylinder_height, f.total_height),
-         "fairing: diameter and cylinder height positive, total height >= cylinder height");
+          "fairing: diameter and cylinder height positive, total height >= cylinder height");
   if (spec.sizing.floors < 1 || spec.sizing.floors > 8)
     v.add(field(s, "bus.floors"), std::to_string(spec.sizing.floors), "must lie in [1, 8]");
   if (spec.tanks.empty()) v.add(field(s, "tanks"), "[]", "at least one propellant tank");
@@ -77,7 +77,7 @@ void validate(const BusSpec& spec) {
   const auto& st = spec.structure;
   if (!(st.young_modulus > 0 && st.cylinder_thickness > 0))
     v.add(field(s, "structure.young_modulus"), fmt::format("{}", st.young_modulus),
-         "the central cylinder needs a positive modulus and wall thickness");
+          "the central cylinder needs a positive modulus and wall thickness");
   if (!(spec.com_tolerance.minCoeff() > 0))
     v.add(field(s, "detail_layout.com_tolerance"), "", "both tolerances must be positive");
   if (!(spec.arrays.mass >= 0)) v.add(field(s, "solar_arrays.mass"), "", "must not be negative");
