@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace satlayout::cli {
 
 void ProgressDisplay::operator()(const api::ProgressEvent& e) {
@@ -32,10 +34,18 @@ void validate_request(const std::function<void()>& validate, const FlagNames& fl
   try {
     validate();
   } catch (const InputError& e) {
-    const auto flag = flags.find(e.where().key);
-    if (flag == flags.end()) throw;
-    // As a flag reads on the command line: "--com 5: the configuration gives 1 CoM(s), ...".
-    throw UsageError(fmt::format("{} {}: {}", flag->second, e.value(), e.rule()));
+    const auto& issues = e.issues();
+    if (std::none_of(issues.begin(), issues.end(), [&](const InputIssue& i) { return flags.count(i.where.key) > 0; }))
+      throw;
+    // Every broken rule, one a line; those of a flag as it reads on the
+    // command line: "--com 5: the configuration gives 1 CoM(s), ...".
+    std::string text;
+    for (const auto& i : issues) {
+      const auto flag = flags.find(i.where.key);
+      text += (text.empty() ? "" : "\n") + (flag == flags.end() ? format_input_error(i)
+                                                                : fmt::format("{} {}: {}", flag->second, i.value, i.rule));
+    }
+    throw UsageError(text);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -30,7 +31,10 @@ api::LayoutOptimizeRequest layout_request(const LayoutOptimizeOptions& options) 
     req.validate();
   } catch (const InputError& e) {
     // The settings may come from the command line or the file.
-    if (e.where().key == "threads" || e.where().key.rfind("optimizer.", 0) == 0)
+    const auto& issues = e.issues();
+    if (std::any_of(issues.begin(), issues.end(), [](const InputIssue& i) {
+          return i.where.key == "threads" || i.where.key.rfind("optimizer.", 0) == 0;
+        }))
       throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
     throw;
   }

@@ -17,6 +17,7 @@
 #include "layout_command.hpp"
 #include "layout_design_command.hpp"
 #include "massprops_command.hpp"
+#include "schema_command.hpp"
 #include "thrusters_command.hpp"
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
@@ -56,6 +57,15 @@ void add_massprops(CLI::App& app, std::vector<std::shared_ptr<void>>& store, Com
   cmd->add_option("-o,--out", o.out, "Output file (default: stdout), written atomically");
   cmd->add_option("--format", o.format, "Output format")->check(CLI::IsMember({"json", "table"}));
   commands.push_back({cmd, [&o] { return cli::run_massprops(o); }});
+}
+
+void add_schema(CLI::App& app, std::vector<std::shared_ptr<void>>& store, Commands& commands) {
+  auto& o = keep<cli::SchemaOptions>(store);
+  auto* cmd = app.add_subcommand("schema", "JSON Schema (2020-12) of an input file kind, for editors and checks");
+  cmd->add_option("KIND", o.kind, "Input kind (see --list)");
+  cmd->add_flag("--list", o.list, "List the input kinds");
+  cmd->add_option("-o,--out", o.out, "Output file (default: stdout), written atomically");
+  commands.push_back({cmd, [&o] { return cli::run_schema(o); }});
 }
 
 void add_layout_optimize(CLI::App* layout, const bool& quiet, std::vector<std::shared_ptr<void>>& store,
@@ -268,6 +278,7 @@ int main(int argc, char** argv) {
   std::vector<std::shared_ptr<void>> store;
   Commands commands;
   add_massprops(app, store, commands);
+  add_schema(app, store, commands);
   add_layout(app, quiet, store, commands);
   auto* thrusters = app.add_subcommand("thrusters", "Thruster configuration: analysis and control allocation");
   thrusters->require_subcommand(1);

@@ -2,6 +2,7 @@
 
 #include "satlayout/api/thrusters_allocate.hpp"
 #include "satlayout/api/thrusters_analyze.hpp"
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/io/atomic_file.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
 
@@ -56,8 +57,8 @@ int run_thrusters_analyze(const ThrustersAnalyzeOptions& options) {
 int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
   api::ThrusterAllocationRequest req;
   req.torque = parse_torque(options.torque);
-  req.method = thrusters::parse_allocation_method(options.method);
-  req.policy = thrusters::parse_min_on_time_policy(options.policy);
+  req.method = parse_enum<thrusters::AllocationMethod>(options.method);
+  req.policy = parse_enum<thrusters::MinOnTimePolicy>(options.policy);
   req.lp_solver = options.lp_solver == "clp" ? thrusters::LpSolver::clp : thrusters::LpSolver::fast;
   req.com_index = options.com_index;
   req.config = thrusters::read_thruster_config_file(options.config_file);

@@ -4,6 +4,7 @@
 #include "satlayout/api/thrusters_compare.hpp"
 #include "satlayout/api/thrusters_optimize.hpp"
 #include "satlayout/api/thrusters_study.hpp"
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/interrupt.hpp"
 #include "satlayout/thruster_design/design_reader.hpp"
 #include "satlayout/thrusters/thruster_config.hpp"
@@ -58,7 +59,7 @@ std::string describe(const td::ConstraintCheck& c) {
 void print_optimize_summary(const api::ThrusterOptimizeResult& r) {
   const auto& best = r.run.best;
   fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
-             to_string(r.spec.objective), best.objectives.front(), best.total_on_time, best.e_min, best.error,
+             enum_name(r.spec.objective), best.objectives.front(), best.total_on_time, best.e_min, best.error,
              r.run.evaluations);
   if (r.reference_evaluation)
     fmt::print("reference {}: total on-time {:.6g} s -> {:.1f} % less\n", r.spec.reference_file,

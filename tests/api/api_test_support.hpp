@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace satlayout::testing {
 
@@ -24,6 +25,18 @@ inline std::string rejected_field(const std::function<void()>& f) {
     return e.where().key;
   }
   return "";
+}
+
+// Every key an InputError thrown by f names, in order (validate() reports
+// every broken rule at once).
+inline std::vector<std::string> rejected_fields(const std::function<void()>& f) {
+  std::vector<std::string> keys;
+  try {
+    f();
+  } catch (const InputError& e) {
+    for (const auto& i : e.issues()) keys.push_back(i.where.key);
+  }
+  return keys;
 }
 
 // Hooks whose stop turns true (and stays true) once a progress message

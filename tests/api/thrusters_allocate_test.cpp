@@ -50,4 +50,9 @@ TEST(ThrusterAllocationApi, BadDemandOrCoMIndexNamesTheField) {
   req = request();
   req.com_index = 1;  // the file gives one CoM
   EXPECT_EQ(rejected_field([&] { api::run_thruster_allocation(req); }), "com_index");
+  // Every broken rule at once, the configuration's too.
+  req.torque = {2e9, 0, 0};
+  req.config.thrusters[0].max_thrust = -1;
+  const auto keys = satlayout::testing::rejected_fields([&] { req.validate(); });
+  EXPECT_EQ(keys, (std::vector<std::string>{"thrusters[0].max_thrust", "torque", "com_index"}));
 }

@@ -73,4 +73,8 @@ TEST(ThrusterStudyApi, CountsAndAlgorithmsAreValidatedNamingTheEntry) {
   req = small();
   req.runs = 0;
   EXPECT_EQ(rejected_field([&] { req.validate(); }), "runs");
+  req.counts = {0, 4, 99};
+  req.algorithms = {"magic"};
+  EXPECT_EQ(satlayout::testing::rejected_fields([&] { req.validate(); }),
+            (std::vector<std::string>{"counts[0]", "counts[2]", "algorithms[0]", "runs"}));
 }

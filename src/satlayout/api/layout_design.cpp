@@ -15,9 +15,11 @@
 namespace satlayout::api {
 
 void BusDesignRequest::validate() const {
-  bus::validate(spec);
+  Violations v;
+  v.absorb([&] { bus::validate(spec); });
   const int n = runs.value_or(spec.settings.runs);
-  if (n < 1 || n > 10000) invalid_field("detail_layout.optimizer.runs", std::to_string(n), "must lie in [1, 10000]");
+  if (n < 1 || n > 10000) v.add("detail_layout.optimizer.runs", std::to_string(n), "must lie in [1, 10000]");
+  v.throw_if_any();
 }
 
 BusDesignResult run_bus_design(const BusDesignRequest& request, const RunHooks& hooks) {

@@ -25,11 +25,13 @@ layout::LayoutSpec LayoutOptimizeRequest::resolved_spec() const {
 }
 
 void LayoutOptimizeRequest::validate() const {
-  if (runs && (*runs < 1 || *runs > 10000)) invalid_field("optimizer.runs", std::to_string(*runs), "must lie in [1, 10000]");
-  if (threads < 0) invalid_field("threads", std::to_string(threads), "must not be negative (0: all hardware threads)");
+  Violations v;
+  if (runs && (*runs < 1 || *runs > 10000)) v.add("optimizer.runs", std::to_string(*runs), "must lie in [1, 10000]");
+  if (threads < 0) v.add("threads", std::to_string(threads), "must not be negative (0: all hardware threads)");
   const layout::LayoutSpec s = resolved_spec();
-  layout::validate(s.settings);
-  layout::validate(s);
+  v.absorb([&] { layout::validate(s.settings); });
+  if (v.empty()) v.absorb([&] { layout::validate(s); });  // the whole spec repeats the settings' rules
+  v.throw_if_any();
 }
 
 LayoutOptimizeResult run_layout_optimize(const LayoutOptimizeRequest& request, const RunHooks& hooks) {

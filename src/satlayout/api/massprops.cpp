@@ -8,10 +8,13 @@
 namespace satlayout::api {
 
 void MassPropertiesRequest::validate() const {
-  require_at_least("parts", static_cast<long long>(parts.size()), 1);
-  double mass = 0;
-  for (const auto& p : parts) mass += p.mass;
-  if (!(mass > 0)) invalid_field("parts", value_text(mass) + " kg in total", "the total mass must be positive");
+  Violations v;
+  if (v.require_at_least("parts", static_cast<long long>(parts.size()), 1)) {
+    double mass = 0;
+    for (const auto& p : parts) mass += p.mass;
+    if (!(mass > 0)) v.add("parts", value_text(mass) + " kg in total", "the total mass must be positive");
+  }
+  v.throw_if_any();
 }
 
 MassPropertiesRequest read_massprops_request(const std::string& parts_file) {

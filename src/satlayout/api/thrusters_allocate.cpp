@@ -12,15 +12,16 @@
 namespace satlayout::api {
 
 void ThrusterAllocationRequest::validate() const {
-  thrusters::validate(config);
-  require_finite("torque", torque);
-  if (!(torque.cwiseAbs().maxCoeff() <= kMaxTorque))
-    invalid_field("torque", value_text(torque),
-                  fmt::format("must not exceed {:g} N*m in magnitude (the physical bound)", kMaxTorque));
+  Violations v;
+  v.absorb([&] { thrusters::validate(config); });
+  if (v.require_finite("torque", torque) && !(torque.cwiseAbs().maxCoeff() <= kMaxTorque))
+    v.add("torque", value_text(torque),
+          fmt::format("must not exceed {:g} N*m in magnitude (the physical bound)", kMaxTorque));
   const int n = static_cast<int>(config.com_B.size());
   if (com_index < 0 || com_index >= n)
-    invalid_field("com_index", std::to_string(com_index),
-                  fmt::format("the configuration gives {} CoM(s), indices 0..{}", n, n - 1));
+    v.add("com_index", std::to_string(com_index),
+          fmt::format("the configuration gives {} CoM(s), indices 0..{}", n, n - 1));
+  v.throw_if_any();
 }
 
 ThrusterAllocationResult run_thruster_allocation(const ThrusterAllocationRequest& request, const RunHooks&) {

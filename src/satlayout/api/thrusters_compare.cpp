@@ -30,13 +30,16 @@ td::DesignSpec spec_for(const td::DesignSpec& spec, std::size_t k, int count) {
 }  // namespace
 
 void ThrusterCompareRequest::validate() const {
-  td::validate(spec);
-  require_at_least("configs", static_cast<long long>(configs.size()), 2);
+  Violations v;
+  v.absorb([&] { td::validate(spec); });
+  const bool spec_ok = v.empty();
+  v.require_at_least("configs", static_cast<long long>(configs.size()), 2);
   for (std::size_t k = 0; k < configs.size(); ++k) {
-    thrusters::validate(configs[k].config);
-    if (configs[k].label.empty()) invalid_field(fmt::format("configs[{}].label", k), "", "must not be empty");
-    (void)spec_for(spec, k, static_cast<int>(configs[k].config.thrusters.size()));
+    v.absorb([&] { thrusters::validate(configs[k].config); });
+    if (configs[k].label.empty()) v.add(fmt::format("configs[{}].label", k), "", "must not be empty");
+    if (spec_ok) v.absorb([&] { (void)spec_for(spec, k, static_cast<int>(configs[k].config.thrusters.size())); });
   }
+  v.throw_if_any();
 }
 
 std::string compare_label(const thrusters::ThrusterConfig& config, const std::string& file) {

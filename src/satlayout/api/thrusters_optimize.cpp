@@ -1,6 +1,7 @@
 #include "satlayout/api/thrusters_optimize.hpp"
 
 #include "satlayout/api/thrusters_compare.hpp"
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/validation.hpp"
 #include "satlayout/io/json_output.hpp"
 #include "satlayout/io/spec_node.hpp"
@@ -47,7 +48,7 @@ void require_thruster_algorithm(const td::DesignSpec& spec, const std::string& a
     invalid_field(field, algorithm, "not one of de, ga, sade, pso, cmaes, nsga2");
   if ((algorithm == "nsga2") != (spec.objective == td::Objective::pareto))
     invalid_field(field, algorithm,
-                  fmt::format("the `{}` objective needs {}", to_string(spec.objective),
+                  fmt::format("the `{}` objective needs {}", enum_name(spec.objective),
                               spec.objective == td::Objective::pareto ? "nsga2" : "a single-objective algorithm"));
 }
 
@@ -64,8 +65,10 @@ td::DesignSpec ThrusterOptimizeRequest::resolved_spec() const {
 
 void ThrusterOptimizeRequest::validate() const {
   const td::DesignSpec s = resolved_spec();
-  require_thruster_algorithm(s, s.optimizer.algorithm, "design.optimizer.algorithm");
-  td::validate(s);
+  Violations v;
+  v.absorb([&] { require_thruster_algorithm(s, s.optimizer.algorithm, "design.optimizer.algorithm"); });
+  v.absorb([&] { td::validate(s); });
+  v.throw_if_any();
 }
 
 ThrusterOptimizeResult run_thruster_optimize(const ThrusterOptimizeRequest& request, const RunHooks& hooks) {

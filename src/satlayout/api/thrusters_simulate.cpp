@@ -131,14 +131,16 @@ std::string timing_text(const SimulateResult& r) {
 }  // namespace
 
 void SimulateRequest::validate() const {
-  maneuver.validate(config);
-  (void)nominal_plant(config, maneuver);
-  if (compare) {
-    maneuver.validate(*compare);
-    (void)nominal_plant(*compare, maneuver);
+  Violations v;
+  for (const auto* c : {&config, compare ? &*compare : nullptr}) {
+    if (!c) continue;
+    const std::size_t before = v.issues().size();
+    v.absorb([&] { maneuver.validate(*c); });
+    if (v.issues().size() == before) v.absorb([&] { (void)nominal_plant(*c, maneuver); });  // the plant of a valid pair
   }
-  require_at_least("monte_carlo", monte_carlo, 0);
-  require_at_least("threads", threads, 0);
+  v.require_at_least("monte_carlo", monte_carlo, 0);
+  v.require_at_least("threads", threads, 0);
+  v.throw_if_any();
 }
 
 SimulateResult run_simulation(const SimulateRequest& request, const RunHooks& hooks) {

@@ -38,23 +38,28 @@ td::DesignSpec ThrusterStudyRequest::resolved_spec() const {
 
 void ThrusterStudyRequest::validate() const {
   const td::DesignSpec s = resolved_spec();
-  td::validate(s);
-  require_at_least("counts", static_cast<long long>(counts.size()), 1);
+  Violations v;
+  v.absorb([&] { td::validate(s); });
+  const bool spec_ok = v.empty();  // the counts are tried on a valid spec only
+  v.require_at_least("counts", static_cast<long long>(counts.size()), 1);
   for (std::size_t k = 0; k < counts.size(); ++k) {
     const std::string field = fmt::format("counts[{}]", k);
-    if (counts[k] < 1 || counts[k] > thrusters::kMaxThrusters)
-      invalid_field(field, std::to_string(counts[k]), fmt::format("a thruster count in 1..{}", thrusters::kMaxThrusters));
-    try {
-      (void)optimize::spec_for_count(s, counts[k]);
-    } catch (const std::invalid_argument& e) {
-      invalid_field(field, std::to_string(counts[k]), e.what());
+    if (counts[k] < 1 || counts[k] > thrusters::kMaxThrusters) {
+      v.add(field, std::to_string(counts[k]), fmt::format("a thruster count in 1..{}", thrusters::kMaxThrusters));
+    } else if (spec_ok) {
+      try {
+        (void)optimize::spec_for_count(s, counts[k]);
+      } catch (const std::invalid_argument& e) {
+        v.add(field, std::to_string(counts[k]), e.what());
+      }
     }
   }
-  require_at_least("algorithms", static_cast<long long>(algorithms.size()), 1);
+  v.require_at_least("algorithms", static_cast<long long>(algorithms.size()), 1);
   for (std::size_t k = 0; k < algorithms.size(); ++k)
-    require_thruster_algorithm(s, algorithms[k], fmt::format("algorithms[{}]", k));
-  require_at_least("runs", runs, 1);
-  if (threads) require_at_least("threads", *threads, 1);
+    v.absorb([&] { require_thruster_algorithm(s, algorithms[k], fmt::format("algorithms[{}]", k)); });
+  v.require_at_least("runs", runs, 1);
+  if (threads) v.require_at_least("threads", *threads, 1);
+  v.throw_if_any();
 }
 
 ThrusterStudyResult run_thruster_study(const ThrusterStudyRequest& request, const RunHooks& hooks) {

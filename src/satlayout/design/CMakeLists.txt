@@ -10,5 +10,6 @@ satlayout_add_layer(design
     requirements.cpp
     pipeline.cpp
     design_report.cpp
+    input_kinds.cpp
   DEPS satlayout_api
   PRIVATE_DEPS yaml-cpp)

@@ -287,7 +287,7 @@ class Pipeline {
     req.spec = td::read_design_spec(load_spec_text(text, rel(file)));
     if (req.spec.objective != td::Objective::fuel)
       throw InputError(SourceLocation{file.string(), 0, 0, "design.objective"},
-                       std::string(to_string(req.spec.objective)),
+                       std::string(enum_name(req.spec.objective)),
                        "the design pipeline optimises the `fuel` objective about every CoM of the path");
     const auto r = api::run_thruster_optimize(req, api::nested_hooks(hooks_, progress_stage(2, "thrusters")));
     keep_unless(r.interrupted());
