@@ -5,6 +5,8 @@ satlayout_add_layer(thrusters
   bounded_least_squares.cpp
   firing.cpp
   clp_allocation_lp.cpp
+  clp_force_torque_lp.cpp
+  force_torque_allocation.cpp
   lp_allocator.cpp
   pinv_allocator.cpp
   redistributed_allocator.cpp
