@@ -65,3 +65,16 @@ TEST(Units, SiNames) {
   EXPECT_EQ(si_unit_name(dim::inertia), "kg*m^2");
   EXPECT_EQ(to_string(Dimension{1, 0, -2, 0}), "m*s^-2");
 }
+
+TEST(Units, YearsDaysAndMomentum) {
+  // The Julian year: lifetimes and yearly rates (docs/propulsion.md).
+  EXPECT_DOUBLE_EQ(parse_quantity("15 years", dim::time), 15 * 365.25 * 86400);
+  EXPECT_DOUBLE_EQ(parse_quantity("1 yr", dim::time), parse_quantity("1 year", dim::time));
+  EXPECT_DOUBLE_EQ(parse_quantity("14 days", dim::time), 14 * 86400.0);
+  EXPECT_NEAR(parse_quantity("0.85 deg/yr", dim::angular_rate), 0.85 * std::numbers::pi / 180 / (365.25 * 86400), 1e-24);
+  EXPECT_DOUBLE_EQ(parse_quantity("1.5 N*m*s", dim::angular_momentum), 1.5);
+  EXPECT_DOUBLE_EQ(parse_quantity("1500 m/s", dim::velocity), 1500.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("1440 kg/m^3", dim::density), 1440.0);
+  EXPECT_THROW(parse_quantity("1.5 N*m", dim::angular_momentum), std::invalid_argument);
+  EXPECT_EQ(si_unit_name(dim::angular_momentum), "N*m*s");
+}

@@ -35,6 +35,11 @@ constexpr std::array kUnits{
     NamedUnit{"min", 60.0, dim::time, false},
     NamedUnit{"h", 3600.0, dim::time, false},
     NamedUnit{"day", 86400.0, dim::time, false},
+    NamedUnit{"days", 86400.0, dim::time, false},
+    // The Julian year (365.25 days), for lifetimes and yearly drift rates.
+    NamedUnit{"yr", 365.25 * 86400.0, dim::time, false},
+    NamedUnit{"year", 365.25 * 86400.0, dim::time, false},
+    NamedUnit{"years", 365.25 * 86400.0, dim::time, false},
     NamedUnit{"rad", 1.0, dim::angle, true},
     NamedUnit{"deg", kDeg, dim::angle, false},
     NamedUnit{"arcmin", kDeg / 60.0, dim::angle, false},
@@ -110,7 +115,7 @@ std::string si_unit_name(const Dimension& d) {
       Named{dim::inertia, "kg*m^2"},     Named{dim::angular_rate, "rad/s"},
       Named{dim::frequency, "Hz"},       Named{dim::density, "kg/m^3"},
       Named{dim::pressure, "Pa"},        Named{dim::torque_per_angle, "N*m/rad"},
-      Named{dim::torque_per_rate, "N*m*s/rad"},
+      Named{dim::torque_per_rate, "N*m*s/rad"}, Named{dim::angular_momentum, "N*m*s"},
   };
   for (const auto& n : kNames)
     if (n.d == d) return std::string(n.name);

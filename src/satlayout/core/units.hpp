@@ -45,6 +45,8 @@ inline constexpr Dimension density{-3, 1, 0, 0};
 inline constexpr Dimension pressure{-1, 1, -2, 0};
 inline constexpr Dimension torque_per_angle{2, 1, -2, -1};       // N*m/rad
 inline constexpr Dimension torque_per_rate{2, 1, -1, -1};        // N*m*s/rad
+inline constexpr Dimension angular_momentum{2, 1, -1, 0};        // N*m*s
+inline constexpr Dimension velocity = specific_impulse;           // m/s (= N*s/kg)
 }  // namespace dim
 
 // "m^2*kg/s^2"-style text for a dimension; "1" for a pure number.
