@@ -1,5 +1,5 @@
 # One static library per folder, linked as a DAG in the order below:
-#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus}
+#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus, propulsion}
 #        -> optimize -> report -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
@@ -18,10 +18,12 @@ add_subdirectory(layout)
 add_subdirectory(thruster_design)
 add_subdirectory(attitude)
 add_subdirectory(bus)
+add_subdirectory(propulsion)
 add_subdirectory(optimize)
 add_subdirectory(report)
 add_subdirectory(design)
 
 # Everything, for the app, the tests and the benchmarks.
 add_library(satlayout INTERFACE)
-target_link_libraries(satlayout INTERFACE satlayout_design)
+# propulsion sits beside attitude (rank 4); nothing above it links it yet.
+target_link_libraries(satlayout INTERFACE satlayout_design satlayout_propulsion)

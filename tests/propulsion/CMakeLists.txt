@@ -1,0 +1,6 @@
+satlayout_add_test(geo_orbit_test geo_orbit_test.cpp)
+satlayout_add_test(rocket_equation_test rocket_equation_test.cpp)
+satlayout_add_test(inclination_drift_test inclination_drift_test.cpp)
+satlayout_add_test(longitude_drift_test longitude_drift_test.cpp)
+satlayout_add_test(eccentricity_control_test eccentricity_control_test.cpp)
+satlayout_add_test(station_keeping_test station_keeping_test.cpp)
