@@ -10,4 +10,5 @@ satlayout_add_layer(propulsion
   longitude_drift.cpp
   eccentricity_control.cpp
   station_keeping.cpp
+  burn_table.cpp
   DEPS satlayout_thrusters)
