@@ -11,4 +11,7 @@ satlayout_add_layer(propulsion
   eccentricity_control.cpp
   station_keeping.cpp
   burn_table.cpp
+  mission_profile.cpp
+  mission_profile_reader.cpp
+  propellant_budget.cpp
   DEPS satlayout_thrusters)
