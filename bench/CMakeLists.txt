@@ -13,6 +13,8 @@ satlayout_add_bench(bench_thruster_design bench_thruster_design.cpp)
 target_compile_definitions(bench_thruster_design PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satlayout_add_bench(bench_attitude bench_attitude.cpp)
 target_compile_definitions(bench_attitude PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+satlayout_add_bench(bench_propulsion bench_propulsion.cpp)
+target_compile_definitions(bench_propulsion PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The layout benchmark family (issue 13): generator + runner.
 add_library(satlayout_layout_family STATIC family/layout_family.cpp family/family_table.cpp)
