@@ -30,19 +30,29 @@ inline Eigen::Vector3d random_unit(Rng& rng) {
   }
 }
 
-// n thrusters on random faces of the 2 m cube, random position on the face,
-// random direction with the exhaust leaving the body (d . outward normal < 0), 10 N.
+struct CubeThruster {
+  Eigen::Vector3d position, direction;
+};
+
+// A thruster on a random face of the 2 m cube, random position on the face,
+// random direction with the exhaust leaving the body (d . outward normal < 0).
+inline CubeThruster random_cube_thruster(Rng& rng) {
+  const int face = static_cast<int>(uniform_index(rng, 6));
+  const int axis = face / 2;
+  const double side = face % 2 ? 1.0 : -1.0;
+  Eigen::Vector3d r(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+  r[axis] = side;
+  Eigen::Vector3d d = random_unit(rng);
+  if (d[axis] * side > 0) d[axis] = -d[axis];
+  return {r, d};
+}
+
+// n such thrusters of 10 N.
 inline AllocationCase random_case(Rng& rng, int n) {
   AllocationCase c{"random-" + std::to_string(n), Eigen::Matrix3Xd(3, n), Eigen::VectorXd::Constant(n, 10.0)};
   for (int i = 0; i < n; ++i) {
-    const int face = static_cast<int>(uniform_index(rng, 6));
-    const int axis = face / 2;
-    const double side = face % 2 ? 1.0 : -1.0;
-    Eigen::Vector3d r(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    r[axis] = side;
-    Eigen::Vector3d d = random_unit(rng);
-    if (d[axis] * side > 0) d[axis] = -d[axis];
-    c.A.col(i) = r.cross(d);
+    const CubeThruster t = random_cube_thruster(rng);
+    c.A.col(i) = t.position.cross(t.direction);
   }
   return c;
 }

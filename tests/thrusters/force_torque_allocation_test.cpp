@@ -31,15 +31,9 @@ struct Geometry {
 Geometry random_geometry(Rng& rng, int n) {
   Geometry g{Eigen::Matrix3Xd(3, n), Eigen::Matrix3Xd(3, n), Eigen::VectorXd::Constant(n, 10.0)};
   for (int i = 0; i < n; ++i) {
-    const int face = static_cast<int>(uniform_index(rng, 6));
-    const int axis = face / 2;
-    const double side = face % 2 ? 1.0 : -1.0;
-    Eigen::Vector3d r(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    r[axis] = side;
-    Eigen::Vector3d d = random_unit(rng);
-    if (d[axis] * side > 0) d[axis] = -d[axis];
-    g.D.col(i) = d;
-    g.A.col(i) = r.cross(d);
+    const CubeThruster t = random_cube_thruster(rng);
+    g.D.col(i) = t.direction;
+    g.A.col(i) = t.position.cross(t.direction);
   }
   return g;
 }
