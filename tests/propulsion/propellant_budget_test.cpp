@@ -71,6 +71,7 @@ TEST(PropellantBudget, ApogeeRaiseAloneIsTheRocketEquation) {
   EXPECT_NEAR(out.lines[static_cast<int>(BudgetCategory::residual)].propellant, 0.02 * P, 1e-9 * P);
   EXPECT_NEAR(out.launch_mass, 1000 + P, 1e-9 * P);
   EXPECT_NEAR(out.lines[0].delta_v_flown, 1530, 1e-12);
+  EXPECT_NEAR(out.lines[0].efficiency(), 0.99, 1e-15);
 }
 
 TEST(PropellantBudget, NorthSouthBurnsAtCosTheta) {
@@ -101,6 +102,9 @@ TEST(PropellantBudget, NorthSouthBurnsAtCosTheta) {
     EXPECT_NEAR(b.efficiency, std::cos(theta), 1e-12);
     EXPECT_NEAR(b.duration, b.propellant / 7e-3, 1e-9);  // both thrusters full on, 3.5 g/s each
     EXPECT_NEAR(b.wheel_momentum, 0, 1e-9);
+    const auto& p = out.burns.pattern(b.direction, b.sample);  // the thrusters it used
+    EXPECT_NEAR(std::abs(p.fill - b.fill), 0, 0.5 / (out.burns.samples() - 1) + 1e-12);
+    EXPECT_EQ(p.thrusters_fired, 2);
   }
 }
 

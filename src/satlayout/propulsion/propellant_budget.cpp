@@ -200,7 +200,8 @@ struct PropellantBudget::Flight {
     l.impulse_along += pt.along * duration;
     if (record)
       out.burn_log.push_back({t, c, maneuver, d, delta_v, duration, pt.efficiency, pt.exhaust_velocity, kg, mass, f,
-                              pt.torque * duration, pt.parasitic_force * duration / (mass - 0.5 * kg)});
+                              pt.torque * duration, pt.parasitic_force * duration / (mass - 0.5 * kg),
+                              static_cast<int>(std::lround(f * (out.burns.samples() - 1)))});
     spend(kg);
     // The torque the fired pulses leave goes into the wheels, to be unloaded.
     if (const auto& u = b.profile_.unloading; u && pt.torque > 0) {
@@ -265,6 +266,8 @@ double PropellantBudget::fly(double loaded, LifetimeBudget& out, bool record) co
     l.delta_v_flown = a->delta_v * (1 + a->margin);
     l.burns = 1;
     l.propellant = rocket_propellant(f.mass, l.delta_v_flown, a->exhaust_velocity * a->efficiency);
+    l.impulse = l.propellant * a->exhaust_velocity;  // the engine's, so efficiency() is its η
+    l.impulse_along = l.impulse * a->efficiency;
     f.spend(l.propellant);
     f.point(0);
   }

@@ -65,6 +65,7 @@ struct BurnRecord {
   double fill = 0;              //!< at the start of the burn
   double wheel_momentum = 0;    //!< [N*m*s] |fired torque| x duration, for the wheels to absorb
   double parasitic_delta_v = 0; //!< [m/s] across the burn direction
+  int sample = 0;  //!< the nearest fill sample: burns.pattern(direction, sample) has its thrusters and on-times
 };
 
 struct TankSizing {
