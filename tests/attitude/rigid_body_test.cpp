@@ -58,5 +58,21 @@ TEST(RigidBody, ConstantTorqueAboutAPrincipalAxisGivesTheAnalyticAngle) {
   EXPECT_NEAR(2 * std::atan2(q[3], q[0]), theta, 1e-9);
   EXPECT_NEAR(std::hypot(q[1], q[2]), 0, 1e-15);
   EXPECT_NEAR(r.final_state[6], 2.0 * t / Izz, 1e-12);
-  EXPECT_GT(theta, 2.0);  // a large angle, beyond any small-angle shortcut
+  // The quaternion itself, not only its angle: q = (cos θ/2, 0, 0, sin θ/2).
+  EXPECT_NEAR(q[0], std::cos(theta / 2), 1e-9);
+  EXPECT_NEAR(q[3], std::sin(theta / 2), 1e-9);
+  // Every recorded row follows the parabola, through angles where a small-angle
+  // shortcut (sin θ/2 ≈ θ/2) would be off by far more than the tolerance.
+  ASSERT_EQ(r.time.size(), r.state.size());
+  ASSERT_GT(r.time.size(), 100u);
+  double largest = 0;
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    const double tk = r.time[k], expected = 2.0 * tk * tk / (2 * Izz);
+    const Quaternion qk = quaternion_of(r.state[k]);
+    EXPECT_NEAR(2 * std::atan2(qk[3], qk[0]), expected, 1e-9) << "t = " << tk;
+    EXPECT_NEAR(r.state[k][6], 2.0 * tk / Izz, 1e-12) << "t = " << tk;
+    largest = std::max(largest, error_angle(identity_quaternion(), qk));
+  }
+  EXPECT_NEAR(r.time.back(), t, 1e-9);
+  EXPECT_NEAR(largest, theta, 1e-9);  // the rotation from the start reached the full angle (θ < π)
 }

@@ -32,8 +32,20 @@ TEST(Simulation, SplitStepGivesTheAnalyticImpulse) {
   EXPECT_EQ(x[5], 0.0);
   const double theta = tau * t_on * t_on / (2 * Ixx) + w * (ts - t_on);
   EXPECT_NEAR(2 * std::atan2(x[1], x[0]), theta, 1e-15);
-  // Smearing the same impulse over the period would be off by τ t_on (t_s - t_on) / (2 Ixx): far above the tolerance.
-  EXPECT_GT(tau * t_on * (ts - t_on) / (2 * Ixx), 1e-7);
+  // The same impulse smeared over the period (torque τ t_on / t_s for all of
+  // t_s) gives θ = τ t_on t_s / (2 Ixx) instead: the propagator's two answers
+  // differ by τ t_on (t_s - t_on) / (2 Ixx), 1e8 times the tolerance above, so
+  // the first check tells a split step from a smeared one.
+  thrusters::TorqueMatrix smeared(3, 1);
+  smeared.col(0) = Eigen::Vector3d(tau * t_on / ts, 0, 0);
+  thrusters::ThrustVector whole(1);
+  whole << ts;
+  State y = make_state(identity_quaternion(), Eigen::Vector3d::Zero());
+  propagate_period(body, y, 0, ts, ts, whole, smeared, no_disturbance);
+  const double theta_smeared = 2 * std::atan2(y[1], y[0]);
+  EXPECT_NEAR(theta_smeared, tau * t_on * ts / (2 * Ixx), 1e-15);
+  EXPECT_NEAR(2 * std::atan2(x[1], x[0]) - theta_smeared, tau * t_on * (ts - t_on) / (2 * Ixx), 1e-15);
+  EXPECT_NEAR(y[4], x[4], 1e-16);  // the same impulse: the same rate
 }
 
 TEST(Simulation, SlewSettlesInTheTimeOfItsNaturalFrequencyAndDamping) {

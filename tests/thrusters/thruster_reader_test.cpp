@@ -112,7 +112,11 @@ TEST(ThrusterReader, BadInputIsAnInputErrorWithLineAndRule) {
   expect_error(t + "}\n  - {name: a, position: [-1, 0, 0], direction: [0, 1, 0]}\n", "case.yaml:6:", "duplicate");
   expect_error("thrusters:\n  - {name: a, position: [1.02, 0, 0], direction: [0, 1, 0]}\n", "case.yaml:5:",
                "outside");
-  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "");  // wrong dimension
+  // A time where a force belongs: the message names the key, the unit's dimension and the one expected.
+  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "max_thrust");
+  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "unit 's' has dimension s, expected N (m*kg*s^-2)");
+  expect_error("thrusters:\n  - {name: a, position: [1 m, 0 N, 0], direction: [0, 1, 0]}\n", "case.yaml:5:",
+               "unit 'N' has dimension m*kg*s^-2, expected m");
   expect_error(t + ", alpha: 10 deg}\n", "case.yaml:5:", "not both");
   expect_error("thrusters:\n  - {name: a, position: [1, 0, 0], alpha: 10 deg}\n", "case.yaml:5:", "together");
   expect_error(t + ", mass_flow: 3 g/s, isp: 2000}\n", "case.yaml:5:", "not both");
