@@ -51,37 +51,37 @@ double sum_mass(const std::vector<Part>& parts) {
   return m;
 }
 
-}  // namespace
+// Keeps a derived number with the rule that produced it.
+void note(BusConfiguration& c, std::string name, double value, std::string unit, std::string rule) {
+  c.numbers.push_back({std::move(name), value, std::move(unit), std::move(rule)});
+}
 
-BusConfiguration design_configuration(const BusSpec& spec) {
-  validate(spec);
-  BusConfiguration c;
-  auto note = [&](std::string name, double value, std::string unit, std::string rule) {
-    c.numbers.push_back({std::move(name), value, std::move(unit), std::move(rule)});
-  };
+// Bus box in the fairing's largest square section, less the stowed appendages.
+void size_the_box(const BusSpec& spec, BusConfiguration& c) {
   const auto& l = spec.launcher;
   const auto& sz = spec.sizing;
-  const auto& st = spec.structure;
-
-  // Bus box in the fairing's largest square section, less the stowed appendages.
   c.square_side = l.fairing.usable_diameter / std::sqrt(2.0);
-  note("fairing largest square section", c.square_side, "m", "D_usable / sqrt(2)");
+  note(c, "fairing largest square section", c.square_side, "m", "D_usable / sqrt(2)");
   c.size.x() = c.square_side - 2 * sz.stowed_clearance.x();
   c.size.y() = c.square_side - 2 * sz.stowed_clearance.y();
   if (!(c.size.x() > 0 && c.size.y() > 0))
     throw InputError(l.where_fairing, mm(c.square_side),
                      "the stowed clearances leave no bus box inside the fairing's largest square section");
-  note("bus size x", c.size.x(), "m", "square side - 2 * stowed clearance on the +-X walls (antennas)");
-  note("bus size y", c.size.y(), "m", "square side - 2 * stowed clearance on the +-Y walls (solar arrays)");
-  c.floor_outline = c.size.head<2>() - Eigen::Vector2d::Constant(2 * st.wall_thickness);
-  note("floor outline x", c.floor_outline.x(), "m", "bus size x - 2 * wall thickness");
-  note("floor outline y", c.floor_outline.y(), "m", "bus size y - 2 * wall thickness");
+  note(c, "bus size x", c.size.x(), "m", "square side - 2 * stowed clearance on the +-X walls (antennas)");
+  note(c, "bus size y", c.size.y(), "m", "square side - 2 * stowed clearance on the +-Y walls (solar arrays)");
+  c.floor_outline = c.size.head<2>() - Eigen::Vector2d::Constant(2 * spec.structure.wall_thickness);
+  note(c, "floor outline x", c.floor_outline.x(), "m", "bus size x - 2 * wall thickness");
+  note(c, "floor outline y", c.floor_outline.y(), "m", "bus size y - 2 * wall thickness");
+}
 
-  // Central cylinder around the largest tank; tanks stacked on the axis.
+// Central cylinder around the largest tank; tanks stacked on the axis.
+void stack_the_tanks(const BusSpec& spec, BusConfiguration& c) {
+  const auto& sz = spec.sizing;
+  const auto& st = spec.structure;
   double r_tank = 0;
   for (const auto& t : spec.tanks) r_tank = std::max(r_tank, t.radius);
   c.cylinder_radius = r_tank + sz.tank_clearance + st.cylinder_thickness;
-  note("central cylinder outer radius", c.cylinder_radius, "m",
+  note(c, "central cylinder outer radius", c.cylinder_radius, "m",
        "largest tank radius + radial tank clearance + cylinder wall thickness");
   const double width = std::min(c.floor_outline.x(), c.floor_outline.y());
   for (const auto& t : spec.tanks)
@@ -104,43 +104,61 @@ BusConfiguration design_configuration(const BusSpec& spec) {
     p.length = 2 * t.radius + (t.volume - sphere) / (kPi * t.radius * t.radius);
     p.center_z = z + 0.5 * p.length;
     z += p.length + sz.tank_gap;
-    note("tank " + t.name + " length", p.length, "m", "2 r + (V - 4/3 pi r^3) / (pi r^2) (cylinder with hemispherical ends)");
-    note("tank " + t.name + " centre z", p.center_z, "m", "stacked from the base plate face + tank gap");
+    note(c, "tank " + t.name + " length", p.length, "m",
+         "2 r + (V - 4/3 pi r^3) / (pi r^2) (cylinder with hemispherical ends)");
+    note(c, "tank " + t.name + " centre z", p.center_z, "m", "stacked from the base plate face + tank gap");
     c.tanks.push_back(p);
   }
   c.stack_height = z;
-  note("tank stack top", c.stack_height, "m", "base plate + gaps + tank lengths");
-  if (c.stack_height > l.fairing.cylinder_height)
+  note(c, "tank stack top", c.stack_height, "m", "base plate + gaps + tank lengths");
+  if (c.stack_height > spec.launcher.fairing.cylinder_height)
     throw InputError(spec.tanks.back().where, mm(c.stack_height),
                      fmt::format("tanks do not fit the fairing: the tank stack reaches {} above the separation plane, "
                                  "the fairing's cylindrical section ends at {}",
-                                 mm(c.stack_height), mm(l.fairing.cylinder_height)));
+                                 mm(c.stack_height), mm(spec.launcher.fairing.cylinder_height)));
+}
 
-  // Floors: each spacing from the tallest unit pinned to the floor below it.
-  const int n = sz.floors;
-  std::vector<double> tallest(static_cast<std::size_t>(n), 0.0);
-  std::vector<std::string> tallest_name(static_cast<std::size_t>(n));
+// The tallest floor unit pinned to each floor (the tallest free unit where
+// none is pinned), with its name: what sets the spacing above the floor.
+struct TallestUnits {
+  std::vector<double> height;
+  std::vector<std::string> name;
+};
+
+TallestUnits tallest_units(const BusSpec& spec) {
+  const auto n = static_cast<std::size_t>(spec.sizing.floors);
+  TallestUnits t{std::vector<double>(n, 0.0), std::vector<std::string>(n)};
   double tallest_free = 0;
   std::string tallest_free_name;
   for (const auto& e : spec.equipment) {
     if (e.mount != Mount::floor) continue;
     const int pin = pinned_floor(spec, e);
     if (pin > 0) {
-      auto& t = tallest[static_cast<std::size_t>(pin - 1)];
-      if (e.part_height() > t) {
-        t = e.part_height();
-        tallest_name[static_cast<std::size_t>(pin - 1)] = e.name;
+      auto& h = t.height[static_cast<std::size_t>(pin - 1)];
+      if (e.part_height() > h) {
+        h = e.part_height();
+        t.name[static_cast<std::size_t>(pin - 1)] = e.name;
       }
     } else if (e.part_height() > tallest_free) {
       tallest_free = e.part_height();
       tallest_free_name = e.name;
     }
   }
-  for (int j = 0; j < n; ++j)
-    if (tallest[static_cast<std::size_t>(j)] == 0) {  // nothing pinned: leave room for the tallest free unit
-      tallest[static_cast<std::size_t>(j)] = tallest_free;
-      tallest_name[static_cast<std::size_t>(j)] = tallest_free_name;
+  for (std::size_t j = 0; j < n; ++j)
+    if (t.height[j] == 0) {  // nothing pinned: leave room for the tallest free unit
+      t.height[j] = tallest_free;
+      t.name[j] = tallest_free_name;
     }
+  return t;
+}
+
+// Floors: each spacing from the tallest unit pinned to the floor below it;
+// the bus height from the top floor's units and the tank stack.
+void space_the_floors(const BusSpec& spec, BusConfiguration& c) {
+  const auto& sz = spec.sizing;
+  const auto& st = spec.structure;
+  const int n = sz.floors;
+  const TallestUnits tallest = tallest_units(spec);
   const double hole = kPi * c.cylinder_radius * c.cylinder_radius;
   double h = 0;
   for (int j = 0; j < n; ++j) {
@@ -149,16 +167,16 @@ BusConfiguration design_configuration(const BusSpec& spec) {
     f.plate_z = h;
     f.face_z = h + st.plate_thickness;
     f.area = c.floor_outline.x() * c.floor_outline.y() - hole;
-    f.governed_by = tallest_name[static_cast<std::size_t>(j)];
-    const double need = f.face_z + tallest[static_cast<std::size_t>(j)] + sz.part_clearance;
+    f.governed_by = tallest.name[static_cast<std::size_t>(j)];
+    const double need = f.face_z + tallest.height[static_cast<std::size_t>(j)] + sz.part_clearance;
     if (j + 1 < n) {
       h = ceil_to(need, sz.height_step);
-      note(fmt::format("floor {} height", j + 2), h, "m",
+      note(c, fmt::format("floor {} height", j + 2), h, "m",
            fmt::format("ceil(H{} + D_t + h({}) + part clearance, height step)", j + 1, f.governed_by));
     } else {
       const double deck = std::max(need, c.stack_height);
       c.size.z() = ceil_to(deck + st.plate_thickness, sz.height_step);
-      note("bus height", c.size.z(), "m",
+      note(c, "bus height", c.size.z(), "m",
            fmt::format("ceil(max(H{} + D_t + h({}) + part clearance, tank stack top) + deck thickness, height step)",
                        n, f.governed_by));
       h = c.size.z() - st.plate_thickness;
@@ -169,9 +187,14 @@ BusConfiguration design_configuration(const BusSpec& spec) {
     auto& f = c.floors[static_cast<std::size_t>(j)];
     const double next = j + 1 < n ? c.floors[static_cast<std::size_t>(j + 1)].plate_z : c.size.z() - st.plate_thickness;
     f.clear_height = next - f.face_z;
-    note(fmt::format("floor {} clear height", j + 1), f.clear_height, "m", "next plate bottom (or deck) - face");
-    note(fmt::format("floor {} area", j + 1), f.area, "m^2", "floor outline area - central hole");
+    note(c, fmt::format("floor {} clear height", j + 1), f.clear_height, "m", "next plate bottom (or deck) - face");
+    note(c, fmt::format("floor {} area", j + 1), f.area, "m^2", "floor outline area - central hole");
   }
+}
+
+// The bus fits the fairing's cylinder and every floor unit its floor.
+void check_heights(const BusSpec& spec, const BusConfiguration& c) {
+  const auto& l = spec.launcher;
   if (c.size.z() > l.fairing.cylinder_height)
     throw InputError(l.where_fairing, mm(c.size.z()),
                      fmt::format("the bus ({} high) does not fit the fairing's cylindrical section ({})",
@@ -189,8 +212,11 @@ BusConfiguration design_configuration(const BusSpec& spec) {
                                : fmt::format("unit {} is taller than every floor spacing (largest clear height {})",
                                              e.name, mm(largest_clear)));
   }
+}
 
-  // Structure.
+// Walls, floor plates, deck and central cylinder as parts.
+void build_the_structure(const BusSpec& spec, BusConfiguration& c) {
+  const auto& st = spec.structure;
   const double H = c.size.z(), a = c.size.x(), b = c.size.y();
   c.structure_parts.push_back(wall_panel("wall+x", b, H, st.wall_areal_mass, {0.5 * a, 0, 0.5 * H}, true));
   c.structure_parts.push_back(wall_panel("wall-x", b, H, st.wall_areal_mass, {-0.5 * a, 0, 0.5 * H}, true));
@@ -201,16 +227,17 @@ BusConfiguration design_configuration(const BusSpec& spec) {
                                                 c.floor_outline.y(), c.cylinder_radius, st.floor_areal_mass,
                                                 f.plate_z + 0.5 * st.plate_thickness));
   c.structure_parts.push_back(plate_with_hole("deck", a, b, 0, st.deck_areal_mass, H - 0.5 * st.plate_thickness));
-  {
-    Part cyl;
-    cyl.name = "central-cylinder";
-    cyl.shape = HollowCylinder{c.cylinder_radius, c.cylinder_radius - st.cylinder_thickness, H};
-    cyl.mass = st.cylinder_areal_mass * 2 * kPi * c.cylinder_radius * H;
-    cyl.position_B = Eigen::Vector3d(0, 0, 0.5 * H);
-    c.structure_parts.push_back(cyl);
-  }
+  Part cyl;
+  cyl.name = "central-cylinder";
+  cyl.shape = HollowCylinder{c.cylinder_radius, c.cylinder_radius - st.cylinder_thickness, H};
+  cyl.mass = st.cylinder_areal_mass * 2 * kPi * c.cylinder_radius * H;
+  cyl.position_B = Eigen::Vector3d(0, 0, 0.5 * H);
+  c.structure_parts.push_back(cyl);
+}
 
-  // Mass budget.
+// Mass budget against the launcher's capacity less its margin.
+void budget_the_mass(const BusSpec& spec, BusConfiguration& c) {
+  const auto& l = spec.launcher;
   auto& m = c.budget;
   m.structure = sum_mass(c.structure_parts);
   for (const auto& e : spec.equipment) m.equipment += e.mass;
@@ -225,15 +252,28 @@ BusConfiguration design_configuration(const BusSpec& spec) {
   m.capacity = l.capacity;
   m.required_margin = l.mass_margin;
   m.margin = (m.capacity - m.wet) / m.capacity;
-  note("structure mass", m.structure, "kg", "areal masses x areas of walls, floors, deck, central cylinder");
-  note("dry mass", m.dry, "kg", "structure + units + other masses + arrays + tank shells");
-  note("wet mass", m.wet, "kg", "dry mass + propellant");
-  note("mass margin", m.margin, "", "(launcher capacity - wet mass) / capacity");
+  note(c, "structure mass", m.structure, "kg", "areal masses x areas of walls, floors, deck, central cylinder");
+  note(c, "dry mass", m.dry, "kg", "structure + units + other masses + arrays + tank shells");
+  note(c, "wet mass", m.wet, "kg", "dry mass + propellant");
+  note(c, "mass margin", m.margin, "", "(launcher capacity - wet mass) / capacity");
   if (m.margin < m.required_margin)
     throw InputError(l.where_capacity, fmt::format("{:.1f} kg", m.capacity),
                      fmt::format("mass over the launcher's capacity: wet mass {:.1f} kg leaves a margin of {:.1f} % "
                                  "of the capacity, {:.1f} % required",
                                  m.wet, 100 * m.margin, 100 * m.required_margin));
+}
+
+}  // namespace
+
+BusConfiguration design_configuration(const BusSpec& spec) {
+  validate(spec);
+  BusConfiguration c;
+  size_the_box(spec, c);
+  stack_the_tanks(spec, c);
+  space_the_floors(spec, c);
+  check_heights(spec, c);
+  build_the_structure(spec, c);
+  budget_the_mass(spec, c);
   return c;
 }
 

@@ -34,63 +34,77 @@ Eigen::Vector2d half_extent(const layout::Component& c, double angle) {
   return {ca * hx + sa * hy, sa * hx + ca * hy};
 }
 
-}  // namespace
+const SvgStyle kFairing{"#888", 1.5, "none", 1, "6 4"};
+const SvgStyle kStructure{"black", 1.5, "none", 1, ""};
+const SvgStyle kCylinder{"#555", 1, "#eeeeee", 0.6, ""};
+const SvgStyle kArray{"#333", 1, "#1f3b73", 0.5, ""};
+const SvgStyle kWallUnit{"#333", 0.8, "#999", 0.8, ""};
 
-std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
+// The drawing: three views side by side at one scale, the fairing's
+// envelope as the frame.
+struct Sheet {
+  SvgDocument svg;
+  View front, side, top;
+  double width, height;
+};
+
+Sheet make_sheet(const BusSpec& spec, const BusDesign& d) {
   const auto& c = d.config;
   const auto& f = spec.launcher.fairing;
   const double R = 0.5 * f.usable_diameter;
   const double view_w = 2 * R + 0.4;
-  const double height = f.total_height + 0.3;
-  const double W = 3 * kScale * view_w + 4 * kMargin, Hpx = kScale * height + 3 * kMargin;
-  SvgDocument svg(W, Hpx);
+  const double W = 3 * kScale * view_w + 4 * kMargin, Hpx = kScale * (f.total_height + 0.3) + 3 * kMargin;
   const double base = kMargin + kScale * f.total_height + 0.5 * kMargin;
-  const View front{kMargin + kScale * (R + 0.2), base};
-  const View side{2 * kMargin + kScale * (view_w + R + 0.2), base};
-  const View top{3 * kMargin + kScale * (2 * view_w + R + 0.2), kMargin + kScale * (R + 0.2) + 20};
-  svg.text(W / 2, 22, fmt::format("{}: bus {:.0f} x {:.0f} x {:.0f} mm, launch condition (tanks full, arrays stowed)",
-                                  spec.description.empty() ? "bus" : spec.description, 1e3 * c.size.x(),
-                                  1e3 * c.size.y(), 1e3 * c.size.z()),
-           15, "middle");
-  svg.text(front.x0, base + 28, "front (X right, Z up; seen from -Y)", 12, "middle");
-  svg.text(side.x0, base + 28, "side (Y right, Z up; seen from +X)", 12, "middle");
-  svg.text(top.x0, top.y0 + kScale * (R + 0.2) + 18, "top (X right, Y up; seen from +Z)", 12, "middle");
+  Sheet sh{SvgDocument(W, Hpx),
+           View{kMargin + kScale * (R + 0.2), base},
+           View{2 * kMargin + kScale * (view_w + R + 0.2), base},
+           View{3 * kMargin + kScale * (2 * view_w + R + 0.2), kMargin + kScale * (R + 0.2) + 20},
+           W,
+           Hpx};
+  sh.svg.text(W / 2, 22, fmt::format("{}: bus {:.0f} x {:.0f} x {:.0f} mm, launch condition (tanks full, arrays stowed)",
+                                     spec.description.empty() ? "bus" : spec.description, 1e3 * c.size.x(),
+                                     1e3 * c.size.y(), 1e3 * c.size.z()),
+              15, "middle");
+  sh.svg.text(sh.front.x0, base + 28, "front (X right, Z up; seen from -Y)", 12, "middle");
+  sh.svg.text(sh.side.x0, base + 28, "side (Y right, Z up; seen from +X)", 12, "middle");
+  sh.svg.text(sh.top.x0, sh.top.y0 + kScale * (R + 0.2) + 18, "top (X right, Y up; seen from +Z)", 12, "middle");
+  return sh;
+}
 
-  const SvgStyle fairing{"#888", 1.5, "none", 1, "6 4"};
-  const SvgStyle structure{"black", 1.5, "none", 1, ""};
-  const SvgStyle cylinder{"#555", 1, "#eeeeee", 0.6, ""};
-  const SvgStyle array{"#333", 1, "#1f3b73", 0.5, ""};
-  const SvgStyle wall_unit{"#333", 0.8, "#999", 0.8, ""};
-
-  // Fairing envelope: cylinder to cylinder_height, straight cone to the tip.
-  for (const View* v : {&front, &side}) {
-    svg.begin_group(v == &front ? "fairing-front" : "fairing-side");
+// Fairing envelope: cylinder to cylinder_height, straight cone to the tip.
+void draw_fairing(Sheet& sh, const Fairing& f) {
+  const double R = 0.5 * f.usable_diameter;
+  for (const View* v : {&sh.front, &sh.side}) {
+    sh.svg.begin_group(v == &sh.front ? "fairing-front" : "fairing-side");
     const double nose = 0.15 * R;
-    svg.polyline({v->p(-R, 0), v->p(-R, f.cylinder_height), v->p(-nose, f.total_height), v->p(nose, f.total_height),
-                  v->p(R, f.cylinder_height), v->p(R, 0)},
-                 fairing);
-    svg.raw("<title>fairing static envelope</title>");
-    svg.end_group();
+    sh.svg.polyline({v->p(-R, 0), v->p(-R, f.cylinder_height), v->p(-nose, f.total_height), v->p(nose, f.total_height),
+                     v->p(R, f.cylinder_height), v->p(R, 0)},
+                    kFairing);
+    sh.svg.raw("<title>fairing static envelope</title>");
+    sh.svg.end_group();
   }
-  svg.begin_group("fairing-top");
-  svg.circle(top.x0, top.y0, kScale * R, fairing);
-  svg.end_group();
+  sh.svg.begin_group("fairing-top");
+  sh.svg.circle(sh.top.x0, sh.top.y0, kScale * R, kFairing);
+  sh.svg.end_group();
+}
 
+// Bus box, central cylinder, tanks and floors.
+void draw_structure(Sheet& sh, const BusSpec& spec, const BusConfiguration& c) {
+  auto& svg = sh.svg;
   const double a = c.size.x(), b = c.size.y(), H = c.size.z();
-  // Bus box, floors, central cylinder, tanks.
   svg.begin_group("bus");
-  box(svg, front, -0.5 * a, 0.5 * a, 0, H, structure);
-  box(svg, side, -0.5 * b, 0.5 * b, 0, H, structure);
-  box(svg, top, -0.5 * a, 0.5 * a, -0.5 * b, 0.5 * b, structure);
+  box(svg, sh.front, -0.5 * a, 0.5 * a, 0, H, kStructure);
+  box(svg, sh.side, -0.5 * b, 0.5 * b, 0, H, kStructure);
+  box(svg, sh.top, -0.5 * a, 0.5 * a, -0.5 * b, 0.5 * b, kStructure);
   svg.end_group();
   svg.begin_group("central-cylinder");
-  box(svg, front, -c.cylinder_radius, c.cylinder_radius, 0, H, cylinder);
-  box(svg, side, -c.cylinder_radius, c.cylinder_radius, 0, H, cylinder);
-  svg.circle(top.x0, top.y0, kScale * c.cylinder_radius, cylinder);
+  box(svg, sh.front, -c.cylinder_radius, c.cylinder_radius, 0, H, kCylinder);
+  box(svg, sh.side, -c.cylinder_radius, c.cylinder_radius, 0, H, kCylinder);
+  svg.circle(sh.top.x0, sh.top.y0, kScale * c.cylinder_radius, kCylinder);
   svg.end_group();
   for (const auto& t : c.tanks) {
     svg.begin_group("tank-" + t.tank.name);
-    for (const View* v : {&front, &side}) {
+    for (const View* v : {&sh.front, &sh.side}) {
       const auto p = v->p(-t.tank.radius, t.center_z + 0.5 * t.length);
       svg.raw(fmt::format(R"(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" rx="{:.2f}" stroke="#2c7fb8" fill="#c6dbef" fill-opacity="0.8"/>)",
                           p.first, p.second, kScale * 2 * t.tank.radius, kScale * t.length, kScale * t.tank.radius));
@@ -105,21 +119,26 @@ std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
     svg.begin_group(fmt::format("floor{}", fl.number));
     const SvgStyle plate{"black", 1, "#444", 1, ""};
     const double t = std::max(spec.structure.plate_thickness, 0.004);
-    box(svg, front, -0.5 * a, 0.5 * a, fl.plate_z, fl.plate_z + t, plate);
-    box(svg, side, -0.5 * b, 0.5 * b, fl.plate_z, fl.plate_z + t, plate);
-    const auto lab = front.p(-0.5 * a - 0.05, fl.face_z);
+    box(svg, sh.front, -0.5 * a, 0.5 * a, fl.plate_z, fl.plate_z + t, plate);
+    box(svg, sh.side, -0.5 * b, 0.5 * b, fl.plate_z, fl.plate_z + t, plate);
+    const auto lab = sh.front.p(-0.5 * a - 0.05, fl.face_z);
     svg.text(lab.first, lab.second, fmt::format("floor {} ({:.0f} mm)", fl.number, 1e3 * fl.plate_z), 10, "end");
     svg.end_group();
   }
-  // Stowed arrays and wall units.
+}
+
+// Stowed arrays and wall units.
+void draw_arrays_and_wall_units(Sheet& sh, const BusSpec& spec, const BusConfiguration& c) {
+  auto& svg = sh.svg;
+  const double b = c.size.y();
   svg.begin_group("arrays-stowed");
   const auto& w = spec.arrays.stowed;
   for (int s : {+1, -1}) {
     const double yc = s * (0.5 * b + w.offset);
-    box(svg, front, -0.5 * w.size.x(), 0.5 * w.size.x(), w.center_z - 0.5 * w.size.z(), w.center_z + 0.5 * w.size.z(), array);
-    box(svg, side, yc - 0.5 * w.size.y(), yc + 0.5 * w.size.y(), w.center_z - 0.5 * w.size.z(),
-        w.center_z + 0.5 * w.size.z(), array);
-    box(svg, top, -0.5 * w.size.x(), 0.5 * w.size.x(), yc - 0.5 * w.size.y(), yc + 0.5 * w.size.y(), array);
+    box(svg, sh.front, -0.5 * w.size.x(), 0.5 * w.size.x(), w.center_z - 0.5 * w.size.z(), w.center_z + 0.5 * w.size.z(), kArray);
+    box(svg, sh.side, yc - 0.5 * w.size.y(), yc + 0.5 * w.size.y(), w.center_z - 0.5 * w.size.z(),
+        w.center_z + 0.5 * w.size.z(), kArray);
+    box(svg, sh.top, -0.5 * w.size.x(), 0.5 * w.size.x(), yc - 0.5 * w.size.y(), yc + 0.5 * w.size.y(), kArray);
   }
   svg.raw("<title>solar arrays, stowed</title>");
   svg.end_group();
@@ -130,13 +149,16 @@ std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
                             : e.shape == layout::ComponentShape::box ? Eigen::Vector3d(0.5 * e.size)
                                                                      : Eigen::Vector3d(e.radius, e.radius, 0.5 * e.height);
     const auto& p = e.position_B;
-    box(svg, front, p.x() - h.x(), p.x() + h.x(), p.z() - h.z(), p.z() + h.z(), wall_unit);
-    box(svg, side, p.y() - h.y(), p.y() + h.y(), p.z() - h.z(), p.z() + h.z(), wall_unit);
-    box(svg, top, p.x() - h.x(), p.x() + h.x(), p.y() - h.y(), p.y() + h.y(), wall_unit);
+    box(svg, sh.front, p.x() - h.x(), p.x() + h.x(), p.z() - h.z(), p.z() + h.z(), kWallUnit);
+    box(svg, sh.side, p.y() - h.y(), p.y() + h.y(), p.z() - h.z(), p.z() + h.z(), kWallUnit);
+    box(svg, sh.top, p.x() - h.x(), p.x() + h.x(), p.y() - h.y(), p.y() + h.y(), kWallUnit);
   }
   svg.end_group();
+}
 
-  // Floor units at the best run's pose.
+// Floor units at the best run's pose.
+void draw_floor_units(Sheet& sh, const BusDesign& d) {
+  auto& svg = sh.svg;
   const auto& ls = d.layout;
   const auto& q = d.best().pose;
   for (std::size_t i = 0; i < ls.components.size(); ++i) {
@@ -147,30 +169,40 @@ std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
     const Eigen::Vector2d he = half_extent(comp, ang);
     const double z0 = dom.z_B, z1 = dom.z_B + comp.part_height();
     svg.begin_group("unit-" + comp.name);
-    box(svg, front, x - he.x(), x + he.x(), z0, z1, st);
-    box(svg, side, y - he.y(), y + he.y(), z0, z1, st);
+    box(svg, sh.front, x - he.x(), x + he.x(), z0, z1, st);
+    box(svg, sh.side, y - he.y(), y + he.y(), z0, z1, st);
     if (comp.shape == layout::ComponentShape::cylinder) {
-      const auto m = top.p(x, y);
+      const auto m = sh.top.p(x, y);
       svg.circle(m.first, m.second, kScale * comp.radius, st);
     } else {
       const double ca = std::cos(ang), sa = std::sin(ang), hx = 0.5 * comp.size.x(), hy = 0.5 * comp.size.y();
       std::vector<std::pair<double, double>> corners;
       for (auto [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
-        corners.push_back(top.p(x + ca * u * hx - sa * v * hy, y + sa * u * hx + ca * v * hy));
+        corners.push_back(sh.top.p(x + ca * u * hx - sa * v * hy, y + sa * u * hx + ca * v * hy));
       svg.polygon(corners, st);
     }
-    const auto m = top.p(x, y);
+    const auto m = sh.top.p(x, y);
     svg.text(m.first, m.second + 3, comp.name, 8, "middle");
     svg.raw(fmt::format("<title>{} on {}: ({:.1f}, {:.1f}) mm, {:.0f} deg</title>", comp.name, dom.face, 1e3 * x,
                         1e3 * y, ang * 180 / 3.141592653589793));
     svg.end_group();
   }
+}
+
+}  // namespace
+
+std::string bus_three_view_svg(const BusSpec& spec, const BusDesign& d) {
+  Sheet sh = make_sheet(spec, d);
+  draw_fairing(sh, spec.launcher.fairing);
+  draw_structure(sh, spec, d.config);
+  draw_arrays_and_wall_units(sh, spec, d.config);
+  draw_floor_units(sh, d);
   // Scale bar: 1 m.
-  svg.begin_group("scale");
-  svg.line(kMargin, Hpx - 15, kMargin + kScale, Hpx - 15, structure);
-  svg.text(kMargin + 0.5 * kScale, Hpx - 20, "1 m", 11, "middle");
-  svg.end_group();
-  return svg.str();
+  sh.svg.begin_group("scale");
+  sh.svg.line(kMargin, sh.height - 15, kMargin + kScale, sh.height - 15, kStructure);
+  sh.svg.text(kMargin + 0.5 * kScale, sh.height - 20, "1 m", 11, "middle");
+  sh.svg.end_group();
+  return sh.svg.str();
 }
 
 }  // namespace satlayout::bus
