@@ -111,6 +111,10 @@ struct Pin {
 
 enum class AssignmentMethod { milp, pso };
 
+// A published study the input reproduces (`reference:` in the bus design
+// file): its values are printed beside the design's only when it is named.
+enum class ReferenceStudy { none, study_l };
+
 struct PrimaryLayoutRules {
   double expected_com_z = 0;  //!< [m] z_e of eq. 2 (launch condition)
   double gamma0 = 0;          // γ0 of eq. 7: admission S_j <= γ S_floor, γ in [γ0, γ0 + 0.2]
@@ -125,6 +129,7 @@ struct PrimaryLayoutRules {
 struct BusSpec {
   std::string source;
   std::string description;
+  ReferenceStudy reference = ReferenceStudy::none;
   Launcher launcher;
   std::vector<Tank> tanks;
   std::vector<Equipment> equipment;

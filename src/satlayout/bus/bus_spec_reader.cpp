@@ -190,11 +190,13 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
 
 BusSpec read_bus_spec(const SpecNode& root) {
   if (!root.is_map()) root.fail("a bus design file must be a map");
-  root.allow_keys({"description", "launcher", "bus", "structure", "tanks", "equipment", "other_masses",
+  root.allow_keys({"description", "reference", "launcher", "bus", "structure", "tanks", "equipment", "other_masses",
                    "solar_arrays", "primary_layout", "detail_layout"});
   BusSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");
+  if (const auto r = root.find("reference"))
+    spec.reference = r->choice({"none", "study_l"}) == "study_l" ? ReferenceStudy::study_l : ReferenceStudy::none;
   spec.launcher = read_launcher(root.at("launcher"));
 
   const auto b = root.at("bus");

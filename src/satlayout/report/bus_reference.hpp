@@ -1,6 +1,8 @@
 #pragma once
 // Study L's published values (SPEC §3.5, Tables 8-15) that the design
-// report prints beside the computed ones. Lengths in m, inertias in kg*m^2.
+// report prints beside the computed ones when the bus design file names the
+// study (`reference: study_l`, BusSpec::reference). Lengths in m unless a
+// name says mm, inertias in kg*m^2.
 
 #include <array>
 #include <string_view>
@@ -20,6 +22,27 @@ inline constexpr double kSuccessRate = 0.4;                                     
 inline constexpr std::array<double, 2> kFloorHeights{0.9, 2.3};                     // §3.1
 inline constexpr std::array<double, 3> kBusSize{1.7, 1.4, 2.8};                     // §3.1
 inline constexpr double kFirstModeHz = 20.4;                                        // §3.1, study L's FE model
+inline constexpr double kFairingSquareSide = 2.143;                                 // §3.1, largest square section
+
+// Table 8: the floor (1-based) of each unit.
+struct FloorOf {
+  std::string_view unit;
+  int floor;
+};
+inline constexpr std::array<FloorOf, 17> kTable8{{
+    {"PRP1", 1},  {"PRP2", 1},  {"PLR", 2},   {"PLT", 2},  {"PWB1", 2},  {"PWB2", 2},  {"PWC", 2},  {"ACGR1", 2},
+    {"ACMW4", 2}, {"OBDH", 3},  {"TCRT", 3},  {"TCRR", 3}, {"TCI", 3},   {"ACGR2", 3}, {"ACMW1", 3}, {"ACMW2", 3},
+    {"ACMW3", 3}}};
+
+// Tables 13 and 14 [mm], by the name of satlayout's constraint.
+struct Distance {
+  std::string_view constraint;
+  double mm;
+};
+inline constexpr std::array<Distance, 9> kTables13And14{{
+    {"near TCRT - TCI", 207.13},   {"near TCRT - OBDH", 511.64}, {"near TCRR - OBDH", 515.55},
+    {"near wall PLT +y", 105},     {"near wall PLR -y", 105},    {"near wall PWB1 +y", 153.5},
+    {"near wall PWB2 -y", 153.5},  {"far PLR - PLT", 1348.28},   {"far TCRT - TCRR", 977.11}}};
 
 // Table 10 (seed 002, text): x, y [mm] and α [deg] of each unit; z is not given.
 struct Position {

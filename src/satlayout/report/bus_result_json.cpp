@@ -42,12 +42,7 @@ nlohmann::json modal_json(const ModalResult& m) {
   return {{"frequency", m.frequency_hz}, {"required", m.required_hz}, {"satisfied", m.satisfied}, {"unit", "Hz"}};
 }
 
-}  // namespace
-
-nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
-  const auto& c = d.config;
-  nlohmann::json j;
-  j["format"] = kBusDesignFormat;
+nlohmann::json configuration_json(const BusConfiguration& c) {
   nlohmann::json conf;
   conf["bus_size"] = to_json(c.size);
   conf["floor_outline"] = {c.floor_outline.x(), c.floor_outline.y()};
@@ -77,23 +72,18 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
   for (const auto& n : c.numbers)
     numbers.push_back({{"name", n.name}, {"value", n.value}, {"unit", n.unit}, {"rule", n.rule}});
   conf["derived"] = numbers;
-  j["configuration"] = conf;
-  const auto& m = c.budget;
-  j["mass_budget"] = {{"structure", m.structure},     {"equipment", m.equipment}, {"other", m.other},
-                      {"solar_arrays", m.arrays},     {"tank_shells", m.tank_shells}, {"dry", m.dry},
-                      {"propellant", m.propellant},   {"wet", m.wet},             {"capacity", m.capacity},
-                      {"margin", m.margin},           {"required_margin", m.required_margin},
-                      {"satisfied", m.margin >= m.required_margin}};
-  j["modal_estimate"] = {{"lateral", modal_json(d.conditions.lateral)},
-                         {"axial", modal_json(d.conditions.axial)},
-                         {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
-                                   "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
-                                   "deflection (docs/bus-design.md)"}};
-  nlohmann::json primary = assignment_json(d.problem, d.assignment);
-  primary["expected_com_z"] = spec.primary.expected_com_z;
-  primary["gamma0"] = spec.primary.gamma0;
-  primary["alternative"] = assignment_json(d.problem, d.alternative);
-  j["primary_layout"] = primary;
+  return conf;
+}
+
+nlohmann::json mass_budget_json(const MassBudget& m) {
+  return {{"structure", m.structure},     {"equipment", m.equipment}, {"other", m.other},
+          {"solar_arrays", m.arrays},     {"tank_shells", m.tank_shells}, {"dry", m.dry},
+          {"propellant", m.propellant},   {"wet", m.wet},             {"capacity", m.capacity},
+          {"margin", m.margin},           {"required_margin", m.required_margin},
+          {"satisfied", m.margin >= m.required_margin}};
+}
+
+nlohmann::json attempts_json(const BusDesign& d) {
   auto attempts = nlohmann::json::array();
   for (const auto& a : d.attempts) {
     auto floor_of = nlohmann::json::array();
@@ -104,8 +94,10 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
                         {"feasible_runs", a.feasible_runs},
                         {"tightened_floors", a.tightened}});
   }
-  j["attempts"] = attempts;
-  j["stop_reason"] = d.stop_reason;
+  return attempts;
+}
+
+nlohmann::json detail_runs_json(const BusDesign& d) {
   auto runs = nlohmann::json::array();
   for (const auto& r : d.runs)
     runs.push_back({{"seed", r.seed},
@@ -114,25 +106,53 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
                     {"annealing_steps", r.annealing_steps},
                     {"local_evaluations", r.local_evaluations},
                     {"deepest_overlap", r.report.deepest_overlap}});
-  j["detail_runs"] = runs;
+  return runs;
+}
+
+// Study L's value beside each term only for study L's satellite.
+nlohmann::json conditions_json(const Conditions& k, bool with_study_l) {
+  auto stab = nlohmann::json::array();
+  for (std::size_t i = 0; i < k.stability.size(); ++i) {
+    nlohmann::json term{{"name", k.stability[i].name},
+                        {"value", k.stability[i].value},
+                        {"limit", k.stability[i].limit},
+                        {"sense", "<="},
+                        {"satisfied", k.stability[i].satisfied}};
+    if (with_study_l) term["study_l"] = study_l::kStability[i];
+    stab.push_back(term);
+  }
+  return {{"launch", {{"description", "tanks full, arrays stowed"}, {"mass_properties", to_json(k.launch)}}},
+          {"nominal", {{"description", "tanks empty, arrays deployed"}, {"mass_properties", to_json(k.nominal)}}},
+          {"com_migration", to_json(k.com_migration_B)},
+          {"stability", stab},
+          {"stability_region", "B (study L eq. 17, docs/layout.md)"}};
+}
+
+}  // namespace
+
+nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
+  nlohmann::json j;
+  j["format"] = kBusDesignFormat;
+  j["configuration"] = configuration_json(d.config);
+  j["mass_budget"] = mass_budget_json(d.config.budget);
+  j["modal_estimate"] = {{"lateral", modal_json(d.conditions.lateral)},
+                         {"axial", modal_json(d.conditions.axial)},
+                         {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
+                                   "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
+                                   "deflection (docs/bus-design.md)"}};
+  nlohmann::json primary = assignment_json(d.problem, d.assignment);
+  primary["expected_com_z"] = spec.primary.expected_com_z;
+  primary["gamma0"] = spec.primary.gamma0;
+  primary["alternative"] = assignment_json(d.problem, d.alternative);
+  j["primary_layout"] = primary;
+  j["attempts"] = attempts_json(d);
+  j["stop_reason"] = d.stop_reason;
+  j["detail_runs"] = detail_runs_json(d);
   j["detail_statistics"] = {{"runs", d.statistics.runs},
                             {"feasible_runs", d.statistics.feasible},
                             {"success_rate", d.statistics.success_rate},
                             {"best_run_seed", d.best().seed}};
-  const auto& k = d.conditions;
-  auto stab = nlohmann::json::array();
-  for (std::size_t i = 0; i < k.stability.size(); ++i)
-    stab.push_back({{"name", k.stability[i].name},
-                    {"value", k.stability[i].value},
-                    {"limit", k.stability[i].limit},
-                    {"sense", "<="},
-                    {"satisfied", k.stability[i].satisfied},
-                    {"study_l", study_l::kStability[i]}});
-  j["conditions"] = {{"launch", {{"description", "tanks full, arrays stowed"}, {"mass_properties", to_json(k.launch)}}},
-                     {"nominal", {{"description", "tanks empty, arrays deployed"}, {"mass_properties", to_json(k.nominal)}}},
-                     {"com_migration", to_json(k.com_migration_B)},
-                     {"stability", stab},
-                     {"stability_region", "B (study L eq. 17, docs/layout.md)"}};
+  j["conditions"] = conditions_json(d.conditions, spec.reference == ReferenceStudy::study_l);
   return j;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // summary.md of `satlayout layout design`: the configuration numbers with
-// their rules, mass budget, modal estimate, and the analogues of study L's
-// Tables 8 (floor assignment), 10 (positions), 11 and 12 (mass properties,
-// nominal and launch), 13 and 14 (near and far distances) and 15 (stability),
-// each beside study L's published value where SPEC §3.5 gives one.
+// their rules, mass budget, modal estimate, floor assignment, positions, mass
+// properties (nominal and launch), near and far distances, stability and the
+// runs. When the bus file names study L (`reference: study_l`) these are the
+// analogues of its Tables 8, 10, 11, 12, 13-14, 15 and 9, each beside the
+// published value; for any other satellite no study value is printed.
 
 #include "satlayout/bus/bus_spec.hpp"
 #include "satlayout/optimize/bus_design.hpp"
