@@ -1,10 +1,14 @@
 // End-to-end: `satlayout thrusters optimize | study | compare`, small budgets.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <regex>
+#include <sstream>
 
 #include "../support/run_command.hpp"
+#include "../support/svg_reading.hpp"
 
 using namespace satlayout::testing;
 namespace fs = std::filesystem;
@@ -17,6 +21,84 @@ std::vector<std::string> files_in(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
+}
+
+bool is_number(const std::string& t, double& v) {
+  std::istringstream in(t);
+  return static_cast<bool>(in >> v) && in.eof();
+}
+
+// One axis of a chart (report/chart_svg): the tick labels' numbers against
+// their pixel positions, so a drawn point can be read back as a value.
+struct ChartAxis {
+  std::vector<std::pair<double, double>> ticks;  // (px, value)
+  double value(double px) const {
+    const auto& [p0, v0] = ticks.front();
+    const auto& [p1, v1] = ticks.back();
+    return v0 + (px - p0) * (v1 - v0) / (p1 - p0);
+  }
+  double per_px() const { return std::abs((ticks.back().second - ticks.front().second) / (ticks.back().first - ticks.front().first)); }
+};
+
+// The y axis: labels right-aligned left of the plot, 4 px below their tick;
+// the x axis: centred numeric labels under it.
+ChartAxis chart_axis(const std::string& svg, bool y) {
+  ChartAxis axis;
+  const std::regex re(R"re(<text x="([^"]*)" y="([^"]*)"[^>]*text-anchor="([a-z]*)"[^>]*>([^<]*)</text>)re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it) {
+    double v = 0;
+    if ((*it)[3] != (y ? "end" : "middle") || !is_number((*it)[4], v)) continue;
+    axis.ticks.emplace_back(y ? std::stod((*it)[2]) - 4 : std::stod((*it)[1]), v);
+  }
+  return axis;
+}
+
+// The (x, y) values of series k of a line chart, read back through its axes.
+std::vector<std::pair<double, double>> series_values(const std::string& svg, std::size_t k) {
+  const ChartAxis x = chart_axis(svg, false), y = chart_axis(svg, true);
+  const std::string g = svg_group(svg, "series-" + std::to_string(k));
+  std::vector<double> px;
+  const auto lines = svg_elements(g, "polyline");
+  if (!lines.empty()) {
+    px = svg_numbers(lines.front(), "points");
+  } else {
+    for (const auto& c : svg_elements(g, "circle")) {
+      px.push_back(svg_attr(c, "cx"));
+      px.push_back(svg_attr(c, "cy"));
+    }
+  }
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i + 1 < px.size(); i += 2) out.emplace_back(x.value(px[i]), y.value(px[i + 1]));
+  return out;
+}
+
+// The legend's names of a line chart, in series order (left-aligned texts
+// right of the plot).
+std::vector<std::string> legend_names(const std::string& svg) {
+  std::vector<std::string> names;
+  const std::regex re(R"re(<text x="([^"]*)"[^>]*text-anchor="start"[^>]*>([^<]*)</text>)re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+    names.push_back((*it)[2]);
+  return names;
+}
+
+// Series k of a study chart holds, at each count, the value `key` of the
+// cell of `algorithm` in `cells` (study.json or timing.json).
+void expect_series(const std::string& svg, std::size_t k, const nlohmann::json& cells, const std::string& algorithm,
+                   const std::string& key) {
+  const double tolerance = 0.02 * chart_axis(svg, true).per_px();  // a few rounded coordinates
+  const auto points = series_values(svg, k);
+  EXPECT_EQ(points.size(), 2u) << algorithm << " " << key;  // counts 4 and 6
+  std::size_t matched = 0;
+  for (const auto& c : cells) {
+    if (c["algorithm"] != algorithm) continue;
+    for (const auto& [count, value] : points)
+      if (std::abs(count - c["count"].get<double>()) < 1e-6) {
+        EXPECT_NEAR(value, c[key].get<double>(), tolerance) << algorithm << " " << key << " at " << c["count"];
+        ++matched;
+      }
+  }
+  EXPECT_EQ(matched, points.size()) << algorithm << " " << key << ": a point at no count of the study";
 }
 }  // namespace
 
@@ -146,7 +228,7 @@ TEST(ThrustersDesignCli, BadInputExitsTwo) {
   EXPECT_EQ(c.exit_code, 2);
 }
 
-TEST(ThrustersDesignCli, StudyAndCompare) {
+TEST(ThrustersDesignCli, StudyWritesItsCellsAndFigures3And4DrawThem) {
   const auto out = temp_dir("thr-study") / "s";
   fs::remove_all(out);
   const auto r = run_satlayout("thrusters study " + example("study-t.yaml") +
@@ -156,20 +238,94 @@ TEST(ThrustersDesignCli, StudyAndCompare) {
   const auto j = nlohmann::json::parse(read_text(out / "study.json"));
   ASSERT_EQ(j["cells"].size(), 4u);
   for (const auto& c : j["cells"]) {
-    EXPECT_LE(c["best"].get<double>(), c["median"].get<double>());
-    EXPECT_LE(c["median"].get<double>(), c["worst"].get<double>());
-    EXPECT_EQ(c["runs"].size(), 2u);
+    ASSERT_EQ(c["runs"].size(), 2u);
+    // A cell's best, median and worst are those of its runs' fitness.
+    const double f0 = c["runs"][0]["fitness"], f1 = c["runs"][1]["fitness"];
+    EXPECT_EQ(c["best"].get<double>(), std::min(f0, f1));
+    EXPECT_EQ(c["worst"].get<double>(), std::max(f0, f1));
+    EXPECT_NEAR(c["median"].get<double>(), 0.5 * (f0 + f1), 1e-12 * std::abs(f0 + f1));
   }
-  for (const char* f : {"study.md", "fig3-time.svg", "fig4-fitness.svg", "timing.json"})
-    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // Fig. 4: per algorithm the best, then the median, of each count's runs.
+  const std::string fig4 = read_text(out / "fig4-fitness.svg");
+  EXPECT_NE(fig4.find("Study T Fig. 4"), std::string::npos);
+  EXPECT_EQ(legend_names(fig4), (std::vector<std::string>{"de best", "ga best", "de median", "ga median"}));
+  expect_series(fig4, 0, j["cells"], "de", "best");
+  expect_series(fig4, 1, j["cells"], "ga", "best");
+  expect_series(fig4, 2, j["cells"], "de", "median");
+  expect_series(fig4, 3, j["cells"], "ga", "median");
+  // Fig. 3: each cell's median processor time of one run, as timing.json holds it.
+  const auto timing = nlohmann::json::parse(read_text(out / "timing.json"));
+  const std::string fig3 = read_text(out / "fig3-time.svg");
+  EXPECT_NE(fig3.find("Study T Fig. 3"), std::string::npos);
+  EXPECT_EQ(legend_names(fig3), (std::vector<std::string>{"de", "ga"}));
+  expect_series(fig3, 0, timing["cells"], "de", "cpu_seconds_median");
+  expect_series(fig3, 1, timing["cells"], "ga", "cpu_seconds_median");
+}
 
+// `thrusters compare` of reference-6 against the same six thrusters on a
+// cube twice as large, each position doubled: every torque arm doubles, so
+// a demand the reference attains without saturating takes half the thrust
+// and half the on-time from every thruster. The expected on-times follow
+// from reference-6's geometry (examples/thrusters/reference-6.yaml, F = 10 N,
+// t_s = 0.2 s, t = f / F * t_s) on study-t.yaml's 14 demands of 5 N*m (the
+// six axes and the eight diagonals, 5/sqrt(3) N*m a component):
+//  - T5 and T6 alone give +-Y torque with a 1 m arm: T5 fires f = 5 N for +Y
+//    and 5/sqrt(3) N for each of the 4 diagonals with +Y: t5 = 0.1 + 0.4/sqrt(3) s;
+//    T6 the same for -Y.
+//  - T1..T4 give (x, z) torques (-1, -1), (1, 1), (-1, 1), (1, -1) N*m per N:
+//    an axis demand takes 2.5 N from each of the two thrusters around it (T2
+//    and T4 for +X, T1 and T3 for -X, T2 and T3 for +Z, T1 and T4 for -Z), a
+//    diagonal 5/sqrt(3) N from the one thruster along its (x, z) part (twice:
+//    +-Y). So each of T1..T4: two axis demands and two diagonals,
+//    t = 2 * 0.05 + 2 * 0.2/sqrt(3) / 2 = 0.1 + 0.2/sqrt(3) s.
+//  - Total 0.6 + 1.6/sqrt(3) s; no demand saturates (the largest thrust is 5 N < 10 N).
+TEST(ThrustersDesignCli, CompareHalvesEveryOnTimeWhenTheArmsDouble) {
+  const auto doubled = write_temp_file("reference-6-doubled-arms.yaml", R"(name: reference-6-doubled-arms
+body: {size: [4 m, 4 m, 4 m], frame_origin: body_centre}
+com: [0, 0, 0]
+thruster_defaults: {max_thrust: 10 N, mass_flow: 3.5 g/s, min_on_time: 3 ms}
+thrusters:
+  - {name: T1, position: [-2, -2, 2], direction: [0, 1, 0]}
+  - {name: T2, position: [2, -2, -2], direction: [0, 1, 0]}
+  - {name: T3, position: [2, -2, 2], direction: [0, 1, 0]}
+  - {name: T4, position: [-2, -2, -2], direction: [0, 1, 0]}
+  - {name: T5, position: [0, 0, 2], direction: [1, 0, 0]}
+  - {name: T6, position: [0, 0, -2], direction: [1, 0, 0]}
+)");
   const auto cmp = temp_dir("thr-compare") / "c";
-  const auto c = run_satlayout("thrusters compare " + example("reference-6.yaml") + " " + example("reference-6.yaml") +
-                               " --demands " + example("study-t.yaml") + " --out '" + cmp.string() + "'");
+  fs::remove_all(cmp);
+  const auto c = run_satlayout("thrusters compare " + example("reference-6.yaml") + " '" + doubled.string() +
+                               "' --demands " + example("study-t.yaml") + " --out '" + cmp.string() + "'");
   ASSERT_EQ(c.exit_code, 0) << c.err;
   const auto k = nlohmann::json::parse(read_text(cmp / "compare.json"));
+  ASSERT_EQ(k["demands"].size(), 14u);
   ASSERT_EQ(k["configurations"].size(), 2u);
-  EXPECT_EQ(k["configurations"][0]["on_time"], k["configurations"][1]["on_time"]);
-  EXPECT_NEAR(k["on_time_saving_second_vs_first"].get<double>(), 0, 1e-15);
-  EXPECT_NE(read_text(cmp / "fig5-on-time.svg").find("<svg"), std::string::npos);
+  const double r3 = std::sqrt(3.0);
+  const std::vector<double> reference{0.1 + 0.2 / r3, 0.1 + 0.2 / r3, 0.1 + 0.2 / r3, 0.1 + 0.2 / r3,
+                                      0.1 + 0.4 / r3, 0.1 + 0.4 / r3};
+  const double total = 0.6 + 1.6 / r3;
+  for (int n = 0; n < 2; ++n) {
+    const auto& cfg = k["configurations"][n];
+    const double scale = n == 0 ? 1.0 : 0.5;
+    ASSERT_EQ(cfg["on_time"].size(), 6u);
+    for (std::size_t i = 0; i < 6; ++i)
+      EXPECT_NEAR(cfg["on_time"][i].get<double>(), scale * reference[i], 1e-12) << cfg["label"] << " T" << i + 1;
+    EXPECT_NEAR(cfg["total_on_time"].get<double>(), scale * total, 1e-12);
+    EXPECT_NEAR(cfg["fuel"].get<double>(), 3.5e-3 * scale * total, 1e-14);  // mass flow times on-time
+    EXPECT_NEAR(cfg["error"].get<double>(), 0, 1e-12);  // every demand attained
+  }
+  EXPECT_EQ(k["configurations"][1]["label"], "reference-6-doubled-arms");
+  EXPECT_NEAR(k["on_time_saving_second_vs_first"].get<double>(), 0.5, 1e-12);
+  EXPECT_NE(c.out.find(fmt::format("total on-time {:.6g} s", total)), std::string::npos) << c.out;
+
+  // Fig. 5: bar i of configuration n reaches configuration n's on-time of thruster i.
+  const std::string fig5 = read_text(cmp / "fig5-on-time.svg");
+  const ChartAxis y = chart_axis(fig5, true);
+  for (int n = 0; n < 2; ++n)
+    for (std::size_t i = 0; i < 6; ++i) {
+      const auto bar = svg_elements(svg_group(fig5, fmt::format("bar-{}-{}", n, i)), "rect");
+      ASSERT_EQ(bar.size(), 1u) << n << " " << i;
+      EXPECT_NEAR(y.value(svg_attr(bar[0], "y")), (n == 0 ? 1.0 : 0.5) * reference[i], 0.02 * y.per_px()) << n << " " << i;
+    }
+  EXPECT_NE(fig5.find(fmt::format("reference-6-doubled-arms ({:.3f} s)", 0.5 * total)), std::string::npos);
 }

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 
 #include "../support/run_command.hpp"
@@ -18,6 +20,41 @@ std::string slurp(const std::filesystem::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The rows of a text table (io/text_table: cells two or more spaces apart,
+// a rule of dashes under the header) by their first cell; the header's is "".
+std::map<std::string, std::vector<std::string>> table_rows(const std::string& text) {
+  std::map<std::string, std::vector<std::string>> rows;
+  std::istringstream in(text);
+  const std::regex gap(R"re(\s{2,})re");
+  for (std::string line; std::getline(in, line);) {
+    if (line.find_first_not_of('-') == std::string::npos) continue;  // the rule
+    line.erase(line.find_last_not_of(' ') + 1);
+    const auto first = line.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    const std::string body = line.substr(first);
+    std::vector<std::string> cells(std::sregex_token_iterator(body.begin(), body.end(), gap, -1), {});
+    if (first > 0) cells.insert(cells.begin(), "");  // the header's empty corner
+    const std::string label = cells.front();
+    rows[label] = std::vector<std::string>(cells.begin() + 1, cells.end());
+  }
+  return rows;
+}
+
+// compare.txt's column `k` agrees with run k's own summary.json.
+void expect_column_is_the_run(const std::map<std::string, std::vector<std::string>>& rows, std::size_t k,
+                              const nlohmann::json& run) {
+  const double deg = 180 / 3.14159265358979323846;
+  auto cell = [&](const std::string& label) { return std::stod(rows.at(label).at(k)); };
+  auto near = [](double table, double value) { return std::abs(table - value) <= 1e-5 * std::abs(value) + 1e-12; };
+  EXPECT_EQ(rows.at("thrusters").at(k), std::to_string(run["thrusters"].size()));
+  EXPECT_EQ(rows.at("pulses").at(k), std::to_string(run["pulses"].get<long>()));
+  EXPECT_TRUE(near(cell("fuel [g]"), 1e3 * run["fuel"].get<double>())) << rows.at("fuel [g]").at(k);
+  EXPECT_TRUE(near(cell("total on-time [s]"), run["total_on_time"].get<double>())) << rows.at("total on-time [s]").at(k);
+  EXPECT_TRUE(near(cell("settling time [s]"), run["settling_time"].get<double>())) << rows.at("settling time [s]").at(k);
+  EXPECT_TRUE(near(cell("final error [deg]"), deg * run["final_error"].get<double>())) << rows.at("final error [deg]").at(k);
+  EXPECT_TRUE(near(cell("max error, whole run [deg]"), deg * run["max_error"].get<double>()));
 }
 }  // namespace
 
@@ -55,7 +92,19 @@ TEST(ThrustersSimulateCli, CompareAndMonteCarloAreThreadCountIndependent) {
   for (const char* f : {"compare.txt", "compare.json", "compare_error.svg", "compare/summary.json",
                         "monte_carlo.json", "monte_carlo.csv", "monte_carlo_fuel.svg", "monte_carlo_pointing.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir / "one" / f)) << f;
-  EXPECT_NE(slurp(dir / "one" / "compare.txt").find("geo-12"), std::string::npos);
+  // compare.txt: one column per configuration, each the numbers of that run's own summary.
+  const auto rows = table_rows(slurp(dir / "one" / "compare.txt"));
+  ASSERT_TRUE(rows.count(""));
+  EXPECT_EQ(rows.at(""), (std::vector<std::string>{"reference-6", "geo-12"}));
+  const auto first = nlohmann::json::parse(slurp(dir / "one" / "summary.json"));
+  const auto second = nlohmann::json::parse(slurp(dir / "one" / "compare" / "summary.json"));
+  EXPECT_EQ(first["thrusters"].size(), 6u);
+  EXPECT_EQ(second["thrusters"].size(), 12u);
+  expect_column_is_the_run(rows, 0, first);
+  expect_column_is_the_run(rows, 1, second);
+  const auto cmp = nlohmann::json::parse(slurp(dir / "one" / "compare.json"));
+  EXPECT_EQ(cmp["runs"][0]["fuel"], first["fuel"]);
+  EXPECT_EQ(cmp["runs"][1]["fuel"], second["fuel"]);
   ASSERT_EQ(run_satlayout(cmd + (dir / "two").string() + "' --threads 2").exit_code, 0);
   EXPECT_EQ(slurp(dir / "one" / "monte_carlo.json"), slurp(dir / "two" / "monte_carlo.json"));
   EXPECT_EQ(slurp(dir / "one" / "monte_carlo.csv"), slurp(dir / "two" / "monte_carlo.csv"));
