@@ -71,6 +71,7 @@ endif()
 add_subdirectory(src/satlayout)
 add_subdirectory(apps/satlayout)
 add_subdirectory(fuzz)
+add_subdirectory(tools/layout_family)
 
 if(SATLAYOUT_BUILD_TESTS)
   enable_testing()

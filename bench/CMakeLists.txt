@@ -14,11 +14,5 @@ target_compile_definitions(bench_thruster_design PRIVATE SATLAYOUT_SOURCE_DIR="$
 satlayout_add_bench(bench_attitude bench_attitude.cpp)
 target_compile_definitions(bench_attitude PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The layout benchmark family (issue 13): generator + runner.
-add_library(satlayout_layout_family STATIC family/layout_family.cpp family/family_table.cpp)
-target_include_directories(satlayout_layout_family PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(satlayout_layout_family PUBLIC satlayout satlayout_flags)
-add_executable(layout_family layout_family.cpp)
-target_link_libraries(layout_family PRIVATE satlayout_layout_family)
-
+# bench_layout draws its instances from the layout family's generator (tools/layout_family).
 satlayout_add_bench(bench_layout bench_layout.cpp LIBS satlayout_layout_family)

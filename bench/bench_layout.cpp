@@ -3,7 +3,7 @@
 // (boxes and cylinders, 35 % of the face covered, CoM box 5 mm, products
 // objective). Counters: feasible (1/0), deepest overlap [m], f [kg m^2].
 // Also one evaluation on instances of the layout benchmark family
-// (bench/family, issue 13), N = 10-320, round plates and rectangular decks.
+// (tools/layout_family, issue 13), N = 10-320, round plates and rectangular decks.
 #include <benchmark/benchmark.h>
 
 #include "family/layout_family.hpp"
@@ -68,13 +68,13 @@ void BM_LayoutEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_LayoutEvaluation)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
-// One evaluation with gradient on a family instance (bench/family): range(0)
+// One evaluation with gradient on a family instance (tools/layout_family): range(0)
 // = 0 circ / 1 rect, range(1) = N, fill 0.65, seed 1. Two poses: the known
 // packing jittered by 2 mm and 0.02 rad (dense, near contact: what a local
 // solve sees late) and a random start (parts piled up: what it sees first).
 void family_evaluation(benchmark::State& state, bool dense) {
-  const auto shape = state.range(0) == 0 ? bench::FamilyShape::circ : bench::FamilyShape::rect;
-  const auto inst = bench::make_family_instance(shape, static_cast<int>(state.range(1)), 0.65, 1);
+  const auto shape = state.range(0) == 0 ? layout_family::FamilyShape::circ : layout_family::FamilyShape::rect;
+  const auto inst = layout_family::make_family_instance(shape, static_cast<int>(state.range(1)), 0.65, 1);
   const LayoutProblem p(inst.spec);
   Rng rng(2);
   Pose q = p.random_pose(rng);

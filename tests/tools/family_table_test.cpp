@@ -12,7 +12,7 @@
 
 namespace {
 
-using namespace satlayout::bench;
+using namespace satlayout::layout_family;
 
 std::string write_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("satlayout_family_table_" + name);

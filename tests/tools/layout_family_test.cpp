@@ -15,7 +15,7 @@
 namespace {
 
 using namespace satlayout;
-using namespace satlayout::bench;
+using namespace satlayout::layout_family;
 
 double footprint_area(const layout::Component& c) {
   return c.shape == layout::ComponentShape::box ? c.size.x() * c.size.y() : std::numbers::pi * c.radius * c.radius;
@@ -41,7 +41,7 @@ void expect_valid_and_feasible(FamilyShape shape, int n, double fill, std::uint6
   ASSERT_EQ(inst.spec.components.size(), static_cast<std::size_t>(n));
   // The written file reads back to the same problem.
   const layout::LayoutSpec read =
-      layout::read_layout_spec(load_spec_text(bench::layout_spec_yaml(inst.spec), inst.name + ".yaml"));
+      layout::read_layout_spec(load_spec_text(layout_family::layout_spec_yaml(inst.spec), inst.name + ".yaml"));
   ASSERT_EQ(read.components.size(), inst.spec.components.size());
   for (const auto& c : read.components) EXPECT_FALSE(c.has_position) << c.name;
   // Fill as asked, measured from the file's own sizes.
@@ -77,9 +77,9 @@ TEST(LayoutFamily, SameSeedSameInstanceOtherSeedOther) {
   const auto a = make_family_instance(FamilyShape::rect, 20, 0.6, 7);
   const auto b = make_family_instance(FamilyShape::rect, 20, 0.6, 7);
   const auto c = make_family_instance(FamilyShape::rect, 20, 0.6, 8);
-  EXPECT_EQ(bench::layout_spec_yaml(a.spec), bench::layout_spec_yaml(b.spec));
+  EXPECT_EQ(layout_family::layout_spec_yaml(a.spec), layout_family::layout_spec_yaml(b.spec));
   EXPECT_EQ(a.known, b.known);
-  EXPECT_NE(bench::layout_spec_yaml(a.spec), bench::layout_spec_yaml(c.spec));
+  EXPECT_NE(layout_family::layout_spec_yaml(a.spec), layout_family::layout_spec_yaml(c.spec));
   // Neighbouring seeds are not shifted copies of one stream (they once gave
   // the same round-plate instance).
   const auto d = make_family_instance(FamilyShape::circ, 20, 0.7, 2);

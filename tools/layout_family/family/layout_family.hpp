@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <string>
 
-namespace satlayout::bench {
+namespace satlayout::layout_family {
 
 enum class FamilyShape { circ, rect };
 
@@ -48,4 +48,4 @@ std::string layout_spec_yaml(const layout::LayoutSpec& spec);
 // The known packing: one line "name x y angle" [m, m, rad] a component.
 std::string known_pose_text(const FamilyInstance& instance);
 
-}  // namespace satlayout::bench
+}  // namespace satlayout::layout_family

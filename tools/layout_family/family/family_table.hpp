@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace satlayout::bench {
+namespace satlayout::layout_family {
 
 struct FamilyOutcome {
   std::string name;
@@ -58,4 +58,4 @@ std::string family_table(const std::vector<FamilyOutcome>& outcomes, const std::
 std::string paired_table(const std::vector<std::vector<FamilyOutcome>>& runs,
                          const std::vector<std::vector<FamilyOutcome>>& bases);
 
-}  // namespace satlayout::bench
+}  // namespace satlayout::layout_family

@@ -6,13 +6,13 @@
 # `satlayout layout optimize` run does (its annealing settles two candidate
 # moves at once; from 20 to 39 movable parts on the round plate it is two
 # runs of one candidate each, the best kept); the CPU column sums the threads.
-# Usage: bench/layout_family.sh [BUILD_DIR] [OUT] [grid options of layout_family run]
-#   e.g. bench/layout_family.sh build /tmp/family --n 10,20,40 --fill 0.5,0.7,0.75 --seeds 5
+# Usage: tools/layout_family/layout_family.sh [BUILD_DIR] [OUT] [grid options of layout_family run]
+#   e.g. tools/layout_family/layout_family.sh build /tmp/family --n 10,20,40 --fill 0.5,0.7,0.75 --seeds 5
 # Instances as files for `satlayout layout optimize`:
-#   build/bench/layout_family generate DIR --n 40 --fill 0.7 --seeds 3
+#   build/tools/layout_family/layout_family generate DIR --n 40 --fill 0.7 --seeds 3
 set -eu
-here=$(cd "$(dirname "$0")/.." && pwd)
+here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-"$here/build"}
 out=${2:-"$here/build/layout-family"}
 shift 2 2>/dev/null || shift $#
-"$build/bench/layout_family" run --csv "$out.csv" "$@" | tee "$out.md"
+"$build/tools/layout_family/layout_family" run --csv "$out.csv" "$@" | tee "$out.md"

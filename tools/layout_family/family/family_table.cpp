@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
-namespace satlayout::bench {
+namespace satlayout::layout_family {
 namespace {
 
 double median(std::vector<double> v) {
@@ -191,4 +191,4 @@ std::string paired_table(const std::vector<std::vector<FamilyOutcome>>& runs,
   return out;
 }
 
-}  // namespace satlayout::bench
+}  // namespace satlayout::layout_family
