@@ -57,6 +57,12 @@ def gbench(build, program, extra=()):
     return {"command": " ".join(["build/bench/" + program, *extra]), "rows": rows}
 
 
+def by_name(rows):
+    """The rows keyed by benchmark and arguments only ("BM_X/20/0", without "/iterations:1", "/real_time")."""
+    strip = lambda k: "/".join(p for p in k.split("/") if not p.startswith(("iterations:", "real_time", "manual_time")))
+    return {strip(k): v for k, v in rows.items()}
+
+
 def load():
     return round(os.getloadavg()[0], 1)
 
@@ -171,12 +177,12 @@ def measure_design(build, exe, tmp):
     out = os.path.join(tmp, "design")
     cmd = [exe, "design", "examples/geo-comsat.yaml", "--quiet", "--out", out]
     wall, cpu, code, _ = run(cmd, check=False)
-    again_wall, again_cpu, again_code, _ = run(cmd, check=False)
     d = read_json(os.path.join(out, "design.json"))
+    timing = read_json(os.path.join(out, "timing.json"))
+    again_wall, again_cpu, again_code, _ = run(cmd, check=False)  # every stage reused
     return {"command": "design examples/geo-comsat.yaml --quiet --out DIR", "wall": wall, "cpu": cpu, "exit": code,
             "again": {"wall": again_wall, "cpu": again_cpu, "exit": again_code},
-            "requirements": len(d.get("requirements", [])), "failed": d.get("failed_requirements"),
-            "timing": read_json(os.path.join(out, "timing.json"))}
+            "requirements": len(d.get("requirements", [])), "failed": d.get("failed_requirements"), "timing": timing}
 
 
 def measure_suite(build, exe, tmp):
@@ -213,7 +219,7 @@ def table(head, rows):
 
 
 def render_allocation(r):
-    rows = r["rows"]
+    rows = by_name(r["rows"])
     methods = [("pinv, mixed", "BM_Pinv_Mixed"), ("redistributed, mixed", "BM_Redistributed_Mixed"),
                ("redistributed, inside", "BM_Redistributed_Inside"), ("lp fast path, mixed", "BM_LpFast_Mixed"),
                ("lp fast path, inside", "BM_LpFast_Inside"), ("lp via Clp, mixed", "BM_LpClp_Mixed")]
@@ -229,7 +235,7 @@ def render_allocation(r):
 
 
 def render_capability(r):
-    rows = r["rows"]
+    rows = by_name(r["rows"])
     funcs = [("`positively_spans`", "BM_PositivelySpans"), ("`capability_radius`", "BM_CapabilityRadius"),
              ("`ams_volume` (zonotope formula)", "BM_AmsVolume"), ("`max_torque_along` (one direction)", "BM_MaxTorqueAlong"),
              ("`ams_volume_by_hull` (Qhull, cross-check only)", "BM_AmsVolumeByHull")]
@@ -239,14 +245,15 @@ def render_capability(r):
 
 
 def render_mass(r):
-    body = [[n, duration(cpu_seconds(r["rows"][f"BM_MassProperties/{n}"])[0]),
-             rate(r["rows"][f"BM_MassProperties/{n}"]["items_per_second"]).replace("/s", " parts/s")] for n in (20, 200)]
+    rows = by_name(r["rows"])
+    body = [[n, duration(cpu_seconds(rows[f"BM_MassProperties/{n}"])[0]),
+             rate(rows[f"BM_MassProperties/{n}"]["items_per_second"]).replace("/s", " parts/s")] for n in (20, 200)]
     return ("Mass properties of n random boxes (the inner loop of every layout objective), processor time "
             "(median of 3).\n\n" + table(["parts", "per call", "rate"], body))
 
 
 def render_layout_eval(r):
-    rows = r["rows"]
+    rows = by_name(r["rows"])
     ev = [[n, f"{cpu_seconds(rows[f'BM_LayoutEvaluation/{n}'])[0] * 1e6:.1f}",
            f"{rows[f'BM_LayoutEvaluation/{n}']['candidate_pairs']:.0f}"] for n in (20, 50, 100, 200)]
     fam = []
@@ -258,8 +265,8 @@ def render_layout_eval(r):
     for n in (20, 50, 100, 200):
         a, b = rows[f"BM_LayoutTimeToFeasible/{n}/0"], rows[f"BM_LayoutTimeToFeasible/{n}/100"]
         ok = lambda x: "yes" if x["feasible"] else "**no**"
-        ttf.append([n, f"{cpu_seconds(a)[0]:.3f}", ok(a), f"{a['f']:.2g}", f"{cpu_seconds(b)[0]:.3f}",
-                    f"{b['steps']:.0f}", ok(b), f"{b['f']:.2g}"])
+        ttf.append([n, f"{cpu_seconds(a)[0]:.3f}", ok(a), f"{a['f']:.1e}", f"{cpu_seconds(b)[0]:.3f}",
+                    f"{b['steps']:.0f}", ok(b), f"{b['f']:.1e}"])
     return ("One evaluation of the smooth objective with its gradient, processor time: n random boxes and cylinders "
             "covering 35 % of a deck (random start, many overlaps), and instances of the layout family "
             "(`tools/layout_family`, fill 0.65) at their known packing (dense) and at a random start.\n\n"
@@ -272,7 +279,7 @@ def render_layout_eval(r):
 
 
 def render_thruster_design(r):
-    rows = r["bench"]["rows"]
+    rows = by_name(r["bench"]["rows"])
     body = [[name.replace("BM_", ""), duration(cpu_seconds(b)[0]), duration(cpu_seconds(b)[1])] for name, b in rows.items()]
     s = r["study"]
     return ("Google Benchmark `bench_thruster_design` (processor and wall time per iteration):\n\n"
@@ -283,7 +290,7 @@ def render_thruster_design(r):
 
 def render_attitude(r):
     body = []
-    for name, b in r["bench"]["rows"].items():
+    for name, b in by_name(r["bench"]["rows"]).items():
         cpu, wall = cpu_seconds(b)
         body.append([name.split("/")[1].replace("reference6", "reference-6").replace("geo12", "geo-12"),
                      duration(wall), duration(cpu), f"{86400 / cpu:,.0f}×"])
@@ -307,13 +314,15 @@ def render_teng(r):
     body = []
     for case, c in r.items():
         st = c["statistics"]
+        at_best = sum(1 for f in c["runs"] if f <= st["best_objective"] * (1 + 1e-6))
         body.append([case, f"{st['feasible_runs']}/{st['runs']}", f"{st['best_objective']:.3f}",
-                     f"{st['median_objective']:.3f}", f"{median(c['run_cpu']):.2f}", f"{median(c['run_wall']):.2f}",
-                     "ok" if c["check_exit"] == 0 else "**failed**"])
+                     f"{at_best}/{len(c['runs'])}", f"{st['median_objective']:.3f}", f"{median(c['run_cpu']):.2f}",
+                     f"{median(c['run_wall']):.2f}", "ok" if c["check_exit"] == 0 else "**failed**"])
     cmd = next(iter(r.values()))["command"].replace("teng-2010.yaml", "CASE.yaml")
-    return (f"`satlayout {cmd}`, then `satlayout layout check` of the result (10 seeds, one thread).\n\n"
-            + table(["case", "exactly feasible", "best f [kg·m²]", "median f [kg·m²]", "median cpu a run [s]",
-                     "median wall a run [s]", "`layout check`"], body))
+    return (f"`satlayout {cmd}`, then `satlayout layout check` of the result (10 seeds, one thread). The best "
+            f"f = 111.701 kg·m² is the perfect packing of SPEC §3.4; a run ending above it is feasible but stuck.\n\n"
+            + table(["case", "exactly feasible", "best f [kg·m²]", "runs at the best f", "median f [kg·m²]",
+                     "median cpu a run [s]", "median wall a run [s]", "`layout check`"], body))
 
 
 def bus_seed_table(seeds):
@@ -349,11 +358,14 @@ def bus_seed1_table(s):
 def render_bus(r):
     seeds = r["seeds"]
     feasible = sum(1 for s in seeds if s["feasible"])
+    balanced = sum(1 for s in seeds if s["products"] <= 1e-3)
     return (f"Study L's satellite end to end, `satlayout {r['command']}` for seeds 1–{len(seeds)}; each result "
             f"re-checked by `layout check` and by `bench/check_layout_result.py`, an independent Python check of "
             f"overlaps (separating axes), containment, keep-outs, the CoM box and the near/far distances.\n\n"
             + bus_seed_table(seeds)
-            + f"\n\n{feasible}/{len(seeds)} exactly feasible; median wall {median([s['wall'] for s in seeds]):.2f} s "
+            + f"\n\n{feasible}/{len(seeds)} exactly feasible; nominal Σ|products| ≤ 1e-3 kg·m² (the target) on "
+              f"{balanced}/{len(seeds)} seeds{'' if balanced == len(seeds) else ' (**not met** on the others)'}; "
+              f"median wall {median([s['wall'] for s in seeds]):.2f} s "
               f"a seed (target ≤ 60 s), median detail-layout processor time "
               f"{median([s['detail_cpu'] for s in seeds]):.2f} s. The design of seed 1 (the published values of "
               f"study L stand beside these in its `summary.md`):\n\n" + bus_seed1_table(seeds[0]))

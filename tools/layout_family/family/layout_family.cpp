@@ -201,90 +201,113 @@ void add_com_box(LayoutSpec& spec, const Pose& known) {
   spec.com.tolerance = Eigen::Vector2d(0.003, 0.003);
 }
 
+// The parts of a packing, each with the index of its domain.
+using Placed = std::vector<std::pair<PlacedPart, std::size_t>>;
+
+// Round plate: both faces cut into a central disc and rings of sectors.
+// Returns the available area.
+double plate_packing(LayoutSpec& spec, Placed& placed, int n, Stream& s, double p_cylinder) {
+  const double R = 0.5;
+  double available = 0;
+  for (int f = 0; f < 2; ++f) {
+    Domain d;
+    d.face = f == 0 ? "top" : "bottom";
+    d.outline = Circle{Eigen::Vector2d::Zero(), R};
+    d.z_B = 0;
+    d.normal_sign = f == 0 ? +1 : -1;
+    spec.domains.push_back(d);
+    available += kPi * R * R;
+    const int count = f == 0 ? n / 2 : n - n / 2;
+    for (const auto& p : pack_disc(s, count, R, p_cylinder)) placed.emplace_back(p, f);
+  }
+  spec.objective = Objective{0, 1};
+  return available;
+}
+
+// Keep-outs of a deck: the squarest cells among the largest, the first a
+// circle. Marks them in is_keep_out.
+void place_keep_outs(Domain& d, const std::vector<Cell>& cells, int keep_outs, std::vector<bool>& is_keep_out) {
+  std::vector<std::size_t> order(cells.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  auto squareness = [&](std::size_t k) {
+    const Cell& c = cells[k];
+    return std::min(c.w(), c.h()) / std::max(c.w(), c.h()) * c.w() * c.h();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return squareness(a) > squareness(b); });
+  for (int k = 0; k < keep_outs; ++k) {
+    const Cell& c = cells[order[k]];
+    is_keep_out[order[k]] = true;
+    const Eigen::Vector2d centre(0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1));
+    if (k == 0)
+      d.keep_outs.push_back(Circle{centre, 0.5 * std::min(c.w(), c.h())});
+    else
+      d.keep_outs.push_back(Rect{centre, Eigen::Vector2d(0.5 * c.w(), 0.5 * c.h()), 0});
+  }
+}
+
+// The largest cylinder (a squarish cell, by chance) or box of aspect at most
+// 1:6 in a cell; a quarter-turn box lies at 0 or 90 deg.
+PlacedPart part_in_cell(const Cell& c, Stream& s, double p_cylinder) {
+  PlacedPart p;
+  p.x = 0.5 * (c.x0 + c.x1);
+  p.y = 0.5 * (c.y0 + c.y1);
+  const double lo = std::min(c.w(), c.h()), hi = std::max(c.w(), c.h());
+  if (hi < 1.5 * lo && s.chance(p_cylinder)) {
+    p.cylinder = true;
+    p.a = 0.5 * lo;
+    return p;
+  }
+  const double along = std::min(hi, 6 * lo);
+  const bool wide = c.w() >= c.h();
+  p.steps90 = s.chance(0.5);
+  const bool turned = s.chance(0.5);
+  const double sx = wide ? along : lo, sy = wide ? lo : along;
+  p.a = turned ? sy : sx;
+  p.b = turned ? sx : sy;
+  p.angle = turned ? kPi / 2 : 0;
+  return p;
+}
+
+// Rectangular deck: guillotine cells, keep-outs, a tank below. Returns the
+// available area.
+double deck_packing(LayoutSpec& spec, Placed& placed, int n, Stream& s, double p_cylinder) {
+  const double W = s.uniform(1.0, 1.6), H = s.uniform(0.8, 1.2);
+  const int keep_outs = n >= 40 ? 2 : 1;
+  std::vector<Cell> cells = guillotine(s, W, H, n + keep_outs);
+  Domain d;
+  d.face = "deck";
+  d.outline = Rect{Eigen::Vector2d::Zero(), Eigen::Vector2d(W / 2, H / 2), 0};
+  d.z_B = 0.9;
+  d.normal_sign = +1;
+  std::vector<bool> is_keep_out(cells.size(), false);
+  place_keep_outs(d, cells, keep_outs, is_keep_out);
+  double available = W * H;
+  for (const auto& k : d.keep_outs) available -= footprint_area(k);
+  spec.domains.push_back(d);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (!is_keep_out[k]) placed.emplace_back(part_in_cell(cells[k], s, p_cylinder), 0);
+  Part tank;  // the propellant tank below the deck, a point mass
+  tank.name = "tank";
+  tank.mass = 150;
+  tank.position_B = Eigen::Vector3d(0, 0, 0.3);
+  spec.fixed_parts.push_back(tank);
+  spec.objective = Objective{1, 0};
+  return available;
+}
+
 FamilyInstance build(FamilyShape shape, int n, double fill, std::uint64_t seed, Stream& s, double p_cylinder) {
   FamilyInstance inst;
   inst.shape = shape;
   inst.n = n;
   inst.seed = seed;
-  std::vector<std::pair<PlacedPart, std::size_t>> placed;  // part, domain
-  double available = 0;
+  Placed placed;
   LayoutSpec& spec = inst.spec;
-  if (shape == FamilyShape::circ) {
-    const double R = 0.5;
-    for (int f = 0; f < 2; ++f) {
-      Domain d;
-      d.face = f == 0 ? "top" : "bottom";
-      d.outline = Circle{Eigen::Vector2d::Zero(), R};
-      d.z_B = 0;
-      d.normal_sign = f == 0 ? +1 : -1;
-      spec.domains.push_back(d);
-      available += kPi * R * R;
-      const int count = f == 0 ? n / 2 : n - n / 2;
-      for (const auto& p : pack_disc(s, count, R, p_cylinder)) placed.emplace_back(p, f);
-    }
-    spec.objective = Objective{0, 1};
-    spec.description = fmt::format("benchmark family: round plate, both faces, N = {}, fill {:.2f}, seed {}", n, fill, seed);
-  } else {
-    const double W = s.uniform(1.0, 1.6), H = s.uniform(0.8, 1.2);
-    const int keep_outs = n >= 40 ? 2 : 1;
-    std::vector<Cell> cells = guillotine(s, W, H, n + keep_outs);
-    Domain d;
-    d.face = "deck";
-    d.outline = Rect{Eigen::Vector2d::Zero(), Eigen::Vector2d(W / 2, H / 2), 0};
-    d.z_B = 0.9;
-    d.normal_sign = +1;
-    // Keep-outs: the squarest cells among the largest; the first a circle.
-    std::vector<std::size_t> order(cells.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    auto squareness = [&](std::size_t k) {
-      const Cell& c = cells[k];
-      return std::min(c.w(), c.h()) / std::max(c.w(), c.h()) * c.w() * c.h();
-    };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return squareness(a) > squareness(b); });
-    std::vector<bool> is_keep_out(cells.size(), false);
-    for (int k = 0; k < keep_outs; ++k) {
-      const Cell& c = cells[order[k]];
-      is_keep_out[order[k]] = true;
-      const Eigen::Vector2d centre(0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1));
-      if (k == 0)
-        d.keep_outs.push_back(Circle{centre, 0.5 * std::min(c.w(), c.h())});
-      else
-        d.keep_outs.push_back(Rect{centre, Eigen::Vector2d(0.5 * c.w(), 0.5 * c.h()), 0});
-    }
-    available = W * H;
-    for (const auto& k : d.keep_outs) available -= footprint_area(k);
-    spec.domains.push_back(d);
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (is_keep_out[k]) continue;
-      const Cell& c = cells[k];
-      PlacedPart p;
-      p.x = 0.5 * (c.x0 + c.x1);
-      p.y = 0.5 * (c.y0 + c.y1);
-      const double lo = std::min(c.w(), c.h()), hi = std::max(c.w(), c.h());
-      if (hi < 1.5 * lo && s.chance(p_cylinder)) {
-        p.cylinder = true;
-        p.a = 0.5 * lo;
-      } else {
-        // Aspect at most 1:6; a 90-degree-step box lies at 0 or 90 deg.
-        const double along = std::min(hi, 6 * lo);
-        const bool wide = c.w() >= c.h();
-        p.steps90 = s.chance(0.5);
-        const bool turned = s.chance(0.5);
-        const double sx = wide ? along : lo, sy = wide ? lo : along;
-        p.a = turned ? sy : sx;
-        p.b = turned ? sx : sy;
-        p.angle = turned ? kPi / 2 : 0;
-      }
-      placed.emplace_back(p, 0);
-    }
-    Part tank;  // the propellant tank below the deck, a point mass
-    tank.name = "tank";
-    tank.mass = 150;
-    tank.position_B = Eigen::Vector3d(0, 0, 0.3);
-    spec.fixed_parts.push_back(tank);
-    spec.objective = Objective{1, 0};
-    spec.description = fmt::format("benchmark family: rectangular deck with keep-outs, N = {}, fill {:.2f}, seed {}", n, fill, seed);
-  }
+  const double available = shape == FamilyShape::circ ? plate_packing(spec, placed, n, s, p_cylinder)
+                                                      : deck_packing(spec, placed, n, s, p_cylinder);
+  spec.description =
+      shape == FamilyShape::circ
+          ? fmt::format("benchmark family: round plate, both faces, N = {}, fill {:.2f}, seed {}", n, fill, seed)
+          : fmt::format("benchmark family: rectangular deck with keep-outs, N = {}, fill {:.2f}, seed {}", n, fill, seed);
   double area = 0;
   for (const auto& [p, dom] : placed) {
     if (!(p.a > 0) || (!p.cylinder && !(p.b > 0))) return inst;  // a cell too thin for a box: try again
