@@ -69,9 +69,9 @@ def load():
 
 def commit():
     sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    # Changes to what is built or run, not to the documents.
+    # Changes to what is built and measured (not to the documents or this script).
     dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "src", "apps", "bench",
-                            "tools", "examples", "cmake", "CMakeLists.txt"], cwd=ROOT,
+                            "tools/layout_family", "examples", "cmake", "CMakeLists.txt"], cwd=ROOT,
                            capture_output=True, text=True).stdout.strip()
     return sha + (" + local changes" if dirty else "")
 
@@ -504,8 +504,10 @@ def main():
         path = os.path.join(store, s + ".json")
         if os.path.exists(path):
             results[s] = read_json(path)
-    with open(args.page, "w") as f:
-        f.write(render_page(results, build))
+    page = render_page(results, build)  # whole, or the old page stays
+    with open(args.page + ".tmp", "w") as f:
+        f.write(page)
+    os.replace(args.page + ".tmp", args.page)
     print(f"benchmarks: wrote {args.page}", file=sys.stderr)
     if failed:
         sys.exit(f"benchmarks: not measured: {', '.join(failed)}")
