@@ -367,6 +367,8 @@ const MapDef& bus_file_fields() {
       "bus_design_file",
       "a bus design file (satlayout layout design)",
       {opt("description", fields::text(), "free text"),
+       opt("reference", fields::choice_of<ReferenceStudy>(),
+           "a published study this input reproduces; its values are printed beside the design's (default none)"),
        req("launcher", fields::map(launcher_fields()), "the launcher"),
        req("bus", fields::map(sizing_fields()), "the bus box and floors"),
        req("structure", fields::map(structure_fields()), "the structure"),
@@ -388,6 +390,7 @@ BusSpec read_bus_spec(const SpecNode& file_root) {
   BusSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");
+  if (const auto r = root.find("reference")) spec.reference = r->choice_of<ReferenceStudy>();
   spec.launcher = read_launcher(root.at("launcher"));
 
   const auto b = root.at("bus");
