@@ -107,7 +107,7 @@ void print_budget(const std::string& mission_file, const std::string& config_fil
   const auto config = thrusters::read_thruster_config_file(source(config_file));
   LifetimeBudget out;
   budget.evaluate(config, out);
-  fmt::print("{} flown by {}: {}\n", mission_file, config_file, to_string(out.status));
+  fmt::print("{} flown by {}: {}\n", mission_file, config_file, enum_name(out.status));
   fmt::print("  NS cycle {:.2f} d, EW cycle {:.2f} d, lambda'' {:.3e} deg/day^2, e_max {:.3e}, NS rate max {:.4f} deg/yr\n",
              budget.plan().north_south_cycle / 86400, budget.plan().east_west_cycle / 86400,
              budget.plan().longitude_acceleration * 86400 * 86400 * 180 / 3.141592653589793, budget.plan().eccentricity_max,
@@ -117,7 +117,7 @@ void print_budget(const std::string& mission_file, const std::string& config_fil
   for (int c = 0; c < kBudgetCategories; ++c) {
     const auto& l = out.lines[c];
     fmt::print("  {:<13} {:>10.3f} {:>7.3f} {:>10.3f} {:>7d} {:>11.3f} {:>10.3f} {:>6.3f}\n",
-               to_string(static_cast<BudgetCategory>(c)), l.delta_v, l.margin, l.delta_v_flown, l.burns,
+               enum_name(static_cast<BudgetCategory>(c)), l.delta_v, l.margin, l.delta_v_flown, l.burns,
                l.burn_time / 3600, l.propellant, l.efficiency());
   }
   fmt::print("  unloading momentum {:.1f} N*m*s; usable {:.2f} kg, loaded {:.2f} kg, launch {:.2f} kg, EOL {:.2f} kg, "
@@ -133,7 +133,7 @@ void print_budget(const std::string& mission_file, const std::string& config_fil
       const auto& p = out.burns.pattern(d, s);
       fmt::print("  burn {:<5} fill {:.2f}: {} along {:.3f} N, eta commanded {:.4f} fired {:.4f}, c_eff {:.1f} m/s, "
                  "{} fired, torque left {:.2e} N*m, parasitic {:.3f} N\n",
-                 to_string(d), p.fill, thrusters::to_string(p.status), p.along, p.commanded_efficiency,
+                 enum_name(d), p.fill, enum_name(p.status), p.along, p.commanded_efficiency,
                  p.fired_efficiency, p.exhaust_velocity, p.thrusters_fired, p.fired_torque_B.norm(),
                  p.parasitic_force_B.norm());
     }

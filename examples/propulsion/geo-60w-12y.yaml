@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/mission-profile.schema.json
 # A second satellite: 12 years at 60°W, luni-solar drift from 2035, its CoM
 # path from a simple tank model (the 2 m cube frame of geo-12-sk.yaml).
 # Values are ASSUMED unless they come from SPEC §5.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/mission-profile.schema.json
 # A 15-year GEO communication satellite at 30°E: its propulsion mission
 # profile, the input of the lifetime propellant budget (docs/propulsion.md).
 # Values not from SPEC §5 are ASSUMED and marked so.

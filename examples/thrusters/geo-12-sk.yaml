@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/thrusters.schema.json
 # geo-12 (examples/thrusters/geo-12.yaml) made able to keep station: its
 # four side-wall yaw thrusters (A5, A6, B5, B6) are moved to mid-height of
 # the east/west walls and canted 20 deg from the north/south axis, so that a

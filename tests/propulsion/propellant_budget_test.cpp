@@ -87,7 +87,7 @@ TEST(PropellantBudget, NorthSouthBurnsAtCosTheta) {
   const PropellantBudget budget(m);
   LifetimeBudget out;
   budget.evaluate(canted_north_pair(theta), out);
-  ASSERT_EQ(out.status, BudgetStatus::ok) << to_string(out.status);
+  ASSERT_EQ(out.status, BudgetStatus::ok) << enum_name(out.status);
   const int burns = static_cast<int>(0.9 * kJulianYear / (14 * kDay));
   const double dv = plane_change_delta_v(0.9 * kDeg * 14 / 365.25);  // ΔV = v Δi per burn (2 v sin(Δi/2))
   const auto& ns = out.lines[static_cast<int>(BudgetCategory::north_south)];
@@ -158,7 +158,7 @@ TEST(PropellantBudget, Geo12CannotKeepStation) {
   EXPECT_EQ(out.status, BudgetStatus::unattainable_burn);
   EXPECT_EQ(out.failing_line, BudgetCategory::east_west);
   EXPECT_LT(out.failing_time, 30 * kDay);
-  for (const auto d : kAllBurnDirections) EXPECT_FALSE(out.burns.at(d, 1.0).attainable) << to_string(d);
+  for (const auto d : kAllBurnDirections) EXPECT_FALSE(out.burns.at(d, 1.0).attainable) << enum_name(d);
 }
 
 TEST(PropellantBudget, ExampleMissionAddsUp) {
@@ -166,7 +166,7 @@ TEST(PropellantBudget, ExampleMissionAddsUp) {
   const PropellantBudget budget(m);
   LifetimeBudget out;
   budget.evaluate(example_thrusters("geo-12-sk.yaml"), out);
-  ASSERT_EQ(out.status, BudgetStatus::ok) << to_string(out.status) << " " << to_string(out.failing_line);
+  ASSERT_EQ(out.status, BudgetStatus::ok) << enum_name(out.status) << " " << enum_name(out.failing_line);
   // The lines add up to what was burnt; the residual is what is left.
   EXPECT_NEAR(sum_lines(out), out.usable_propellant, 1e-9 * out.usable_propellant);
   EXPECT_NEAR(out.lines[static_cast<int>(BudgetCategory::residual)].propellant, 0.02 * out.loaded_propellant,
@@ -231,7 +231,7 @@ TEST(PropellantBudget, FillSamplesConverge) {
     const PropellantBudget budget(m);
     LifetimeBudget out;
     budget.evaluate(config, out, {false});
-    ASSERT_EQ(out.status, BudgetStatus::ok) << to_string(out.status) << " " << to_string(out.failing_line);
+    ASSERT_EQ(out.status, BudgetStatus::ok) << enum_name(out.status) << " " << enum_name(out.failing_line);
     load[k++] = out.loaded_propellant;
   }
   EXPECT_NEAR(load[0], load[1], 1e-3 * load[1]);

@@ -41,10 +41,10 @@ TEST(StationKeeping, BodyDirections) {
   EXPECT_EQ(burn_direction_B(BurnDirection::north), -Eigen::Vector3d::UnitY());
   EXPECT_EQ(burn_direction_B(BurnDirection::south), Eigen::Vector3d::UnitY());
   for (const auto d : kAllBurnDirections) {
-    EXPECT_EQ(parse_burn_direction(to_string(d)), d);
+    EXPECT_EQ(satlayout::find_enum<BurnDirection>(satlayout::enum_name(d)), d);
     EXPECT_EQ(burn_direction_B(opposite(d)), -burn_direction_B(d));
   }
-  EXPECT_THROW(parse_burn_direction("up"), std::invalid_argument);
+  EXPECT_EQ(satlayout::find_enum<BurnDirection>("up"), std::nullopt);
 }
 
 TEST(StationKeeping, NorthSouthCycleFromTheBoxAndYearlyDeltaV) {

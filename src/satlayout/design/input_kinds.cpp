@@ -6,6 +6,7 @@
 #include "satlayout/io/spec_schema.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/mass/parts_reader.hpp"
+#include "satlayout/propulsion/mission_profile_reader.hpp"
 #include "satlayout/thruster_design/design_reader.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
 
@@ -27,6 +28,8 @@ const std::array kKinds{
               layout::layout_result_fields},
     InputKind{"bus-design", "satlayout bus design file", "layout design; the mission's `bus`", bus::bus_file_fields},
     InputKind{"mission", "satlayout mission file", "design", mission_file_fields},
+    InputKind{"mission-profile", "satlayout propulsion mission profile", "the lifetime propellant budget",
+              propulsion::mission_profile_fields},
 };
 
 }  // namespace

@@ -19,6 +19,12 @@ FieldType FieldType::with_bounds(Bounds b) const {
   return t;
 }
 
+FieldType FieldType::with_magnitude_limit(double limit) const {
+  FieldType t = *this;
+  t.magnitude_limit = limit;
+  return t;
+}
+
 FieldType FieldType::positive() const {
   return with_bounds({0.0, std::nullopt, true, false, fmt::format("must be positive ({})", si_unit_name(dimension))});
 }

@@ -71,6 +71,10 @@ class FieldType {
   const MapDef* map = nullptr;              //!< map
   std::optional<std::size_t> min_items, max_items;  //!< list
   std::string items_rule;                   //!< list: the message when min/max_items is broken
+  //! quantity: replaces the physical magnitude bound of its dimension
+  //! (core/physical_limits) for a quantity of another scale than the body's
+  //! (an orbit raise of hundreds of km against the 1 km of body lengths).
+  std::optional<double> magnitude_limit;
 
   // Modifiers, chainable: fields::quantity(dim::mass).positive().
   FieldType positive() const;      //!< > 0, "must be positive (unit)"
@@ -80,6 +84,7 @@ class FieldType {
   FieldType in(double lo, double hi, std::string rule) const;  //!< [lo, hi]
   FieldType in_open_right(double lo, double hi, std::string rule) const;  //!< [lo, hi)
   FieldType with_bounds(Bounds b) const;
+  FieldType with_magnitude_limit(double limit) const;  //!< quantity: |v| <= limit instead of the physical bound
   FieldType items(std::optional<std::size_t> lo, std::optional<std::size_t> hi, std::string rule) const;
 
   const FieldType& item() const { return parts.front(); }

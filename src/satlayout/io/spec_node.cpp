@@ -36,9 +36,9 @@ bool parse_plain_number(const std::string& s, double& out) {
 
 // Non-finite values and values beyond the physical bound of their dimension
 // are refused here, where every quantity is read, so none reaches the numerics.
-void check_magnitude(const SpecNode& n, double v, const Dimension& d) {
+void check_magnitude(const SpecNode& n, double v, const Dimension& d, std::optional<double> declared_limit = {}) {
   if (!std::isfinite(v)) n.fail("must be finite");
-  if (const auto limit = magnitude_limit(d); limit && !(std::abs(v) <= *limit))
+  if (const auto limit = declared_limit ? declared_limit : magnitude_limit(d); limit && !(std::abs(v) <= *limit))
     n.fail(fmt::format("must not exceed {:g} {} in magnitude (the physical bound for this quantity)", *limit,
                        si_unit_name(d)));
 }
@@ -265,12 +265,12 @@ bool SpecNode::boolean() const {
 
 double SpecNode::quantity(const Dimension& expected) const {
   const FieldType* t = declared(FieldKind::quantity, &expected, fmt::format("a quantity ({})", si_unit_name(expected)));
-  const double v = raw_quantity(expected);
+  const double v = raw_quantity(expected, t ? t->magnitude_limit : std::nullopt);
   check_bounds(t, v);
   return v;
 }
 
-double SpecNode::raw_quantity(const Dimension& expected) const {
+double SpecNode::raw_quantity(const Dimension& expected, std::optional<double> limit) const {
   const std::string s = raw_text();
   double v = 0;
   if (!parse_plain_number(s, v)) {
@@ -280,7 +280,7 @@ double SpecNode::raw_quantity(const Dimension& expected) const {
       fail(e.what());
     }
   }
-  check_magnitude(*this, v, expected);
+  check_magnitude(*this, v, expected, limit);
   return v;
 }
 
@@ -378,7 +378,9 @@ double SpecNode::quantity_or(std::string_view key, const Dimension& expected, do
 double SpecNode::positive(std::string_view key, const Dimension& expected) const {
   const auto n = at(key);
   const FieldType bound = fields::quantity(expected).positive();
-  if (n.type_ && !(n.type_->bounds == bound.bounds))
+  // Within a one_of the quantity alternative carries the bound.
+  const FieldType* t = n.declared(FieldKind::quantity, &expected, "a positive quantity");
+  if (t && !(t->bounds == bound.bounds))
     throw std::logic_error(fmt::format("field definitions: {} is read as positive but declared with other bounds",
                                        n.key_path_));
   const double v = n.quantity(expected);
@@ -389,7 +391,9 @@ double SpecNode::positive(std::string_view key, const Dimension& expected) const
 double SpecNode::non_negative(std::string_view key, const Dimension& expected) const {
   const auto n = at(key);
   const FieldType bound = fields::quantity(expected).non_negative();
-  if (n.type_ && !(n.type_->bounds == bound.bounds))
+  // Within a one_of the quantity alternative carries the bound.
+  const FieldType* t = n.declared(FieldKind::quantity, &expected, "a non-negative quantity");
+  if (t && !(t->bounds == bound.bounds))
     throw std::logic_error(fmt::format("field definitions: {} is read as non-negative but declared with other bounds",
                                        n.key_path_));
   const double v = n.quantity(expected);

@@ -119,7 +119,7 @@ class SpecNode {
   void check_bounds(const FieldType* t, double v) const;
   std::string raw_text() const;
   double raw_number() const;
-  double raw_quantity(const Dimension& expected) const;
+  double raw_quantity(const Dimension& expected, std::optional<double> magnitude_limit = {}) const;
   std::vector<SpecNode> raw_items(const FieldType* item) const;
   std::vector<double> raw_quantities(const Dimension& expected) const;
   std::unique_ptr<YAML::Node> node_;

@@ -67,7 +67,7 @@ class SchemaBuilder {
  private:
   Json ref(const std::string& name) { return Json{{"$ref", "#/$defs/" + name}}; }
   Json shared(const std::string& name, const std::function<Json()>& make);
-  Json quantity(const Dimension& d);
+  Json quantity(const Dimension& d, std::optional<double> limit = {});
   Json element(const FieldType& t);  // a vector's element: a quantity with t's bounds
   Json array_of(Json item, std::optional<std::size_t> lo, std::optional<std::size_t> hi);
   Json defs_ = Json::object();
@@ -87,10 +87,11 @@ Json SchemaBuilder::shared(const std::string& name, const std::function<Json()>&
   return ref(name);
 }
 
-Json SchemaBuilder::quantity(const Dimension& d) {
-  return shared(def_name(d), [&] {
+Json SchemaBuilder::quantity(const Dimension& d, std::optional<double> declared_limit) {
+  const std::string name = declared_limit ? fmt::format("{}_within_{:g}", def_name(d), *declared_limit) : def_name(d);
+  return shared(name, [&] {
     Json number{{"type", "number"}};
-    if (const auto limit = magnitude_limit(d)) {
+    if (const auto limit = declared_limit ? declared_limit : magnitude_limit(d)) {
       number["minimum"] = -*limit;
       number["maximum"] = *limit;
     }
@@ -116,7 +117,7 @@ Json SchemaBuilder::array_of(Json item, std::optional<std::size_t> lo, std::opti
 Json SchemaBuilder::type(const FieldType& t) {
   Json j;
   switch (t.kind) {
-    case FieldKind::quantity: j = quantity(t.dimension); break;
+    case FieldKind::quantity: j = quantity(t.dimension, t.magnitude_limit); break;
     case FieldKind::angle_deg:
       j = shared("angle_deg", [] {
         return Json{{"description", "an angle: a bare number in degrees, or a string \"<number> <unit>\" (\"0.5 rad\")"},

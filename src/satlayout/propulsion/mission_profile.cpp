@@ -141,7 +141,7 @@ void validate(const MissionProfile& m) {
     require_fraction("apogee_raise.margin", a->margin);
   }
   if (const auto& d = m.disposal) {
-    require_in("disposal.raise", d->raise, 0, 5e6, "must be in [0, 5000] km");
+    require_in("disposal.raise", d->raise, 0, kMaxOrbitRaise, "must be in [0, 5000] km");
     require_fraction("disposal.margin", d->margin);
   }
   if (m.unloading) validate_torque_line("unloading", *m.unloading);

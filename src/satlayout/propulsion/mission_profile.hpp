@@ -14,6 +14,8 @@
 
 namespace satlayout::propulsion {
 
+inline constexpr double kMaxOrbitRaise = 5e6;  //!< [m] largest disposal raise above GEO
+
 // The apogee raise from the transfer orbit with the apogee engine (not
 // allocated on the thrusters): ΔV at the full launch mass.
 struct ApogeeRaise {

@@ -11,6 +11,10 @@
 
 namespace satlayout::propulsion {
 
+// The field definitions of a mission-profile file (io/spec_fields.hpp): what
+// the reader reads through and the JSON Schema is generated from.
+const MapDef& mission_profile_fields();
+
 MissionProfile read_mission_profile(const SpecNode& root);
 MissionProfile read_mission_profile_file(const std::string& path);
 

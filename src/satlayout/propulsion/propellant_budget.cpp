@@ -11,29 +11,6 @@
 
 namespace satlayout::propulsion {
 
-std::string_view to_string(BudgetCategory c) {
-  switch (c) {
-    case BudgetCategory::apogee_raise: return "apogee_raise";
-    case BudgetCategory::north_south: return "north_south";
-    case BudgetCategory::east_west: return "east_west";
-    case BudgetCategory::maneuvers: return "maneuvers";
-    case BudgetCategory::disposal: return "disposal";
-    case BudgetCategory::unloading: return "unloading";
-    case BudgetCategory::attitude: return "attitude";
-    case BudgetCategory::residual: return "residual";
-  }
-  return "?";
-}
-
-std::string_view to_string(BudgetStatus s) {
-  switch (s) {
-    case BudgetStatus::ok: return "ok";
-    case BudgetStatus::unattainable_burn: return "unattainable_burn";
-    case BudgetStatus::no_solution: return "no_solution";
-  }
-  return "?";
-}
-
 TankSizing size_tanks(const PropellantSpec& spec, double loaded) {
   TankSizing t;
   t.oxidiser_mass = loaded * spec.mixture_ratio / (1 + spec.mixture_ratio);

@@ -27,7 +27,13 @@ namespace satlayout::propulsion {
 
 enum class BudgetCategory { apogee_raise, north_south, east_west, maneuvers, disposal, unloading, attitude, residual };
 inline constexpr int kBudgetCategories = 8;
-std::string_view to_string(BudgetCategory c);
+inline constexpr EnumNames<BudgetCategory, kBudgetCategories> kBudgetCategoryNames{
+    "budget line",
+    {{{BudgetCategory::apogee_raise, "apogee_raise"}, {BudgetCategory::north_south, "north_south"},
+      {BudgetCategory::east_west, "east_west"}, {BudgetCategory::maneuvers, "maneuvers"},
+      {BudgetCategory::disposal, "disposal"}, {BudgetCategory::unloading, "unloading"},
+      {BudgetCategory::attitude, "attitude"}, {BudgetCategory::residual, "residual"}}}};
+constexpr const auto& enum_names(BudgetCategory) { return kBudgetCategoryNames; }
 
 struct BudgetLine {
   double delta_v = 0;        //!< [m/s] nominal, summed over the line's burns (thruster lines: along the burn)
@@ -79,7 +85,11 @@ enum class BudgetStatus {
   unattainable_burn,  //!< a burn the configuration cannot make (failing_* say which)
   no_solution,        //!< no propellant load covers the mission (the rocket equation runs away)
 };
-std::string_view to_string(BudgetStatus s);
+inline constexpr EnumNames<BudgetStatus, 3> kBudgetStatusNames{
+    "budget status",
+    {{{BudgetStatus::ok, "ok"}, {BudgetStatus::unattainable_burn, "unattainable_burn"},
+      {BudgetStatus::no_solution, "no_solution"}}}};
+constexpr const auto& enum_names(BudgetStatus) { return kBudgetStatusNames; }
 
 struct LifetimeBudget {
   BudgetStatus status = BudgetStatus::ok;

@@ -23,21 +23,6 @@ Eigen::Vector3d burn_direction_B(BurnDirection d) {
   return Eigen::Vector3d::Zero();
 }
 
-std::string_view to_string(BurnDirection d) {
-  switch (d) {
-    case BurnDirection::east: return "east";
-    case BurnDirection::west: return "west";
-    case BurnDirection::north: return "north";
-    case BurnDirection::south: return "south";
-  }
-  return "?";
-}
-
-BurnDirection parse_burn_direction(std::string_view text) {
-  for (const auto d : kAllBurnDirections)
-    if (to_string(d) == text) return d;
-  throw std::invalid_argument(fmt::format("unknown burn direction '{}' (east, west, north, south)", text));
-}
 
 double eccentricity_max(const StationKeepingSpec& spec) {
   return spec.eccentricity_max > 0 ? spec.eccentricity_max : 0.25 * spec.longitude_box;

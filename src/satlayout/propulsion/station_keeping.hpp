@@ -17,6 +17,8 @@
 
 #include "satlayout/propulsion/inclination_drift.hpp"
 
+#include "satlayout/core/enum_names.hpp"
+
 #include <Eigen/Dense>
 
 #include <string_view>
@@ -29,11 +31,14 @@ inline constexpr int kBurnDirections = 4;
 inline constexpr BurnDirection kAllBurnDirections[] = {BurnDirection::east, BurnDirection::west, BurnDirection::north,
                                                        BurnDirection::south};
 
+inline constexpr EnumNames<BurnDirection, 4> kBurnDirectionNames{
+    "burn direction",
+    {{{BurnDirection::east, "east"}, {BurnDirection::west, "west"}, {BurnDirection::north, "north"},
+      {BurnDirection::south, "south"}}}};
+constexpr const auto& enum_names(BurnDirection) { return kBurnDirectionNames; }
+
 // The force direction in body axes: east +X, west -X, north -Y, south +Y.
 Eigen::Vector3d burn_direction_B(BurnDirection d);
-std::string_view to_string(BurnDirection d);
-// "east" | "west" | "north" | "south"; throws std::invalid_argument otherwise.
-BurnDirection parse_burn_direction(std::string_view text);
 inline BurnDirection opposite(BurnDirection d) {
   switch (d) {
     case BurnDirection::east: return BurnDirection::west;
@@ -47,6 +52,10 @@ inline BurnDirection opposite(BurnDirection d) {
 // Which thrusters correct the inclination: north and south burns in turn
 // (the first north), or one side only (at the other node).
 enum class NorthSouthThrust { alternate, north, south };
+inline constexpr EnumNames<NorthSouthThrust, 3> kNorthSouthThrustNames{
+    "north-south thrust",
+    {{{NorthSouthThrust::alternate, "alternate"}, {NorthSouthThrust::north, "north"}, {NorthSouthThrust::south, "south"}}}};
+constexpr const auto& enum_names(NorthSouthThrust) { return kNorthSouthThrustNames; }
 
 inline constexpr double kMaxEastWestCycle = 28 * 86'400.0;  //!< [s] derived east-west cycles are capped here
 
