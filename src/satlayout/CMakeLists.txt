@@ -1,5 +1,5 @@
 # One static library per folder, linked as a DAG in the order below:
-#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus}
+#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus, propulsion}
 #        -> optimize -> report -> api (one typed call per capability) -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
@@ -23,6 +23,7 @@ add_subdirectory(layout)
 add_subdirectory(thruster_design)
 add_subdirectory(attitude)
 add_subdirectory(bus)
+add_subdirectory(propulsion)
 add_subdirectory(optimize)
 add_subdirectory(report)
 add_subdirectory(api)
@@ -32,7 +33,8 @@ add_subdirectory(design)
 # (satlayout::satlayout, the same name in-tree and installed).
 add_library(satlayout INTERFACE)
 add_library(satlayout::satlayout ALIAS satlayout)
-target_link_libraries(satlayout INTERFACE satlayout_design)
+# propulsion sits beside attitude (rank 4); nothing above it links it yet.
+target_link_libraries(satlayout INTERFACE satlayout_design satlayout_propulsion)
 install(TARGETS satlayout EXPORT satlayoutTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/satlayout
         FILES_MATCHING PATTERN "*.hpp")
