@@ -4,6 +4,7 @@
 #include "satlayout/core/interrupt.hpp"
 #include "satlayout/core/progress.hpp"
 #include "satlayout/io/atomic_file.hpp"
+#include "satlayout/io/output_folder.hpp"
 #include "satlayout/io/text_table.hpp"
 #include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
@@ -62,10 +63,7 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
     throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
   }
   const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
+  const OutputFolder held(dir);  // made and locked for the run: a second one fails at once
 
   validate(spec);
   // The problem resolves the auto settings: the progress counts its runs.

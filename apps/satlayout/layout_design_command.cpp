@@ -31,10 +31,7 @@ int run_layout_design(const LayoutDesignOptions& options) {
   opt.runs = options.runs.value_or(spec.settings.runs);
   if (opt.runs < 1 || opt.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
   const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
+  const OutputFolder held(dir);  // made and locked for the run: a second one fails at once
 
   const std::size_t per_run = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
   Progress progress(fmt::format("design {}", std::filesystem::path(options.spec_file).filename().string()),

@@ -18,6 +18,7 @@
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/io/atomic_file.hpp"
 
 namespace {
 
@@ -268,6 +269,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const UsageError& e) {
+    fmt::print(stderr, "satlayout: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const OutputPathError& e) {  // an unusable --out, for every command
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

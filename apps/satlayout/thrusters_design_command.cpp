@@ -35,12 +35,6 @@ std::string in_dir(const std::string& dir, const std::string& name) {
 
 std::string json_text(const nlohmann::json& j, const std::string& what) { return dump_checked_json(j, what); }
 
-void make_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create the output folder {}: {}", dir, ec.message()));
-}
-
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -80,7 +74,7 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
   if (options.polish) spec.optimizer.polish = true;
   check_algorithm(spec);
   td::validate(spec);
-  make_dir(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
 
   const td::ThrusterDesignProblem problem(spec);
   auto opts = optimize::optimizer_options_from(spec);
@@ -200,7 +194,7 @@ int run_thrusters_study(const ThrustersStudyOptions& options) {
       throw UsageError(fmt::format("--counts: {}", e.what()));
     }
   }
-  make_dir(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
   Progress progress("thrusters study", 0, progress_wanted(options.quiet));
   so.on_run = [&](std::size_t done, std::size_t total) { progress.update(done, fmt::format("{}/{} runs", done, total)); };
   // SIGINT/SIGTERM: stop the runs under way, keep the finished ones (core/interrupt.hpp).
@@ -262,7 +256,7 @@ int run_thrusters_compare(const ThrustersCompareOptions& options) {
     cmp.thrusters.push_back(names);
     cmp.evaluations.push_back(td::evaluate_design(spec, config, true));
   }
-  make_dir(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
   const auto j = on_time_comparison_json(spec, cmp);
   OutputSet out(options.out_dir, "compare.json");
   out.add("fig5-on-time.svg", on_time_comparison_svg(cmp));

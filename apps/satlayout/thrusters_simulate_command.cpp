@@ -87,6 +87,7 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
     }
   }
   const fs::path out = options.out_dir;
+  const OutputFolder held(out);  // made and locked for the run: a second one fails at once
   std::vector<std::pair<std::string, std::string>> files;
   nlohmann::json timing;
 

@@ -165,8 +165,8 @@ for label, args, code, frag in [
         ("directory", "massprops {dir}", 2, "folder"), ("missing", "massprops {dir}/no-such-file.yaml", 2, "cannot open"),
         ("big-file", "massprops {big}", 2, "larger than"), ("stdin-dash", "massprops -", 2, "cannot open"),
         ("format-bad", "massprops {src}/examples/parts/geo-bus.yaml --format xml", 2, "format"),
-        ("out-in-missing-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}/no/such/dir/x.json", 1, "cannot write"),
-        ("out-is-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}", 1, "cannot write"),
+        ("out-in-missing-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}/no/such/dir/x.json", 2, "cannot write"),
+        ("out-is-dir", "massprops {src}/examples/parts/geo-bus.yaml --out {tmp}", 2, "cannot write"),
         ("no-file", "massprops", 2, "PARTS"), ("extra-arg", "massprops a.yaml b.yaml", 2, "not expected"),
         ("format-table-ok", "massprops {src}/examples/parts/geo-bus.yaml --format table", 0, "inertia")]:
     add("parts", label, None, code, frag, args)
@@ -264,7 +264,7 @@ for label, args, code, frag in [
         ("analyze-big", "thrusters analyze {big}", 2, "larger than"),
         ("analyze-missing", "thrusters analyze {dir}/none.yaml", 2, "cannot open"),
         ("analyze-format", "thrusters analyze {src}/examples/thrusters/reference-6.yaml --format pdf", 2, "format"),
-        ("analyze-svg-bad-dir", "thrusters analyze {src}/examples/thrusters/reference-6.yaml --svg {tmp}/no/dir/x.svg", 1, "cannot write"),
+        ("analyze-svg-bad-dir", "thrusters analyze {src}/examples/thrusters/reference-6.yaml --svg {tmp}/no/dir/x.svg", 2, "cannot write"),
         ("analyze-table-ok", "thrusters analyze {src}/examples/thrusters/geo-12.yaml --format table", 0, "e_min"),
         ("no-subcommand", "thrusters", 2, "subcommand")]:
     add("thrusters", label, None, code, frag, args)

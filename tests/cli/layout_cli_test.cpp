@@ -74,7 +74,8 @@ TEST(LayoutCli, SameSeedGivesByteIdenticalFilesExceptTiming) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir / "a")) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{".satlayout-manifest", "deck.svg", "result.json", "timing.json"}));
+  EXPECT_EQ(files, (std::vector<std::string>{".satlayout-lock", ".satlayout-manifest", "deck.svg", "result.json",
+                                             "timing.json"}));
   for (const auto& f : files) {
     ASSERT_TRUE(std::filesystem::exists(dir / "b" / f)) << f;
     if (f != "timing.json") {

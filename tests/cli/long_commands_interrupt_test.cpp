@@ -54,7 +54,8 @@ void expect_complete_set(const fs::path& dir, const std::set<std::string>& ignor
     if (!line.empty() && line[0] != '#') listed.insert(line);
   std::set<std::string> present;
   for (const auto& f : files_under(dir))
-    if (f != ".satlayout-manifest" && !ignore.count(f.substr(0, f.find('/')))) present.insert(f);
+    if (f != ".satlayout-manifest" && f != ".satlayout-lock" && !ignore.count(f.substr(0, f.find('/'))))
+      present.insert(f);
   EXPECT_EQ(listed, present) << dir;
   if (killed) return;
   for (const auto& e : fs::directory_iterator(dir))

@@ -173,7 +173,7 @@ TEST(ThrustersCli, AnalyzeWritesPictureAndReportTogetherOrNeither) {
   const auto bad = run_satlayout("thrusters analyze '" + source_path("examples/thrusters/reference-6.yaml") +
                                  "' --svg '" + (dir / "pic.svg").string() + "' --out '" +
                                  (dir / "no" / "such" / "report.json").string() + "'");
-  EXPECT_EQ(bad.exit_code, 1) << bad.err;
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;  // an unusable output path (issue 39: exit 2 for every command)
   EXPECT_FALSE(std::filesystem::exists(dir / "pic.svg"));
   const auto good = run_satlayout("thrusters analyze '" + source_path("examples/thrusters/reference-6.yaml") +
                                   "' --svg '" + (dir / "pic.svg").string() + "' --out '" +

@@ -1,5 +1,7 @@
 #include "satlayout/io/output_set.hpp"
 
+#include "satlayout/io/atomic_file.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -29,11 +31,23 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-// The visible files of the folder (not the manifest).
+// The entries of the folder, hidden ones included, but for the lock file
+// (io/output_folder: it stays, as the lock of the folder).
 std::set<std::string> listing(const fs::path& d) {
   std::set<std::string> out;
-  for (const auto& e : fs::directory_iterator(d)) out.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename() != kLockName) out.insert(e.path().filename().string());
   return out;
+}
+
+// A user's folder outside the output folder, with files named as the tool's.
+fs::path users_folder(const std::string& tag) {
+  const auto d = fresh_dir(tag + "-user");
+  fs::create_directories(d);
+  std::ofstream(d / "m5.txt") << "the user's";
+  std::ofstream(d / "summary.json") << "the user's";
+  std::ofstream(d / "plot.svg") << "the user's";
+  return d;
 }
 
 // A run's set: result.json naming the run, and one SVG per face, each
@@ -161,7 +175,73 @@ TEST(OutputSet, DiscardRemovesOnlyTheToolsSet) {
   fs::remove(dir / "mine.txt");
   write_run(dir, "run-1", {"deck"});
   OutputSet::discard(dir, "result.json");
-  EXPECT_FALSE(fs::exists(dir));  // left empty: removed
+  EXPECT_EQ(listing(dir), std::set<std::string>{});  // only the lock file of the folder stays
+  // A set inside a folder this process holds has no lock file: left empty, it goes.
+  const OutputFolder held(dir);
+  write_run(dir / "stage", "run-1", {"deck"});
+  OutputSet::discard(dir / "stage", "result.json");
+  EXPECT_FALSE(fs::exists(dir / "stage"));
+}
+
+// Issue 39: a run folder inside --out replaced by a symbolic link to a
+// user's folder: the next runs remove nothing through it and write nothing
+// into it; a new file that needs that folder is refused (exit 2) before any
+// new file moves in.
+TEST(OutputSet, ARunFolderReplacedByALinkIsNeverFollowed) {
+  const auto dir = fresh_dir("run-link");
+  const auto user = users_folder("run-link");
+  {
+    OutputSet set(dir, "summary.json");
+    set.add("launch/summary.json", "run-1");
+    set.add("launch/plot.svg", "run-1");
+    set.add("summary.json", "run-1");
+    set.commit();
+  }
+  fs::remove_all(dir / "launch");
+  fs::create_directory_symlink(user, dir / "launch");
+  {
+    OutputSet set(dir, "summary.json");  // the stale launch/ files: not removed through the link
+    set.add("other/summary.json", "run-2");
+    set.add("summary.json", "run-2");
+    set.commit();
+  }
+  EXPECT_EQ(read(dir / "summary.json"), "run-2");
+  {
+    OutputSet set(dir, "summary.json");  // a new file below the link: refused
+    set.add("launch/summary.json", "run-3");
+    set.add("summary.json", "run-3");
+    EXPECT_THROW(set.commit(), OutputPathError);
+  }
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));  // the set reads as incomplete
+  for (const char* f : {"m5.txt", "summary.json", "plot.svg"}) EXPECT_EQ(read(user / f), "the user's") << f;
+  EXPECT_EQ(std::distance(fs::directory_iterator(user), fs::directory_iterator()), 3);
+}
+
+// Issue 39: a symbolic link to a user's folder plus a manifest line
+// `vd/m5.txt`: the file outside survives.
+TEST(OutputSet, AManifestEntryBelowALinkIsNeverRemoved) {
+  const auto dir = fresh_dir("manifest-link");
+  const auto user = users_folder("manifest-link");
+  write_run(dir, "run-1", {"deck"});
+  fs::create_directory_symlink(user, dir / "vd");
+  { std::ofstream(dir / kManifestName, std::ios::app) << "vd/m5.txt\nvd/summary.json\n"; }
+  write_run(dir, "run-2", {"panel"});
+  OutputSet::discard(dir, "result.json");
+  EXPECT_EQ(read(user / "m5.txt"), "the user's");
+  EXPECT_EQ(read(user / "summary.json"), "the user's");
+  EXPECT_TRUE(fs::is_symlink(dir / "vd"));  // not the tool's to remove
+}
+
+TEST(OutputSet, AManifestThatIsALinkIsNotRead) {
+  const auto dir = fresh_dir("manifest-is-link");
+  const auto user = users_folder("manifest-is-link");
+  fs::create_directories(dir);
+  std::ofstream(user / "list") << "m5.txt\n";
+  fs::create_symlink(user / "list", dir / kManifestName);
+  std::ofstream(dir / "m5.txt") << "the user's own, in --out";
+  write_run(dir, "run-1", {"deck"});
+  EXPECT_EQ(read(dir / "m5.txt"), "the user's own, in --out");
+  EXPECT_EQ(read(user / "m5.txt"), "the user's");
 }
 
 TEST(StagedFiles, RenamesOnlyWhenEveryFileWasStaged) {

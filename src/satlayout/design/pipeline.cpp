@@ -114,6 +114,11 @@ class Pipeline {
       : mission_(m), options_(o), out_(o.out_dir), seed_(o.seed.value_or(m.seed)) {}
 
   DesignOutcome run() {
+    // One run per folder (a second one fails at once), held to the end; the
+    // stage folders are reached from it without following links (io/output_folder).
+    const OutputFolder folder(out_);
+    for (const char* stage : {"bus", "thrusters", "analyze", "simulate"})
+      folder.remove_leftovers(std::string("stages/") + stage);  // of a killed run, also where this one reuses the stage
     make_dir(out_ / "stages");
     try {
       for (const auto& stage : {&Pipeline::bus_stage, &Pipeline::thruster_stage, &Pipeline::analyze_stage,

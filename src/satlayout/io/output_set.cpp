@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -22,72 +21,9 @@ namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void io_failure(const std::string& what, const fs::path& p, int err) {
-  throw std::runtime_error(fmt::format("cannot {} '{}': {}", what, p.string(), std::strerror(err)));
-}
-
-// Writes and flushes an open file, closing it.
-void write_fd(int fd, const fs::path& p, const std::string& contents) {
-  std::size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      io_failure("write", p, err);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    io_failure("write", p, err);
-  }
-  if (::close(fd) != 0) io_failure("write", p, errno);
-}
-
-// A new file (the staging folder is ours, so no temporary is needed).
-void write_new_file(const fs::path& p, const std::string& contents) {
-  const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) io_failure("write", p, errno);
-  write_fd(fd, p, contents);
-}
-
-void sync_dir(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-bool is_plain_name(const std::string& name) {
-  return !name.empty() && name.front() != '.' && name.find('/') == std::string::npos &&
-         name.find('\0') == std::string::npos && name.size() <= 255;
-}
-
-// A file of a set: a plain name, or a relative path of plain names
-// ("compare/summary.json") for sets with subfolders; never "..", never hidden.
-bool is_set_name(const std::string& name) {
-  if (name.empty() || name.size() > 1024 || name.back() == '/') return false;
-  std::size_t start = 0;
-  int depth = 0;
-  for (;;) {
-    const std::size_t slash = name.find('/', start);
-    if (!is_plain_name(name.substr(start, slash == std::string::npos ? std::string::npos : slash - start)))
-      return false;
-    if (slash == std::string::npos) return true;
-    if (++depth > 8) return false;
-    start = slash + 1;
-  }
-}
-
-// After removing `name` from `dir`: its subfolders that are now empty (the
-// tool made them for its files); a folder holding anything else stays.
-void remove_empty_parents(const fs::path& dir, const std::string& name) {
-  std::error_code ec;
-  for (fs::path p = fs::path(name).parent_path(); !p.empty(); p = p.parent_path())
-    if (!fs::remove(dir / p, ec)) break;  // fails (and stops) unless empty
+  const std::string text = fmt::format("cannot {} '{}': {}", what, p.string(), std::strerror(err));
+  if (is_unusable_path_error(err)) throw OutputPathError(text);
+  throw std::runtime_error(text);
 }
 
 std::string manifest_text(const std::set<std::string>& names) {
@@ -96,26 +32,50 @@ std::string manifest_text(const std::set<std::string>& names) {
   return text;
 }
 
+// The entries of a manifest's text: set names only (comments and anything
+// else a hand may have added are ignored), sorted, once each.
+std::vector<std::string> manifest_names(const std::string& text) {
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line.front() != '#' && is_set_name(line)) names.push_back(line);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+// "a/b/c.svg" -> {"a/b", "c.svg"}; "c.svg" -> {"", "c.svg"}.
+std::pair<std::string, std::string> split_parent(const std::string& name) {
+  const auto slash = name.rfind('/');
+  if (slash == std::string::npos) return {"", name};
+  return {name.substr(0, slash), name.substr(slash + 1)};
+}
+
+Fd folder_below(int base, const std::string& rel, bool create, const fs::path& shown) {
+  if (rel.empty()) {
+    Fd f(::fcntl(base, F_DUPFD_CLOEXEC, 0));
+    if (!f) io_failure("open", shown, errno);
+    return f;
+  }
+  return open_folder_at(base, rel, create, shown);
+}
+
 }  // namespace
 
-OutputSet::OutputSet(fs::path dir, std::string main_file) : dir_(std::move(dir)), main_file_(std::move(main_file)) {
-  if (!is_plain_name(main_file_)) throw std::invalid_argument("OutputSet: the main file needs a plain name");
-  std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_))
-    throw std::runtime_error(fmt::format("cannot create the output folder '{}' ({})", dir_.string(),
-                                         ec ? ec.message() : "not a folder"));
+OutputSet::OutputSet(fs::path dir, std::string main_file)
+    : dir_(std::move(dir)), main_file_(std::move(main_file)), folder_(dir_) {
+  if (!is_set_name(main_file_) || main_file_.find('/') != std::string::npos)
+    throw std::invalid_argument("OutputSet: the main file needs a plain name");
   // Staging folders left by a killed run are the tool's own: remove them.
-  for (const auto& entry : fs::directory_iterator(dir_, ec))
-    if (entry.path().filename().string().rfind(kStagingPrefix, 0) == 0) fs::remove_all(entry.path(), ec);
-  std::string tmpl = (dir_ / (std::string(kStagingPrefix) + "XXXXXX")).string();
-  if (::mkdtemp(tmpl.data()) == nullptr) io_failure("create a staging folder in", dir_, errno);
-  staging_ = tmpl;
+  folder_.remove_leftovers();
+  auto [name, fd] = folder_.make_staging();
+  staging_ = std::move(name);
+  staging_fd_ = std::move(fd);
 }
 
 OutputSet::~OutputSet() {
-  std::error_code ec;
-  if (!staging_.empty()) fs::remove_all(staging_, ec);
+  if (!staging_.empty()) remove_tree_at(folder_.fd(), staging_);
 }
 
 void OutputSet::add(const std::string& name, const std::string& contents) {
@@ -124,80 +84,80 @@ void OutputSet::add(const std::string& name, const std::string& contents) {
     throw std::invalid_argument(fmt::format("OutputSet: '{}' is not a plain file name or relative path", name));
   if (std::find(names_.begin(), names_.end(), name) != names_.end())
     throw std::invalid_argument(fmt::format("OutputSet: '{}' added twice", name));
-  if (name.find('/') != std::string::npos) {
-    std::error_code ec;
-    fs::create_directories((staging_ / name).parent_path(), ec);
-    if (ec) io_failure("create a folder in", staging_, ec.value());
-  }
-  write_new_file(staging_ / name, contents);
+  const fs::path shown = dir_ / staging_;
+  const auto [parent, leaf] = split_parent(name);
+  const Fd at = folder_below(staging_fd_.get(), parent, true, shown);
+  write_new_file_at(at.get(), leaf, contents, (shown / name).string());
   names_.push_back(name);
 }
 
 std::vector<std::string> OutputSet::manifest(const fs::path& dir) {
-  std::vector<std::string> names;
-  std::ifstream in(dir / kManifestName);
-  std::string line;
-  while (std::getline(in, line))
-    if (is_set_name(line) && line.front() != '#') names.push_back(line);
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
-  return names;
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return {};
+  const OutputFolder folder(dir);
+  return manifest_names(folder.read_file(kManifestName));
 }
 
 void OutputSet::discard(const fs::path& dir, const std::string& main_file) {
   std::error_code ec;
-  const std::vector<std::string> ours = manifest(dir);
-  if (std::find(ours.begin(), ours.end(), main_file) != ours.end()) fs::remove(dir / main_file, ec);
-  for (const auto& name : ours) {
-    fs::remove(dir / name, ec);
-    remove_empty_parents(dir, name);
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return;
+  bool empty = false;
+  {
+    const OutputFolder folder(dir);
+    const std::vector<std::string> ours = manifest_names(folder.read_file(kManifestName));
+    if (std::find(ours.begin(), ours.end(), main_file) != ours.end()) folder.remove_file(main_file);
+    for (const auto& name : ours) folder.remove_file(name);
+    ::unlinkat(folder.fd(), kManifestName, 0);
+    folder.sync();
+    empty = fs::is_empty(dir, ec) && !ec;
   }
-  fs::remove(dir / kManifestName, ec);
-  fs::remove(dir, ec);  // only when empty
+  if (empty) fs::remove(dir, ec);  // only when empty (a folder inside a held one has no lock file)
 }
 
 void OutputSet::commit(const std::function<void(const std::string&)>& before_rename) {
   if (committed_) throw std::logic_error("OutputSet: commit() twice");
   if (std::find(names_.begin(), names_.end(), main_file_) == names_.end())
     throw std::logic_error(fmt::format("OutputSet: the main file '{}' was not added", main_file_));
-  sync_dir(staging_);
-  const std::vector<std::string> previous = manifest(dir_);
+  ::fsync(staging_fd_.get());
+  const std::vector<std::string> previous = manifest_names(folder_.read_file(kManifestName));
   const std::set<std::string> fresh(names_.begin(), names_.end());
   std::set<std::string> both(previous.begin(), previous.end());
   both.insert(fresh.begin(), fresh.end());
-  std::error_code ec;
   // 1. No main file while the folder changes: the set reads as incomplete.
-  if (!fs::remove(dir_ / main_file_, ec) && ec) io_failure("remove", dir_ / main_file_, ec.value());
-  sync_dir(dir_);
+  if (::unlinkat(folder_.fd(), main_file_.c_str(), 0) != 0 && errno != ENOENT)
+    io_failure("remove", dir_ / main_file_, errno);
+  folder_.sync();
   // 2. Everything that may be ours from now on, so a run killed here still
   //    lets the next one clean up.
-  write_file_atomically((dir_ / kManifestName).string(), manifest_text(both));
-  // 3. Stale files of the previous set (never files we did not write).
+  folder_.write_file(kManifestName, manifest_text(both));
+  // 3. Stale files of the previous set (never files we did not write, never
+  //    through a link).
   for (const auto& old : previous)
-    if (!fresh.count(old) && old != main_file_) {
-      fs::remove(dir_ / old, ec);
-      remove_empty_parents(dir_, old);
-    }
-  // 4. The new files, the main one last.
+    if (!fresh.count(old) && old != main_file_) folder_.remove_file(old);
+  // 4. Every new file can be placed (no link or file where it needs a
+  //    folder) before the first one moves in.
+  for (const auto& n : names_) folder_.check_target(n);
+  // 5. The new files, the main one last.
   std::vector<std::string> order;
   for (const auto& n : names_)
     if (n != main_file_) order.push_back(n);
   order.push_back(main_file_);
   for (const auto& n : order) {
     if (n == main_file_) {
-      write_file_atomically((dir_ / kManifestName).string(), manifest_text(fresh));
-      sync_dir(dir_);
+      folder_.write_file(kManifestName, manifest_text(fresh));
+      folder_.sync();
     }
     if (before_rename) before_rename(n);
-    if (n.find('/') != std::string::npos) {
-      fs::create_directories((dir_ / n).parent_path(), ec);
-      if (ec) io_failure("create a folder in", dir_, ec.value());
-    }
-    if (std::rename((staging_ / n).c_str(), (dir_ / n).c_str()) != 0) io_failure("move into place", dir_ / n, errno);
+    const auto [parent, leaf] = split_parent(n);
+    const Fd from = folder_below(staging_fd_.get(), parent, false, dir_ / staging_);
+    const Fd to = folder_below(folder_.fd(), parent, true, dir_);
+    if (!from || ::renameat(from.get(), leaf.c_str(), to.get(), leaf.c_str()) != 0)
+      io_failure("move into place", dir_ / n, errno);
+    if (!parent.empty()) ::fsync(to.get());
   }
-  sync_dir(dir_);
+  folder_.sync();
   committed_ = true;
-  fs::remove_all(staging_, ec);
+  remove_tree_at(folder_.fd(), staging_);
   staging_.clear();
 }
 
@@ -214,7 +174,19 @@ void StagedFiles::stage(const std::string& path, const std::string& contents) {
   if (fd < 0) io_failure("write", target, errno);
   entries_.push_back({path, tmpl});
   ::fchmod(fd, 0644);
-  write_fd(fd, target, contents);
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
 }
 
 void StagedFiles::commit() {

@@ -14,10 +14,15 @@
 //   those are ever removed, never a file the tool did not write.
 //   An OutputSet destroyed before commit() (error, signal) removes its staging
 //   folder and leaves DIR as it was.
+//   DIR is an OutputFolder (io/output_folder.hpp): locked for one run, and
+//   nothing inside it followed: a manifest entry below a link is skipped, a
+//   link where a new file needs a folder is an OutputPathError (exit 2).
 //
 // StagedFiles, for files at separate paths (`--out FILE --svg FILE`): each is
 // staged as a temporary beside its target, then all are renamed in order,
 // the main file last; nothing is renamed unless every file was staged.
+
+#include "satlayout/io/output_folder.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -27,12 +32,12 @@
 namespace satlayout {
 
 inline constexpr const char* kManifestName = ".satlayout-manifest";
-inline constexpr const char* kStagingPrefix = ".satlayout-staging-";
 
 class OutputSet {
  public:
-  // Creates `dir` when missing. `main_file` is the name renamed last.
-  // Throws std::runtime_error naming the folder when it cannot be created.
+  // Creates `dir` when missing and removes the staging folders killed runs
+  // left there. `main_file` is the name renamed last. Throws OutputPathError
+  // naming the folder when it cannot be used (see OutputFolder).
   OutputSet(std::filesystem::path dir, std::string main_file);
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;
@@ -54,13 +59,16 @@ class OutputSet {
   static std::vector<std::string> manifest(const std::filesystem::path& dir);
   // Removes the set last committed to `dir`: the main file first, then the
   // files its manifest lists, the manifest, and the subfolders (and `dir`)
-  // left empty. Files the tool did not write stay.
+  // left empty. Files the tool did not write stay, and so does the lock file
+  // of a folder this process does not hold through an enclosing one.
   static void discard(const std::filesystem::path& dir, const std::string& main_file);
 
  private:
   std::filesystem::path dir_;
   std::string main_file_;
-  std::filesystem::path staging_;
+  OutputFolder folder_;
+  std::string staging_;  // its name in dir_; empty once removed
+  Fd staging_fd_;
   std::vector<std::string> names_;
   bool committed_ = false;
 };

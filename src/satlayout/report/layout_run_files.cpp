@@ -82,16 +82,11 @@ void write_layout_run_files(const LayoutRunSet& set, const std::filesystem::path
   const std::string result = dump_checked_json(layout_run_set_json(set), "the layout result");
   const std::string timing = dump_checked_json(layout_timing_json(set), "the layout timing");
   const auto plans = layout_plans(*set.problem, best.pose, best.report, options);
-  std::unique_ptr<OutputSet> out;
-  try {
-    out = std::make_unique<OutputSet>(dir, "result.json");
-  } catch (const std::runtime_error& e) {
-    throw UsageError(fmt::format("{}: cannot create the output folder ({})", dir.string(), e.what()));
-  }
-  for (const auto& [name, svg] : plans) out->add(name, svg);
-  out->add("timing.json", timing);
-  out->add("result.json", result);
-  out->commit();
+  OutputSet out(dir, "result.json");  // an unusable folder: OutputPathError (exit 2)
+  for (const auto& [name, svg] : plans) out.add(name, svg);
+  out.add("timing.json", timing);
+  out.add("result.json", result);
+  out.commit();
 }
 
 std::string layout_run_summary(const LayoutRunSet& set) {
