@@ -92,3 +92,18 @@ TEST(YamlSubset, StopsAParserThatEmitsNodesWithoutEnd) {
   // The refusal is the first violation seen before the guard stopped the parser.
   EXPECT_EQ(refusal(text), "1:3: a file must hold one YAML document (found a second '---')");
 }
+
+// Issue 39: a file's nodes are bounded, counted on the parser's events
+// before a tree is built (a 57 MiB flow list grew to 5.9 GB as a tree).
+TEST(YamlSubset, BoundsTheNodesOfAFileBeforeATreeIsBuilt) {
+  const auto list_of = [](std::size_t items) {
+    std::string t = "a: [";
+    for (std::size_t k = 0; k + 1 < items; ++k) t += "1,";
+    return t + "1]\n";
+  };
+  EXPECT_EQ(refusal(list_of(100'000)), "");
+  // The map, its key, the list and the items: one node past the bound.
+  const std::string r = refusal(list_of(kMaxYamlNodes - 2));
+  EXPECT_NE(r.find("at most 1000000 YAML nodes"), std::string::npos) << r;
+  EXPECT_EQ(r.rfind("1:", 0), 0u) << "the line of the node past the bound: " << r;
+}

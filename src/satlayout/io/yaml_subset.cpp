@@ -82,6 +82,12 @@ class SubsetChecker : public YAML::EventHandler {
   bool in_key_position() const { return !stack_.empty() && stack_.back().is_map && stack_.back().expect_key; }
   // Checks common to every node, before it is counted.
   void node(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor, bool collection) {
+    if (nodes_ + 1 > kMaxYamlNodes) {
+      first_.reset();  // this one ends the reading, whatever came before
+      refuse(mark, "", fmt::format("a file may hold at most {} YAML nodes (values, lists and maps); this one holds more",
+                                   kMaxYamlNodes));
+      throw *first_;
+    }
     if (++nodes_ > max_nodes_) {
       refuse(mark, "", "YAML syntax error: the parser found more nodes than the text can hold (malformed structure)");
       throw *first_;
