@@ -79,6 +79,7 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
   {
     const auto c = thrusters::read_thruster_config_file(options.config_file);
     maneuver.validate(c);
+    if (options.monte_carlo > 0) check_monte_carlo_work(c, maneuver, options.monte_carlo);
     nominal_plant(c, maneuver);
     if (!options.compare_file.empty()) {
       const auto o = thrusters::read_thruster_config_file(options.compare_file);

@@ -38,3 +38,27 @@ TEST(SimulationNoHeap, RunLoopDoesNotAllocate) {
     EXPECT_EQ(count(600), short_run) << enum_name(method);
   }
 }
+
+// Issue 39: memory does not grow with the duration of a run. A coast ten
+// times longer, with its timeseries recorded, asks for exactly as many bytes:
+// the settling statistics are streamed, the timeseries keeps about 20 000
+// rows whatever the duration.
+TEST(SimulationNoHeap, MemoryDoesNotGrowWithTheDuration) {
+  const auto config = attitude_testing::study_t_reference();
+  Maneuver m;
+  m.controller.enabled = false;
+  m.controller.period = 1.0;
+  m.initial_rates_B = Eigen::Vector3d(0.001, -0.002, 0.0005);
+  m.disturbances.gravity_gradient = true;
+  const Plant plant = nominal_plant(config, m);
+  const auto bytes = [&](double duration) {
+    m.segments = {{SegmentType::coast, duration, std::nullopt, "coast"}};
+    const long long before = satlayout::testing::heap_bytes();
+    const auto r = simulate(config, m, plant);
+    EXPECT_EQ(r.time.size(), static_cast<std::size_t>(kDefaultTimeseriesRows) + 1);
+    return satlayout::testing::heap_bytes() - before;
+  };
+  const long long short_run = bytes(2e4);
+  EXPECT_GT(short_run, 0);
+  EXPECT_EQ(bytes(2e5), short_run);
+}

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <numbers>
 
 #include "attitude_test_support.hpp"
@@ -116,4 +117,145 @@ TEST(Simulation, ConfigurationWithoutMassPropertiesIsAnInputError) {
   config.mass_properties.reset();
   const auto m = attitude_testing::free_motion(Eigen::Vector3d::Zero(), 1, 0.2);
   EXPECT_THROW(nominal_plant(config, m), InputError);
+}
+
+// The settling figures are streamed (issue 39: memory must not grow with the
+// duration); recomputed here from the stored series of one row a period, as
+// the definition reads: settled from the first period after which every
+// measurement stays in the band.
+TEST(Simulation, StreamedSettlingFiguresMatchTheStoredSeries) {
+  const auto config = attitude_testing::study_t_reference();
+  auto m = attitude_testing::slew_about_x(5 * kDeg, 0.3, 0.7, 40);
+  m.segments.push_back({SegmentType::hold, 40, std::nullopt, "hold"});
+  m.controller.dead_band = 0.02 * kDeg;
+  m.disturbances.constant_torque_B = Eigen::Vector3d(0.02, -0.01, 0.01);
+  const auto r = simulate(config, m, nominal_plant(config, m));
+  ASSERT_EQ(r.sample_stride, 1);
+  ASSERT_EQ(r.segments.size(), 2u);
+  // Row k (k = 0 .. N-1) holds the error measured at the start of period k (the
+  // hold keeps the slew's target, so rows and measurements agree across the boundary).
+  std::size_t first = 0;
+  for (const auto& s : r.segments) {
+    const std::size_t n = static_cast<std::size_t>(std::lround(s.duration / r.period));
+    double max_all = 0, ss_all = 0;
+    std::size_t k = first + n;
+    for (std::size_t i = first; i < first + n; ++i) {
+      max_all = std::max(max_all, r.error[i]);
+      ss_all += r.error[i] * r.error[i];
+    }
+    while (k > first && r.error[k - 1] <= m.settling_band) --k;
+    EXPECT_NEAR(s.max_value, max_all, 1e-15);
+    EXPECT_NEAR(s.rms_value, std::sqrt(ss_all / static_cast<double>(n)), 1e-15);
+    ASSERT_EQ(s.settled, k < first + n) << s.label;
+    if (s.settled) {
+      double mx = 0, ss = 0;
+      for (std::size_t i = k; i < first + n; ++i) {
+        mx = std::max(mx, r.error[i]);
+        ss += r.error[i] * r.error[i];
+      }
+      EXPECT_NEAR(*s.settling_time, static_cast<double>(k - first) * r.period, 1e-12) << s.label;
+      EXPECT_NEAR(*s.max_after_settling, mx, 1e-15) << s.label;
+      EXPECT_NEAR(*s.rms_after_settling, std::sqrt(ss / static_cast<double>(first + n - k)), 1e-15) << s.label;
+    }
+    first += n;
+  }
+  EXPECT_TRUE(r.segments[1].settled);
+}
+
+// A loop that diverges (a 7 s period, RK4 at that step once the rates grow)
+// is a result: the run ends where the rates leave the physical range, every
+// number finite, nothing settled; before, the allocator met a non-finite demand.
+TEST(Simulation, ADivergingLoopEndsTheRunAsAFiniteResult) {
+  const auto config = attitude_testing::study_t_reference();
+  Maneuver m;
+  m.controller.gain_mode = GainMode::proportional_gain;
+  m.controller.proportional_gain = Eigen::Vector3d::Constant(kStudyTGain);
+  m.controller.period = 7.0;
+  m.initial_rates_B = Eigen::Vector3d(0.5, 0.2, 0.1);
+  m.segments = {{SegmentType::hold, 600, std::nullopt, "hold"}, {SegmentType::hold, 600, std::nullopt, "later"}};
+  const auto r = simulate(config, m, nominal_plant(config, m));
+  ASSERT_TRUE(r.diverged);
+  EXPECT_GT(r.diverged_at, 0);
+  EXPECT_LT(r.diverged_at, 600);
+  EXPECT_EQ(r.simulated_time, r.diverged_at);
+  EXPECT_EQ(r.segments.size(), 1u);  // the later segment never ran
+  EXPECT_FALSE(r.segments[0].settled);
+  EXPECT_FALSE(r.settling_time.has_value());
+  EXPECT_LE(rates_of(r.final_state).norm(), kRunawayRate);
+  for (double v : r.final_state) EXPECT_TRUE(std::isfinite(v));
+  for (double v : {r.fuel, r.total_on_time, r.max_error, r.final_error}) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_EQ(r.time.back(), r.simulated_time);
+}
+
+// Every value at the edge of its accepted range runs to a finite result
+// (issue 39: no accepted input drives an internal value non-finite).
+TEST(Simulation, ValuesAtTheEdgesOfTheirRangesGiveFiniteResults) {
+  const auto config = attitude_testing::study_t_reference();
+  std::vector<Maneuver> cases;
+  const auto base = [] {
+    Maneuver m;
+    m.controller.gain_mode = GainMode::proportional_gain;
+    m.segments = {{SegmentType::slew, 5, axis_angle(Eigen::Vector3d::UnitY(), 3.0), "slew"},
+                  {SegmentType::damp, 5, std::nullopt, "damp"}};
+    return m;
+  };
+  for (double k : {kMinGain, kMaxGain}) {
+    Maneuver m = base();
+    m.controller.proportional_gain = Eigen::Vector3d::Constant(k);
+    m.controller.damping_ratio = kMaxDampingRatio;
+    m.initial_rates_B = Eigen::Vector3d(kMaxInitialRate, 0, 0);
+    cases.push_back(m);
+    m.controller.period = kMinControlPeriod;
+    m.integration_step = kMinIntegrationStep;
+    m.controller.damping_ratio = 0;
+    cases.push_back(m);
+  }
+  for (double wn : {kMinNaturalFrequency, kMaxNaturalFrequency}) {
+    Maneuver m = base();
+    m.controller.gain_mode = GainMode::natural_frequency;
+    m.controller.natural_frequency = wn;
+    m.disturbances.thruster_errors = {{config.thrusters[0].name, Eigen::Vector3d(0, 1.5, 0), kMaxThrustError},
+                                      {config.thrusters[1].name, Eigen::Vector3d::Zero(), -0.999999}};
+    m.disturbances.constant_torque_B = Eigen::Vector3d(1e9, -1e9, 1e9);
+    cases.push_back(m);
+  }
+  for (const auto& m : cases) {
+    m.validate(config);  // accepted
+    const auto r = simulate(config, m, nominal_plant(config, m));
+    for (double v : r.final_state) EXPECT_TRUE(std::isfinite(v));
+    for (double v : {r.fuel, r.total_on_time, r.max_error, r.final_error, r.simulated_time}) EXPECT_TRUE(std::isfinite(v));
+    for (double v : r.error) ASSERT_TRUE(std::isfinite(v));
+    for (const auto& s : r.segments)
+      for (double v : {s.max_value, s.rms_value, s.final_value, s.fuel}) EXPECT_TRUE(std::isfinite(v));
+  }
+}
+
+TEST(Simulation, ValuesOutsideTheirRangesAreRefusedNamingTheField) {
+  const auto config = attitude_testing::study_t_reference();
+  const auto refused = [&](const std::function<void(Maneuver&)>& edit, const std::string& key) {
+    Maneuver m = attitude_testing::slew_about_x(5 * kDeg, 0.3, 0.7, 60);
+    edit(m);
+    try {
+      m.validate(config);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().key, key) << e.what();
+    }
+  };
+  refused([](Maneuver& m) { m.initial_rates_B = Eigen::Vector3d(1e12 * kDeg, 0, 0); }, "initial.rates");
+  refused([](Maneuver& m) { m.controller.natural_frequency = 1e-308; }, "controller.natural_frequency");
+  refused([](Maneuver& m) { m.controller.period = 5e-324; }, "controller.period");
+  refused([](Maneuver& m) { m.integration_step = 1e-9; }, "integration_step");
+  refused([](Maneuver& m) { m.monte_carlo.com = 1000; }, "monte_carlo.com");
+  refused([&](Maneuver& m) { m.disturbances.thruster_errors = {{config.thrusters[0].name, Eigen::Vector3d::Zero(), 1e9}}; },
+          "disturbances.thruster_errors[0].thrust_error");
+  refused([](Maneuver& m) { m.segments[0].duration = 1e8; }, "sequence");  // 5e8 periods of 0.2 s
+  refused([](Maneuver& m) {
+    m.segments[0].duration = 1e6;
+    m.sample_interval = 0.2;  // 5e6 rows
+  }, "sample_interval");
+  refused([](Maneuver& m) {
+    m.segments[0].duration = 1e6;
+    m.integration_step = 1e-4;  // 1e10 RK4 steps
+  }, "integration_step");
 }

@@ -75,6 +75,7 @@ TEST(LayoutDesignCli, BadSpecificationsExitTwoNamingTheRule) {
       {"size: [230 mm, 179 mm, 149 mm]", "size: [230 mm, 179 mm, 1500 mm]", "taller than every floor spacing"},
       {"shell_mass: 30 kg, radius: 490 mm", "shell_mass: 30 kg, radius: 700 mm", "tanks do not fit the fairing"},
       {"capacity: 2600 kg", "capacity: 2200 kg", "mass over the launcher's capacity"},
+      {"positions: [[300 mm, 0, 2902.5 mm]", "positions: [[300 m, 0, 2902.5 mm]", "inside the fairing's static envelope"},
   };
   int k = 0;
   for (const auto& c : cases) {

@@ -8,9 +8,11 @@
 
 namespace {
 std::atomic<long> g_news{0};
+std::atomic<long long> g_bytes{0};
 }  // namespace
 
 long satlayout::testing::heap_allocations() { return g_news.load(); }
+long long satlayout::testing::heap_bytes() { return g_bytes.load(); }
 
 // The replacements pair malloc with free, which GCC cannot see through
 // (a false -Wmismatched-new-delete).
@@ -18,6 +20,7 @@ long satlayout::testing::heap_allocations() { return g_news.load(); }
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   ++g_news;
+  g_bytes += static_cast<long long>(n);
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }

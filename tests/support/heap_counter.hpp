@@ -8,5 +8,7 @@ namespace satlayout::testing {
 
 // Calls of operator new since the program started.
 long heap_allocations();
+// Bytes they asked for.
+long long heap_bytes();
 
 }  // namespace satlayout::testing

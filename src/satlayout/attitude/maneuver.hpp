@@ -8,14 +8,20 @@
 #include "satlayout/attitude/environment.hpp"
 #include "satlayout/core/quaternion.hpp"
 #include "satlayout/core/enum_names.hpp"
+#include "satlayout/io/spec_node.hpp"
 #include "satlayout/thrusters/allocation.hpp"
 #include "satlayout/thrusters/firing.hpp"
 
 #include <Eigen/Dense>
 
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace satlayout {
+class Violations;
+}
 
 namespace satlayout::attitude {
 
@@ -29,6 +35,27 @@ inline constexpr EnumNames<SegmentType, 4> kSegmentTypeNames{
     "segment type",
     {{{SegmentType::slew, "slew"}, {SegmentType::hold, "hold"}, {SegmentType::damp, "damp"}, {SegmentType::coast, "coast"}}}};
 constexpr const auto& enum_names(SegmentType) { return kSegmentTypeNames; }
+
+// Bounds of an accepted manoeuvre (docs/hardening.md, "Bounded work"): each
+// a physical range, so that no accepted input drives the simulation's
+// numbers non-finite, and the work of a run is bounded before it starts.
+inline constexpr double kMaxInitialRate = 1;            //!< [rad/s] |ω(0)|
+using thrusters::kMinControlPeriod;                     // [s] t_s, as for a configuration
+inline constexpr double kMinIntegrationStep = 1e-5;     //!< [s] RK4
+inline constexpr double kMinNaturalFrequency = 1e-6;    //!< [rad/s]
+inline constexpr double kMaxNaturalFrequency = 1e3;     //!< [rad/s]
+using thrusters::kMinGain;                              // [N*m/rad] K
+using thrusters::kMaxGain;                              // [N*m/rad] K, [N*m*s/rad] K_d
+inline constexpr double kMaxDampingRatio = 100;
+inline constexpr double kMaxThrustError = 1;            // relative
+inline constexpr double kMaxComSigma = 1;               //!< [m] Monte Carlo 1σ
+inline constexpr double kMaxTiltSigma = 10 * std::numbers::pi / 180; //!< [rad] Monte Carlo 1σ
+inline constexpr long kMaxControlPeriods = 100'000'000;       // one run
+inline constexpr long kMaxIntegrationSteps = 1'000'000'000;   // one run
+inline constexpr long kMaxTimeseriesRows = 1'000'000;         // with sample_interval
+
+// Whole control periods in `duration` (within 1e-9 of a whole number: that number).
+long periods_in(double duration, double period);
 
 struct Segment {
   SegmentType type = SegmentType::hold;
@@ -91,12 +118,29 @@ struct Maneuver {
   std::optional<double> integration_step;                      //!< [s] longest RK4 step; default: the period
   std::optional<double> sample_interval;                       //!< [s] timeseries row spacing; default: see docs
   MonteCarloSigmas monte_carlo;
+  // The file's tree when read from one: validate() reports a broken rule at
+  // its line (io/spec_locate), even one found against the configuration.
+  std::optional<SpecNode> source;
 
   double duration() const;  //!< [s] of all segments
-  // Throws one InputError (field, value, rule of each) naming every
-  // inconsistency, also against the configuration (thruster names of
-  // thruster_errors).
+  double control_period(const thrusters::ThrusterConfig& config) const;  //!< [s] t_s: the controller's, else the configuration's
+  long control_periods(double period) const;  //!< whole control periods of all segments
+  // Throws one InputError naming every broken rule (field, value, rule of
+  // each): an inconsistency, also against the configuration (thruster names
+  // of thruster_errors, its control period), a value outside its physical
+  // range, a run beyond the work bounds.
   void validate(const thrusters::ThrusterConfig& config) const;
+
+  // Throws InputError for the rule broken by the field `key` (value as text):
+  // at the file's line when read from one, else naming the field.
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) const;
+
+ private:
+  void validate_controller(Violations& v) const;
+  void validate_disturbances(const thrusters::ThrusterConfig& config, Violations& v) const;
+  void validate_work(double period, const std::string& period_from, Violations& v) const;
+  // Throws v's issues (if any) at the file's lines when read from one.
+  void throw_located(const Violations& v) const;
 };
 
 }  // namespace satlayout::attitude

@@ -245,6 +245,7 @@ Maneuver read_maneuver(const SpecNode& file_root) {
   root.allow_keys(maneuver_file_fields());
   Maneuver m;
   m.file = root.file();
+  m.source = root;  // validate() reports at the file's lines
   m.name = root.string_or("name", "");
   if (const auto init = root.find("initial")) {
     init->allow_keys(initial_fields());

@@ -3,6 +3,8 @@
 #include "satlayout/core/rng.hpp"
 #include "satlayout/core/rotation.hpp"
 
+#include <fmt/format.h>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -98,10 +100,21 @@ Distribution distribution_of(std::vector<double> v) {
   return d;
 }
 
+void check_monte_carlo_work(const thrusters::ThrusterConfig& config, const Maneuver& maneuver, int cases) {
+  maneuver.validate(config);  // bounds the periods of one run first
+  const double period = maneuver.control_period(config);
+  const double work = static_cast<double>(cases) * static_cast<double>(maneuver.control_periods(period));
+  if (!(work <= kMaxMonteCarloPeriods))
+    maneuver.fail("sequence", fmt::format("{} cases", cases),
+                  fmt::format("{} Monte Carlo cases of {} control periods of {:g} s take {:.4g} periods, more than "
+                              "the {:g} a Monte Carlo run may take (fewer cases or a shorter sequence)",
+                              cases, maneuver.control_periods(period), period, work, kMaxMonteCarloPeriods));
+}
+
 MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const Maneuver& maneuver,
                                  const MonteCarloOptions& options) {
   if (options.cases < 1) throw std::invalid_argument("monte carlo: at least one case");
-  maneuver.validate(config);
+  check_monte_carlo_work(config, maneuver, options.cases);
   const Plant nominal = nominal_plant(config, maneuver);
   MonteCarloResult r;
   r.seed = options.seed;
@@ -129,6 +142,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
     c.total_on_time = s.total_on_time;
     c.pulses = s.pulses;
     c.settled = s.settling_time.has_value();
+    c.diverged = s.diverged;
     c.settling_time = s.settling_time;
     c.max_error = s.max_error_after_settling;
     c.rms_error = s.rms_error_after_settling;
@@ -166,6 +180,7 @@ MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const 
     } else {
       ++r.unsettled;
     }
+    if (c.diverged) ++r.diverged;
   }
   r.fuel = distribution_of(fuel);
   r.total_on_time = distribution_of(on);

@@ -25,6 +25,7 @@ struct MonteCarloCase {
   double fuel = 0, total_on_time = 0;               //!< [kg], [s]
   long pulses = 0;
   bool settled = false;
+  bool diverged = false;                            //!< the loop ran away (SimulationResult::diverged)
   std::optional<double> settling_time, max_error, rms_error;  //!< [s], [rad], [rad]
   double max_error_run = 0;                         //!< [rad] over the whole of every slew and hold
   double final_error = 0;                           //!< [rad]
@@ -46,6 +47,7 @@ struct MonteCarloResult {
   Distribution fuel, total_on_time, pulses, max_error, rms_error, settling_time, final_error;
   Distribution max_error_run;  //!< every case: the pointing figure of a hold, settled or not
   int unsettled = 0;
+  int diverged = 0;  //!< cases whose loop ran away (also counted unsettled)
 };
 
 // The nominal plant with case k's dispersions (engine seeded from seed and k).
@@ -60,6 +62,15 @@ struct MonteCarloOptions {
   std::function<bool()> should_stop;           //!< checked before each case
   std::function<void(int)> on_progress;        //!< cases finished (called under a lock)
 };
+
+// Control periods a Monte Carlo run may take over all its cases
+// (docs/hardening.md, "Bounded work").
+inline constexpr double kMaxMonteCarloPeriods = 1e9;
+
+// Throws InputError (at the manoeuvre's sequence) when `cases` runs of the
+// manoeuvre take more than kMaxMonteCarloPeriods control periods; called
+// by run_monte_carlo, and by a command before its first run.
+void check_monte_carlo_work(const thrusters::ThrusterConfig& config, const Maneuver& maneuver, int cases);
 
 MonteCarloResult run_monte_carlo(const thrusters::ThrusterConfig& config, const Maneuver& maneuver,
                                  const MonteCarloOptions& options);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 namespace satlayout::attitude {
 namespace {
@@ -17,12 +18,12 @@ InputError config_error(const thrusters::ThrusterConfig& config, const std::stri
   return InputError(SourceLocation{config.name, 0, 0, key}, "", rule);
 }
 
-long periods_in(double duration, double period) {
-  // A duration within 1e-9 of a whole number of periods is that number.
-  return static_cast<long>(std::ceil(duration / period - 1e-9));
-}
-
 }  // namespace
+
+int timeseries_stride(const Maneuver& maneuver, double period, long total_periods) {
+  if (maneuver.sample_interval) return std::max(1, static_cast<int>(std::lround(*maneuver.sample_interval / period)));
+  return static_cast<int>(std::max<long>(1, (total_periods + kDefaultTimeseriesRows - 1) / kDefaultTimeseriesRows));
+}
 
 Plant nominal_plant(const thrusters::ThrusterConfig& config, const Maneuver& maneuver) {
   if (!config.mass_properties)
@@ -68,199 +69,286 @@ PdGains pd_gains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_C) {
   return g;
 }
 
-SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuver& maneuver, const Plant& plant,
-                          const SimulationOptions& options) {
-  maneuver.validate(config);
-  if (!config.mass_properties)
-    throw config_error(config, "mass_properties",
-                       "the closed-loop simulation needs the configuration's mass_properties (mass, com, inertia)");
-  const auto n = static_cast<Eigen::Index>(config.thrusters.size());
-  const auto nu = static_cast<std::size_t>(n);
-  const ControllerSpec& ctl = maneuver.controller;
-  const double period = ctl.period.value_or(config.control_period);
-  const double h_max = std::min(period, maneuver.integration_step.value_or(period));
+namespace {
 
-  // The controller's (nominal) model: allocation about the nominal CoM.
-  const Eigen::Vector3d com_nominal = config.mass_properties->com_B;
-  const Eigen::Matrix3Xd A = thrusters::torque_matrix(config, com_nominal);
-  const Eigen::VectorXd f_max = thrusters::max_thrusts(config);
-  Eigen::VectorXd mdot(n), t_min(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    mdot[i] = config.thrusters[static_cast<std::size_t>(i)].mass_flow();
-    t_min[i] = config.thrusters[static_cast<std::size_t>(i)].min_on_time;
+// The flight software: the PD law on the nominal model, its allocator and
+// the firing policy (allocation about the nominal CoM).
+class Controller {
+ public:
+  Controller(const thrusters::ThrusterConfig& config, const ControllerSpec& spec, double period)
+      : spec_(spec),
+        mdot_(config.thrusters.size()),
+        allocator_(thrusters::make_allocator(spec.allocation, thrusters::torque_matrix(config, config.mass_properties->com_B),
+                                             thrusters::max_thrusts(config))),
+        firing_(make_firing(config, spec, period, mdot_)),
+        gains_(pd_gains(spec, config.mass_properties->inertia_C)) {
+    fired_.on_time.setZero(static_cast<Eigen::Index>(config.thrusters.size()));
   }
-  const auto allocator = thrusters::make_allocator(ctl.allocation, A, f_max);
-  thrusters::Firing firing(A, f_max, mdot, t_min, period, ctl.min_on_time_policy);
-  const PdGains gains = pd_gains(ctl, config.mass_properties->inertia_C);
 
-  // The plant: true torque of each thruster at full (true) thrust about the true CoM.
-  const RigidBody body(plant.inertia_C);
-  if (plant.thrust_dir_B.size() != nu || plant.thrust.size() != nu)
-    throw std::invalid_argument("simulate: the plant's thruster count differs from the configuration's");
-  thrusters::TorqueMatrix thruster_torque(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const auto& t = config.thrusters[static_cast<std::size_t>(i)];
-    thruster_torque.col(i) =
-        plant.thrust[static_cast<std::size_t>(i)] * (t.position_B - plant.com_B).cross(plant.thrust_dir_B[static_cast<std::size_t>(i)]);
+  // The on-times of one period from the error θ and rates ω at its start;
+  // the pulses fired. Counts a period whose demand lay outside the attainable set.
+  int command(SegmentType type, const Eigen::Vector3d& theta, const Eigen::Vector3d& omega, long& unattainable) {
+    Eigen::Vector3d demand;
+    for (int k = 0; k < 3; ++k) {
+      if (type == SegmentType::damp) {
+        demand[k] = -gains_.kd[k] * omega[k];
+      } else {
+        // Dead zone on the switching line s = θ + (K_d/K) ω: no command inside the band, and
+        // outside it only the excess is commanded, so the loop nudges the attitude back
+        // with minimum impulse bits instead of bouncing from edge to edge.
+        const double sw = theta[k] + gains_.kd[k] / gains_.kp[k] * omega[k];
+        const double excess = std::abs(sw) <= spec_.dead_band ? 0.0 : sw - std::copysign(spec_.dead_band, sw);
+        demand[k] = -gains_.kp[k] * excess;
+      }
+    }
+    allocator_->allocate(demand, alloc_);
+    if (alloc_.status == thrusters::AllocationStatus::unattainable) ++unattainable;
+    firing_.fire(alloc_.thrust, fired_);
+    return fired_.pulses;
   }
-  const DisturbanceSpec& dist = maneuver.disturbances;
-  const std::vector<SolarPlate> plates = dist.solar_pressure ? solar_plates(config) : std::vector<SolarPlate>{};
+  void idle() { fired_.on_time.setZero(); }
+
+  const thrusters::FiringResult& fired() const { return fired_; }
+  double mass_flow(Eigen::Index i) const { return mdot_[i]; }
+
+ private:
+  static thrusters::Firing make_firing(const thrusters::ThrusterConfig& config, const ControllerSpec& spec,
+                                       double period, Eigen::VectorXd& mdot) {
+    const auto n = static_cast<Eigen::Index>(config.thrusters.size());
+    Eigen::VectorXd t_min(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      mdot[i] = config.thrusters[static_cast<std::size_t>(i)].mass_flow();
+      t_min[i] = config.thrusters[static_cast<std::size_t>(i)].min_on_time;
+    }
+    return thrusters::Firing(thrusters::torque_matrix(config, config.mass_properties->com_B),
+                             thrusters::max_thrusts(config), mdot, t_min, period, spec.min_on_time_policy);
+  }
+
+  const ControllerSpec& spec_;
+  Eigen::VectorXd mdot_;
+  std::unique_ptr<thrusters::Allocator> allocator_;
+  thrusters::Firing firing_;
+  PdGains gains_;
+  thrusters::AllocationResult alloc_;
+  thrusters::FiringResult fired_;
+};
+
+// The true spacecraft: its rigid body, each thruster's true torque at full
+// (true) thrust about the true CoM, and the disturbances.
+class PlantDynamics {
+ public:
+  PlantDynamics(const thrusters::ThrusterConfig& config, const DisturbanceSpec& dist, const Plant& plant)
+      : plant_(plant),
+        dist_(dist),
+        body_(plant.inertia_C),
+        thruster_torque_(3, static_cast<Eigen::Index>(config.thrusters.size())),
+        plates_(dist.solar_pressure ? solar_plates(config) : std::vector<SolarPlate>{}) {
+    const auto nu = config.thrusters.size();
+    if (plant.thrust_dir_B.size() != nu || plant.thrust.size() != nu)
+      throw std::invalid_argument("simulate: the plant's thruster count differs from the configuration's");
+    for (std::size_t i = 0; i < nu; ++i)
+      thruster_torque_.col(static_cast<Eigen::Index>(i)) =
+          plant.thrust[i] * (config.thrusters[i].position_B - plant.com_B).cross(plant.thrust_dir_B[i]);
+  }
 
   // Disturbance torque at time t in attitude x (gravity gradient, SRP, constant).
-  const auto disturbance = [&](double t, const State& x) -> Eigen::Vector3d {
-    Eigen::Vector3d torque = dist.constant_torque_B;
-    if (dist.gravity_gradient || dist.solar_pressure) {
+  Eigen::Vector3d disturbance(double t, const State& x) const {
+    Eigen::Vector3d torque = dist_.constant_torque_B;
+    if (dist_.gravity_gradient || dist_.solar_pressure) {
       const Eigen::Matrix3d Rt = rotation_matrix(quaternion_of(x)).transpose();  // inertial -> body
-      if (dist.gravity_gradient) torque += gravity_gradient_torque(plant.inertia_C, Rt * nadir_N(t));
-      if (dist.solar_pressure)
-        torque += solar_pressure_torque(plates, plant.com_B, Rt * sun_N(dist.sun, t), dist.reflectivity);
+      if (dist_.gravity_gradient) torque += gravity_gradient_torque(plant_.inertia_C, Rt * nadir_N(t));
+      if (dist_.solar_pressure)
+        torque += solar_pressure_torque(plates_, plant_.com_B, Rt * sun_N(dist_.sun, t), dist_.reflectivity);
     }
     return torque;
-  };
-
-  long total_periods = 0;
-  for (const auto& s : maneuver.segments) total_periods += periods_in(s.duration, period);
-
-  SimulationResult r;
-  r.period = period;
-  r.integration_step = h_max;
-  r.per_thruster.assign(nu, {});
-  if (maneuver.sample_interval)
-    r.sample_stride = std::max(1, static_cast<int>(std::lround(*maneuver.sample_interval / period)));
-  else
-    r.sample_stride = static_cast<int>(std::max<long>(1, (total_periods + 19'999) / 20'000));
-  // Per-period measurements, kept for the settling statistics (allocated once, before the loop).
-  std::vector<double> err(static_cast<std::size_t>(total_periods)), rate(static_cast<std::size_t>(total_periods));
-  if (options.record_timeseries) {
-    const auto rows = static_cast<std::size_t>(total_periods / r.sample_stride + 2);
-    r.time.reserve(rows);
-    r.state.reserve(rows);
-    r.error.reserve(rows);
-    r.on_time.reserve(rows * nu);
   }
-  std::vector<double> row_on_time(nu, 0.0);
 
-  State x = make_state(maneuver.initial_attitude, maneuver.initial_rates_B);
-  Quaternion target = maneuver.initial_attitude;
-  // The t = 0 row already measures against the first slew's target.
-  if (maneuver.segments.front().type == SegmentType::slew) target = *maneuver.segments.front().target;
-  double t = 0;
-  const auto record = [&](double err_now) {
-    r.time.push_back(t);
-    r.state.push_back(x);
-    r.error.push_back(err_now);
-    r.on_time.insert(r.on_time.end(), row_on_time.begin(), row_on_time.end());
-    std::fill(row_on_time.begin(), row_on_time.end(), 0.0);
-  };
-  if (options.record_timeseries) record(error_angle(target, quaternion_of(x)));
+  void propagate(State& x, double t, double period, double h_max, const thrusters::ThrustVector& on_time) const {
+    propagate_period(body_, x, t, period, h_max, on_time, thruster_torque_,
+                     [this](double ts, const State& xs) { return disturbance(ts, xs); });
+  }
 
-  thrusters::AllocationResult alloc;
-  thrusters::FiringResult fired;
-  fired.on_time.setZero(n);
-  long p_global = 0;
+ private:
+  const Plant& plant_;
+  const DisturbanceSpec& dist_;
+  RigidBody body_;
+  thrusters::TorqueMatrix thruster_torque_;
+  std::vector<SolarPlate> plates_;
+};
 
-  for (const auto& seg : maneuver.segments) {
-    if (r.stopped) break;
+// The settling figures of one segment, streamed over its periods: the
+// measurements are not kept, so memory does not grow with the duration, and
+// every sum runs over the same values in the same order as over a stored
+// series (settled from the first period after which every measurement stays
+// in the band).
+class SegmentStatistics {
+ public:
+  explicit SegmentStatistics(double band) : band_(band) {}
+
+  void add(double v) {
+    max_ = std::max(max_, v);
+    whole_ += v * v;
+    ++count_;
+    if (v <= band_) {
+      tail_max_ = std::max(tail_max_, v);
+      tail_ss_ += v * v;
+      ++tail_count_;
+    } else {  // out of the band: settling starts again after this period
+      tail_max_ = tail_ss_ = 0;
+      tail_count_ = 0;
+    }
+  }
+
+  // `settleable`: false when the run ended inside the segment on a runaway.
+  void finish(SegmentSummary& sum, double period, bool settleable) const {
+    sum.max_value = max_;
+    if (count_ > 0) sum.rms_value = std::sqrt(whole_ / static_cast<double>(count_));
+    if (settleable && count_ > 0 && tail_count_ > 0 && sum.final_value <= band_) {
+      sum.settled = true;
+      sum.settling_time = static_cast<double>(count_ - tail_count_) * period;
+      sum.max_after_settling = tail_max_;
+      sum.rms_after_settling = std::sqrt(tail_ss_ / static_cast<double>(tail_count_));
+    }
+  }
+
+ private:
+  double band_;
+  double max_ = 0, whole_ = 0;
+  long count_ = 0;
+  double tail_max_ = 0, tail_ss_ = 0;  // over the measurements since the last one out of the band
+  long tail_count_ = 0;
+};
+
+// The run of a manoeuvre: state, target and clock, period by period.
+class ClosedLoop {
+ public:
+  ClosedLoop(const thrusters::ThrusterConfig& config, const Maneuver& maneuver, const Plant& plant,
+             const SimulationOptions& options, SimulationResult& r)
+      : m_(maneuver),
+        options_(options),
+        r_(r),
+        n_(static_cast<Eigen::Index>(config.thrusters.size())),
+        period_(r.period),
+        controller_(config, maneuver.controller, r.period),
+        plant_(config, maneuver.disturbances, plant),
+        row_on_time_(config.thrusters.size(), 0.0),
+        x_(make_state(maneuver.initial_attitude, maneuver.initial_rates_B)),
+        target_(maneuver.initial_attitude) {
+    // The t = 0 row already measures against the first slew's target.
+    if (m_.segments.front().type == SegmentType::slew) target_ = *m_.segments.front().target;
+    if (options_.record_timeseries) record();
+  }
+
+  void run() {
+    for (const auto& seg : m_.segments) {
+      if (r_.stopped || r_.diverged) break;
+      r_.segments.push_back(run_segment(seg));
+    }
+    if (options_.record_timeseries && (r_.time.empty() || r_.time.back() < t_)) record();
+    r_.simulated_time = t_;
+    r_.final_error = error_angle(target_, quaternion_of(x_));
+    r_.final_state = x_;
+  }
+
+ private:
+  SegmentSummary run_segment(const Segment& seg) {
     SegmentSummary sum;
     sum.type = seg.type;
     sum.label = seg.label;
-    sum.start = t;
-    if (seg.type == SegmentType::slew) target = *seg.target;
-    const long first = p_global;
-    const long count = periods_in(seg.duration, period);
-    const bool commanding = ctl.enabled && seg.type != SegmentType::coast;
-    for (long p = 0; p < count; ++p, ++p_global) {
-      if (options.should_stop && options.should_stop()) {
-        r.stopped = true;
+    sum.start = t_;
+    if (seg.type == SegmentType::slew) target_ = *seg.target;
+    const bool on_rate = seg.type == SegmentType::damp;
+    SegmentStatistics stats(on_rate ? m_.rate_band : m_.settling_band);
+    const long count = periods_in(seg.duration, period_);
+    const bool commanding = m_.controller.enabled && seg.type != SegmentType::coast;
+    for (long p = 0; p < count && !r_.diverged; ++p, ++p_global_) {
+      if (options_.should_stop && options_.should_stop()) {
+        r_.stopped = true;
         break;
       }
-      if (options.on_progress && p_global % 4096 == 0) options.on_progress(t);
-      const Eigen::Vector3d theta = attitude_error(target, quaternion_of(x));
-      const Eigen::Vector3d omega = rates_of(x);
-      err[static_cast<std::size_t>(p_global)] = theta.norm();
-      rate[static_cast<std::size_t>(p_global)] = omega.norm();
-
-      int pulses = 0;
-      if (commanding) {
-        Eigen::Vector3d demand;
-        for (int k = 0; k < 3; ++k) {
-          if (seg.type == SegmentType::damp) {
-            demand[k] = -gains.kd[k] * omega[k];
-          } else {
-            // Dead zone on the switching line s = θ + (K_d/K) ω: no command inside the band, and
-            // outside it only the excess is commanded, so the loop nudges the attitude back
-            // with minimum impulse bits instead of bouncing from edge to edge.
-            const double sw = theta[k] + gains.kd[k] / gains.kp[k] * omega[k];
-            const double excess = std::abs(sw) <= ctl.dead_band ? 0.0 : sw - std::copysign(ctl.dead_band, sw);
-            demand[k] = -gains.kp[k] * excess;
-          }
-        }
-        allocator->allocate(demand, alloc);
-        if (alloc.status == thrusters::AllocationStatus::unattainable) ++r.unattainable_periods;
-        firing.fire(alloc.thrust, fired);
-        pulses = fired.pulses;
-      } else {
-        fired.on_time.setZero();
-      }
-
-      propagate_period(body, x, t, period, h_max, fired.on_time, thruster_torque, disturbance);
-      t = sum.start + static_cast<double>(p + 1) * period;  // no drift from summing periods
-
-      if (pulses > 0) {
-        for (Eigen::Index i = 0; i < n; ++i) {
-          const double on = fired.on_time[i];
-          if (on > 0) {
-            auto& tot = r.per_thruster[static_cast<std::size_t>(i)];
-            tot.on_time += on;
-            tot.pulses += 1;
-            tot.fuel += mdot[i] * on;
-            row_on_time[static_cast<std::size_t>(i)] += on;
-          }
-        }
-        sum.fuel += fired.fuel;
-        sum.on_time += fired.total_on_time;
-        sum.pulses += pulses;
-      }
-      if (options.record_timeseries && (p_global + 1) % r.sample_stride == 0) record(error_angle(target, quaternion_of(x)));
+      if (options_.on_progress && p_global_ % 4096 == 0) options_.on_progress(t_);
+      const Eigen::Vector3d theta = attitude_error(target_, quaternion_of(x_));
+      const Eigen::Vector3d omega = rates_of(x_);
+      stats.add(on_rate ? omega.norm() : theta.norm());
+      if (!step(seg.type, commanding, theta, omega, sum.start + static_cast<double>(p + 1) * period_, sum)) break;
+      if (options_.record_timeseries && (p_global_ + 1) % r_.sample_stride == 0) record();
     }
-    const long last = p_global;  // one past the segment's last measured period
-    if (seg.type == SegmentType::damp) target = quaternion_of(x);
-
-    // Settled from the first period after which every measurement stays in the band.
-    const bool on_rate = seg.type == SegmentType::damp;
-    const std::vector<double>& v = on_rate ? rate : err;
-    const double band = on_rate ? maneuver.rate_band : maneuver.settling_band;
-    sum.final_value = on_rate ? rates_of(x).norm() : error_angle(target, quaternion_of(x));
-    sum.duration = t - sum.start;
-    double whole = 0;
-    for (long i = first; i < last; ++i) {
-      sum.max_value = std::max(sum.max_value, v[static_cast<std::size_t>(i)]);
-      whole += v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
-    }
-    if (last > first) sum.rms_value = std::sqrt(whole / static_cast<double>(last - first));
-    long k = last;
-    while (k > first && v[static_cast<std::size_t>(k - 1)] <= band) --k;
-    if (last > first && k < last && sum.final_value <= band) {
-      sum.settled = true;
-      sum.settling_time = static_cast<double>(k - first) * period;
-      double mx = 0, ss = 0;
-      for (long i = k; i < last; ++i) {
-        mx = std::max(mx, v[static_cast<std::size_t>(i)]);
-        ss += v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
-      }
-      sum.max_after_settling = mx;
-      sum.rms_after_settling = std::sqrt(ss / static_cast<double>(last - k));
-    }
-    r.segments.push_back(std::move(sum));
+    if (seg.type == SegmentType::damp) target_ = quaternion_of(x_);
+    sum.final_value = on_rate ? rates_of(x_).norm() : error_angle(target_, quaternion_of(x_));
+    sum.duration = t_ - sum.start;
+    stats.finish(sum, period_, !r_.diverged);
+    return sum;
   }
-  if (options.record_timeseries && (r.time.empty() || r.time.back() < t)) record(error_angle(target, quaternion_of(x)));
 
-  // Totals and the pointing figures over slews and holds.
+  // One control period: command, fire, propagate to `t_end` (computed from
+  // the segment start, so no drift from summing periods), account. A loop
+  // that diverges is a result, not an error: when the body rate leaves the
+  // physical range (kRunawayRate) or the state stops being finite, the
+  // period is not kept, the run ends at its start (diverged) and the
+  // segment never settles. False then.
+  bool step(SegmentType type, bool commanding, const Eigen::Vector3d& theta, const Eigen::Vector3d& omega,
+            double t_end, SegmentSummary& sum) {
+    const int pulses = commanding ? controller_.command(type, theta, omega, r_.unattainable_periods) : 0;
+    if (!commanding) controller_.idle();
+    const State before = x_;
+    plant_.propagate(x_, t_, period_, r_.integration_step, controller_.fired().on_time);
+    const bool finite = std::all_of(x_.begin(), x_.end(), [](double v) { return std::isfinite(v); });
+    if (!finite || rates_of(x_).norm() > kRunawayRate) {
+      x_ = before;
+      r_.diverged = true;
+      r_.diverged_at = t_;
+      return false;
+    }
+    t_ = t_end;
+    if (pulses > 0) account(pulses, sum);
+    return true;
+  }
+
+  void account(int pulses, SegmentSummary& sum) {
+    const auto& fired = controller_.fired();
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      const double on = fired.on_time[i];
+      if (on > 0) {
+        auto& tot = r_.per_thruster[static_cast<std::size_t>(i)];
+        tot.on_time += on;
+        tot.pulses += 1;
+        tot.fuel += controller_.mass_flow(i) * on;
+        row_on_time_[static_cast<std::size_t>(i)] += on;
+      }
+    }
+    sum.fuel += fired.fuel;
+    sum.on_time += fired.total_on_time;
+    sum.pulses += pulses;
+  }
+
+  void record() {
+    r_.time.push_back(t_);
+    r_.state.push_back(x_);
+    r_.error.push_back(error_angle(target_, quaternion_of(x_)));
+    r_.on_time.insert(r_.on_time.end(), row_on_time_.begin(), row_on_time_.end());
+    std::fill(row_on_time_.begin(), row_on_time_.end(), 0.0);
+  }
+
+  const Maneuver& m_;
+  const SimulationOptions& options_;
+  SimulationResult& r_;
+  Eigen::Index n_;
+  double period_;
+  Controller controller_;
+  PlantDynamics plant_;
+  std::vector<double> row_on_time_;
+  State x_;
+  Quaternion target_;
+  double t_ = 0;
+  long p_global_ = 0;
+};
+
+// The run's totals and its pointing figures over the slews and holds.
+void add_totals(SimulationResult& r) {
   double mx = 0, ss = 0;
   long cnt = 0;
   bool all_settled = true;
   double settle = 0;
-  p_global = 0;
   for (const auto& s : r.segments) {
     r.fuel += s.fuel;
     r.total_on_time += s.on_time;
@@ -273,7 +361,7 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
     }
     settle = std::max(settle, *s.settling_time);
     mx = std::max(mx, *s.max_after_settling);
-    const long c = static_cast<long>(std::lround((s.duration - *s.settling_time) / period));
+    const long c = static_cast<long>(std::lround((s.duration - *s.settling_time) / r.period));
     ss += *s.rms_after_settling * *s.rms_after_settling * static_cast<double>(c);
     cnt += c;
   }
@@ -282,9 +370,31 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
     r.max_error_after_settling = mx;
     r.rms_error_after_settling = std::sqrt(ss / static_cast<double>(cnt));
   }
-  r.simulated_time = t;
-  r.final_error = error_angle(target, quaternion_of(x));
-  r.final_state = x;
+}
+
+}  // namespace
+
+SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuver& maneuver, const Plant& plant,
+                          const SimulationOptions& options) {
+  maneuver.validate(config);
+  if (!config.mass_properties)
+    throw config_error(config, "mass_properties",
+                       "the closed-loop simulation needs the configuration's mass_properties (mass, com, inertia)");
+  SimulationResult r;
+  r.period = maneuver.control_period(config);
+  r.integration_step = std::min(r.period, maneuver.integration_step.value_or(r.period));
+  r.per_thruster.assign(config.thrusters.size(), {});
+  const long total_periods = maneuver.control_periods(r.period);
+  r.sample_stride = timeseries_stride(maneuver, r.period, total_periods);
+  if (options.record_timeseries) {
+    const auto rows = static_cast<std::size_t>(total_periods / r.sample_stride + 2);
+    r.time.reserve(rows);
+    r.state.reserve(rows);
+    r.error.reserve(rows);
+    r.on_time.reserve(rows * config.thrusters.size());
+  }
+  ClosedLoop(config, maneuver, plant, options, r).run();
+  add_totals(r);
   return r;
 }
 

@@ -43,6 +43,17 @@ struct PdGains {
 };
 PdGains pd_gains(const ControllerSpec& spec, const Eigen::Matrix3d& inertia_C);
 
+// A body rate beyond this is no spacecraft's ([rad/s], about 1.6 turns a
+// second): a closed loop that drives the rates there has diverged, and the
+// run ends there as a result (SimulationResult::diverged), not an error.
+inline constexpr double kRunawayRate = 10;
+// Timeseries rows when the manoeuvre gives no sample_interval: about this many.
+inline constexpr long kDefaultTimeseriesRows = 20'000;
+
+// Periods per timeseries row: sample_interval rounded to whole periods, else
+// enough for about kDefaultTimeseriesRows rows over `total_periods`.
+int timeseries_stride(const Maneuver& maneuver, double period, long total_periods);
+
 struct SimulationOptions {
   bool record_timeseries = true;
   // Checked once per control period; true stops the run at that period's
@@ -77,6 +88,12 @@ struct SimulationResult {
   double integration_step = 0;  //!< [s] longest RK4 step
   double simulated_time = 0;    //!< [s]
   bool stopped = false;         //!< should_stop ended the run early
+  // The loop diverged: the period starting at `diverged_at` took the body
+  // rate past kRunawayRate (or the state out of the finite numbers); the run
+  // ended at its start (that period is not kept), the segment under way never
+  // settled and later ones did not run.
+  bool diverged = false;
+  double diverged_at = 0;       //!< [s]
   double fuel = 0;              //!< [kg] ṁ × on-time, summed
   double total_on_time = 0;     //!< [s]
   long pulses = 0;
@@ -90,7 +107,9 @@ struct SimulationResult {
   double final_error = 0;               //!< [rad] at the end
   State final_state{};
 
-  // Timeseries, one row every `sample_stride` periods (and at t = 0).
+  // Timeseries, one row every `sample_stride` periods (and at t = 0): the
+  // plots' samples, bounded (Maneuver::validate); the statistics above are
+  // computed on every period, streamed, so memory does not grow with the duration.
   int sample_stride = 1;
   std::vector<double> time;                //!< [s]
   std::vector<State> state;

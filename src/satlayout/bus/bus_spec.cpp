@@ -54,6 +54,16 @@ void validate(const BusSpec& spec) {
   for (const auto& e : spec.equipment) {
     if (!names.insert(e.name).second) v.add(e.where, e.name, "duplicate unit name");
     if (!(e.mass >= 0)) v.add(e.where, e.name, "mass must not be negative");
+    if (e.mount == Mount::wall) {
+      // On the bus, so inside the fairing's static envelope (a unit 300 m
+      // away made every layout run fail after all its work).
+      const double radial = e.position_B.head<2>().norm();
+      if (!(radial <= 0.5 * f.usable_diameter && e.position_B.z() >= -1.0 && e.position_B.z() <= f.total_height))
+        v.add(e.where, e.name,
+              fmt::format("a wall unit's CoM must lie inside the fairing's static envelope ({} m from the axis, {} m "
+                          "up, 1 m below the separation plane at most): found {:.4g} m from the axis at {:.4g} m",
+                          0.5 * f.usable_diameter, f.total_height, radial, e.position_B.z()));
+    }
     if (e.mount == Mount::floor) {
       any_floor_unit = true;
       if (e.point) v.add(e.where, e.name, "a floor unit needs a shape (box or cylinder), not a point");

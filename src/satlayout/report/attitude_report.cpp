@@ -52,6 +52,10 @@ nlohmann::json summary_to_json(const thrusters::ThrusterConfig& config, const Ma
   j["integration_step"] = r.integration_step;
   j["simulated_time"] = r.simulated_time;
   j["stopped"] = r.stopped;
+  if (r.diverged) {  // only then, so every other summary keeps its bytes
+    j["diverged"] = true;
+    j["diverged_at"] = r.diverged_at;
+  }
   j["fuel"] = r.fuel;
   j["total_on_time"] = r.total_on_time;
   j["pulses"] = r.pulses;
@@ -169,6 +173,7 @@ nlohmann::json monte_carlo_to_json(const thrusters::ThrusterConfig& config, cons
                  {"thrust_relative", mc.sigmas.thrust}};
   j["units"] = {{"fuel", "kg"}, {"time", "s"}, {"angle", "rad"}};
   j["unsettled_cases"] = mc.unsettled;
+  if (mc.diverged > 0) j["diverged_cases"] = mc.diverged;  // only then: other results keep their bytes
   j["fuel"] = distribution_json(mc.fuel);
   j["total_on_time"] = distribution_json(mc.total_on_time);
   j["pulses"] = distribution_json(mc.pulses);

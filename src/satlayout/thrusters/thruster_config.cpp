@@ -72,8 +72,11 @@ void validate(const ThrusterConfig& c) {
   }
   if (!(c.plume_half_angle >= 0 && c.plume_half_angle < 0.5 * std::numbers::pi))
     v.add("plume_half_angle", value_text(c.plume_half_angle) + " rad", "must be in [0, 90) deg");
-  v.require_positive("control.period", c.control_period, "s");
-  v.require_positive("control.gain", c.gain, "N*m/rad");
+  if (v.require_positive("control.period", c.control_period, "s") && !(c.control_period >= kMinControlPeriod))
+    v.add("control.period", value_text(c.control_period) + " s",
+          fmt::format("must be at least {} s: no thruster control loop runs faster than 1 kHz", kMinControlPeriod));
+  if (v.require_positive("control.gain", c.gain, "N*m/rad") && !(c.gain >= kMinGain && c.gain <= kMaxGain))
+    v.add("control.gain", value_text(c.gain) + " N*m/rad", fmt::format("must lie in [{:g}, {:g}] N*m/rad", kMinGain, kMaxGain));
   validate_thrusters(c, v);
   validate_appendages(c, v);
   v.throw_if_any();

@@ -47,6 +47,15 @@ constexpr const auto& enum_names(FrameOrigin) { return kFrameOriginNames; }
 // no heap allocation in the allocation loop).
 inline constexpr int kMaxThrusters = 32;
 
+// The shortest control period t_s a model accepts [s]: thruster valves
+// switch in milliseconds (docs/hardening.md, "Bounded work").
+inline constexpr double kMinControlPeriod = 1e-3;
+// The range of an attitude controller's proportional gain K [N*m/rad] (and of
+// a derivative gain K_d [N*m*s/rad] at the top): from a small probe to a
+// space station; 1/K appears in e_min, so K is never near zero.
+inline constexpr double kMinGain = 1e-6;
+inline constexpr double kMaxGain = 1e12;
+
 struct ThrusterConfig {
   std::string name;
   std::string source;  //!< where the configuration comes from (free text)
