@@ -116,7 +116,8 @@ int run_layout_check(const LayoutCheckOptions& options) {
   // Everything reported is recomputed from the geometry and masses.
   const LayoutSpec spec = read_layout_spec(root, SpecForm::result);
   const VerificationReport report = verify_layout(spec, spec_pose(spec));
-  const std::vector<std::string> disagreements = result_disagreements(file, report);
+  std::vector<std::string> disagreements = result_disagreements(file, report);
+  for (auto& d : design_disagreements(file, root, spec_pose(spec))) disagreements.push_back(std::move(d));
   if (!options.quiet) std::fputs(constraints_table(report).c_str(), stdout);
   for (const auto& d : disagreements) fmt::print("{}\n", d);
   const bool ok = report.feasible && disagreements.empty();

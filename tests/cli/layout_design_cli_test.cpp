@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "../support/run_command.hpp"
 
@@ -60,6 +62,30 @@ TEST(LayoutDesignCli, DesignsStudyLsSatelliteAndLayoutCheckAgrees) {
 
   const auto check = run_satlayout("layout check '" + (out / "result.json").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  // Issue 39: the design section's claims are recomputed from its input; a
+  // tampered one is exit 3 naming the claim, the stored and the recomputed value.
+  const struct {
+    const char* claim;
+    std::function<void(nlohmann::json&)> tamper;
+  } tamperings[] = {
+      {"design.mass_budget.wet", [](nlohmann::json& t) { t["design"]["mass_budget"]["wet"] = 100.0; }},
+      {"design.modal_estimate.lateral.frequency",
+       [](nlohmann::json& t) { t["design"]["modal_estimate"]["lateral"]["frequency"] = 1.0; }},
+      {"design.conditions.launch.mass_properties.com[2]",
+       [](nlohmann::json& t) { t["design"]["conditions"]["launch"]["mass_properties"]["com"][2] = 5.0; }},
+      {"design.configuration.bus_size[0]",
+       [](nlohmann::json& t) { t["design"]["configuration"]["bus_size"] = {0.5, 0.5, 0.5}; }},
+  };
+  for (const auto& t : tamperings) {
+    nlohmann::json tampered = j;
+    t.tamper(tampered);
+    const auto file = dir / "tampered.json";
+    std::ofstream(file) << tampered.dump(1);
+    const auto c = run_satlayout("layout check --quiet '" + file.string() + "'");
+    EXPECT_EQ(c.exit_code, 3) << t.claim << "\n" << c.out << c.err;
+    EXPECT_NE(c.out.find(std::string(t.claim) + ": the file says"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("the check finds"), std::string::npos) << c.out;
+  }
 
   const auto r2 = run_satlayout("layout design '" + kExample + "' --seed 3 --quiet --out '" + out2.string() + "'");
   ASSERT_EQ(r2.exit_code, 0) << r2.err;

@@ -1,2 +1,3 @@
 satlayout_add_test(layout_svg_test layout_svg_test.cpp)
 satlayout_add_test(thruster_svg_test thruster_svg_test.cpp)
+satlayout_add_test(layout_result_check_test layout_result_check_test.cpp)

@@ -130,6 +130,10 @@ struct PrimaryLayoutRules {
 
 struct BusSpec {
   std::string source;
+  // The text it was read from (read_bus_spec_text/_file; empty when built in
+  // code): the design section of a result carries it, so `layout check`
+  // recomputes the section's claims from the same input.
+  std::string input_text;
   std::string description;
   Launcher launcher;
   std::vector<Tank> tanks;

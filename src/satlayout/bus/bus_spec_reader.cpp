@@ -1,5 +1,6 @@
 #include "satlayout/bus/bus_spec_reader.hpp"
 
+#include "satlayout/core/input_file.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/mass/parts_reader.hpp"
@@ -446,6 +447,12 @@ BusSpec read_bus_spec(const SpecNode& file_root) {
   return spec;
 }
 
-BusSpec read_bus_spec_file(const std::string& path) { return read_bus_spec(load_spec_file(path)); }
+BusSpec read_bus_spec_text(const std::string& text, const std::string& file) {
+  BusSpec spec = read_bus_spec(load_spec_text(text, file));
+  spec.input_text = text;
+  return spec;
+}
+
+BusSpec read_bus_spec_file(const std::string& path) { return read_bus_spec_text(read_input_file(path), path); }
 
 }  // namespace satlayout::bus

@@ -13,6 +13,8 @@ namespace satlayout::bus {
 const MapDef& bus_file_fields();
 
 BusSpec read_bus_spec(const SpecNode& root);
+// The text read as a file named `file` in messages; keeps it (BusSpec::input_text).
+BusSpec read_bus_spec_text(const std::string& text, const std::string& file);
 BusSpec read_bus_spec_file(const std::string& path);
 
 }  // namespace satlayout::bus

@@ -242,7 +242,7 @@ class Pipeline {
 
   std::pair<std::vector<std::string>, json> compute_bus(const std::string& text, const fs::path& input, OutputSet& set) {
     // Named by its path in the out folder: the outputs quote it, and must not depend on where the out folder is.
-    const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(text, rel(input)));
+    const bus::BusSpec spec = bus::read_bus_spec_text(text, rel(input));
     bus::BusDesignOptions opt;
     opt.seed = spec.settings.seed;
     opt.runs = spec.settings.runs;

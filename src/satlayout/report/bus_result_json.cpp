@@ -4,10 +4,41 @@
 #include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/report/mass_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace satlayout::bus {
 namespace {
+
+nlohmann::json modal_json(const ModalResult& m) {
+  return {{"frequency", m.frequency_hz}, {"required", m.required_hz}, {"satisfied", m.satisfied}, {"unit", "Hz"}};
+}
+
+}  // namespace
+
+nlohmann::json input_json(const std::string& text) {
+  constexpr std::size_t kPiece = 4000;  // below the YAML reader's 4096-byte values
+  auto lines = nlohmann::json::array();
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t line_end = std::min(text.find('\n', start), text.size() - 1) + 1;
+    std::size_t end = std::min(line_end, start + kPiece);
+    while (end < line_end && end > start + 1 && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) --end;
+    lines.push_back(text.substr(start, end - start));
+    start = end;
+  }
+  return lines;
+}
+
+std::optional<std::string> input_text(const nlohmann::json& j) {
+  if (!j.is_array()) return std::nullopt;
+  std::string text;
+  for (const auto& line : j) {
+    if (!line.is_string()) return std::nullopt;
+    text += line.get<std::string>();
+  }
+  return text;
+}
 
 nlohmann::json assignment_json(const AssignmentProblem& p, const Assignment& a) {
   nlohmann::json j;
@@ -38,16 +69,7 @@ nlohmann::json assignment_json(const AssignmentProblem& p, const Assignment& a) 
   return j;
 }
 
-nlohmann::json modal_json(const ModalResult& m) {
-  return {{"frequency", m.frequency_hz}, {"required", m.required_hz}, {"satisfied", m.satisfied}, {"unit", "Hz"}};
-}
-
-}  // namespace
-
-nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
-  const auto& c = d.config;
-  nlohmann::json j;
-  j["format"] = kBusDesignFormat;
+nlohmann::json configuration_json(const BusConfiguration& c) {
   nlohmann::json conf;
   conf["bus_size"] = to_json(c.size);
   conf["floor_outline"] = {c.floor_outline.x(), c.floor_outline.y()};
@@ -77,18 +99,50 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
   for (const auto& n : c.numbers)
     numbers.push_back({{"name", n.name}, {"value", n.value}, {"unit", n.unit}, {"rule", n.rule}});
   conf["derived"] = numbers;
-  j["configuration"] = conf;
-  const auto& m = c.budget;
-  j["mass_budget"] = {{"structure", m.structure},     {"equipment", m.equipment}, {"other", m.other},
-                      {"solar_arrays", m.arrays},     {"tank_shells", m.tank_shells}, {"dry", m.dry},
-                      {"propellant", m.propellant},   {"wet", m.wet},             {"capacity", m.capacity},
-                      {"margin", m.margin},           {"required_margin", m.required_margin},
-                      {"satisfied", m.margin >= m.required_margin}};
-  j["modal_estimate"] = {{"lateral", modal_json(d.conditions.lateral)},
-                         {"axial", modal_json(d.conditions.axial)},
-                         {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
-                                   "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
-                                   "deflection (docs/bus-design.md)"}};
+  return conf;
+}
+
+nlohmann::json mass_budget_json(const MassBudget& m) {
+  return {{"structure", m.structure},     {"equipment", m.equipment}, {"other", m.other},
+          {"solar_arrays", m.arrays},     {"tank_shells", m.tank_shells}, {"dry", m.dry},
+          {"propellant", m.propellant},   {"wet", m.wet},             {"capacity", m.capacity},
+          {"margin", m.margin},           {"required_margin", m.required_margin},
+          {"satisfied", m.margin >= m.required_margin}};
+}
+
+nlohmann::json modal_estimate_json(const Conditions& k) {
+  return {{"lateral", modal_json(k.lateral)},
+          {"axial", modal_json(k.axial)},
+          {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
+                    "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
+                    "deflection (docs/bus-design.md)"}};
+}
+
+nlohmann::json conditions_json(const Conditions& k) {
+  auto stab = nlohmann::json::array();
+  for (std::size_t i = 0; i < k.stability.size(); ++i)
+    stab.push_back({{"name", k.stability[i].name},
+                    {"value", k.stability[i].value},
+                    {"limit", k.stability[i].limit},
+                    {"sense", "<="},
+                    {"satisfied", k.stability[i].satisfied},
+                    {"study_l", study_l::kStability[i]}});
+  return {{"launch", {{"description", "tanks full, arrays stowed"}, {"mass_properties", to_json(k.launch)}}},
+          {"nominal", {{"description", "tanks empty, arrays deployed"}, {"mass_properties", to_json(k.nominal)}}},
+          {"com_migration", to_json(k.com_migration_B)},
+          {"stability", stab},
+          {"stability_region", "B (study L eq. 17, docs/layout.md)"}};
+}
+
+nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
+  nlohmann::json j;
+  j["format"] = kBusDesignFormat;
+  // The input the design was made from: `layout check` recomputes every
+  // claim of this section from it (report/layout_result_check).
+  j["input"] = input_json(spec.input_text);
+  j["configuration"] = configuration_json(d.config);
+  j["mass_budget"] = mass_budget_json(d.config.budget);
+  j["modal_estimate"] = modal_estimate_json(d.conditions);
   nlohmann::json primary = assignment_json(d.problem, d.assignment);
   primary["expected_com_z"] = spec.primary.expected_com_z;
   primary["gamma0"] = spec.primary.gamma0;
@@ -119,20 +173,7 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
                             {"feasible_runs", d.statistics.feasible},
                             {"success_rate", d.statistics.success_rate},
                             {"best_run_seed", d.best().seed}};
-  const auto& k = d.conditions;
-  auto stab = nlohmann::json::array();
-  for (std::size_t i = 0; i < k.stability.size(); ++i)
-    stab.push_back({{"name", k.stability[i].name},
-                    {"value", k.stability[i].value},
-                    {"limit", k.stability[i].limit},
-                    {"sense", "<="},
-                    {"satisfied", k.stability[i].satisfied},
-                    {"study_l", study_l::kStability[i]}});
-  j["conditions"] = {{"launch", {{"description", "tanks full, arrays stowed"}, {"mass_properties", to_json(k.launch)}}},
-                     {"nominal", {{"description", "tanks empty, arrays deployed"}, {"mass_properties", to_json(k.nominal)}}},
-                     {"com_migration", to_json(k.com_migration_B)},
-                     {"stability", stab},
-                     {"stability_region", "B (study L eq. 17, docs/layout.md)"}};
+  j["conditions"] = conditions_json(d.conditions);
   return j;
 }
 
