@@ -109,17 +109,23 @@ TEST(LongCommandInterrupt, ThrustersOptimizeSecondSignalExitsAtOnceWithoutWritin
 }
 
 TEST(LongCommandInterrupt, ThrustersStudyKeepsTheFinishedRuns) {
-  const auto out = fresh_dir("int-study");
+  fs::path out;
   // 2 counts x 2 algorithms x 40 runs of 200 generations: a run takes some
-  // 0.05-0.2 s of processor time (several times that in the sanitizer
-  // build, where 1 s once saw none finish: then nothing is written), so
-  // after 3 s some have finished, and most not (160 runs take 8 s or more).
-  const pid_t pid = start_satlayout({"thrusters", "study", example("thrusters/study-t.yaml"), "--counts", "6,8",
-                                     "--algorithms", "de,ga", "--runs", "40", "--generations", "200", "--population",
-                                     "12", "--threads", "1", "--quiet", "--out", out.string()});
-  ASSERT_TRUE(wait_cpu(pid, 3.0));
-  kill(pid, SIGINT);
-  ASSERT_EQ(wait_exit_code(pid), 130);
+  // 0.05-0.2 s of processor time, so after 3 s some have finished, and most
+  // not (160 runs take 8 s or more). In a slower build (the sanitizers, a
+  // loaded machine) none may have finished by then, and the command then
+  // writes nothing on purpose: the wait doubles until a run had finished.
+  for (double wait = 3.0;; wait *= 2) {
+    out = fresh_dir("int-study");
+    const pid_t pid = start_satlayout({"thrusters", "study", example("thrusters/study-t.yaml"), "--counts", "6,8",
+                                       "--algorithms", "de,ga", "--runs", "40", "--generations", "200",
+                                       "--population", "12", "--threads", "1", "--quiet", "--out", out.string()});
+    ASSERT_TRUE(wait_cpu(pid, wait));
+    kill(pid, SIGINT);
+    ASSERT_EQ(wait_exit_code(pid), 130);
+    if (fs::exists(out / "study.json")) break;
+    ASSERT_LT(wait, 100.0) << "no run finished in " << wait << " s of processor time";
+  }
   const auto j = read_json(out / "study.json");
   EXPECT_TRUE(j["interrupted"].get<bool>());
   EXPECT_EQ(j["runs_requested"].get<int>(), 160);
