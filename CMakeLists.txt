@@ -91,6 +91,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/satlayoutConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/satlayout)
 add_subdirectory(fuzz)
+add_subdirectory(tools/layout_family)
 
 if(SATLAYOUT_BUILD_TESTS)
   enable_testing()

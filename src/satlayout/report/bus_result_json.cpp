@@ -118,15 +118,48 @@ nlohmann::json modal_estimate_json(const Conditions& k) {
                     "deflection (docs/bus-design.md)"}};
 }
 
-nlohmann::json conditions_json(const Conditions& k) {
+namespace {
+
+nlohmann::json attempts_json(const BusDesign& d) {
+  auto attempts = nlohmann::json::array();
+  for (const auto& a : d.attempts) {
+    auto floor_of = nlohmann::json::array();
+    for (int f : a.assignment.floor_of) floor_of.push_back(f + 1);
+    attempts.push_back({{"gamma", a.gamma},
+                        {"floor_of_units", floor_of},
+                        {"objective", a.assignment.objective},
+                        {"feasible_runs", a.feasible_runs},
+                        {"tightened_floors", a.tightened}});
+  }
+  return attempts;
+}
+
+nlohmann::json detail_runs_json(const BusDesign& d) {
+  auto runs = nlohmann::json::array();
+  for (const auto& r : d.runs)
+    runs.push_back({{"seed", r.seed},
+                    {"feasible", r.report.feasible},
+                    {"objective", r.report.objective},
+                    {"annealing_steps", r.annealing_steps},
+                    {"local_evaluations", r.local_evaluations},
+                    {"deepest_overlap", r.report.deepest_overlap}});
+  return runs;
+}
+
+}  // namespace
+
+// Study L's value beside each term only for study L's satellite.
+nlohmann::json conditions_json(const Conditions& k, bool with_study_l) {
   auto stab = nlohmann::json::array();
-  for (std::size_t i = 0; i < k.stability.size(); ++i)
-    stab.push_back({{"name", k.stability[i].name},
-                    {"value", k.stability[i].value},
-                    {"limit", k.stability[i].limit},
-                    {"sense", "<="},
-                    {"satisfied", k.stability[i].satisfied},
-                    {"study_l", study_l::kStability[i]}});
+  for (std::size_t i = 0; i < k.stability.size(); ++i) {
+    nlohmann::json term{{"name", k.stability[i].name},
+                        {"value", k.stability[i].value},
+                        {"limit", k.stability[i].limit},
+                        {"sense", "<="},
+                        {"satisfied", k.stability[i].satisfied}};
+    if (with_study_l) term["study_l"] = study_l::kStability[i];
+    stab.push_back(term);
+  }
   return {{"launch", {{"description", "tanks full, arrays stowed"}, {"mass_properties", to_json(k.launch)}}},
           {"nominal", {{"description", "tanks empty, arrays deployed"}, {"mass_properties", to_json(k.nominal)}}},
           {"com_migration", to_json(k.com_migration_B)},
@@ -148,32 +181,14 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
   primary["gamma0"] = spec.primary.gamma0;
   primary["alternative"] = assignment_json(d.problem, d.alternative);
   j["primary_layout"] = primary;
-  auto attempts = nlohmann::json::array();
-  for (const auto& a : d.attempts) {
-    auto floor_of = nlohmann::json::array();
-    for (int f : a.assignment.floor_of) floor_of.push_back(f + 1);
-    attempts.push_back({{"gamma", a.gamma},
-                        {"floor_of_units", floor_of},
-                        {"objective", a.assignment.objective},
-                        {"feasible_runs", a.feasible_runs},
-                        {"tightened_floors", a.tightened}});
-  }
-  j["attempts"] = attempts;
+  j["attempts"] = attempts_json(d);
   j["stop_reason"] = d.stop_reason;
-  auto runs = nlohmann::json::array();
-  for (const auto& r : d.runs)
-    runs.push_back({{"seed", r.seed},
-                    {"feasible", r.report.feasible},
-                    {"objective", r.report.objective},
-                    {"annealing_steps", r.annealing_steps},
-                    {"local_evaluations", r.local_evaluations},
-                    {"deepest_overlap", r.report.deepest_overlap}});
-  j["detail_runs"] = runs;
+  j["detail_runs"] = detail_runs_json(d);
   j["detail_statistics"] = {{"runs", d.statistics.runs},
                             {"feasible_runs", d.statistics.feasible},
                             {"success_rate", d.statistics.success_rate},
                             {"best_run_seed", d.best().seed}};
-  j["conditions"] = conditions_json(d.conditions);
+  j["conditions"] = conditions_json(d.conditions, spec.reference == ReferenceStudy::study_l);
   return j;
 }
 

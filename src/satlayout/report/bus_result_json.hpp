@@ -25,7 +25,8 @@ inline constexpr const char* kBusDesignFormat = "satlayout-bus-design-2";
 nlohmann::json configuration_json(const BusConfiguration& config);
 nlohmann::json mass_budget_json(const MassBudget& budget);
 nlohmann::json modal_estimate_json(const Conditions& conditions);
-nlohmann::json conditions_json(const Conditions& conditions);
+// Study L's published value beside each stability term only for its satellite.
+nlohmann::json conditions_json(const Conditions& conditions, bool with_study_l);
 nlohmann::json assignment_json(const AssignmentProblem& problem, const Assignment& assignment);
 
 // The input text as the section stores it: a list of its lines, each with

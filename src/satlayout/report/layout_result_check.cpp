@@ -142,7 +142,7 @@ std::vector<std::string> design_disagreements(const nlohmann::json& file, const 
   compare_layout(file, implied, pose, out);
   if (pose.size() != 3 * implied.components.size()) return out;
   const bus::Conditions k = bus::evaluate_conditions(spec, config, implied, pose);
-  compare_keys("design", d, {{"modal_estimate", bus::modal_estimate_json(k)}, {"conditions", bus::conditions_json(k)}},
+  compare_keys("design", d, {{"modal_estimate", bus::modal_estimate_json(k)}, {"conditions", bus::conditions_json(k, spec.reference == bus::ReferenceStudy::study_l)}},
                {"modal_estimate", "conditions"}, out);
   return out;
 }
