@@ -2,8 +2,8 @@
 
 #include "satlayout/api/layout_check.hpp"
 #include "satlayout/api/layout_optimize.hpp"
-#include "satlayout/api/output_folder.hpp"
 #include "satlayout/core/interrupt.hpp"
+#include "satlayout/io/output_folder.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/report/layout_run_files.hpp"
 
@@ -45,7 +45,8 @@ api::LayoutOptimizeRequest layout_request(const LayoutOptimizeOptions& options) 
 
 int run_layout_optimize(const LayoutOptimizeOptions& options) {
   const api::LayoutOptimizeRequest req = layout_request(options);
-  const std::filesystem::path dir = api::prepare_output_folder(options.out_dir);
+  const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
+  const OutputFolder held(dir);  // made and locked for the run: a second one fails at once
   ProgressDisplay display(options.quiet);
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: keep the finished runs (core/interrupt.hpp)
   const auto r = api::run_layout_optimize(req, interruptible_hooks(display));

@@ -1,9 +1,9 @@
 #include "layout_design_command.hpp"
 
 #include "satlayout/api/layout_design.hpp"
-#include "satlayout/api/output_folder.hpp"
 #include "satlayout/bus/bus_spec_reader.hpp"
 #include "satlayout/core/interrupt.hpp"
+#include "satlayout/io/output_folder.hpp"
 
 #include <fmt/format.h>
 
@@ -42,7 +42,8 @@ int run_layout_design(const LayoutDesignOptions& options) {
   req.seed = options.seed;
   req.runs = options.runs;
   validate_request([&] { req.validate(); }, options.runs ? FlagNames{{"detail_layout.optimizer.runs", "--runs"}} : FlagNames{});
-  const std::filesystem::path dir = api::prepare_output_folder(options.out_dir);
+  const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
+  const OutputFolder held(dir);  // made and locked for the run: a second one fails at once
 
   ProgressDisplay display(options.quiet);
   // SIGINT/SIGTERM: the detail-layout run under way is dropped, the finished

@@ -21,6 +21,8 @@
 #include "thrusters_command.hpp"
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
+#include "satlayout/core/error.hpp"
+#include "satlayout/io/atomic_file.hpp"
 
 namespace {
 
@@ -252,8 +254,8 @@ int run_command(const std::function<int()>& run) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
   } catch (const UsageError& e) {
     fmt::print(stderr, "satlayout: error: {}\n", e.what());
-  } catch (const OutputFolderError& e) {
-    fmt::print(stderr, "satlayout: error: --out {}\n", e.what());
+  } catch (const OutputPathError& e) {  // an unusable --out, for every command
+    fmt::print(stderr, "satlayout: error: {}\n", e.what());
   } catch (const std::exception& e) {
     fmt::print(stderr, "satlayout: failed: {}\n", e.what());
     return cli::kExitFailure;

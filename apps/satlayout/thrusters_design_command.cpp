@@ -1,11 +1,11 @@
 #include "thrusters_design_command.hpp"
 
-#include "satlayout/api/output_folder.hpp"
 #include "satlayout/api/thrusters_compare.hpp"
 #include "satlayout/api/thrusters_optimize.hpp"
 #include "satlayout/api/thrusters_study.hpp"
 #include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/interrupt.hpp"
+#include "satlayout/io/output_folder.hpp"
 #include "satlayout/thruster_design/design_reader.hpp"
 #include "satlayout/thrusters/thruster_config.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
@@ -78,7 +78,7 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
   req.generations = options.generations;
   req.polish = options.polish;
   validate_request([&] { req.validate(); }, options.algorithm.empty() ? FlagNames{} : FlagNames{{"design.optimizer.algorithm", "--algorithm"}});
-  api::prepare_output_folder(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
 
   ProgressDisplay display(options.quiet);
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: stop before the next generation, keep the best so far
@@ -118,7 +118,7 @@ int run_thrusters_study(const ThrustersStudyOptions& options) {
   for (std::size_t k = 0; k < req.counts.size(); ++k) flags[fmt::format("counts[{}]", k)] = "--counts";
   for (std::size_t k = 0; k < req.algorithms.size(); ++k) flags[fmt::format("algorithms[{}]", k)] = "--algorithms";
   validate_request([&] { req.validate(); }, flags);
-  api::prepare_output_folder(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
 
   ProgressDisplay display(options.quiet);
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: stop the runs under way, keep the finished ones
@@ -149,7 +149,7 @@ int run_thrusters_compare(const ThrustersCompareOptions& options) {
     req.configs.push_back({std::move(config), label});
   }
   const auto r = api::run_thruster_compare(req);
-  api::prepare_output_folder(options.out_dir);
+  const OutputFolder held(options.out_dir);  // made and locked for the run: a second one fails at once
   OutputSet out(options.out_dir, "compare.json");
   api::write_thruster_compare_files(r, out);
   out.commit();

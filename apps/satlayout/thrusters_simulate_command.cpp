@@ -1,9 +1,9 @@
 #include "thrusters_simulate_command.hpp"
 
-#include "satlayout/api/output_folder.hpp"
 #include "satlayout/api/thrusters_simulate.hpp"
 #include "satlayout/attitude/maneuver_reader.hpp"
 #include "satlayout/core/interrupt.hpp"
+#include "satlayout/io/output_folder.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
 
 #include <fmt/format.h>
@@ -28,7 +28,8 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
   req.seed = options.seed;
   req.threads = options.threads;
   validate_request([&] { req.validate(); }, {{"monte_carlo", "--monte-carlo"}, {"threads", "--threads"}});
-  const std::filesystem::path out = api::prepare_output_folder(options.out_dir);
+  const std::filesystem::path out = options.out_dir.empty() ? "." : options.out_dir;
+  const OutputFolder held(out);  // made and locked for the run: a second one fails at once
 
   ProgressDisplay display(options.quiet);
   // SIGINT/SIGTERM: the run under way stops at its next control period and

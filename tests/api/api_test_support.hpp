@@ -1,20 +1,36 @@
 #pragma once
-// Shared by the API tests: example paths, the field an InputError names,
-// and hooks that stop after a given number of progress events.
+// Shared by the API tests: example paths, a folder to run docs/api.md's
+// examples in, the fields an InputError names, and hooks that stop at a
+// given progress message.
 #include <gtest/gtest.h>
 
 #include "satlayout/api/run_hooks.hpp"
 #include "satlayout/core/error.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace satlayout::testing {
 
 inline std::string example(const std::string& relative) {
   return std::string(SATLAYOUT_SOURCE_DIR) + "/examples/" + relative;
+}
+
+// Makes a fresh folder holding a link to the repository's examples/ the
+// current folder, so that code written for the repository's top folder
+// ("examples/...", "out/...") runs unchanged and writes nowhere else.
+inline void enter_examples_folder(const std::string& tag) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("satlayout-test-" + tag + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_directory_symlink(fs::path(SATLAYOUT_SOURCE_DIR) / "examples", dir / "examples");
+  fs::current_path(dir);
 }
 
 // The key an InputError thrown by f names ("" when f does not throw one).

@@ -50,3 +50,8 @@ TEST(RunHooks, NestedHooksReportUnderTheOuterStageAndShareItsStop) {
   stop = true;
   EXPECT_TRUE(inner.stop_requested());
 }
+
+TEST(RunHooks, AFileStageNamesTheFileOrNothing) {
+  EXPECT_EQ(file_stage("layout", "examples/layout/teng-2010.yaml"), "layout teng-2010.yaml");
+  EXPECT_EQ(file_stage("design", ""), "design");  // built in code: no trailing blank
+}

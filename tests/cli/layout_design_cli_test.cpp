@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "satlayout/report/bus_reference.hpp"
 
@@ -202,6 +204,30 @@ TEST(LayoutDesignCli, DesignsStudyLsSatelliteAndLayoutCheckAgrees) {
 
   const auto check = run_satlayout("layout check '" + (out / "result.json").string() + "'");
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  // Issue 39: the design section's claims are recomputed from its input; a
+  // tampered one is exit 3 naming the claim, the stored and the recomputed value.
+  const struct {
+    const char* claim;
+    std::function<void(nlohmann::json&)> tamper;
+  } tamperings[] = {
+      {"design.mass_budget.wet", [](nlohmann::json& t) { t["design"]["mass_budget"]["wet"] = 100.0; }},
+      {"design.modal_estimate.lateral.frequency",
+       [](nlohmann::json& t) { t["design"]["modal_estimate"]["lateral"]["frequency"] = 1.0; }},
+      {"design.conditions.launch.mass_properties.com[2]",
+       [](nlohmann::json& t) { t["design"]["conditions"]["launch"]["mass_properties"]["com"][2] = 5.0; }},
+      {"design.configuration.bus_size[0]",
+       [](nlohmann::json& t) { t["design"]["configuration"]["bus_size"] = {0.5, 0.5, 0.5}; }},
+  };
+  for (const auto& t : tamperings) {
+    nlohmann::json tampered = j;
+    t.tamper(tampered);
+    const auto file = dir / "tampered.json";
+    std::ofstream(file) << tampered.dump(1);
+    const auto c = run_satlayout("layout check --quiet '" + file.string() + "'");
+    EXPECT_EQ(c.exit_code, 3) << t.claim << "\n" << c.out << c.err;
+    EXPECT_NE(c.out.find(std::string(t.claim) + ": the file says"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("the check finds"), std::string::npos) << c.out;
+  }
 
   const auto r2 = run_satlayout("layout design '" + kExample + "' --seed 3 --quiet --out '" + out2.string() + "'");
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
@@ -217,6 +243,7 @@ TEST(LayoutDesignCli, BadSpecificationsExitTwoNamingTheRule) {
       {"size: [230 mm, 179 mm, 149 mm]", "size: [230 mm, 179 mm, 1500 mm]", "taller than every floor spacing"},
       {"shell_mass: 30 kg, radius: 490 mm", "shell_mass: 30 kg, radius: 700 mm", "tanks do not fit the fairing"},
       {"capacity: 2600 kg", "capacity: 2200 kg", "mass over the launcher's capacity"},
+      {"positions: [[300 mm, 0, 2902.5 mm]", "positions: [[300 m, 0, 2902.5 mm]", "inside the fairing's static envelope"},
   };
   int k = 0;
   for (const auto& c : cases) {

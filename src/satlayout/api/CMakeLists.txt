@@ -5,7 +5,6 @@
 satlayout_add_layer(api
   SOURCES
     run_hooks.cpp
-    output_folder.cpp
     massprops.cpp
     thrusters_analyze.cpp
     thrusters_allocate.cpp

@@ -47,6 +47,8 @@ LayoutCheckResult run_layout_check(const LayoutCheckRequest& request, const RunH
   r.result_file = request.result_file;
   r.report = layout::verify_layout(spec, layout::spec_pose(spec));
   r.disagreements = layout::result_disagreements(file, r.report);
+  // A layout design result's design section, recomputed from its own input.
+  for (auto& d : layout::design_disagreements(file, root, layout::spec_pose(spec))) r.disagreements.push_back(std::move(d));
   return r;
 }
 

@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 
 namespace satlayout::api {
 
@@ -30,7 +29,7 @@ BusDesignResult run_bus_design(const BusDesignRequest& request, const RunHooks& 
   opt.seed = request.seed.value_or(r.spec.settings.seed);
   opt.runs = request.runs.value_or(r.spec.settings.runs);
   const std::size_t per_run = static_cast<std::size_t>(std::max(1, r.spec.settings.iterations));
-  const std::string stage = fmt::format("design {}", std::filesystem::path(request.spec_file).filename().string());
+  const std::string stage = file_stage("design", request.spec_file);
   opt.progress = [&](int attempt, int run, int step, double merit) {
     hooks.report(stage, static_cast<std::size_t>(run) * per_run + static_cast<std::size_t>(step),
                  static_cast<std::size_t>(opt.runs) * per_run,

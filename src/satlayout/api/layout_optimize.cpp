@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <memory>
 
 namespace satlayout::api {
@@ -41,7 +40,7 @@ LayoutOptimizeResult run_layout_optimize(const LayoutOptimizeRequest& request, c
   const auto problem = std::make_shared<const layout::LayoutProblem>(spec);
   const int runs = problem->spec().settings.runs;
   const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
-  const std::string stage = fmt::format("layout {}", std::filesystem::path(request.spec_file).filename().string());
+  const std::string stage = file_stage("layout", request.spec_file);
   layout::LayoutRunOptions options;
   options.stop = [&] { return hooks.stop_requested(); };
   options.threads = request.threads;

@@ -36,6 +36,10 @@ struct RunHooks {
   void finish(const std::string& stage, const std::string& message = {}) const;
 };
 
+// The progress stage of a call on a file: "layout teng-2010.yaml" (the
+// file's name), or "layout" when it has none.
+std::string file_stage(const std::string& what, const std::string& file);
+
 // Hooks for one part of a longer run (a pipeline stage calling a
 // capability): its events go to `outer` under `stage`, its messages after
 // `prefix`; its `finished` events are dropped (the outer run finishes its

@@ -138,7 +138,9 @@ void SimulateRequest::validate() const {
     v.absorb([&] { maneuver.validate(*c); });
     if (v.issues().size() == before) v.absorb([&] { (void)nominal_plant(*c, maneuver); });  // the plant of a valid pair
   }
-  v.require_at_least("monte_carlo", monte_carlo, 0);
+  // The Monte Carlo's work is bounded on a valid pair only (it counts its control periods).
+  if (v.require_at_least("monte_carlo", monte_carlo, 0) && monte_carlo > 0 && v.empty())
+    v.absorb([&] { attitude::check_monte_carlo_work(config, maneuver, monte_carlo); });
   v.require_at_least("threads", threads, 0);
   v.throw_if_any();
 }

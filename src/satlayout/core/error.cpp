@@ -46,8 +46,4 @@ InputError::InputError(SourceLocation where, std::string value, std::string rule
 InputError::InputError(std::vector<InputIssue> issues)
     : std::runtime_error(format_all(issues)), issues_(std::move(issues)) {}
 
-OutputFolderError::OutputFolderError(std::string folder, const std::string& reason)
-    : std::runtime_error(fmt::format("{}: cannot create the output folder ({})", folder, reason)),
-      folder_(std::move(folder)) {}
-
 }  // namespace satlayout

@@ -1,7 +1,6 @@
 #include "satlayout/design/pipeline.hpp"
 
 #include "satlayout/api/layout_design.hpp"
-#include "satlayout/api/output_folder.hpp"
 #include "satlayout/api/thrusters_analyze.hpp"
 #include "satlayout/api/thrusters_optimize.hpp"
 #include "satlayout/api/thrusters_simulate.hpp"
@@ -13,6 +12,7 @@
 #include "satlayout/design/stage_cache.hpp"
 #include "satlayout/design/stage_inputs.hpp"
 #include "satlayout/io/json_output.hpp"
+#include "satlayout/io/output_folder.hpp"
 #include "satlayout/io/output_set.hpp"
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/thruster_design/design_reader.hpp"
@@ -83,7 +83,12 @@ class Pipeline {
       : mission_(m), options_(o), hooks_(hooks), out_(o.out_dir), seed_(o.seed.value_or(m.seed)) {}
 
   DesignOutcome run() {
-    api::prepare_output_folder(out_ / "stages");
+    // One run per folder (a second one fails at once), held to the end; the
+    // stage folders are reached from it without following links (io/output_folder).
+    const OutputFolder folder(out_);
+    for (const char* stage : {"bus", "thrusters", "analyze", "simulate"})
+      folder.remove_leftovers(std::string("stages/") + stage);  // of a killed run, also where this one reuses the stage
+    (void)folder.open_folder("stages", true);
     try {
       for (const auto& stage : {&Pipeline::bus_stage, &Pipeline::thruster_stage, &Pipeline::analyze_stage,
                                 &Pipeline::simulate_stage}) {
@@ -232,7 +237,7 @@ class Pipeline {
   BusStageData compute_bus(const std::string& text, const std::string& input, StageFiles& files) {
     api::BusDesignRequest req;
     // Named by its path in the out folder: the outputs quote it, and must not depend on where the out folder is.
-    req.spec = bus::read_bus_spec(load_spec_text(text, input));
+    req.spec = bus::read_bus_spec_text(text, input);  // keeps the text: result.json carries it
     req.spec_file = input;
     const auto r = api::run_bus_design(req, api::nested_hooks(hooks_, progress_stage(1, "bus")));
     if (!r.configured()) throw std::runtime_error(r.infeasible);

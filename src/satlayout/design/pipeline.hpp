@@ -67,7 +67,8 @@ struct DesignOutcome {
 };
 
 // Throws StageError for a stage that cannot run, InputError for a bad
-// mission, OutputFolderError for an out folder that cannot be made.
+// mission, OutputPathError for an out folder that cannot be used or that
+// another run holds (io/output_folder).
 DesignOutcome run_design(const Mission& mission, const DesignOptions& options, const api::RunHooks& hooks = {});
 
 }  // namespace satlayout::design
