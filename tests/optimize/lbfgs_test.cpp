@@ -156,7 +156,7 @@ TEST(LbfgsUnbounded, StopsAtTheEvaluationCapWithTheBestPointSeen) {
     const auto r = optimize::lbfgs_minimize_unbounded(f, x, o);
     EXPECT_EQ(calls, cap);
     EXPECT_EQ(r.evaluations, cap);
-    EXPECT_EQ(r.status, "maxeval reached");
+    EXPECT_EQ(r.status, optimize::LbfgsStatus::maxeval_reached);
     EXPECT_EQ(r.value, lowest);
     std::vector<double> g;
     EXPECT_EQ(rosenbrock(x, g), lowest);
@@ -205,7 +205,7 @@ TEST(Lbfgs, WithoutVariablesBothSolversValueFOnce) {
   for (const auto& r : {b, u}) {
     EXPECT_EQ(r.value, 4.5);
     EXPECT_EQ(r.evaluations, 1);
-    EXPECT_EQ(r.status, "no variables");
+    EXPECT_EQ(r.status, optimize::LbfgsStatus::no_variables);
   }
 }
 
@@ -232,7 +232,7 @@ TEST(Lbfgs, GivesUpOnlyWhenItPlainlyWillNotEndBelowTheBound) {
     // Rosenbrock is >= 0: a bound of -1 is out of reach.
     const auto r = solve(-1, 3, x);
     EXPECT_TRUE(r.gave_up) << bounded;
-    EXPECT_EQ(r.status, "gave up");
+    EXPECT_EQ(r.status, optimize::LbfgsStatus::gave_up);
     EXPECT_GE(r.evaluations, 24) << "not before the fourth of ten checkpoints";
     EXPECT_LT(r.evaluations, plain.evaluations);
     EXPECT_EQ(r.evaluations % 6, 0) << "only at a checkpoint";
@@ -255,4 +255,10 @@ TEST(Lbfgs, GivesUpOnlyWhenItPlainlyWillNotEndBelowTheBound) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "lbfgs.give_up_factor");
   }
+}
+
+TEST(Lbfgs, StatusNamesAreOneTable) {
+  for (const auto& [status, name] : satlayout::optimize::kLbfgsStatusNames)
+    EXPECT_EQ(satlayout::optimize::lbfgs_status_name(status), name);
+  EXPECT_EQ(satlayout::optimize::lbfgs_status_name(satlayout::optimize::LbfgsStatus::gave_up), "gave up");
 }

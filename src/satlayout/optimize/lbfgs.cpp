@@ -64,15 +64,15 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
   return v;
 }
 
-const char* result_name(nlopt::result r) {
+LbfgsStatus nlopt_status(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval reached";
-    case nlopt::FTOL_REACHED: return "ftol reached";
-    case nlopt::XTOL_REACHED: return "xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime reached";
-    default: return "failure";
+    case nlopt::SUCCESS: return LbfgsStatus::success;
+    case nlopt::STOPVAL_REACHED: return LbfgsStatus::stopval_reached;
+    case nlopt::MAXTIME_REACHED: return LbfgsStatus::maxtime_reached;
+    case nlopt::FTOL_REACHED: return LbfgsStatus::ftol_reached;
+    case nlopt::XTOL_REACHED: return LbfgsStatus::xtol_reached;
+    case nlopt::MAXEVAL_REACHED: return LbfgsStatus::maxeval_reached;
+    default: return LbfgsStatus::failure;
   }
 }
 
@@ -82,7 +82,7 @@ LbfgsResult without_variables(const GradientFunction& f, std::vector<double>& x)
   std::vector<double> g;
   result.value = f(x, g);
   result.evaluations = 1;
-  result.status = "no variables";
+  result.status = LbfgsStatus::no_variables;
   return result;
 }
 
@@ -92,6 +92,12 @@ struct EvaluationCapReached {};
 struct GaveUp {};
 
 }  // namespace
+
+std::string_view lbfgs_status_name(LbfgsStatus status) {
+  for (const auto& [s, name] : kLbfgsStatusNames)
+    if (s == status) return name;
+  return "?";
+}
 
 void validate(const LbfgsOptions& o) {
   require_at_least("lbfgs.max_evaluations", o.max_evaluations, 1);
@@ -122,15 +128,15 @@ LbfgsResult lbfgs_minimize(const GradientFunction& f, std::vector<double>& x, co
   std::vector<double> xw = x;
   double value = 0;
   try {
-    result.status = result_name(opt.optimize(xw, value));
+    result.status = nlopt_status(opt.optimize(xw, value));
   } catch (const nlopt::roundoff_limited&) {
-    result.status = "roundoff limited";
+    result.status = LbfgsStatus::roundoff_limited;
   } catch (const nlopt::forced_stop&) {
-    result.status = "forced stop";
+    result.status = LbfgsStatus::forced_stop;
   } catch (const std::runtime_error&) {
-    result.status = "failure";  // NLopt reports line-search failures this way
+    result.status = LbfgsStatus::failure;  // NLopt reports line-search failures this way
   }
-  if (ctx.gave_up) result.status = "gave up";  // however NLopt passed the stop on
+  if (ctx.gave_up) result.status = LbfgsStatus::gave_up;  // however NLopt passed the stop on
   if (ctx.evaluations > 0) {
     x = ctx.best_x;
     result.value = ctx.best;
@@ -198,19 +204,19 @@ LbfgsResult lbfgs_minimize_unbounded(const GradientFunction& f, std::vector<doub
     scale = 0;
     try {
       solver.minimize(fun, xe, value);
-      result.status = "success";
+      result.status = LbfgsStatus::success;
       break;
     } catch (const EvaluationCapReached&) {
-      result.status = "maxeval reached";
+      result.status = LbfgsStatus::maxeval_reached;
       break;
     } catch (const GaveUp&) {
-      result.status = "gave up";
+      result.status = LbfgsStatus::gave_up;
       result.gave_up = true;
       break;
     } catch (const std::logic_error&) {
-      result.status = "failure";  // LBFGSpp: the direction does not descend (round-off)
+      result.status = LbfgsStatus::failure;  // LBFGSpp: the direction does not descend (round-off)
     } catch (const std::runtime_error&) {
-      result.status = "failure";  // LBFGSpp: the line search failed
+      result.status = LbfgsStatus::failure;  // LBFGSpp: the line search failed
     }
     if (!(best < pass_start)) break;
   }

@@ -6,9 +6,11 @@
 // failure when a penalised function is stiff; the best point seen is
 // returned in every case, so a failure only means "no further progress".
 
+#include <array>
 #include <functional>
 #include <limits>
-#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace satlayout::optimize {
@@ -37,10 +39,40 @@ struct LbfgsOptions {
 // (InputError naming "lbfgs.<field>"). lbfgs_minimize() calls it.
 void validate(const LbfgsOptions& options);
 
+// Why a solve ended: the solver's result or the failure it reported.
+enum class LbfgsStatus {
+  success,           // the solver's own convergence test
+  stopval_reached,   // NLopt (no stopval is set)
+  maxtime_reached,   // NLopt (no time limit is set)
+  ftol_reached,      // NLopt: ftol_rel
+  xtol_reached,      // NLopt: xtol_rel
+  maxeval_reached,   // max_evaluations
+  roundoff_limited,  // NLopt: no further progress in floating point
+  forced_stop,       // NLopt: stopped from the function
+  failure,           // a line search or direction failure (a stiff penalty, round-off)
+  gave_up,           // the give-up rule (value still above give_up_above)
+  no_variables,      // nothing to minimise: f evaluated once
+};
+// Their names (the one table).
+inline constexpr std::array<std::pair<LbfgsStatus, std::string_view>, 11> kLbfgsStatusNames{{
+    {LbfgsStatus::success, "success"},
+    {LbfgsStatus::stopval_reached, "stopval reached"},
+    {LbfgsStatus::maxtime_reached, "maxtime reached"},
+    {LbfgsStatus::ftol_reached, "ftol reached"},
+    {LbfgsStatus::xtol_reached, "xtol reached"},
+    {LbfgsStatus::maxeval_reached, "maxeval reached"},
+    {LbfgsStatus::roundoff_limited, "roundoff limited"},
+    {LbfgsStatus::forced_stop, "forced stop"},
+    {LbfgsStatus::failure, "failure"},
+    {LbfgsStatus::gave_up, "gave up"},
+    {LbfgsStatus::no_variables, "no variables"},
+}};
+std::string_view lbfgs_status_name(LbfgsStatus status);
+
 struct LbfgsResult {
   double value = 0;     // f at the returned x
   int evaluations = 0;
-  std::string status;   // the solver's result or the failure it reported ("gave up")
+  LbfgsStatus status = LbfgsStatus::success;
   bool gave_up = false;  // stopped by the give-up rule: value is still above give_up_above
 };
 
