@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <vector>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "../support/run_command.hpp"
 
@@ -197,4 +199,48 @@ TEST(LayoutCli, BadInputExitsTwoAndNamesTheKey) {
   EXPECT_EQ(run_satlayout("layout check /nonexistent/result.json").exit_code, 2);
   const auto notjson = write_temp_file("notjson.json", "{\"components\": 3}");
   EXPECT_EQ(run_satlayout("layout check '" + notjson.string() + "'").exit_code, 2);
+}
+
+namespace {
+
+// "" when a == b, else the first line where they differ, from both.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::istringstream ia(a), ib(b);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(ia, la)), more_b = static_cast<bool>(std::getline(ib, lb));
+    if (!more_a && !more_b) return a == b ? "" : "the same lines, other bytes (line ends)";
+    if (more_a != more_b || la != lb)
+      return "line " + std::to_string(line) + ": '" + (more_a ? la : "<end>") + "' recorded '" + (more_b ? lb : "<end>") + "'";
+  }
+}
+
+}  // namespace
+
+// The determinism contract across changes of the code: two small layouts
+// give the bytes recorded in tests/cli/golden for seed 1 (result.json and
+// the plan; small-deck: a products objective, one run of two chains and
+// double exchanges; twenty-cylinders: 20 movable parts, two runs with the
+// refine stage and the swap descent). A change meant to change results
+// records them anew (tests/cli/golden/README.md) and says why.
+TEST(LayoutCli, ResultsAreThoseRecorded) {
+  const auto dir = temp_dir("layout-golden");
+  std::filesystem::remove_all(dir);
+  struct Case {
+    const char *input, *golden, *plan;
+  } const cases[] = {{"examples/layout/small-deck.yaml", "small-deck", "deck.svg"},
+                     {"tests/cli/golden/twenty-cylinders.yaml", "twenty-cylinders", "f.svg"}};
+  for (const auto& c : cases) {
+    const auto out = dir / c.golden;
+    // From the source folder: result.json names its input as given.
+    const auto r = run_satlayout_in(std::string("cd '") + SATLAYOUT_SOURCE_DIR + "' && ",
+                                    std::string("layout optimize ") + c.input + " --seed 1 --quiet --out '" +
+                                        out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const std::string f : {"result.json", c.plan}) {
+      const std::string recorded = read_text(source_path(std::string("tests/cli/golden/") + c.golden + "/" + f));
+      ASSERT_FALSE(recorded.empty()) << c.golden << "/" << f;
+      EXPECT_EQ(first_difference(read_text(out / f), recorded), "") << c.golden << "/" << f;
+    }
+  }
 }
