@@ -8,6 +8,7 @@
 
 #include "family/layout_family.hpp"
 #include "satlayout/core/rng.hpp"
+#include "satlayout/layout/internal/layout_problem_probe.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
 
 #include <cmath>
@@ -53,7 +54,7 @@ LayoutSpec random_layout(int n, std::uint64_t seed) {
   s.com.enabled = true;
   s.com.tolerance = {0.005, 0.005};
   s.objective = {1, 0};
-  s.settings.circle_accuracy = 0.01;
+  s.circle_accuracy = 0.01;
   return s;
 }
 
@@ -64,7 +65,7 @@ void BM_LayoutEvaluation(benchmark::State& state) {
   Pose g;
   for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(q, 100.0, &g));
   state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
+  state.counters["candidate_pairs"] = static_cast<double>(LayoutProblemProbe::candidate_pairs(p, q));
 }
 BENCHMARK(BM_LayoutEvaluation)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
 
@@ -94,7 +95,7 @@ void family_evaluation(benchmark::State& state, bool dense) {
     second = !second;
   }
   state.SetItemsProcessed(state.iterations() * state.range(1));
-  state.counters["candidate_pairs"] = static_cast<double>(p.candidate_pairs(q));
+  state.counters["candidate_pairs"] = static_cast<double>(LayoutProblemProbe::candidate_pairs(p, q));
   std::size_t circles = 0;
   for (std::size_t i = 0; i < inst.spec.components.size(); ++i) circles += p.world_circles(i, q).size();
   state.counters["circles"] = static_cast<double>(circles);
@@ -107,11 +108,13 @@ BENCHMARK(BM_FamilyEvaluationRandom)->ArgsProduct({{0, 1}, {10, 40, 160, 320}})-
 // range(1) = annealing steps: 0 = one local solve + the penalty polish.
 void BM_LayoutTimeToFeasible(benchmark::State& state) {
   LayoutSpec spec = random_layout(static_cast<int>(state.range(0)), 1);
-  spec.settings.iterations = static_cast<int>(state.range(1));
-  spec.settings.patience = 50;
+  OptimizerSettings given;
+  given.iterations = static_cast<int>(state.range(1));
+  given.patience = 50;
   const LayoutProblem p(spec);
+  const LayoutAlgorithmSettings settings = resolve(given, p);
   LayoutRun run;
-  for (auto _ : state) run = optimize_layout_run(p, 1);
+  for (auto _ : state) run = optimize_layout_run(p, settings, 1);
   state.counters["feasible"] = run.report.feasible;
   state.counters["deepest_overlap_m"] = run.report.deepest_overlap;
   state.counters["f"] = run.report.objective;

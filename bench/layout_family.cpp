@@ -248,33 +248,31 @@ int family_main(int argc, char** argv) {
             std::ofstream(std::filesystem::path(dir) / (inst.name + ".known.txt")) << known_pose_text(inst);
             continue;
           }
-          layout::LayoutSpec spec = inst.spec;
-          spec.settings.runs = runs;
-          if (optimizer_seed > 0) spec.settings.seed = static_cast<std::uint64_t>(optimizer_seed);
-          spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
-          // The budget scales the settings the problem would use (auto resolved).
-          spec.settings = layout::LayoutProblem(spec).spec().settings;
-          spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
-          spec.settings.stall_window = static_cast<int>(std::lround(spec.settings.stall_window * budget_scale));
-          if (stall_window >= 0) spec.settings.stall_window = stall_window;
-          if (stall_tolerance >= 0) spec.settings.stall_tolerance = stall_tolerance;
-          if (dense_move_share >= 0) spec.settings.dense_move_share = dense_move_share;
-          if (repair_iterations >= 0) spec.settings.repair_iterations = repair_iterations;
-          if (screen_moves >= 0) spec.settings.screen_moves = screen_moves;
-          if (local_evaluations >= 0) spec.settings.local_evaluations = local_evaluations;
-          if (refine_evaluations >= 0) spec.settings.refine_evaluations = refine_evaluations;
-          if (refine_work > 0) spec.settings.refine_work = refine_work;
-          spec.settings.refine_work *= budget_scale;  // budgets like the others
-          if (refine_cooling > 0) spec.settings.refine_cooling = refine_cooling;
-          if (swap_tries >= 0) spec.settings.swap_tries = swap_tries;
-          spec.settings.swap_tries = static_cast<int>(std::lround(spec.settings.swap_tries * budget_scale));
-          if (swap_similar_area >= 0) spec.settings.swap_similar_area = swap_similar_area;
-          if (reject_early >= 0) spec.settings.reject_early = reject_early;
-          if (!local_solver.empty())
-            spec.settings.local_solver =
-                local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp
-                : local_solver == "nlopt" ? layout::LocalSolver::nlopt
-                                          : layout::LocalSolver::automatic;
+          const layout::LayoutSpec& spec = inst.spec;
+          layout::OptimizerSettings given;
+          if (runs > 0) given.runs = runs;
+          if (optimizer_seed > 0) given.seed = static_cast<std::uint64_t>(optimizer_seed);
+          given.iterations = static_cast<int>(std::lround(given.iterations * budget_scale));
+          // The budget scales the settings the runs would use (auto resolved).
+          const auto problem = std::make_shared<const layout::LayoutProblem>(spec);
+          layout::LayoutAlgorithmSettings s = layout::resolve(given, *problem);
+          s.patience = static_cast<int>(std::lround(s.patience * budget_scale));
+          s.stall_window = static_cast<int>(std::lround(s.stall_window * budget_scale));
+          if (stall_window >= 0) s.stall_window = stall_window;
+          if (stall_tolerance >= 0) s.stall_tolerance = stall_tolerance;
+          if (dense_move_share >= 0) s.dense_move_share = dense_move_share;
+          if (repair_iterations >= 0) s.repair_iterations = repair_iterations;
+          if (screen_moves > 0) s.screen_moves = screen_moves;  // 0: auto, as resolved
+          if (local_evaluations > 0) s.local_evaluations = local_evaluations;
+          if (refine_evaluations >= 0) s.refine_evaluations = refine_evaluations;
+          if (refine_work > 0) s.refine_work = refine_work;
+          s.refine_work *= budget_scale;  // budgets like the others
+          if (refine_cooling > 0) s.refine_cooling = refine_cooling;
+          if (swap_tries >= 0) s.swap_tries = swap_tries;
+          s.swap_tries = static_cast<int>(std::lround(s.swap_tries * budget_scale));
+          if (swap_similar_area >= 0) s.swap_similar_area = swap_similar_area;
+          if (reject_early >= 0) s.reject_early = reject_early;
+          if (const auto solver = layout::local_solver_named(local_solver)) s.local_solver = *solver;  // auto: as resolved
           FamilyOutcome o;
           o.name = inst.name;
           o.shape = shape;
@@ -290,7 +288,7 @@ int family_main(int argc, char** argv) {
             // thread (a run settles its annealing candidates in parallel).
             layout::LayoutRunOptions options;
             options.threads = 0;
-            set = layout::run_layouts(spec, options);
+            set = layout::run_layouts(problem, s, options);
           } catch (const std::exception& e) {
             fmt::print(stderr, "{}: {}\n", inst.name, e.what());
             return 1;
@@ -301,7 +299,7 @@ int family_main(int argc, char** argv) {
           o.feasible = best.report.feasible;
           o.objective = best.report.objective;
           o.most_violated = most_violated(best.report);
-          o.stop = best.stop_reason;
+          o.stop = std::string(layout::stop_reason_name(best.stop_reason));
           fmt::print(stderr, "{:28s} {:10s} f {:.6g} (known {:.6g}) {:.2f} s wall {:.2f} s cpu {}\n", o.name,
                      o.feasible ? "feasible" : "INFEASIBLE", o.objective, o.known_objective, o.wall, o.cpu,
                      o.most_violated);

@@ -63,18 +63,19 @@ Verdict thruster_reader(std::string_view bytes) {
 
 Verdict layout_reader(std::string_view bytes) {
   return guarded([&] {
-    const auto spec = layout::read_layout_spec(load(bytes), layout::SpecForm::input);
-    const layout::LayoutProblem problem(spec);
-    (void)problem;
+    const auto file = layout::read_layout_file(load(bytes), layout::SpecForm::input);
+    const layout::LayoutProblem problem(file.spec);
+    (void)layout::resolve(file.settings, problem);
   });
 }
 
 Verdict result_reader(std::string_view bytes) {
   return guarded([&] {
-    const auto spec = layout::read_layout_spec(load(bytes), layout::SpecForm::result);
+    const auto [spec, given] = layout::read_layout_file(load(bytes), layout::SpecForm::result);
     const auto pose = layout::spec_pose(spec);
     const auto report = layout::verify_layout(spec, pose);
-    require_finite_json(layout::layout_result_json(spec, pose, report, nullptr, nullptr), "the layout result");
+    const auto settings = layout::resolve(given, layout::LayoutProblem(spec));
+    require_finite_json(layout::layout_result_json(spec, settings, pose, report, nullptr, nullptr), "the layout result");
   });
 }
 

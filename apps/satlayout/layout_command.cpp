@@ -45,19 +45,19 @@ std::string constraints_table(const VerificationReport& report) {
 }  // namespace
 
 int run_layout_optimize(const LayoutOptimizeOptions& options) {
-  LayoutSpec spec = read_layout_spec_file(options.spec_file);
-  if (options.seed) spec.settings.seed = *options.seed;
+  auto [spec, settings] = read_layout_file(options.spec_file);
+  if (options.seed) settings.seed = *options.seed;
   if (options.runs) {
     if (*options.runs < 1 || *options.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
-    spec.settings.runs = *options.runs;
+    settings.runs = *options.runs;
   }
-  if (options.time_limit) spec.settings.time_limit = *options.time_limit;
-  if (options.max_evaluations) spec.settings.max_evaluations = *options.max_evaluations;
-  if (options.stall_window) spec.settings.stall_window = *options.stall_window;
-  if (options.stall_tolerance) spec.settings.stall_tolerance = *options.stall_tolerance;
+  if (options.time_limit) settings.time_limit = *options.time_limit;
+  if (options.max_evaluations) settings.max_evaluations = *options.max_evaluations;
+  if (options.stall_window) settings.stall_window = *options.stall_window;
+  if (options.stall_tolerance) settings.stall_tolerance = *options.stall_tolerance;
   if (options.threads < 0) throw UsageError("--threads must not be negative (0: all hardware threads)");
   try {
-    validate(spec.settings);
+    validate(settings);
   } catch (const InputError& e) {
     throw UsageError(fmt::format("{} (from the command line or {})", e.what(), options.spec_file));
   }
@@ -68,10 +68,11 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
     throw UsageError(fmt::format("--out {}: cannot create the output folder ({})", dir.string(), ec.message()));
 
   validate(spec);
-  // The problem resolves the auto settings: the progress counts its runs.
+  // The auto settings are resolved for the problem: the progress counts its runs.
   const auto problem = std::make_shared<const LayoutProblem>(spec);
-  const int runs = problem->spec().settings.runs;
-  const std::size_t steps = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
+  const LayoutAlgorithmSettings resolved = resolve(settings, *problem);
+  const int runs = resolved.runs;
+  const std::size_t steps = static_cast<std::size_t>(std::max(1, resolved.iterations));
   Progress progress(fmt::format("layout {}", std::filesystem::path(options.spec_file).filename().string()),
                     static_cast<std::size_t>(runs) * steps, progress_wanted(options.quiet));
   const InterruptGuard interrupt_guard;  // SIGINT/SIGTERM: keep the finished runs (core/interrupt.hpp)
@@ -82,7 +83,7 @@ int run_layout_optimize(const LayoutOptimizeOptions& options) {
     progress.update(static_cast<std::size_t>(k) * steps + static_cast<std::size_t>(step),
                     fmt::format("run {}/{}, merit {:.6g}", k + 1, runs, merit));
   };
-  const LayoutRunSet set = run_layouts(problem, run_options);
+  const LayoutRunSet set = run_layouts(problem, resolved, run_options);
   progress.finish(fmt::format("{}/{} feasible", set.statistics.feasible, set.statistics.runs));
   if (set.empty()) {
     fmt::print(stderr, "satlayout: interrupted before the first run finished; nothing written\n");

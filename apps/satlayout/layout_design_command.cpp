@@ -28,7 +28,7 @@ int run_layout_design(const LayoutDesignOptions& options) {
   const bus::BusSpec spec = bus::read_bus_spec_file(options.spec_file);
   bus::BusDesignOptions opt;
   opt.seed = options.seed.value_or(spec.settings.seed);
-  opt.runs = options.runs.value_or(spec.settings.runs);
+  opt.runs = options.runs.value_or(spec.settings.runs.value_or(0));
   if (opt.runs < 1 || opt.runs > 10000) throw UsageError("--runs must lie in [1, 10000]");
   const std::filesystem::path dir = options.out_dir.empty() ? "." : options.out_dir;
   std::error_code ec;

@@ -17,6 +17,7 @@
 #include "thrusters_design_command.hpp"
 #include "thrusters_simulate_command.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 
 namespace {
 
@@ -54,23 +55,26 @@ int main(int argc, char** argv) {
   layout_opt_cmd->add_option("SPEC", layout_opt.spec_file, "Layout input file (YAML)")->required();
   auto* layout_seed_opt = layout_opt_cmd->add_option("--seed", layout_seed, "Random seed (run k uses seed + k)")
                               ->check(CLI::Range(0LL, 9000000000000000LL));
+  using satlayout::layout::describe_default;  // the defaults as the code has them
   auto* layout_runs_opt = layout_opt_cmd->add_option("--runs", layout_runs,
-                                                     "Independent runs; the best is written (default: the file's; its "
-                                                     "auto is 2 from 20 to 39 movable parts on a moments "
-                                                     "objective, else 1)")
+                                                     "Independent runs; the best is written (default: the file's; " +
+                                                         describe_default("runs") + ")")
                               ->check(CLI::Range(1, 10000));
   double layout_time_limit = 0, layout_stall_tolerance = 0;
   long long layout_max_evaluations = 0;
   int layout_stall_window = 0;
   auto* layout_time_opt = layout_opt_cmd->add_option("--time-limit", layout_time_limit,
-      "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent)");
+      "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent; default: the file's, else " +
+          describe_default("time_limit") + ")");
   auto* layout_evals_opt = layout_opt_cmd->add_option("--max-evaluations", layout_max_evaluations,
-      "L-BFGS evaluation budget of each run's annealing (0: none)");
+      "L-BFGS evaluation budget of each run's annealing (0: none; default: the file's, else " +
+          describe_default("max_evaluations") + ")");
   auto* layout_stall_opt = layout_opt_cmd->add_option("--stall-window", layout_stall_window,
-      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; default: max(100, movable parts))");
+      "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; default: "
+      "the file's, else " + describe_default("stall_window") + ")");
   auto* layout_stall_tol_opt = layout_opt_cmd->add_option("--stall-tolerance", layout_stall_tolerance,
-      "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, parts x 1.25e-4, "
-      "x 2.5e-4 at the loose annealing target of a moments objective)");
+      "Relative fall of the best merit that counts as progress (default: the file's, else " +
+          describe_default("stall_tolerance") + ")");
   layout_opt_cmd->add_option("--threads", layout_opt.threads, "Worker threads for the runs (0: all; same results)");
   layout_opt_cmd->add_option("--out", layout_opt.out_dir, "Output folder (default: current folder)");
   layout_opt_cmd->add_flag("--circles", layout_opt.circles, "Draw the finite circles in the SVG plans");

@@ -1,6 +1,7 @@
 #include "layout_family.hpp"
 
 #include "satlayout/layout/layout_verifier.hpp"
+#include "satlayout/layout/optimizer_settings.hpp"
 
 #include <fmt/format.h>
 
@@ -304,8 +305,7 @@ FamilyInstance build(FamilyShape shape, int n, double fill, std::uint64_t seed, 
     inst.known.insert(inst.known.end(), {p.x, p.y, p.angle});
   }
   add_com_box(spec, inst.known);
-  spec.settings = OptimizerSettings{};
-  spec.settings.tolerance = 1e-6;
+  spec.tolerance = 1e-6;
   inst.name = fmt::format("{}-n{:03d}-f{:.2f}-s{}", family_shape_name(shape), n, fill, seed);
   return inst;
 }
@@ -375,7 +375,7 @@ std::string layout_spec_yaml(const LayoutSpec& spec) {
     y += fmt::format("constraints:\n  com: {{expected: [{}, {}], tolerance: [{}, {}]}}\n", number(spec.com.expected.x()),
                      number(spec.com.expected.y()), number(spec.com.tolerance.x()), number(spec.com.tolerance.y()));
   y += fmt::format("objective: {}\n", spec.objective.w_moments > 0 ? "moments" : "products");
-  y += fmt::format("optimizer:\n  seed: {}\n  tolerance: {}\n", spec.settings.seed, number(spec.settings.tolerance));
+  y += fmt::format("optimizer:\n  seed: {}\n  tolerance: {}\n", OptimizerSettings{}.seed, number(spec.tolerance));
   return y;
 }
 

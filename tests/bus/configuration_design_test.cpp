@@ -11,6 +11,7 @@
 
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 using namespace satlayout;
@@ -109,21 +110,21 @@ TEST(ConfigurationDesign, UnknownKeysAndBadPinsAreInputErrors) {
 }
 
 TEST(ConfigurationDesign, DetailLayoutEvaluationsAndPatienceAreAutoOrACount) {
-  EXPECT_EQ(example().settings.local_evaluations, 0);  // auto
+  EXPECT_FALSE(example().settings.local_evaluations);  // auto
   const std::string opt = "iterations: 1000, patience: 150}";
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 250}"), "x.yaml"))
                 .settings.local_evaluations,
             250);
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: auto}"), "x.yaml"))
                 .settings.local_evaluations,
-            0);
+            std::nullopt);
   EXPECT_THROW(
       read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 5}"), "x.yaml")),
       InputError);
-  // Patience too: the example sets 150; auto is resolved by the layout problem.
+  // Patience too: the example sets 150; auto is resolved for the layout problem (resolve()).
   EXPECT_EQ(example().settings.patience, 150);
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: auto}"), "x.yaml")).settings.patience,
-            -1);
+            std::nullopt);
   EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 0}"), "x.yaml")), InputError);
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../support/run_command.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 
 using namespace satlayout::testing;
 
@@ -243,4 +244,14 @@ TEST(LayoutCli, ResultsAreThoseRecorded) {
       EXPECT_EQ(first_difference(read_text(out / f), recorded), "") << c.golden << "/" << f;
     }
   }
+}
+
+// The help of the budget options states the defaults the code has, in the
+// words of the one table (describe_default).
+TEST(LayoutCli, HelpStatesTheDefaultsOfTheCode) {
+  const auto r = run_satlayout("layout optimize --help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* field : {"runs", "time_limit", "max_evaluations", "stall_window", "stall_tolerance"})
+    EXPECT_NE(r.out.find(satlayout::layout::describe_default(field)), std::string::npos) << field << "\n" << r.out;
+  EXPECT_EQ(r.out.find("default: max(100, movable parts))"), std::string::npos) << "the old, partial stall window";
 }

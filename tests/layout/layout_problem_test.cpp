@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "satlayout/io/spec_node.hpp"
+#include "satlayout/layout/internal/layout_problem_probe.hpp"
 #include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
@@ -185,7 +186,7 @@ TEST(LayoutProblem, BroadPhaseKeepsEveryOverlappingPair) {
   ASSERT_GT(overlapping, 0u);
   // Brute force penalty over overlapping pairs equals the broad-phase one:
   // checked through the count of candidates being a superset.
-  const std::size_t candidates = p.candidate_pairs(q);
+  const std::size_t candidates = LayoutProblemProbe::candidate_pairs(p, q);
   EXPECT_GE(candidates, overlapping);
   EXPECT_LT(candidates, static_cast<std::size_t>(n * (n - 1) / 2 / 10));
 }
@@ -296,7 +297,7 @@ void expect_same_as_reference(const LayoutProblem& p, const Pose& q, double r, d
   Pose g, g_ref;
   Evaluation e, e_ref;
   const double phi = p.evaluate(q, r, &g, &e, margin);
-  const double phi_ref = p.evaluate_reference(q, r, &g_ref, &e_ref, margin);
+  const double phi_ref = LayoutProblemProbe::evaluate_reference(p, q, r, &g_ref, &e_ref, margin);
   ASSERT_GT(e_ref.penalty_sum, 0) << what << ": the pose must violate something";
   EXPECT_NEAR(phi, phi_ref, 1e-12 * std::abs(phi_ref)) << what;
   EXPECT_NEAR(e.penalty_sum, e_ref.penalty_sum, 1e-12 * e_ref.penalty_sum) << what;
@@ -311,7 +312,7 @@ void expect_same_as_reference(const LayoutProblem& p, const Pose& q, double r, d
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * scale) << what << ", entry " << k;
   // the constraints alone (objective weight 0) agree as well
   Pose g0, g0_ref;
-  EXPECT_NEAR(p.evaluate(q, r, &g0, nullptr, margin, 0.0), p.evaluate_reference(q, r, &g0_ref, nullptr, margin, 0.0),
+  EXPECT_NEAR(p.evaluate(q, r, &g0, nullptr, margin, 0.0), LayoutProblemProbe::evaluate_reference(p, q, r, &g0_ref, nullptr, margin, 0.0),
               1e-12 * std::abs(phi_ref))
       << what;
   for (std::size_t k = 0; k < g0.size(); ++k) EXPECT_NEAR(g0[k], g0_ref[k], 1e-12 * scale) << what << ", entry " << k;
@@ -358,7 +359,7 @@ TEST(LayoutProblem, PrunedEvaluationEqualsTheStraightforwardOne) {
 TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
   const LayoutProblem p(mixed_spec(40, 0.2, 11));
   const LayoutProblem other(mixed_spec(12, 0.1, 4));  // evaluated between: its lists replace p's
-  const double accuracy = p.spec().settings.circle_accuracy;
+  const double accuracy = p.spec().circle_accuracy;
   Rng rng(9);
   Pose q = drawn_inwards(p, rng);
   auto fresh = [&](const Pose& at, Pose& g, double weight = 100.0, double margin = 0) {
@@ -389,7 +390,7 @@ TEST(LayoutProblem, KeptContactListsGiveTheFreshEvaluationBitForBit) {
   // circles the kept list would refill: the next evaluation builds anew.
   {
     Rng r(2);
-    other.evaluate_reference(other.random_pose(r), 100.0, nullptr);
+    LayoutProblemProbe::evaluate_reference(other, other.random_pose(r), 100.0, nullptr);
     q[3] += 0.01 * accuracy;
     Pose g_kept, g_fresh;
     const double kept = p.evaluate(q, 100.0, &g_kept);
@@ -412,12 +413,12 @@ TEST(LayoutProblem, UpdatedContactListsGiveTheFreshEvaluationBitForBit) {
   // steps of every part; now and then many parts jump (built whole).
   const LayoutProblem p(mixed_spec(40, 0.2, 11));
   const LayoutProblem other(mixed_spec(12, 0.1, 4));
-  const double accuracy = p.spec().settings.circle_accuracy;
+  const double accuracy = p.spec().circle_accuracy;
   Rng rng(5);
   Pose q = drawn_inwards(p, rng);
   Pose g0;
   p.evaluate(q, 100.0, &g0);
-  const auto before = LayoutProblem::thread_contact_list_counts();
+  const auto before = LayoutProblemProbe::thread_contact_list_counts();
   for (int step = 1; step <= 60; ++step) {
     if (step % 20 == 0) {
       for (std::size_t i = 0; i < q.size(); i += 3) q[i] += 0.3 * accuracy;  // every part past its allowance
@@ -439,7 +440,7 @@ TEST(LayoutProblem, UpdatedContactListsGiveTheFreshEvaluationBitForBit) {
     EXPECT_EQ(listed, p.evaluate(q, 100.0, &g_fresh)) << what;
     EXPECT_EQ(g_listed, g_fresh) << what;
   }
-  const auto after = LayoutProblem::thread_contact_list_counts();
+  const auto after = LayoutProblemProbe::thread_contact_list_counts();
   EXPECT_GE(after.updated - before.updated, 15u) << "the moves must be met by updates";
 }
 
@@ -463,15 +464,15 @@ optimizer: {circle_accuracy: 0.01}
   const double s = 0.01;
   Pose q = {0.5, 0, 0, 0, 0, 0, 0, 0.5, 0, 0, -0.5, 0};
   auto phase = [&](const char* what) {
-    const auto before = LayoutProblem::thread_contact_list_counts();
+    const auto before = LayoutProblemProbe::thread_contact_list_counts();
     Pose g, g_ref;
     Evaluation e, e_ref;
     const double phi = p.evaluate(q, 100.0, &g, &e);
-    const double phi_ref = p.evaluate_reference(q, 100.0, &g_ref, &e_ref);
+    const double phi_ref = LayoutProblemProbe::evaluate_reference(p, q, 100.0, &g_ref, &e_ref);
     EXPECT_EQ(phi, phi_ref) << what;
     EXPECT_EQ(e.max_overlap, e_ref.max_overlap) << what;
     for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * std::abs(g_ref[k])) << what;
-    const auto after = LayoutProblem::thread_contact_list_counts();
+    const auto after = LayoutProblemProbe::thread_contact_list_counts();
     return std::array<std::uint64_t, 3>{after.kept - before.kept, after.updated - before.updated,
                                         after.built - before.built};
   };
@@ -496,7 +497,7 @@ TEST(LayoutProblem, PrunedEvaluationIsExactWithoutOverlap) {
   Pose g, g_ref;
   Evaluation e, e_ref;
   const double phi = p.evaluate(q, 100.0, &g, &e);
-  EXPECT_EQ(phi, p.evaluate_reference(q, 100.0, &g_ref, &e_ref));
+  EXPECT_EQ(phi, LayoutProblemProbe::evaluate_reference(p, q, 100.0, &g_ref, &e_ref));
   EXPECT_EQ(e.max_overlap, 0);
   EXPECT_EQ(e_ref.max_overlap, 0);
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(g[k], g_ref[k], 1e-12 * std::abs(g_ref[k]) + 1e-300) << k;
@@ -611,195 +612,4 @@ TEST(LayoutProblem, ConcurrentEvaluationsGiveTheSameResults) {
     EXPECT_EQ(together[k], alone[k]) << k;
     EXPECT_EQ(g_together[k], g_alone[k]) << k;
   }
-}
-
-// "auto" search settings follow the parts that can move: a part whose
-// position and angle are fixed does not count.
-TEST(LayoutProblem, ResolvesAutoSearchSettingsByItsMovableParts) {
-  auto parts_spec = [](int movable, int fixed, const std::string& optimizer, const std::string& objective = "moments") {
-    std::string yaml = "domains: [{face: f, z: 0, side: above, outline: {shape: circle, radius: 2}}]\ncomponents:\n";
-    for (int k = 0; k < movable + fixed; ++k) {
-      yaml += "  - {name: P" + std::to_string(k) + ", shape: cylinder, radius: 0.05, height: 0.1, mass: 1, face: f";
-      if (k >= movable) yaml += ", fixed: true, position: [" + std::to_string(0.2 * (k - movable) - 1.5) + ", 1.2]";
-      yaml += "}\n";
-    }
-    return spec_from(yaml + "objective: " + objective + "\n" + optimizer);
-  };
-  const LayoutProblem few(parts_spec(static_cast<int>(kManyParts) - 1, 3, ""));
-  EXPECT_EQ(few.spec().settings.local_evaluations, 400);
-  EXPECT_EQ(few.spec().settings.screen_moves, 1);
-  EXPECT_EQ(few.spec().settings.local_solver, LocalSolver::nlopt);
-  const LayoutProblem many(parts_spec(static_cast<int>(kManyParts), 0, ""));
-  EXPECT_EQ(many.spec().settings.local_evaluations, 100);
-  EXPECT_EQ(many.spec().settings.screen_moves, 8);
-  EXPECT_EQ(many.spec().settings.local_solver, LocalSolver::lbfgspp);
-  EXPECT_EQ(few.spec().settings.stall_window, 100);
-  EXPECT_EQ(many.spec().settings.stall_window, 100);
-  // The refine stage: from kManyParts on.
-  EXPECT_EQ(few.spec().settings.refine_evaluations, 0);
-  EXPECT_EQ(many.spec().settings.refine_evaluations, 400);
-  EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "")).spec().settings.refine_evaluations, 400);
-  EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {refine_evaluations: 50}\n")).spec().settings.refine_evaluations, 50);
-  // The refine stage's work (evaluations x parts): kRefineWork / parts from
-  // kRefineFullParts on, kRefineWork x kRefineFullParts / parts² from
-  // kManyParts up to there; below kManyParts (no stage) kRefineWork / parts.
-  EXPECT_EQ(many.spec().settings.refine_work, 3e6);
-  EXPECT_DOUBLE_EQ(few.spec().settings.refine_work, 3e7 / static_cast<double>(kManyParts - 1));
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(30, 0, "")).spec().settings.refine_work, 3e7 * 40 / 900);
-  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "")).spec().settings.refine_work, 7.5e5);
-  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {refine_work: 2e6}\n")).spec().settings.refine_work, 2e6);
-  // The swap descent: from kManyParts on, its tries bounded by kSwapWork / parts.
-  EXPECT_EQ(few.spec().settings.swap_tries, 0);
-  EXPECT_EQ(many.spec().settings.swap_tries, 240);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kLongDescentParts) - 1, 0, "")).spec().settings.swap_tries, 60);
-  // From kLongDescentParts on: a longer descent after a sooner stall.
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "", "products")).spec().settings.swap_tries, 960);
-  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "", "products")).spec().settings.swap_tries, 480);
-  // At the loose violation target (the moments' auto) a bound on the work.
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.swap_tries, 480);
-  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.swap_tries, 960);
-  EXPECT_EQ(many.spec().settings.stall_tolerance, 1e-3);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kLongDescentParts) - 1, 0, "")).spec().settings.stall_tolerance,
-            1e-3);
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(80, 0, "", "products")).spec().settings.stall_tolerance, 0.01);
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(160, 0, "", "products")).spec().settings.stall_tolerance, 0.02);
-  // At the loose violation target (the moments' auto, or set) twice that.
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(80, 0, "")).spec().settings.stall_tolerance, 0.02);
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.stall_tolerance, 0.04);
-  EXPECT_DOUBLE_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {anneal_violation_target: 0.01}\n", "products"))
-                       .spec().settings.stall_tolerance,
-                   0.04);
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {anneal_violation_target: 0.01}\n", "products"))
-                .spec().settings.swap_tries,
-            480);
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "optimizer: {stall_tolerance: 0.005}\n")).spec().settings.stall_tolerance,
-            0.005);
-  EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {swap_tries: 7}\n")).spec().settings.swap_tries, 7);
-  // Double exchanges: below kRefineFullParts when the objective weighs the products.
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products")).spec().settings.swap_doubles,
-            kSwapDoubles);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.swap_doubles,
-            kSwapDoubles);
-  EXPECT_EQ(LayoutProblem(parts_spec(39, 0, "", "products")).spec().settings.swap_doubles, kSwapDoubles);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRefineFullParts), 0, "", "products")).spec().settings.swap_doubles,
-            0);
-  EXPECT_EQ(many.spec().settings.swap_doubles, 0);  // the moments alone
-  EXPECT_EQ(LayoutProblem(parts_spec(80, 0, "optimizer: {swap_doubles: 0.5}\n")).spec().settings.swap_doubles, 0.5);
-  EXPECT_EQ(LayoutProblem(parts_spec(30, 0, "optimizer: {swap_doubles: 0}\n")).spec().settings.swap_doubles, 0);
-  // Early rejection: from kRejectEarlyParts on.
-  EXPECT_EQ(many.spec().settings.reject_early, 0);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts) - 1, 0, "")).spec().settings.reject_early, 0);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kRejectEarlyParts), 0, "")).spec().settings.reject_early, 3);
-  EXPECT_EQ(LayoutProblem(parts_spec(3, 0, "optimizer: {reject_early: 1.5}\n")).spec().settings.reject_early, 1.5);
-  // The annealing's violation target: loose from kManyParts on for the
-  // moments alone, kViolationTarget below or with any weight on the products.
-  EXPECT_EQ(few.spec().settings.anneal_violation_target, 1e-3);
-  EXPECT_EQ(many.spec().settings.anneal_violation_target, 1e-2);
-  EXPECT_EQ(LayoutProblem(parts_spec(160, 0, "")).spec().settings.anneal_violation_target, 1e-2);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.anneal_violation_target,
-            1e-3);
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "{moments: 1, products: 0.1}"))
-                .spec().settings.anneal_violation_target,
-            1e-3);
-  EXPECT_EQ(LayoutProblem(parts_spec(40, 0, "optimizer: {anneal_violation_target: 0.004}\n"))
-                .spec().settings.anneal_violation_target,
-            0.004);
-  // Runs and candidates: two runs of one candidate each from kManyParts
-  // movable parts to below kRefineFullParts (fixed parts not counted) for
-  // the moments alone, else one run of two candidates; runs set in that
-  // range get one candidate, runs set elsewhere two; set candidates are kept.
-  auto runs_and_candidates = [&](int movable, int fixed, const std::string& optimizer,
-                                 const std::string& objective = "moments") {
-    const OptimizerSettings s = LayoutProblem(parts_spec(movable, fixed, optimizer, objective)).spec().settings;
-    return std::pair{s.runs, s.candidates};
-  };
-  using RC = std::pair<int, int>;
-  EXPECT_EQ(few.spec().settings.runs, 1);
-  EXPECT_EQ(few.spec().settings.candidates, 2);
-  EXPECT_EQ(many.spec().settings.runs, kSmallProblemRuns);
-  EXPECT_EQ(many.spec().settings.candidates, 1);
-  EXPECT_EQ(runs_and_candidates(static_cast<int>(kRefineFullParts) - 1, 0, ""), RC(2, 1));
-  EXPECT_EQ(runs_and_candidates(static_cast<int>(kRefineFullParts), 0, ""), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts) - 1, 5, ""), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 1}\n"), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 5}\n"), RC(5, 1));
-  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {candidates: 2}\n"), RC(2, 2));
-  EXPECT_EQ(runs_and_candidates(10, 0, "optimizer: {runs: 4}\n"), RC(4, 2));
-  EXPECT_EQ(runs_and_candidates(80, 0, "optimizer: {runs: auto, candidates: auto}\n"), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(80, 0, "optimizer: {runs: 3, candidates: 4}\n"), RC(3, 4));
-  EXPECT_EQ(runs_and_candidates(static_cast<int>(kManyParts), 0, "", "products"), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(30, 0, "", "{moments: 1, products: 0.1}"), RC(1, 2));
-  EXPECT_EQ(runs_and_candidates(30, 0, "optimizer: {runs: 2}\n", "products"), RC(2, 1));
-  // Chains with one run: two below kLongDescentParts on a products
-  // objective, three on the moments alone below kManyParts, else one; a set
-  // value is kept.
-  auto chains = [&](int movable, const std::string& optimizer, const std::string& objective) {
-    return LayoutProblem(parts_spec(movable, 0, optimizer, objective)).spec().settings.chains;
-  };
-  EXPECT_EQ(chains(static_cast<int>(kManyParts), "", "products"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts) - 1, "", "{moments: 1, products: 0.1}"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "products"), kProductsChains);
-  EXPECT_EQ(chains(3, "", "products"), kProductsChains);
-  // From 40 to 79 parts a products objective gets two chains, a longer
-  // window and twice the refine work; from 80 on none of them.
-  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "products"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kLongDescentParts) - 1, "", "products"), kProductsChains);
-  EXPECT_EQ(chains(static_cast<int>(kLongDescentParts), "", "products"), 1);
-  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "", "moments"), 1);
-  EXPECT_EQ(chains(static_cast<int>(kRefineFullParts), "optimizer: {runs: 3}\n", "products"), 1);
-  {
-    auto settings = [&](int movable, const char* objective) {
-      return LayoutProblem(parts_spec(movable, 0, "", objective)).spec().settings;
-    };
-    const auto mid = settings(static_cast<int>(kRefineFullParts), "products");
-    EXPECT_EQ(mid.stall_window, static_cast<int>(kMidProductsStallWindow));
-    EXPECT_EQ(mid.patience, kPatience);
-    EXPECT_DOUBLE_EQ(mid.refine_work, kRefineWork / static_cast<double>(kRefineFullParts) * kMidProductsRefineFactor);
-    const auto moments = settings(static_cast<int>(kRefineFullParts), "moments");
-    EXPECT_EQ(moments.stall_window, 100);
-    EXPECT_DOUBLE_EQ(moments.refine_work, kRefineWork / static_cast<double>(kRefineFullParts));
-    const auto large = settings(static_cast<int>(kLongDescentParts), "products");
-    EXPECT_EQ(large.stall_window, 100);
-    EXPECT_DOUBLE_EQ(large.refine_work, kRefineWork / static_cast<double>(kLongDescentParts));
-  }
-  EXPECT_EQ(chains(30, "", "moments"), 1);
-  EXPECT_EQ(chains(static_cast<int>(kManyParts) - 1, "", "moments"), kSmallMomentsChains);
-  EXPECT_EQ(chains(5, "optimizer: {runs: 10}\n", "moments"), 1);  // Teng's runs keep one chain each
-  EXPECT_EQ(chains(30, "optimizer: {runs: 2}\n", "products"), 1);
-  EXPECT_EQ(chains(80, "optimizer: {chains: 3}\n", "moments"), 3);
-  // A products objective takes the settings of many parts at every size,
-  // with a stall window of kSmallProductsStallWork / parts steps below kManyParts.
-  const LayoutProblem small_products(parts_spec(10, 0, "", "products"));
-  const auto& sp = small_products.spec().settings;
-  EXPECT_EQ(sp.screen_moves, 8);
-  EXPECT_EQ(sp.local_evaluations, 100);
-  EXPECT_EQ(sp.local_solver, LocalSolver::lbfgspp);
-  EXPECT_EQ(sp.refine_evaluations, 400);
-  EXPECT_EQ(sp.refine_work, 3e7 * 40 / 100);
-  EXPECT_EQ(sp.swap_tries, 480);
-  EXPECT_EQ(sp.anneal_violation_target, kViolationTarget);
-  EXPECT_EQ(sp.stall_window, 350);
-  EXPECT_EQ(sp.runs, 1);
-  // Patience outlasts the window there (a chain out of patience would stop first), 300 elsewhere.
-  EXPECT_EQ(sp.patience, 450);
-  const LayoutProblem nineteen(parts_spec(static_cast<int>(kManyParts) - 1, 0, "", "products"));
-  EXPECT_EQ(nineteen.spec().settings.stall_window, 184);
-  EXPECT_EQ(nineteen.spec().settings.patience, kPatience);
-  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.patience, kPatience);  // the moments alone
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.patience,
-            kPatience);
-  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {patience: 40}\n", "products")).spec().settings.patience, 40);
-  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 600}\n", "products")).spec().settings.patience,
-            700);  // follows a window set by hand
-  EXPECT_EQ(LayoutProblem(parts_spec(static_cast<int>(kManyParts), 0, "", "products")).spec().settings.stall_window, 100);
-  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "")).spec().settings.stall_window, 100);  // the moments alone
-  EXPECT_EQ(LayoutProblem(parts_spec(10, 0, "optimizer: {stall_window: 0}\n", "products")).spec().settings.stall_window,
-            0);
-  // The stall window: at least one step per movable part.
-  EXPECT_EQ(LayoutProblem(parts_spec(150, 10, "")).spec().settings.stall_window, 150);
-  EXPECT_EQ(LayoutProblem(parts_spec(150, 0, "optimizer: {stall_window: 0}\n")).spec().settings.stall_window, 0);
-  const LayoutProblem set(parts_spec(static_cast<int>(kManyParts), 0, "optimizer: {local_evaluations: 250, screen_moves: 1, local_solver: nlopt}\n"));
-  EXPECT_EQ(set.spec().settings.local_evaluations, 250);
-  EXPECT_EQ(set.spec().settings.screen_moves, 1);
-  EXPECT_EQ(set.spec().settings.local_solver, LocalSolver::nlopt);
 }

@@ -4,6 +4,7 @@
 
 #include "satlayout/core/error.hpp"
 #include "satlayout/io/spec_node.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 #include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 
@@ -64,25 +65,33 @@ TEST(LayoutSpecReader, ReadsUnitsModesAndDefaults) {
   EXPECT_FALSE(s.stability.include[1]);
   EXPECT_TRUE(s.stability.include[4]);
   EXPECT_DOUBLE_EQ(s.objective.w_moments, 0.01);
-  EXPECT_EQ(s.settings.runs, 0);  // auto (resolve_auto)
-  EXPECT_EQ(s.settings.candidates, 0);
-  EXPECT_DOUBLE_EQ(s.settings.tolerance, 1e-6);
-  EXPECT_EQ(s.settings.local_solver, LocalSolver::automatic);
-  EXPECT_EQ(read_layout_spec(load_spec_text(std::string(kBase) + "optimizer: {local_solver: lbfgspp}\n", "b.yaml"))
+  EXPECT_DOUBLE_EQ(s.tolerance, 1e-6);
+  EXPECT_DOUBLE_EQ(s.circle_accuracy, 0.005);
+  const LayoutFile file = read_layout_file(load_spec_text(kBase, "base.yaml"));
+  EXPECT_FALSE(file.settings.runs);  // auto
+  EXPECT_FALSE(file.settings.candidates);
+  EXPECT_FALSE(file.settings.local_solver);
+  EXPECT_EQ(read_layout_file(load_spec_text(std::string(kBase) + "optimizer: {local_solver: lbfgspp}\n", "b.yaml"))
                 .settings.local_solver,
             LocalSolver::lbfgspp);
+  // The optimizer block's problem entries go to the problem.
+  const LayoutFile accuracies = read_layout_file(
+      load_spec_text(std::string(kBase) + "optimizer: {circle_accuracy: 2 mm, tolerance: 3 um, seed: 9}\n", "c.yaml"));
+  EXPECT_DOUBLE_EQ(accuracies.spec.circle_accuracy, 0.002);
+  EXPECT_DOUBLE_EQ(accuracies.spec.tolerance, 3e-6);
+  EXPECT_EQ(accuracies.settings.seed, 9u);
 }
 
 TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   const auto read = [](const std::string& optimizer) {
-    return read_layout_spec(load_spec_text(std::string(kBase) + optimizer, "b.yaml")).settings;
+    return read_layout_file(load_spec_text(std::string(kBase) + optimizer, "b.yaml")).settings;
   };
   const auto defaults = read("");
-  EXPECT_EQ(defaults.local_evaluations, 0);  // auto
-  EXPECT_EQ(defaults.screen_moves, 0);
-  EXPECT_EQ(defaults.runs, 0);
-  EXPECT_EQ(defaults.candidates, 0);
-  EXPECT_EQ(defaults.chains, 0);
+  EXPECT_FALSE(defaults.local_evaluations);  // auto
+  EXPECT_FALSE(defaults.screen_moves);
+  EXPECT_FALSE(defaults.runs);
+  EXPECT_FALSE(defaults.candidates);
+  EXPECT_FALSE(defaults.chains);
   const auto set = read("optimizer: {local_evaluations: 250, screen_moves: 3, runs: 3, candidates: 2, chains: 4}\n");
   EXPECT_EQ(set.local_evaluations, 250);
   EXPECT_EQ(set.screen_moves, 3);
@@ -92,45 +101,45 @@ TEST(LayoutSpecReader, SearchSettingsAreAutoUnlessSet) {
   const auto written = read(
       "optimizer: {local_evaluations: auto, screen_moves: auto, local_solver: auto, runs: auto, candidates: auto, "
       "chains: auto}\n");
-  EXPECT_EQ(written.local_evaluations, 0);
-  EXPECT_EQ(written.screen_moves, 0);
-  EXPECT_EQ(written.local_solver, LocalSolver::automatic);
-  EXPECT_EQ(written.runs, 0);
-  EXPECT_EQ(written.candidates, 0);
-  EXPECT_EQ(written.chains, 0);
-  EXPECT_EQ(defaults.stall_window, -1);  // auto
-  EXPECT_EQ(defaults.patience, -1);  // auto
-  EXPECT_EQ(read("optimizer: {patience: auto}\n").patience, -1);
+  EXPECT_FALSE(written.local_evaluations);
+  EXPECT_FALSE(written.screen_moves);
+  EXPECT_FALSE(written.local_solver);
+  EXPECT_FALSE(written.runs);
+  EXPECT_FALSE(written.candidates);
+  EXPECT_FALSE(written.chains);
+  EXPECT_FALSE(defaults.stall_window);  // auto
+  EXPECT_FALSE(defaults.patience);  // auto
+  EXPECT_FALSE(read("optimizer: {patience: auto}\n").patience);
   EXPECT_EQ(read("optimizer: {patience: 40}\n").patience, 40);
-  EXPECT_EQ(read("optimizer: {stall_window: auto}\n").stall_window, -1);
+  EXPECT_FALSE(read("optimizer: {stall_window: auto}\n").stall_window);
   EXPECT_EQ(read("optimizer: {stall_window: 0}\n").stall_window, 0);
   EXPECT_EQ(read("optimizer: {local_solver: nlopt}\n").local_solver, LocalSolver::nlopt);
-  EXPECT_EQ(defaults.refine_evaluations, -1);  // auto
-  EXPECT_EQ(read("optimizer: {refine_evaluations: auto}\n").refine_evaluations, -1);
+  EXPECT_FALSE(defaults.refine_evaluations);  // auto
+  EXPECT_FALSE(read("optimizer: {refine_evaluations: auto}\n").refine_evaluations);
   const auto refine = read("optimizer: {refine_evaluations: 0, refine_cooling: 0.5, refine_work: 3e6}\n");
   EXPECT_EQ(refine.refine_evaluations, 0);
   EXPECT_EQ(refine.refine_cooling, 0.5);
   EXPECT_EQ(refine.refine_work, 3e6);
-  EXPECT_EQ(defaults.refine_work, -1);  // auto
-  EXPECT_EQ(read("optimizer: {refine_work: auto}\n").refine_work, -1);
-  EXPECT_EQ(defaults.swap_tries, -1);  // auto
-  EXPECT_EQ(read("optimizer: {swap_tries: auto}\n").swap_tries, -1);
+  EXPECT_FALSE(defaults.refine_work);  // auto
+  EXPECT_FALSE(read("optimizer: {refine_work: auto}\n").refine_work);
+  EXPECT_FALSE(defaults.swap_tries);  // auto
+  EXPECT_FALSE(read("optimizer: {swap_tries: auto}\n").swap_tries);
   const auto swaps = read("optimizer: {swap_tries: 0, swap_similar_area: 0.3, swap_doubles: 0.5}\n");
   EXPECT_EQ(swaps.swap_tries, 0);
   EXPECT_EQ(swaps.swap_similar_area, 0.3);
   EXPECT_EQ(swaps.swap_doubles, 0.5);
-  EXPECT_EQ(defaults.swap_doubles, -1);  // auto
-  EXPECT_EQ(read("optimizer: {swap_doubles: auto}\n").swap_doubles, -1);
+  EXPECT_FALSE(defaults.swap_doubles);  // auto
+  EXPECT_FALSE(read("optimizer: {swap_doubles: auto}\n").swap_doubles);
   EXPECT_EQ(read("optimizer: {swap_doubles: 0}\n").swap_doubles, 0);
-  EXPECT_EQ(defaults.reject_early, -1);  // auto
-  EXPECT_EQ(read("optimizer: {reject_early: auto}\n").reject_early, -1);
+  EXPECT_FALSE(defaults.reject_early);  // auto
+  EXPECT_FALSE(read("optimizer: {reject_early: auto}\n").reject_early);
   EXPECT_EQ(read("optimizer: {reject_early: 2.5}\n").reject_early, 2.5);
   EXPECT_EQ(read("optimizer: {reject_early: 0}\n").reject_early, 0);
-  EXPECT_EQ(defaults.stall_tolerance, -1);  // auto
-  EXPECT_EQ(read("optimizer: {stall_tolerance: auto}\n").stall_tolerance, -1);
+  EXPECT_FALSE(defaults.stall_tolerance);  // auto
+  EXPECT_FALSE(read("optimizer: {stall_tolerance: auto}\n").stall_tolerance);
   EXPECT_EQ(read("optimizer: {stall_tolerance: 0.01}\n").stall_tolerance, 0.01);
-  EXPECT_EQ(defaults.anneal_violation_target, -1);  // auto
-  EXPECT_EQ(read("optimizer: {anneal_violation_target: auto}\n").anneal_violation_target, -1);
+  EXPECT_FALSE(defaults.anneal_violation_target);  // auto
+  EXPECT_FALSE(read("optimizer: {anneal_violation_target: auto}\n").anneal_violation_target);
   EXPECT_EQ(read("optimizer: {anneal_violation_target: 0.002}\n").anneal_violation_target, 0.002);
   const std::pair<const char*, const char*> bad_cases[] = {
       {"optimizer: {screen_moves: 0}\n", "screen_moves"},
@@ -208,8 +217,17 @@ TEST(LayoutSpecReader, ResultJsonReadsBackToTheSameProblem) {
   Pose q = spec_pose(s);
   q[0] = -0.4;
   q[1] = 0.55;
-  const auto j = layout_spec_json(s, q);
-  const LayoutSpec back = read_layout_spec(load_spec_text(j.dump(2), "result.json"), SpecForm::result);
+  const LayoutAlgorithmSettings settings = resolve(OptimizerSettings{}, LayoutProblem(s));
+  const auto j = layout_spec_json(s, settings, q);
+  const LayoutFile file = read_layout_file(load_spec_text(j.dump(2), "result.json"), SpecForm::result);
+  const LayoutSpec& back = file.spec;
+  // The settings the runs used read back as given ones, the same again when resolved.
+  EXPECT_EQ(file.settings.runs, settings.runs);
+  EXPECT_EQ(file.settings.local_solver, settings.local_solver);
+  EXPECT_EQ(file.settings.stall_tolerance, settings.stall_tolerance);
+  EXPECT_EQ(optimizer_json(back, resolve(file.settings, LayoutProblem(back))), j["optimizer"]);
+  EXPECT_EQ(back.tolerance, s.tolerance);
+  EXPECT_EQ(back.circle_accuracy, s.circle_accuracy);
   const Pose qb = spec_pose(back);
   ASSERT_EQ(qb.size(), q.size());
   for (std::size_t k = 0; k < q.size(); ++k) EXPECT_NEAR(qb[k], q[k], 1e-15) << k;

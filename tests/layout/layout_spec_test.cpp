@@ -25,7 +25,7 @@ void expect_invalid(const LayoutSpec& spec, const std::string& key, const std::s
 }  // namespace
 
 TEST(ValidateLayoutSpec, CodeBuiltSpecsAreCheckedLikeFiles) {
-  const LayoutSpec good = satlayout::testing::two_symmetric_boxes();
+  const LayoutSpec good = satlayout::testing::two_symmetric_boxes().spec;
   EXPECT_NO_THROW(validate(good));
   auto s = good;
   s.components[1].mass = 0;
@@ -46,12 +46,13 @@ TEST(ValidateLayoutSpec, CodeBuiltSpecsAreCheckedLikeFiles) {
   s.stability.region = StabilityRegion::a;
   s.stability.include = {true, true, true, true, true};
   expect_invalid(s, "constraints.stability.include", "region B");
+  // The two entries of the optimizer block that are the problem's.
   s = good;
-  s.settings.penalty_max = 1;
-  expect_invalid(s, "optimizer.penalty_max", "penalty_start");
+  s.circle_accuracy = 0;
+  expect_invalid(s, "optimizer.circle_accuracy", "positive");
   s = good;
-  s.settings.polish_overlap = 2;
-  expect_invalid(s, "optimizer.polish_overlap", "(0, 1]");
+  s.tolerance = -1e-6;
+  expect_invalid(s, "optimizer.tolerance", "negative");
   s = good;
   s.objective = {0, 0};
   expect_invalid(s, "objective", "positive");

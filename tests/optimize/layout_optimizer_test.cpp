@@ -41,6 +41,12 @@ optimize::AnnealingHooks many_minima_hooks() {
   return hooks;
 }
 
+// One run of a layout file's problem, its settings resolved for it.
+LayoutRun run_of(const LayoutFile& file, std::uint64_t seed) {
+  const LayoutProblem problem(file.spec);
+  return optimize_layout_run(problem, resolve(file.settings, problem), seed);
+}
+
 }  // namespace
 
 TEST(Annealing, EscapesLocalMinimaAndIsReproducible) {
@@ -186,9 +192,7 @@ TEST(LayoutOptimizer, TwoEqualMassesWithProductsObjectiveSitSymmetrically) {
   // products vanish only when their CoM is on the axis (Ixz = Iyz = 0) and
   // they lie on a line through it along X or Y (Ixy = 0); the far rule keeps
   // them apart.
-  const auto spec = satlayout::testing::two_symmetric_boxes();
-  const LayoutProblem problem(spec);
-  const LayoutRun run = optimize_layout_run(problem, 11);
+  const LayoutRun run = run_of(satlayout::testing::two_symmetric_boxes(), 11);
   ASSERT_TRUE(run.report.feasible);
   const Pose& q = run.pose;
   EXPECT_NEAR(q[0] + q[3], 0, 1e-4);  // mirror images through the axis
@@ -204,27 +208,25 @@ TEST(LayoutOptimizer, TheUnboundedLocalSolverFindsTheSameOptima) {
   // seed gives the same layout.
   auto spec = satlayout::testing::two_symmetric_boxes();
   spec.settings.local_solver = LocalSolver::lbfgspp;
-  const LayoutRun run = optimize_layout_run(LayoutProblem(spec), 11);
+  const LayoutRun run = run_of(spec, 11);
   ASSERT_TRUE(run.report.feasible);
   EXPECT_NEAR(run.pose[0] + run.pose[3], 0, 1e-4);
   EXPECT_NEAR(run.pose[1] + run.pose[4], 0, 1e-4);
   EXPECT_NEAR(run.pose[0] * run.pose[1], 0, 1e-4);
   EXPECT_LT(run.report.objective, 1e-4);
-  auto teng = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  auto teng = read_layout_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
   teng.settings.patience = 150;
   teng.settings.local_solver = LocalSolver::lbfgspp;
-  const LayoutProblem tp(teng);
-  const LayoutRun t = optimize_layout_run(tp, 1);
+  const LayoutRun t = run_of(teng, 1);
   EXPECT_TRUE(t.report.feasible);
   EXPECT_NEAR(t.report.objective, 111.70, 0.01);
-  EXPECT_EQ(optimize_layout_run(tp, 1).pose, t.pose);
+  EXPECT_EQ(run_of(teng, 1).pose, t.pose);
 }
 
 TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
-  auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
+  auto spec = read_layout_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010.yaml");
   spec.settings.patience = 150;  // shorter than the default; bench/layout_teng.sh runs the full benchmark
-  const LayoutProblem problem(spec);
-  const LayoutRun run = optimize_layout_run(problem, 1);
+  const LayoutRun run = run_of(spec, 1);
   EXPECT_TRUE(run.report.feasible);
   EXPECT_NEAR(run.report.objective, 111.70, 0.01);
   EXPECT_LE(run.report.deepest_overlap, 1e-6);
@@ -239,16 +241,17 @@ TEST(LayoutOptimizer, TengBenchmarkOneRunIsExactlyFeasible) {
 // at least one needed the wider margin (if none does any more, this test
 // no longer covers the widening and wants a new case).
 TEST(LayoutOptimizer, AnExactCheckFailureOnTheInertiaAnglesIsPolishedAgain) {
-  const auto spec = read_layout_spec_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010-r600.yaml");
-  const LayoutProblem problem(spec);
+  const auto file = read_layout_file(std::string(SATLAYOUT_SOURCE_DIR) + "/examples/layout/teng-2010-r600.yaml");
+  const LayoutProblem problem(file.spec);
+  const LayoutAlgorithmSettings settings = resolve(file.settings, problem);
   int widened = 0;
   for (std::uint64_t seed : {4u, 10u}) {
-    const LayoutRun run = optimize_layout_run(problem, seed);
+    const LayoutRun run = optimize_layout_run(problem, settings, seed);
     EXPECT_TRUE(run.report.feasible) << seed;
     EXPECT_LE(run.widened_polishes, 5) << seed;
     if (run.widened_polishes > 0) {
       ++widened;
-      EXPECT_EQ(run.pose, optimize_layout_run(problem, seed).pose) << "reproducible";
+      EXPECT_EQ(run.pose, optimize_layout_run(problem, settings, seed).pose) << "reproducible";
       for (const auto& c : run.report.constraints) {
         if (c.name.rfind("inertia angle", 0) == 0) {
           EXPECT_LE(c.value, c.limit) << c.name;
@@ -261,9 +264,8 @@ TEST(LayoutOptimizer, AnExactCheckFailureOnTheInertiaAnglesIsPolishedAgain) {
 
 TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
   const auto spec = satlayout::testing::three_mixed_parts();
-  const LayoutProblem problem(spec);
-  const LayoutRun a = optimize_layout_run(problem, 3);
-  const LayoutRun b = optimize_layout_run(problem, 3);
+  const LayoutRun a = run_of(spec, 3);
+  const LayoutRun b = run_of(spec, 3);
   EXPECT_EQ(a.pose, b.pose);
   EXPECT_EQ(a.report.objective, b.report.objective);
   EXPECT_TRUE(a.report.feasible);
@@ -278,7 +280,7 @@ TEST(LayoutOptimizer, SameSeedSameLayoutAndStatistics) {
 // the weight held at r = 10 (no growth, one annealing step) the polish ends with
 // centimetres of overlap; the repair (objective off) must then find the grid.
 TEST(LayoutOptimizer, RepairMakesATightPackingFeasibleThatThePolishLeftViolated) {
-  auto spec = layout::read_layout_spec(load_spec_text(R"(
+  auto spec = layout::read_layout_file(load_spec_text(R"(
 domains: [{face: f, z: 0, side: above, outline: {shape: rectangle, size: [0.5, 0.5]}}]
 components:
   - {name: A, shape: cylinder, radius: 0.124, height: 0.1, mass: 1, face: f}
@@ -288,28 +290,28 @@ components:
 objective: moments
 optimizer: {iterations: 1, patience: 1, penalty_start: 10, penalty_max: 10, polish_rounds: 1, repair_iterations: 0}
 )", "four.yaml"));
-  const LayoutRun without = optimize_layout_run(LayoutProblem(spec), 2);
+  const LayoutRun without = run_of(spec, 2);
   EXPECT_FALSE(without.report.feasible);
   EXPECT_EQ(without.repair_steps, 0);
   EXPECT_GT(without.report.deepest_overlap, 1e-3);  // the objective's pull at a small weight
 
   spec.settings.repair_iterations = 300;
-  const LayoutRun with = optimize_layout_run(LayoutProblem(spec), 2);
+  const LayoutRun with = run_of(spec, 2);
   EXPECT_TRUE(with.report.feasible);
-  EXPECT_LE(with.report.deepest_overlap, spec.settings.tolerance);
+  EXPECT_LE(with.report.deepest_overlap, spec.spec.tolerance);
   // Every centre in its own quadrant: the grid, the only packing that fits.
   std::set<int> quadrants;
   for (int i = 0; i < 4; ++i) quadrants.insert((with.pose[3 * i] > 0 ? 1 : 0) + (with.pose[3 * i + 1] > 0 ? 2 : 0));
   EXPECT_EQ(quadrants.size(), 4u);
   // Same seed, same repaired layout.
-  EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 2).pose, with.pose);
+  EXPECT_EQ(run_of(spec, 2).pose, with.pose);
 }
 
 TEST(LayoutOptimizer, FinerCirclesFitBoxesTheCoarseCoverCannot) {
   // Two 0.40 x 0.20 m boxes end to end in a 0.805 x 0.205 m deck: 5 mm of
   // room in all. Circles that bulge up to 20 mm beyond each box overlap
   // wherever the boxes go; circles 4x finer fit, and the exact check agrees.
-  auto spec = layout::read_layout_spec(load_spec_text(R"(
+  auto spec = layout::read_layout_file(load_spec_text(R"(
 domains: [{face: f, z: 0, side: above, outline: {shape: rectangle, size: [0.805, 0.205]}}]
 components:
   - {name: A, shape: box, size: [0.4, 0.2, 0.1], mass: 1, face: f, rotation: fixed}
@@ -317,18 +319,18 @@ components:
 objective: moments
 optimizer: {iterations: 5, patience: 5, circle_accuracy: 0.02, repair_iterations: 0, refine_circles: 1}
 )", "snug.yaml"));
-  const LayoutRun coarse = optimize_layout_run(LayoutProblem(spec), 3);
+  const LayoutRun coarse = run_of(spec, 3);
   EXPECT_FALSE(coarse.report.feasible);
   EXPECT_GT(coarse.report.deepest_overlap, 1e-3);
 
   spec.settings.refine_circles = 4;
-  const LayoutRun fine = optimize_layout_run(LayoutProblem(spec), 3);
+  const LayoutRun fine = run_of(spec, 3);
   EXPECT_TRUE(fine.report.feasible);
-  EXPECT_LE(fine.report.deepest_overlap, spec.settings.tolerance);
+  EXPECT_LE(fine.report.deepest_overlap, spec.spec.tolerance);
   // End to end: centres 0.2 m either side of the middle, within the room.
   EXPECT_NEAR(std::abs(fine.pose[0] - fine.pose[3]), 0.4, 5e-3 + 1e-9);
   EXPECT_NEAR(fine.pose[1], fine.pose[4], 5e-3 + 1e-9);
-  EXPECT_EQ(optimize_layout_run(LayoutProblem(spec), 3).pose, fine.pose);
+  EXPECT_EQ(run_of(spec, 3).pose, fine.pose);
 
   spec.settings.refine_circles = 17;
   EXPECT_THROW(validate(spec.settings), InputError);

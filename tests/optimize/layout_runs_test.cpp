@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <cmath>
+#include <optional>
 
 using namespace satlayout;
 using namespace satlayout::layout;
@@ -16,7 +17,7 @@ TEST(LayoutRuns, RunsSeedsInOrderAndPicksTheBest) {
   auto spec = satlayout::testing::three_mixed_parts();
   spec.settings.runs = 3;
   spec.settings.seed = 7;
-  const LayoutRunSet set = run_layouts(spec);
+  const LayoutRunSet set = run_layouts(spec.spec, spec.settings);
   ASSERT_EQ(set.runs.size(), 3u);
   EXPECT_FALSE(set.interrupted);
   EXPECT_EQ(set.requested_runs, 3);
@@ -29,7 +30,7 @@ TEST(LayoutRuns, RunsSeedsInOrderAndPicksTheBest) {
     }
   }
   // Run k of a set is the single run with seed + k.
-  const LayoutRun single = optimize_layout_run(*set.problem, 8);
+  const LayoutRun single = optimize_layout_run(*set.problem, set.settings, 8);
   EXPECT_EQ(single.pose, set.runs[1].pose);
 }
 
@@ -44,7 +45,7 @@ TEST(LayoutRuns, StopKeepsTheFinishedRunsAndDropsTheCutOne) {
     last_run = run;
   };
   options.stop = [&] { return last_run == 1; };
-  const LayoutRunSet set = run_layouts(spec, options);
+  const LayoutRunSet set = run_layouts(spec.spec, spec.settings, options);
   EXPECT_TRUE(set.interrupted);
   ASSERT_EQ(set.runs.size(), 1u);
   EXPECT_EQ(set.runs[0].seed, spec.settings.seed);
@@ -61,13 +62,13 @@ LayoutRunOptions on_threads(int threads) {
 }
 
 // The first run of `spec` with `change` made to its settings.
-LayoutRun first_run_with(LayoutSpec spec, void (*change)(OptimizerSettings&)) {
+LayoutRun first_run_with(LayoutFile spec, void (*change)(OptimizerSettings&)) {
   change(spec.settings);
-  return run_layouts(spec).runs.at(0);
+  return run_layouts(spec.spec, spec.settings).runs.at(0);
 }
 
 // validate() rejects the settings of `spec` with each change made (one at a time).
-void expect_each_rejected(const LayoutSpec& spec, std::initializer_list<void (*)(OptimizerSettings&)> changes) {
+void expect_each_rejected(const LayoutFile& spec, std::initializer_list<void (*)(OptimizerSettings&)> changes) {
   for (auto change : changes) {
     OptimizerSettings s = spec.settings;
     change(s);
@@ -76,10 +77,10 @@ void expect_each_rejected(const LayoutSpec& spec, std::initializer_list<void (*)
 }
 
 // The set of `spec` on one thread, expected equal run by run to the set on two.
-LayoutRunSet same_on_one_and_two_threads(const LayoutSpec& spec) {
-  LayoutRunSet a = run_layouts(spec, on_threads(1));
-  const LayoutRunSet b = run_layouts(spec, on_threads(2));
-  EXPECT_EQ(a.runs.size(), static_cast<std::size_t>(LayoutProblem(spec).spec().settings.runs));
+LayoutRunSet same_on_one_and_two_threads(const LayoutFile& spec) {
+  LayoutRunSet a = run_layouts(spec.spec, spec.settings, on_threads(1));
+  const LayoutRunSet b = run_layouts(spec.spec, spec.settings, on_threads(2));
+  EXPECT_EQ(a.runs.size(), static_cast<std::size_t>(resolve(spec.settings, LayoutProblem(spec.spec)).runs));
   EXPECT_EQ(b.runs.size(), a.runs.size());
   for (std::size_t k = 0; k < std::min(a.runs.size(), b.runs.size()); ++k) {
     EXPECT_EQ(a.runs[k].seed, b.runs[k].seed);
@@ -102,7 +103,7 @@ TEST(LayoutRuns, ScreenedMovesDoNotDependOnTheThreadCount) {
   spec.settings.screen_moves = 4;
   const LayoutRunSet a = same_on_one_and_two_threads(spec);
   spec.settings.screen_moves = 1;
-  const LayoutRunSet unscreened = run_layouts(spec, on_threads(1));
+  const LayoutRunSet unscreened = run_layouts(spec.spec, spec.settings, on_threads(1));
   ASSERT_EQ(a.runs.size(), unscreened.runs.size());
   int differ = 0;
   for (std::size_t k = 0; k < a.runs.size(); ++k) {
@@ -129,9 +130,9 @@ TEST(LayoutRuns, EarlyRejectionGivesStepsUpAndStaysThreadBlind) {
     given_up += run.given_up_steps;
   }
   EXPECT_GT(given_up, 0);
-  for (const double off : {0.0, -1.0}) {
+  for (const std::optional<double> off : {std::optional<double>(0.0), std::optional<double>()}) {  // 0, auto
     spec.settings.reject_early = off;
-    for (const auto& run : run_layouts(spec).runs) EXPECT_EQ(run.given_up_steps, 0) << off;
+    for (const auto& run : run_layouts(spec.spec, spec.settings).runs) EXPECT_EQ(run.given_up_steps, 0) << off.has_value();
   }
   expect_each_rejected(spec, {[](OptimizerSettings& s) { s.reject_early = -2; },
                               [](OptimizerSettings& s) { s.reject_early = HUGE_VAL; }});
@@ -142,8 +143,8 @@ TEST(LayoutRuns, EarlyRejectionGivesStepsUpAndStaysThreadBlind) {
 // centimetre, and the polish still ends every run exactly feasible.
 TEST(LayoutRuns, ALooseAnnealingTargetOnTheMomentsStillEndsExactlyFeasible) {
   auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
-  ASSERT_EQ(LayoutProblem(spec).movable_parts(), kManyParts);
-  EXPECT_EQ(LayoutProblem(spec).spec().settings.anneal_violation_target, kLooseViolationTarget);
+  ASSERT_EQ(LayoutProblem(spec.spec).movable_parts(), kManyParts);
+  EXPECT_EQ(resolve(spec.settings, LayoutProblem(spec.spec)).anneal_violation_target, kLooseViolationTarget);
   spec.settings.runs = 2;
   const LayoutRunSet loose = same_on_one_and_two_threads(spec);
   for (const auto& run : loose.runs) EXPECT_TRUE(run.report.feasible) << run.seed;
@@ -167,12 +168,12 @@ TEST(LayoutRuns, DoubleExchangesAreTakenWhereSingleOnesWouldLeaveTheCoMBox) {
   spec.settings.stall_window = 0;
   spec.settings.swap_tries = 400;
   spec.settings.swap_doubles = layout::kSwapDoubles;
-  const LayoutRun with = run_layouts(spec).runs.at(0);
+  const LayoutRun with = run_layouts(spec.spec, spec.settings).runs.at(0);
   EXPECT_GT(with.double_swaps, 0);
   EXPECT_LE(with.double_swaps, with.swaps);
   EXPECT_TRUE(with.report.feasible);
   spec.settings.swap_doubles = 0;
-  const LayoutRun without = run_layouts(spec).runs.at(0);
+  const LayoutRun without = run_layouts(spec.spec, spec.settings).runs.at(0);
   EXPECT_EQ(without.double_swaps, 0);
   EXPECT_GT(without.swaps, 0);
   EXPECT_TRUE(without.report.feasible);
@@ -185,8 +186,8 @@ TEST(LayoutRuns, DoubleExchangesAreTakenWhereSingleOnesWouldLeaveTheCoMBox) {
 // thread-blind, nothing dropped, and the chains those settings give when set.
 TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
   auto spec = satlayout::testing::twenty_cylinders_of_two_sizes();
-  ASSERT_EQ(spec.settings.runs, 0);
-  ASSERT_EQ(spec.settings.candidates, 0);
+  ASSERT_FALSE(spec.settings.runs);  // auto
+  ASSERT_FALSE(spec.settings.candidates);
   const LayoutRunSet set = same_on_one_and_two_threads(spec);
   ASSERT_EQ(set.runs.size(), static_cast<std::size_t>(kSmallProblemRuns));
   EXPECT_EQ(set.requested_runs, kSmallProblemRuns);
@@ -200,13 +201,13 @@ TEST(LayoutRuns, TwentyPartsRunTwoChainsOfOneCandidateByDefault) {
   EXPECT_EQ(set.best().report.objective, best);
   spec.settings.runs = kSmallProblemRuns;
   spec.settings.candidates = 1;
-  const LayoutRunSet set_by_hand = run_layouts(spec, on_threads(2));
+  const LayoutRunSet set_by_hand = run_layouts(spec.spec, spec.settings, on_threads(2));
   ASSERT_EQ(set_by_hand.runs.size(), set.runs.size());
   for (std::size_t k = 0; k < set.runs.size(); ++k) EXPECT_EQ(set_by_hand.runs[k].pose, set.runs[k].pose);
   // One run set by hand: one chain of two candidates, which drops some.
   const LayoutRun single = first_run_with(spec, [](OptimizerSettings& o) {
     o.runs = 1;
-    o.candidates = 0;
+    o.candidates.reset();  // auto
   });
   EXPECT_TRUE(single.report.feasible);
   EXPECT_GT(single.dropped_candidates, 0);
@@ -259,7 +260,7 @@ TEST(LayoutRuns, ChainsAnnealFromTheirOwnStartsAndTheBestGoesOn) {
   EXPECT_EQ(one.chains[0].penalty, set.runs[0].chains[0].penalty);
   // An evaluation limit is shared by the chains: each stops at its share.
   const LayoutRun limited = first_run_with(spec, [](OptimizerSettings& o) { o.max_evaluations = 300; });
-  EXPECT_EQ(limited.stop_reason, "evaluation_limit");
+  EXPECT_EQ(limited.stop_reason, StopReason::evaluation_limit);
   for (const auto& c : limited.chains) EXPECT_LT(c.steps, set.runs[0].annealing_steps);
   expect_each_rejected(spec, {[](OptimizerSettings& s) { s.chains = -1; }, [](OptimizerSettings& s) { s.chains = 65; }});
 }
@@ -273,8 +274,8 @@ TEST(LayoutRuns, ThreadCountDoesNotChangeTheRuns) {
   for (const auto& run : a.runs) dropped += run.dropped_candidates;
   EXPECT_GT(dropped, 0);
   spec.settings.candidates = 1;
-  for (const auto& run : run_layouts(spec, on_threads(2)).runs) EXPECT_EQ(run.dropped_candidates, 0);
-  EXPECT_THROW(run_layouts(spec, on_threads(-1)), InputError);
+  for (const auto& run : run_layouts(spec.spec, spec.settings, on_threads(2)).runs) EXPECT_EQ(run.dropped_candidates, 0);
+  EXPECT_THROW(run_layouts(spec.spec, spec.settings, on_threads(-1)), InputError);
 }
 
 TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
@@ -283,12 +284,12 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
   spec.settings.patience = 400;
   spec.settings.stall_window = 0;
   spec.settings.chains = 1;  // a run's steps are its chains' sum: one chain counts as the budget
-  const LayoutRun plain = run_layouts(spec).runs.at(0);
-  EXPECT_EQ(plain.stop_reason, "iterations");
+  const LayoutRun plain = run_layouts(spec.spec, spec.settings).runs.at(0);
+  EXPECT_EQ(plain.stop_reason, StopReason::iterations);
   EXPECT_EQ(plain.annealing_steps, 400);
 
   const LayoutRun e = first_run_with(spec, [](OptimizerSettings& o) { o.max_evaluations = 200; });
-  EXPECT_EQ(e.stop_reason, "evaluation_limit");
+  EXPECT_EQ(e.stop_reason, StopReason::evaluation_limit);
   EXPECT_LT(e.annealing_steps, 400);
 
   // Three parts with room to spare: the best merit settles long before 400 steps.
@@ -296,13 +297,13 @@ TEST(LayoutRuns, BudgetsStopTheAnnealingAndSayWhy) {
     o.stall_window = 60;
     o.stall_tolerance = 1e-3;
   });
-  EXPECT_EQ(s.stop_reason, "stall");
+  EXPECT_EQ(s.stop_reason, StopReason::stall);
   EXPECT_LT(s.annealing_steps, 400);
   EXPECT_GE(s.annealing_steps, 60);
   EXPECT_TRUE(s.report.feasible);
 
   const LayoutRun t = first_run_with(spec, [](OptimizerSettings& o) { o.time_limit = 1e-9; });
-  EXPECT_EQ(t.stop_reason, "time_limit");
+  EXPECT_EQ(t.stop_reason, StopReason::time_limit);
   EXPECT_EQ(t.annealing_steps, 1);
 
   expect_each_rejected(spec, {[](OptimizerSettings& s) { s.max_evaluations = -1; },
@@ -318,23 +319,23 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
   spec.settings.patience = 1000;
   spec.settings.stall_window = 60;
   spec.settings.refine_evaluations = 0;
-  const LayoutRun plain = run_layouts(spec).runs.at(0);
-  ASSERT_EQ(plain.stop_reason, "stall");
+  const LayoutRun plain = run_layouts(spec.spec, spec.settings).runs.at(0);
+  ASSERT_EQ(plain.stop_reason, StopReason::stall);
   EXPECT_EQ(plain.refine_steps, 0);
 
   auto refined = spec;
   refined.settings.refine_evaluations = 400;
   refined.settings.refine_work = 1e9;
-  const LayoutRun r = run_layouts(refined).runs.at(0);
+  const LayoutRun r = run_layouts(refined.spec, refined.settings).runs.at(0);
   EXPECT_GE(r.refine_steps, 60);
   EXPECT_EQ(r.annealing_steps - r.refine_steps, plain.annealing_steps);
-  EXPECT_EQ(r.stop_reason, "stall");
+  EXPECT_EQ(r.stop_reason, StopReason::stall);
   EXPECT_GT(r.local_evaluations, plain.local_evaluations);
   EXPECT_TRUE(r.report.feasible);
 
   // 2000 evaluations of three parts
   const LayoutRun c = first_run_with(refined, [](OptimizerSettings& o) { o.refine_work = 3 * 2000; });
-  EXPECT_EQ(c.stop_reason, "refine_work");
+  EXPECT_EQ(c.stop_reason, StopReason::refine_work);
   EXPECT_GT(c.refine_steps, 0);
   EXPECT_LT(c.refine_steps, r.refine_steps);
 
@@ -343,7 +344,7 @@ TEST(LayoutRuns, RefineStageGoesOnFromAStallWithinItsWork) {
     o.stall_window = 0;
     o.iterations = 300;
   });
-  EXPECT_EQ(f.stop_reason, "iterations");
+  EXPECT_EQ(f.stop_reason, StopReason::iterations);
   EXPECT_EQ(f.refine_steps, 0);
 
   refined.settings.runs = 3;
@@ -364,14 +365,14 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   spec.settings.stall_window = 0;
   spec.settings.refine_evaluations = 0;
   spec.settings.swap_tries = 0;
-  const LayoutRun plain = run_layouts(spec).runs.at(0);
-  ASSERT_EQ(plain.stop_reason, "iterations");
+  const LayoutRun plain = run_layouts(spec.spec, spec.settings).runs.at(0);
+  ASSERT_EQ(plain.stop_reason, StopReason::iterations);
   EXPECT_EQ(plain.swap_tries, 0);
   ASSERT_TRUE(plain.report.feasible);
 
   auto swapping = spec;
   swapping.settings.swap_tries = 200;
-  const LayoutRun s = run_layouts(swapping).runs.at(0);
+  const LayoutRun s = run_layouts(swapping.spec, swapping.settings).runs.at(0);
   EXPECT_GT(s.swaps, 0);
   EXPECT_LT(s.swap_tries, 200);  // it ended by itself: no ranked exchange left that settles lower
   EXPECT_EQ(s.annealing_steps, plain.annealing_steps);
@@ -386,14 +387,14 @@ TEST(LayoutRuns, SwapDescentExchangesPartsTheObjectiveWantsElsewhere) {
   // resolution of the geometric tolerance, so none is worth a try.
   auto alike = satlayout::testing::eight_equal_cylinders(1e-6);
   alike.settings = swapping.settings;
-  const LayoutRun a = run_layouts(alike).runs.at(0);
+  const LayoutRun a = run_layouts(alike.spec, alike.settings).runs.at(0);
   EXPECT_EQ(a.swap_tries, 0);
 
   const LayoutRun o = first_run_with(swapping, [](OptimizerSettings& x) { x.swap_tries = 1; });
   EXPECT_EQ(o.swap_tries, 1);
 
   const LayoutRun t = first_run_with(swapping, [](OptimizerSettings& x) { x.time_limit = 1e-9; });
-  EXPECT_EQ(t.stop_reason, "time_limit");
+  EXPECT_EQ(t.stop_reason, StopReason::time_limit);
   EXPECT_EQ(t.swap_tries, 0);
 
   // Early rejection: an exchange's solve may give up once it plainly will

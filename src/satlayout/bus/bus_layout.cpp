@@ -119,7 +119,7 @@ layout::LayoutSpec detail_layout_spec(const BusSpec& spec, const BusConfiguratio
   ls.com.tolerance = spec.com_tolerance;
   ls.stability = spec.stability;
   ls.objective = Objective{1, 0};
-  ls.settings = spec.settings;
+  ls.circle_accuracy = spec.circle_accuracy;
   return ls;
 }
 

@@ -8,6 +8,7 @@
 
 #include "satlayout/core/error.hpp"
 #include "satlayout/layout/layout_spec.hpp"
+#include "satlayout/layout/optimizer_settings.hpp"
 #include "satlayout/mass/part.hpp"
 
 #include <Eigen/Dense>
@@ -138,7 +139,8 @@ struct BusSpec {
   std::vector<layout::WallRule> near_wall;
   Eigen::Vector2d com_tolerance = Eigen::Vector2d::Zero();  //!< [m] δx, δy
   layout::StabilityRule stability;                           // g7-g11 as constraints (optional)
-  layout::OptimizerSettings settings;
+  double circle_accuracy = layout::LayoutSpec{}.circle_accuracy;  //!< [m] of the detail layout (LayoutSpec's)
+  layout::OptimizerSettings settings;                              // of the detail layout's algorithm
 };
 
 // The floor a unit is pinned to (its own `floor`, else its subsystem's pin),

@@ -177,11 +177,11 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
     if (const auto v = o->find("seed")) st.seed = static_cast<std::uint64_t>(integer_in(*v, 0, 2000000000));
     if (const auto v = o->find("runs")) st.runs = integer_in(*v, 1, 10000);
     if (const auto v = o->find("circle_accuracy")) {
-      st.circle_accuracy = v->quantity(dim::length);
-      if (!(st.circle_accuracy > 0)) v->fail("must be positive (m)");
+      spec.circle_accuracy = v->quantity(dim::length);
+      if (!(spec.circle_accuracy > 0)) v->fail("must be positive (m)");
     }
     if (const auto v = o->find("iterations")) st.iterations = integer_in(*v, 0, 100000000);
-    st.patience = layout::read_count_or_auto(*o, "patience", st.patience, 1, 100000000, -1);
+    st.patience = layout::read_count_or_auto(*o, "patience", st.patience, 1, 100000000);
     st.local_evaluations = layout::read_count_or_auto(*o, "local_evaluations", st.local_evaluations, 10, 100000000);
   }
 }

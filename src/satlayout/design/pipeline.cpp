@@ -240,7 +240,7 @@ class Pipeline {
     const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(text, rel(input)));
     bus::BusDesignOptions opt;
     opt.seed = spec.settings.seed;
-    opt.runs = spec.settings.runs;
+    opt.runs = spec.settings.runs.value_or(0);
     const std::size_t per_run = static_cast<std::size_t>(std::max(1, spec.settings.iterations));
     Progress progress("stage 1/4 bus", static_cast<std::size_t>(opt.runs) * per_run, progress_wanted(options_.quiet));
     opt.progress = [&](int attempt, int run, int step, double merit) {

@@ -2,6 +2,7 @@
 
 #include "satlayout/core/rotation.hpp"
 #include "satlayout/layout/exact_geometry.hpp"
+#include "satlayout/layout/internal/layout_problem_probe.hpp"
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/penalty_terms.hpp"
 #include "satlayout/mass/mass_properties.hpp"
@@ -76,7 +77,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   const std::size_t n = spec_.components.size();
   if (n == 0) throw std::invalid_argument("a layout problem needs components");
   length_ref_ = layout::length_scale(spec_);
-  contact_skin_ = kContactSkin * spec_.settings.circle_accuracy;
+  contact_skin_ = kContactSkin * spec_.circle_accuracy;
   by_face_.assign(spec_.domains.size(), {});
   domain_frames_ = domain_frames(spec_);
   circles_.resize(n);
@@ -91,7 +92,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
     if (c.shape == ComponentShape::cylinder)
       circles_[i] = {LocalCircle{Eigen::Vector2d::Zero(), c.radius}};
     else
-      circles_[i] = cover_box(c.size.x(), c.size.y(), spec_.settings.circle_accuracy);
+      circles_[i] = cover_box(c.size.x(), c.size.y(), spec_.circle_accuracy);
     bound_radius_[i] = circle_bound_radius(circles_[i]);
     half_extent_[i] = circle_half_extent(circles_[i]);
     own_inertia_P_[i] = own_inertia_P(component_part(spec_, i, 0, 0, 0)).diagonal();
@@ -122,7 +123,6 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   total_mass_ = placed_mass + fixed_mass_;
   inertia_ref_ = placed_mass * length_ref_ * length_ref_;
   moment_resolution_base_ = layout::moment_resolution_base(spec_);
-  spec_.settings = resolve_auto(spec_.settings, movable_.size(), spec_.objective);
 }
 
 void LayoutProblem::to_variables(const Pose& q, std::vector<double>& x) const {
@@ -175,13 +175,13 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&
   }
 }
 
-std::size_t LayoutProblem::candidate_pairs(const Pose& q) const {
+std::size_t LayoutProblemProbe::candidate_pairs(const LayoutProblem& p, const Pose& q) {
   std::size_t count = 0;
-  for_each_candidate_pair(q, thread_workspace(), [&](std::size_t, std::size_t) { ++count; });
+  p.for_each_candidate_pair(q, LayoutProblem::thread_workspace(), [&](std::size_t, std::size_t) { ++count; });
   return count;
 }
 
-LayoutProblem::ContactListCounts LayoutProblem::thread_contact_list_counts() { return thread_workspace().counts; }
+ContactListCounts LayoutProblemProbe::thread_contact_list_counts() { return LayoutProblem::thread_workspace().counts; }
 
 std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) const {
   const Eigen::Matrix2d R = rotation_2d(q[3 * i + 2]);
@@ -196,10 +196,10 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
   return evaluate_with(q, r, grad_q, detail, margin, objective_weight, thread_workspace(), false);
 }
 
-double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
-                                         double objective_weight) const {
-  Workspace fresh;
-  return evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
+double LayoutProblemProbe::evaluate_reference(const LayoutProblem& p, const Pose& q, double r, Pose* grad_q,
+                                              Evaluation* detail, double margin, double objective_weight) {
+  LayoutProblem::Workspace fresh;
+  return p.evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
 }
 
 void LayoutProblem::mass_moments(const Pose& q, const std::vector<Eigen::Vector2d>& turn,

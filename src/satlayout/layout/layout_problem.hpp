@@ -70,11 +70,6 @@ class LayoutProblem {
   // thread (layout_problem.cpp), and results do not depend on them.
   double evaluate(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
                   double margin = 0, double objective_weight = 1) const;
-  // The same φ computed the straightforward way (every part pair of a face,
-  // every circle against every boundary, fresh buffers): what the pruned
-  // evaluate is tested and benchmarked against.
-  double evaluate_reference(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
-                            double margin = 0, double objective_weight = 1) const;
   // φ over the continuous variables, the rest of the pose taken from `base`.
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
                double margin = 0, double objective_weight = 1) const;
@@ -101,20 +96,14 @@ class LayoutProblem {
   // or jitter one (positions and, where allowed, rotations).
   void random_move(Pose& q, Rng& rng) const;
   bool has_moves() const { return !movable_.empty(); }
-  // Parts whose position or angle is free (what resolve_auto sizes by).
+  // Parts whose position or angle is free (what the auto settings of the
+  // algorithm are chosen by: optimize/layout_algorithm_settings.hpp).
   std::size_t movable_parts() const { return movable_.size(); }
 
-  // Number of part pairs the broad phase passed on to the circle test at q.
-  std::size_t candidate_pairs(const Pose& q) const;
-  // How the evaluations on the calling thread (not the reference ones) came
-  // by their contact lists: kept, updated for a few drifted parts, built
-  // whole; counted over every problem since the thread started.
-  struct ContactListCounts {
-    std::uint64_t kept = 0, updated = 0, built = 0;
-  };
-  static ContactListCounts thread_contact_list_counts();
-
  private:
+  // The straightforward evaluation and the counters that tests and
+  // benchmarks compare the pruned one with (layout/internal/layout_problem_probe.hpp).
+  friend struct LayoutProblemProbe;
   void random_place(std::size_t i, Pose& q, Rng& rng) const;
   struct Workspace;                       // per-thread scratch of evaluate (layout_problem.cpp)
   static Workspace& thread_workspace();

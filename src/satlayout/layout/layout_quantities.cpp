@@ -29,7 +29,7 @@ double com_box_excess(const ComBox& box, const Eigen::Vector2d& c) {
 }
 
 double moment_resolution_base(const LayoutSpec& spec) {
-  return 2 * component_mass(spec) * length_scale(spec) * spec.settings.tolerance;
+  return 2 * component_mass(spec) * length_scale(spec) * spec.tolerance;
 }
 
 double moment_resolution(double base, const Eigen::Matrix3d& I, Eigen::Matrix3d* d_inertia) {

@@ -27,135 +27,6 @@ void validate_footprint(const std::string& at, const Footprint& f) {
 
 }  // namespace
 
-void validate(const OptimizerSettings& s) {
-  const std::string at = "optimizer.";
-  if (s.runs < 0 || s.runs > 10000)
-    invalid_field(at + "runs", std::to_string(s.runs), "must lie in [1, 10000] (0: auto)");
-  require_positive(at + "circle_accuracy", s.circle_accuracy, "m");
-  require_non_negative(at + "tolerance", s.tolerance, "m");
-  require_positive(at + "penalty_start", s.penalty_start);
-  if (!(s.penalty_growth > 1) || !std::isfinite(s.penalty_growth))
-    invalid_field(at + "penalty_growth", value_text(s.penalty_growth), "must be greater than 1");
-  require_positive(at + "penalty_max", s.penalty_max);
-  if (s.penalty_max < s.penalty_start)
-    invalid_field(at + "penalty_max", value_text(s.penalty_max), "must not be below penalty_start");
-  require_at_least(at + "iterations", s.iterations, 0);
-  if (s.patience < 1 && s.patience != -1)
-    invalid_field(at + "patience", std::to_string(s.patience), "must be at least 1 or auto (-1)");
-  if (s.local_evaluations != 0 && s.local_evaluations < 10)
-    invalid_field(at + "local_evaluations", std::to_string(s.local_evaluations), "must be at least 10 (0: auto)");
-  if (!((s.anneal_violation_target > 0 && std::isfinite(s.anneal_violation_target)) || s.anneal_violation_target == -1))
-    invalid_field(at + "anneal_violation_target", value_text(s.anneal_violation_target),
-                  "must be positive and finite (normalised) or auto (-1)");
-  if (!(s.anneal_penalty_span >= 1) || !std::isfinite(s.anneal_penalty_span))
-    invalid_field(at + "anneal_penalty_span", value_text(s.anneal_penalty_span), "must be at least 1");
-  require_at_least(at + "polish_rounds", s.polish_rounds, 1);
-  require_at_least(at + "polish_evaluation_factor", s.polish_evaluation_factor, 1);
-  require_non_negative(at + "polish_margin", s.polish_margin);
-  if (!(s.polish_overlap > 0 && s.polish_overlap <= 1))
-    invalid_field(at + "polish_overlap", value_text(s.polish_overlap), "must lie in (0, 1] (a share of tolerance)");
-  if (!(s.dense_move_share >= 0 && s.dense_move_share <= 1))
-    invalid_field(at + "dense_move_share", value_text(s.dense_move_share), "must lie in [0, 1] (a share of the moves)");
-  if (!(s.similar_area >= 0 && s.similar_area < 1))
-    invalid_field(at + "similar_area", value_text(s.similar_area), "must lie in [0, 1) (a share of the larger area)");
-  if (s.screen_moves < 0 || s.screen_moves > 1000)
-    invalid_field(at + "screen_moves", std::to_string(s.screen_moves), "must lie in [1, 1000] (1: off; 0: auto)");
-  require_at_least(at + "repair_iterations", s.repair_iterations, 0);
-  require_at_least(at + "repair_patience", s.repair_patience, 1);
-  require_at_least(at + "repair_relocations", s.repair_relocations, 0);
-  if (s.refine_circles < 1 || s.refine_circles > 16)
-    invalid_field(at + "refine_circles", std::to_string(s.refine_circles), "must lie in [1, 16] (1: off)");
-  if (s.chains < 0 || s.chains > 64)
-    invalid_field(at + "chains", std::to_string(s.chains), "must lie in [1, 64] (0: auto)");
-  if (s.candidates < 0 || s.candidates > 64)
-    invalid_field(at + "candidates", std::to_string(s.candidates), "must lie in [1, 64] (0: auto)");
-  require_non_negative(at + "time_limit", s.time_limit, "s");
-  if (s.max_evaluations < 0)
-    invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
-  if (s.stall_window < -1)
-    invalid_field(at + "stall_window", std::to_string(s.stall_window), "must be at least 0 (0: off) or auto (-1)");
-  if (!((s.stall_tolerance >= 0 && s.stall_tolerance < 1) || s.stall_tolerance == -1))
-    invalid_field(at + "stall_tolerance", value_text(s.stall_tolerance), "must lie in [0, 1) or be auto (-1)");
-  if (s.refine_evaluations < -1)
-    invalid_field(at + "refine_evaluations", std::to_string(s.refine_evaluations),
-                  "must be at least 0 (0: no refine stage) or auto (-1)");
-  if (!(s.refine_cooling > 0 && s.refine_cooling <= 1))
-    invalid_field(at + "refine_cooling", value_text(s.refine_cooling), "must lie in (0, 1]");
-  if (!((s.refine_work > 0 && std::isfinite(s.refine_work)) || s.refine_work == -1))
-    invalid_field(at + "refine_work", value_text(s.refine_work),
-                  "must be positive and finite (evaluations x parts) or auto (-1)");
-  if (s.swap_tries < -1)
-    invalid_field(at + "swap_tries", std::to_string(s.swap_tries), "must be at least 0 (0: no swap descent) or auto (-1)");
-  if (!((s.reject_early >= 0 && std::isfinite(s.reject_early)) || s.reject_early == -1))
-    invalid_field(at + "reject_early", value_text(s.reject_early), "must be finite and at least 0 (0: off) or auto (-1)");
-  if (!((s.swap_doubles >= 0 && std::isfinite(s.swap_doubles)) || s.swap_doubles == -1))
-    invalid_field(at + "swap_doubles", value_text(s.swap_doubles),
-                  "must be finite and at least 0 (CoM-box tolerances; 0: off) or auto (-1)");
-  if (!(s.swap_similar_area >= 0 && s.swap_similar_area < 1))
-    invalid_field(at + "swap_similar_area", value_text(s.swap_similar_area),
-                  "must lie in [0, 1) (a share of the larger area)");
-}
-
-OptimizerSettings resolve_auto(OptimizerSettings s, std::size_t movable_parts, const Objective& objective) {
-  const bool moments_only = objective.w_products == 0;
-  // A products objective takes the settings of many parts at every size
-  // (docs/layout.md, "The decks below 20 parts").
-  const bool many = movable_parts >= kManyParts || !moments_only;
-  const int long_solve = 400;  // L-BFGS evaluations of a step below kManyParts and in the refine stage
-  if (s.local_evaluations == 0) s.local_evaluations = many ? 100 : long_solve;
-  if (s.screen_moves == 0) s.screen_moves = many ? 8 : 1;
-  const bool small_products = !moments_only && movable_parts < kManyParts;
-  // A products objective from kRefineFullParts to below kLongDescentParts:
-  // its runs are short, so two chains, a longer window and more refine work.
-  const bool mid_products = !moments_only && movable_parts >= kRefineFullParts && movable_parts < kLongDescentParts;
-  if (s.stall_window < 0) {
-    // A products objective below kManyParts: its steps are cheap and its
-    // chains stall in a draw, so the window is bounded by work instead.
-    const std::size_t work_window = small_products ? kSmallProductsStallWork / std::max<std::size_t>(1, movable_parts)
-                                    : mid_products ? kMidProductsStallWindow
-                                                   : 0;
-    s.stall_window = static_cast<int>(std::max({std::size_t{100}, movable_parts, work_window}));
-  }
-  if (s.patience < 0) {
-    // A chain out of patience stops before its stall window could: below
-    // kManyParts a products objective keeps the window's length.
-    s.patience = small_products ? std::max(kPatience, s.stall_window + kSmallProductsPatienceMargin) : kPatience;
-  }
-  if (s.local_solver == LocalSolver::automatic) s.local_solver = many ? LocalSolver::lbfgspp : LocalSolver::nlopt;
-  if (s.refine_evaluations < 0) s.refine_evaluations = many ? long_solve : 0;
-  if (s.refine_work < 0) {
-    const double parts = static_cast<double>(std::max<std::size_t>(1, movable_parts));
-    // Below kManyParts the stage does not run; its value stays kRefineWork / parts.
-    const double more = !many         ? 1.0
-                        : mid_products ? kMidProductsRefineFactor
-                                       : std::max(1.0, static_cast<double>(kRefineFullParts) / parts);
-    s.refine_work = kRefineWork / parts * more;
-  }
-  if (s.anneal_violation_target < 0)
-    s.anneal_violation_target = many && moments_only ? kLooseViolationTarget : kViolationTarget;
-  const bool long_descent = movable_parts >= kLongDescentParts;
-  const bool loose = s.anneal_violation_target >= kLooseViolationTarget;
-  const double per_part = loose ? kLooseStallTolerancePerPart : kStallTolerancePerPart;
-  if (s.stall_tolerance < 0)
-    s.stall_tolerance = long_descent ? per_part * static_cast<double>(movable_parts) : kStallTolerance;
-  if (s.swap_tries < 0)
-    s.swap_tries = long_descent ? static_cast<int>(loose ? kLooseDescentWork / movable_parts
-                                                         : kLongDescentTries * movable_parts)
-                   : many       ? static_cast<int>(kSwapWork / movable_parts)
-                                : 0;
-  if (s.reject_early < 0) s.reject_early = movable_parts >= kRejectEarlyParts ? kRejectEarly : 0;
-  const bool short_runs = many && movable_parts < kRefineFullParts;
-  if (s.swap_doubles < 0) s.swap_doubles = short_runs && !moments_only ? kSwapDoubles : 0;
-  if (s.runs == 0) s.runs = short_runs && moments_only ? kSmallProblemRuns : 1;
-  if (s.candidates == 0) s.candidates = short_runs && s.runs > 1 ? 1 : 2;
-  if (s.chains == 0)  // (!many: the moments alone below kManyParts)
-    s.chains = s.runs != 1                                    ? 1
-               : (short_runs && !moments_only) || mid_products ? kProductsChains
-               : !many                                        ? kSmallMomentsChains
-                                                              : 1;
-  return s;
-}
-
 void validate(const LayoutSpec& spec) {
   if (spec.domains.empty()) invalid_field("domains", "[]", "must list at least one domain");
   if (spec.components.empty()) invalid_field("components", "[]", "must list at least one component");
@@ -239,7 +110,8 @@ void validate(const LayoutSpec& spec) {
   if (!(o.w_products + o.w_moments > 0))
     invalid_field("objective", fmt::format("products {}, moments {}", o.w_products, o.w_moments),
                   "at least one weight must be positive");
-  validate(spec.settings);
+  require_positive("optimizer.circle_accuracy", spec.circle_accuracy, "m");
+  require_non_negative("optimizer.tolerance", spec.tolerance, "m");
 }
 
 Pose spec_pose(const LayoutSpec& spec) {

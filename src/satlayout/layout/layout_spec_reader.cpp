@@ -221,18 +221,19 @@ double read_positive_number(const SpecNode& n, std::string_view key, double fall
 }
 
 // The number at `key` of n, which must pass `ok` (else the error says
-// `rule`), or `auto` (-1, resolve_auto); fallback when absent.
-double read_number_or_auto(const SpecNode& n, std::string_view key, double fallback, bool (*ok)(double),
-                           std::string_view rule) {
+// `rule`), or `auto` (empty); fallback when absent.
+std::optional<double> read_number_or_auto(const SpecNode& n, std::string_view key, std::optional<double> fallback,
+                                          bool (*ok)(double), std::string_view rule) {
   const auto v = n.find(key);
   if (!v) return fallback;
-  if (v->is_scalar() && v->text() == "auto") return -1;
+  if (v->is_scalar() && v->text() == "auto") return std::nullopt;
   const double x = v->number();
   if (!ok(x)) v->fail(std::string(rule) + " or auto");
   return x;
 }
 
-OptimizerSettings read_settings(const SpecNode& n) {
+// The `optimizer:` block: its problem entries into spec, the rest into s.
+void read_optimizer(const SpecNode& n, LayoutSpec& spec, OptimizerSettings& s) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys({"seed", "runs", "circle_accuracy", "tolerance", "penalty_start", "penalty_growth", "penalty_max",
                 "iterations", "patience", "local_evaluations", "anneal_violation_target", "anneal_penalty_span",
@@ -240,7 +241,6 @@ OptimizerSettings read_settings(const SpecNode& n) {
                 "repair_patience", "repair_relocations", "refine_circles", "candidates", "chains", "local_solver", "time_limit", "max_evaluations", "stall_window",
                 "stall_tolerance", "refine_evaluations", "refine_cooling", "refine_work",
                 "swap_tries", "swap_similar_area", "swap_doubles", "reject_early", "note"});
-  OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
     if (k < 0) v->fail("must not be negative");
@@ -248,18 +248,18 @@ OptimizerSettings read_settings(const SpecNode& n) {
   }
   s.runs = read_count_or_auto(n, "runs", s.runs, 1, 10000);
   if (const auto v = n.find("circle_accuracy")) {
-    s.circle_accuracy = v->quantity(dim::length);
-    if (!(s.circle_accuracy > 0)) v->fail("must be positive (m)");
+    spec.circle_accuracy = v->quantity(dim::length);
+    if (!(spec.circle_accuracy > 0)) v->fail("must be positive (m)");
   }
   if (const auto v = n.find("tolerance")) {
-    s.tolerance = v->quantity(dim::length);
-    if (!(s.tolerance >= 0)) v->fail("must not be negative (m)");
+    spec.tolerance = v->quantity(dim::length);
+    if (!(spec.tolerance >= 0)) v->fail("must not be negative (m)");
   }
   s.penalty_start = read_positive_number(n, "penalty_start", s.penalty_start, 0);
   s.penalty_growth = read_positive_number(n, "penalty_growth", s.penalty_growth, 1);
   s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
-  s.patience = read_count_or_auto(n, "patience", s.patience, 1, 100000000, -1);
+  s.patience = read_count_or_auto(n, "patience", s.patience, 1, 100000000);
   s.local_evaluations = read_count_or_auto(n, "local_evaluations", s.local_evaluations, 10, 100000000);
   s.anneal_violation_target = read_number_or_auto(n, "anneal_violation_target", s.anneal_violation_target,
                                                   [](double x) { return x > 0; }, "must be positive (normalised)");
@@ -277,12 +277,8 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.candidates = read_count_or_auto(n, "candidates", s.candidates, 1, 64);
   s.chains = read_count_or_auto(n, "chains", s.chains, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
-  if (const auto v = n.find("local_solver")) {
-    const std::string solver = v->choice({"auto", "nlopt", "lbfgspp"});
-    s.local_solver = solver == "lbfgspp" ? LocalSolver::lbfgspp
-                     : solver == "nlopt" ? LocalSolver::nlopt
-                                         : LocalSolver::automatic;
-  }
+  if (const auto v = n.find("local_solver"))
+    s.local_solver = local_solver_named(v->choice({"auto", kLocalSolverNames[0].second, kLocalSolverNames[1].second}));
   if (const auto v = n.find("time_limit")) {
     s.time_limit = v->quantity(dim::time);
     if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");
@@ -291,29 +287,28 @@ OptimizerSettings read_settings(const SpecNode& n) {
     s.max_evaluations = v->integer();
     if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
   }
-  s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000, -1);
+  s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000);
   s.stall_tolerance = read_number_or_auto(n, "stall_tolerance", s.stall_tolerance,
                                           [](double x) { return x >= 0 && x < 1; }, "must lie in [0, 1)");
-  s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000, -1);
+  s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000);
   if (const auto v = n.find("refine_cooling")) s.refine_cooling = v->number();
   s.refine_work = read_number_or_auto(n, "refine_work", s.refine_work, [](double x) { return x > 0; },
                                       "must be positive (evaluations x parts)");
-  s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
+  s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000);
   if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
   s.swap_doubles = read_number_or_auto(n, "swap_doubles", s.swap_doubles, [](double x) { return x >= 0; },
                                        "must be at least 0 (CoM-box tolerances; 0: off)");
   s.reject_early = read_number_or_auto(n, "reject_early", s.reject_early, [](double x) { return x >= 0; },
                                        "must be at least 0 (0: off)");
-  return s;
 }
 
 }  // namespace
 
-int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi,
-                       int auto_value) {
+std::optional<int> read_count_or_auto(const SpecNode& n, std::string_view key, std::optional<int> fallback,
+                                      long long lo, long long hi) {
   const auto v = n.find(key);
   if (!v) return fallback;
-  if (v->is_scalar() && v->text() == "auto") return auto_value;
+  if (v->is_scalar() && v->text() == "auto") return std::nullopt;
   const std::string rule = fmt::format("must lie in [{}, {}] or be auto", lo, hi);
   long long k = 0;
   try {
@@ -325,7 +320,7 @@ int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, lo
   return static_cast<int>(k);
 }
 
-LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
+LayoutFile read_layout_file(const SpecNode& root, SpecForm form) {
   if (!root.is_map()) root.fail("a layout file must be a map");
   if (form == SpecForm::input)
     root.allow_keys({"description", "domains", "components", "fixed_parts", "constraints", "objective", "optimizer"});
@@ -333,7 +328,8 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
     root.allow_keys({"format", "source", "description", "domains", "components", "fixed_parts", "requirements",
                      "objective_terms", "optimizer", "objective", "feasible", "constraints", "mass_properties",
                      "runs", "statistics", "units", "interrupted", "runs_requested", "design"});
-  LayoutSpec spec;
+  LayoutFile file;
+  LayoutSpec& spec = file.spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");
 
@@ -361,17 +357,24 @@ LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) {
   else
     root.fail(form == SpecForm::input ? "missing key 'objective' (products, moments or weights)"
                                       : "missing key 'objective_terms'");
-  if (const auto s = root.find("optimizer")) spec.settings = read_settings(*s);
+  if (const auto s = root.find("optimizer")) read_optimizer(*s, spec, file.settings);
   // The model's rules, reported at the line of the offending key (the
   // result form names two sections differently).
-  check_at_source(root, [&] { validate(spec); }, [form](const std::string& key) {
+  check_at_source(root, [&] {
+    validate(spec);
+    validate(file.settings);
+  }, [form](const std::string& key) {
     if (form == SpecForm::input) return key;
     if (key.rfind("constraints", 0) == 0) return "requirements" + key.substr(11);
     if (key.rfind("objective", 0) == 0) return "objective_terms" + key.substr(9);
     return key;
   });
-  return spec;
+  return file;
 }
+
+LayoutFile read_layout_file(const std::string& path, SpecForm form) { return read_layout_file(load_spec_file(path), form); }
+
+LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) { return read_layout_file(root, form).spec; }
 
 LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form) {
   return read_layout_spec(load_spec_file(path), form);

@@ -7,7 +7,9 @@
 
 #include "satlayout/io/spec_node.hpp"
 #include "satlayout/layout/layout_spec.hpp"
+#include "satlayout/layout/optimizer_settings.hpp"
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,12 +17,23 @@ namespace satlayout::layout {
 
 enum class SpecForm { input, result };
 
+// A layout file: the problem, and the settings of the algorithm that solves
+// it (the `optimizer:` block but its circle_accuracy and tolerance, which
+// are the problem's). Both checked by their validate() at the source.
+struct LayoutFile {
+  LayoutSpec spec;
+  OptimizerSettings settings;
+};
+LayoutFile read_layout_file(const SpecNode& root, SpecForm form = SpecForm::input);
+LayoutFile read_layout_file(const std::string& path, SpecForm form = SpecForm::input);
+
+// The problem alone (the whole file is read and checked all the same).
 LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form = SpecForm::input);
 LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form = SpecForm::input);
 
-// The count at `key` of n in [lo, hi], or `auto` (returned as auto_value: the
-// settings' "chosen by the problem's size", resolve_auto); fallback when absent.
-int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi,
-                       int auto_value = 0);
+// The count at `key` of n in [lo, hi], or `auto` (empty: the algorithm
+// chooses it by the problem, resolve() in optimize/); fallback when absent.
+std::optional<int> read_count_or_auto(const SpecNode& n, std::string_view key, std::optional<int> fallback,
+                                      long long lo, long long hi);
 
 }  // namespace satlayout::layout

@@ -58,7 +58,7 @@ Eigen::Vector3d inertia_angles(const Eigen::Matrix3d& I, double degenerate) {
 
 VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
   VerificationReport rep;
-  const double tol = spec.settings.tolerance;
+  const double tol = spec.tolerance;
   const std::size_t n = spec.components.size();
   std::vector<Footprint> fp(n);
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> box(n);

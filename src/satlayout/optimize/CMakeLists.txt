@@ -7,6 +7,8 @@ satlayout_add_layer(optimize
     annealing.cpp
     ranked_descent.cpp
     stall_window.cpp
+    layout_algorithm_settings.cpp
+    internal/layout_run_stages.cpp
     layout_optimizer.cpp
     layout_runs.cpp
     thruster_optimizer.cpp

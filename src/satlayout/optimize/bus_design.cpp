@@ -67,17 +67,18 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     d.primary_seconds += seconds_since(t0);
 
     d.layout = detail_layout_spec(spec, d.config, at.assignment);
-    d.layout.settings.seed = options.seed;
-    d.layout.settings.runs = options.runs;
+    layout::OptimizerSettings settings = spec.settings;
+    settings.seed = options.seed;
+    settings.runs = options.runs;
     const layout::LayoutProblem lp(d.layout);
-    d.layout.settings = lp.spec().settings;  // the "auto" settings as the runs use them
+    d.layout_settings = layout::resolve(settings, lp);
     d.runs.clear();
     t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < options.runs; ++k) {
       layout::RunProgress progress;
       if (options.progress)
         progress = [&, k, attempt](int step, double merit) { return options.progress(attempt, k, step, merit); };
-      d.runs.push_back(layout::optimize_layout_run(lp, options.seed + static_cast<std::uint64_t>(k), progress));
+      d.runs.push_back(layout::optimize_layout_run(lp, d.layout_settings, options.seed + static_cast<std::uint64_t>(k), progress));
     }
     d.detail_seconds += seconds_since(t0);
     d.statistics = layout::run_statistics(d.runs);

@@ -34,6 +34,7 @@ struct BusDesign {
   Assignment assignment;   // of the last attempt
   Assignment alternative;  // the other method on the same γ (MILP vs PSO comparison)
   layout::LayoutSpec layout;
+  layout::LayoutAlgorithmSettings layout_settings;  // what its runs used (the "auto" ones resolved)
   std::vector<layout::LayoutRun> runs;  // of the last attempt
   layout::RunStatistics statistics;
   Conditions conditions;                // of the best run

@@ -4,17 +4,47 @@
 // penalised function of LayoutProblem, then a polish that grows the penalty
 // weight (eq. 21, r <- c r while violated) until the circles overlap by less
 // than half the geometric tolerance, then the exact verification. Runs are
-// independent and reproducible: run k uses seed + k.
+// independent and reproducible: run k uses seed + k. The stages of a run
+// are functions of their own (optimize/internal/layout_run_stages.hpp).
 
 #include "satlayout/layout/layout_problem.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
-#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace satlayout::layout {
+
+// Why the annealing (its last stage: the chains, or the refine stage after
+// them) ended. The last three are stops the caller or a budget asked for;
+// they also cut the swap descent short.
+enum class StopReason {
+  iterations,        // every step of settings.iterations taken
+  patience,          // settings.patience steps without a better layout
+  stall,             // the stall window (settings.stall_window, stall_tolerance)
+  refine_work,       // the refine stage spent settings.refine_work
+  evaluation_limit,  // settings.max_evaluations
+  time_limit,        // settings.time_limit (the only machine-dependent one)
+  stopped,           // the caller's progress returned false
+};
+// Their names in result.json ("stop"): the one table.
+inline constexpr std::array<std::pair<StopReason, std::string_view>, 7> kStopReasonNames{{
+    {StopReason::iterations, "iterations"},
+    {StopReason::patience, "patience"},
+    {StopReason::stall, "stall"},
+    {StopReason::refine_work, "refine_work"},
+    {StopReason::evaluation_limit, "evaluation_limit"},
+    {StopReason::time_limit, "time_limit"},
+    {StopReason::stopped, "stopped"},
+}};
+std::string_view stop_reason_name(StopReason reason);
+// A stop the caller or a budget asked for (not the annealing's own end).
+bool asked_for(StopReason reason);
 
 // One annealing chain of a run (settings.chains) at its end.
 struct ChainSummary {
@@ -44,16 +74,16 @@ struct LayoutRun {
   double final_penalty = 0;   // r at the end
   std::vector<ChainSummary> chains;  // settings.chains of them
   int best_chain = 0;                // the one (the lowest merit, the first of equals) the stages after go on from
-  // Why the annealing (its last stage) ended: "iterations", "patience", "stall", "refine_work",
-  // "evaluation_limit", "time_limit" (the only machine-dependent one) or
-  // "stopped" (the caller's progress returned false).
-  std::string stop_reason;
+  StopReason stop_reason = StopReason::iterations;
 };
 
 // step, best merit -> false to stop the annealing early.
 using RunProgress = std::function<bool(int step, double best_merit)>;
 
-LayoutRun optimize_layout_run(const LayoutProblem& problem, std::uint64_t seed, const RunProgress& progress = {});
+// One run on `problem` with `settings` (resolved for it: resolve(given,
+// problem_facts(problem)); validated here).
+LayoutRun optimize_layout_run(const LayoutProblem& problem, const LayoutAlgorithmSettings& settings, std::uint64_t seed,
+                              const RunProgress& progress = {});
 
 struct RunStatistics {
   int runs = 0;

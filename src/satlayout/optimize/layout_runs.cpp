@@ -12,17 +12,23 @@
 
 namespace satlayout::layout {
 
-LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options) {
+LayoutRunSet run_layouts(const LayoutSpec& spec, const OptimizerSettings& settings, const LayoutRunOptions& options) {
   validate(spec);
-  return run_layouts(std::make_shared<const LayoutProblem>(spec), options);
+  validate(settings);
+  auto problem = std::make_shared<const LayoutProblem>(spec);
+  const LayoutAlgorithmSettings resolved = resolve(settings, *problem);
+  return run_layouts(std::move(problem), resolved, options);
 }
 
-LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutRunOptions& options) {
+LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutAlgorithmSettings& resolved,
+                         const LayoutRunOptions& options) {
   if (options.threads < 0)
     invalid_field("threads", std::to_string(options.threads), "must not be negative (0: one a hardware thread)");
+  validate(resolved);
   LayoutRunSet set;
   set.problem = std::move(problem);
-  const auto& settings = set.problem->spec().settings;
+  set.settings = resolved;
+  const auto& settings = set.settings;
   set.requested_runs = settings.runs;
   std::atomic<bool> stop_seen{false};
   std::mutex progress_mutex;
@@ -37,7 +43,7 @@ LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const Lay
     if (stopped()) return;
     const std::uint64_t seed = settings.seed + static_cast<std::uint64_t>(k);
     bool cut = false;
-    LayoutRun run = optimize_layout_run(*set.problem, seed, [&](int step, double merit) {
+    LayoutRun run = optimize_layout_run(*set.problem, settings, seed, [&](int step, double merit) {
       if (options.progress) {
         const std::lock_guard lock(progress_mutex);
         options.progress(k, step, merit);

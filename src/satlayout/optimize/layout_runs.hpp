@@ -3,9 +3,11 @@
 // optimize` does between reading the spec and writing the files, for any
 // caller that builds a LayoutSpec in code (the bus design, the pipeline).
 //
-//   LayoutSpec spec = ...;                 // validate(spec) is called here
-//   LayoutRunSet set = run_layouts(spec);  // spec.settings.runs runs, seeds seed, seed+1, ...
-//   const LayoutRun& best = set.best();    // feasible first, then lowest f
+//   LayoutSpec spec = ...;                           // the problem
+//   OptimizerSettings settings;                      // the algorithm's, `auto` where empty
+//   LayoutRunSet set = run_layouts(spec, settings);  // validates both; settings.runs runs,
+//                                                    // seeds seed, seed+1, ...
+//   const LayoutRun& best = set.best();              // feasible first, then lowest f
 //   write_layout_run_files(set, "out");    // report/layout_run_files.hpp
 //
 // Run k uses seed + k, so a set is reproducible run by run. The runs go in
@@ -39,6 +41,7 @@ struct LayoutRunOptions {
 
 struct LayoutRunSet {
   std::shared_ptr<const LayoutProblem> problem;  // the problem the runs solved (spec, circles)
+  LayoutAlgorithmSettings settings;              // what the runs used (every auto resolved)
   std::vector<LayoutRun> runs;                   // the finished runs, in seed order
   RunStatistics statistics;                      // over `runs`
   int requested_runs = 0;
@@ -50,10 +53,14 @@ struct LayoutRunSet {
   const LayoutRun& best() const { return runs.at(statistics.best_run); }
 };
 
-// spec.settings.runs runs from spec.settings.seed. Validates the spec first
-// (InputError naming field, value and rule).
-LayoutRunSet run_layouts(const LayoutSpec& spec, const LayoutRunOptions& options = {});
-// The same on a problem already built (shared so the set can keep it).
-LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutRunOptions& options = {});
+// settings.runs runs from settings.seed, the settings resolved for the
+// problem (resolve). Validates both first (InputError naming field, value
+// and rule).
+LayoutRunSet run_layouts(const LayoutSpec& spec, const OptimizerSettings& settings,
+                         const LayoutRunOptions& options = {});
+// The same on a problem already built (shared so the set can keep it), with
+// settings already resolved for it.
+LayoutRunSet run_layouts(std::shared_ptr<const LayoutProblem> problem, const LayoutAlgorithmSettings& settings,
+                         const LayoutRunOptions& options = {});
 
 }  // namespace satlayout::layout

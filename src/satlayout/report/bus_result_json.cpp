@@ -137,7 +137,7 @@ nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
 }
 
 nlohmann::json bus_result_json(const BusSpec& spec, const BusDesign& d) {
-  nlohmann::json j = layout::layout_result_json(d.layout, d.best().pose, d.best().report);
+  nlohmann::json j = layout::layout_result_json(d.layout, d.layout_settings, d.best().pose, d.best().report);
   j["design"] = bus_design_json(spec, d);
   return j;
 }

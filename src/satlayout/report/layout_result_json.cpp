@@ -35,9 +35,9 @@ nlohmann::json constraint_json(const ConstraintCheck& c) {
           {"satisfied", c.satisfied}};
 }
 
-nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
-  nlohmann::json j;
-  if (!spec.description.empty()) j["description"] = spec.description;
+namespace {
+
+nlohmann::json domains_json(const LayoutSpec& spec) {
   auto domains = nlohmann::json::array();
   for (const auto& d : spec.domains) {
     auto keep = nlohmann::json::array();
@@ -48,7 +48,10 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
                        {"outline", footprint_json(d.outline)},
                        {"keep_outs", keep}});
   }
-  j["domains"] = domains;
+  return domains;
+}
+
+nlohmann::json components_json(const LayoutSpec& spec, const Pose& q) {
   auto comps = nlohmann::json::array();
   for (std::size_t i = 0; i < spec.components.size(); ++i) {
     const auto& c = spec.components[i];
@@ -70,11 +73,11 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
     cj["fixed"] = c.position_fixed;
     comps.push_back(cj);
   }
-  j["components"] = comps;
-  auto fixed = nlohmann::json::array();
-  for (const auto& p : spec.fixed_parts) fixed.push_back(to_json(p));
-  if (!fixed.empty()) j["fixed_parts"] = fixed;
+  return comps;
+}
 
+// The constraint definitions in the input form (`constraints:`).
+nlohmann::json requirements_json(const LayoutSpec& spec) {
   nlohmann::json req = nlohmann::json::object();
   if (spec.com.enabled) req["com"] = {{"expected", vec2(spec.com.expected)}, {"tolerance", vec2(spec.com.tolerance)}};
   auto pairs = [&](const std::vector<PairRule>& rules) {
@@ -98,58 +101,92 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& q) {
       if (spec.stability.include[k]) inc.push_back("g" + std::to_string(7 + k));
     req["stability"] = {{"region", spec.stability.region == StabilityRegion::a ? "A" : "B"}, {"include", inc}};
   }
-  j["requirements"] = req;
+  return req;
+}
+
+nlohmann::json run_json(const LayoutRun& r) {
+  auto chains = nlohmann::json::array();
+  for (const auto& c : r.chains) chains.push_back({{"steps", c.steps}, {"final_penalty", c.penalty}, {"merit", c.merit}});
+  return {{"seed", r.seed},
+          {"feasible", r.report.feasible},
+          {"objective", r.report.objective},
+          {"annealing_steps", r.annealing_steps},
+          {"dropped_candidates", r.dropped_candidates},
+          {"refine_steps", r.refine_steps},
+          {"given_up_steps", r.given_up_steps},
+          {"swap_tries", r.swap_tries},
+          {"swaps", r.swaps},
+          {"double_swaps", r.double_swaps},
+          {"given_up_swaps", r.given_up_swaps},
+          {"repair_steps", r.repair_steps},
+          {"widened_polishes", r.widened_polishes},
+          {"stop", std::string(stop_reason_name(r.stop_reason))},
+          {"local_evaluations", r.local_evaluations},
+          {"final_penalty", r.final_penalty},
+          {"deepest_overlap", r.report.deepest_overlap},
+          {"chains", chains},
+          {"best_chain", r.best_chain}};
+}
+
+}  // namespace
+
+nlohmann::json optimizer_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& s) {
+  return {{"seed", s.seed},
+          {"runs", s.runs},
+          {"circle_accuracy", spec.circle_accuracy},
+          {"tolerance", spec.tolerance},
+          {"penalty_start", s.penalty_start},
+          {"penalty_growth", s.penalty_growth},
+          {"penalty_max", s.penalty_max},
+          {"iterations", s.iterations},
+          {"patience", s.patience},
+          {"local_evaluations", s.local_evaluations},
+          {"anneal_violation_target", s.anneal_violation_target},
+          {"anneal_penalty_span", s.anneal_penalty_span},
+          {"polish_rounds", s.polish_rounds},
+          {"polish_evaluation_factor", s.polish_evaluation_factor},
+          {"polish_margin", s.polish_margin},
+          {"polish_overlap", s.polish_overlap},
+          {"time_limit", s.time_limit},
+          {"max_evaluations", s.max_evaluations},
+          {"stall_window", s.stall_window},
+          {"stall_tolerance", s.stall_tolerance},
+          {"refine_evaluations", s.refine_evaluations},
+          {"refine_cooling", s.refine_cooling},
+          {"refine_work", s.refine_work},
+          {"swap_tries", s.swap_tries},
+          {"swap_similar_area", s.swap_similar_area},
+          {"swap_doubles", s.swap_doubles},
+          {"reject_early", s.reject_early},
+          {"dense_move_share", s.dense_move_share},
+          {"similar_area", s.similar_area},
+          {"screen_moves", s.screen_moves},
+          {"repair_iterations", s.repair_iterations},
+          {"repair_patience", s.repair_patience},
+          {"repair_relocations", s.repair_relocations},
+          {"refine_circles", s.refine_circles},
+          {"candidates", s.candidates},
+          {"chains", s.chains},
+          {"local_solver", std::string(local_solver_name(s.local_solver))}};
+}
+
+nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& q) {
+  nlohmann::json j;
+  if (!spec.description.empty()) j["description"] = spec.description;
+  j["domains"] = domains_json(spec);
+  j["components"] = components_json(spec, q);
+  auto fixed = nlohmann::json::array();
+  for (const auto& p : spec.fixed_parts) fixed.push_back(to_json(p));
+  if (!fixed.empty()) j["fixed_parts"] = fixed;
+  j["requirements"] = requirements_json(spec);
   j["objective_terms"] = {{"products", spec.objective.w_products}, {"moments", spec.objective.w_moments}};
-  const auto& s = spec.settings;
-  // 0 (or the field's own mark, -1) is "auto" (resolve_auto): a spec the
-  // problem has not resolved yet.
-  auto count_or_auto = [](auto v, decltype(v) auto_value = 0) {
-    return v == auto_value ? nlohmann::json("auto") : nlohmann::json(v);
-  };
-  j["optimizer"] = {{"seed", s.seed},
-                    {"runs", count_or_auto(s.runs)},
-                    {"circle_accuracy", s.circle_accuracy},
-                    {"tolerance", s.tolerance},
-                    {"penalty_start", s.penalty_start},
-                    {"penalty_growth", s.penalty_growth},
-                    {"penalty_max", s.penalty_max},
-                    {"iterations", s.iterations},
-                    {"patience", count_or_auto(s.patience, -1)},
-                    {"local_evaluations", count_or_auto(s.local_evaluations)},
-                    {"anneal_violation_target", count_or_auto(s.anneal_violation_target, -1.0)},
-                    {"anneal_penalty_span", s.anneal_penalty_span},
-                    {"polish_rounds", s.polish_rounds},
-                    {"polish_evaluation_factor", s.polish_evaluation_factor},
-                    {"polish_margin", s.polish_margin},
-                    {"polish_overlap", s.polish_overlap},
-                    {"time_limit", s.time_limit},
-                    {"max_evaluations", s.max_evaluations},
-                    {"stall_window", count_or_auto(s.stall_window, -1)},
-                    {"stall_tolerance", count_or_auto(s.stall_tolerance, -1.0)},
-                    {"refine_evaluations", count_or_auto(s.refine_evaluations, -1)},
-                    {"refine_cooling", s.refine_cooling},
-                    {"refine_work", count_or_auto(s.refine_work, -1.0)},
-                    {"swap_tries", count_or_auto(s.swap_tries, -1)},
-                    {"swap_similar_area", s.swap_similar_area},
-                    {"swap_doubles", count_or_auto(s.swap_doubles, -1.0)},
-                    {"reject_early", count_or_auto(s.reject_early, -1.0)},
-                    {"dense_move_share", s.dense_move_share},
-                    {"similar_area", s.similar_area},
-                    {"screen_moves", count_or_auto(s.screen_moves)},
-                    {"repair_iterations", s.repair_iterations},
-                    {"repair_patience", s.repair_patience},
-                    {"repair_relocations", s.repair_relocations},
-                    {"refine_circles", s.refine_circles},
-                    {"candidates", count_or_auto(s.candidates)},
-                    {"chains", count_or_auto(s.chains)},
-                    {"local_solver", s.local_solver == LocalSolver::lbfgspp ? "lbfgspp"
-                                     : s.local_solver == LocalSolver::nlopt ? "nlopt"
-                                                                            : "auto"}};
+  j["optimizer"] = optimizer_json(spec, settings);
   return j;
 }
 
-nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, const VerificationReport& report,
-                                  const std::vector<LayoutRun>* runs, const RunStatistics* stats) {
+nlohmann::json layout_result_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& pose,
+                                  const VerificationReport& report, const std::vector<LayoutRun>* runs,
+                                  const RunStatistics* stats) {
   nlohmann::json j;
   j["format"] = kLayoutResultFormat;
   j["source"] = spec.source;
@@ -161,32 +198,10 @@ nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, cons
   for (const auto& c : report.constraints) cons.push_back(constraint_json(c));
   j["constraints"] = cons;
   j["mass_properties"] = to_json(report.mass_properties);
-  j.update(layout_spec_json(spec, pose));
+  j.update(layout_spec_json(spec, settings, pose));
   if (runs) {
     auto a = nlohmann::json::array();
-    for (const auto& r : *runs) {
-      auto chains = nlohmann::json::array();
-      for (const auto& c : r.chains) chains.push_back({{"steps", c.steps}, {"final_penalty", c.penalty}, {"merit", c.merit}});
-      a.push_back({{"seed", r.seed},
-                   {"feasible", r.report.feasible},
-                   {"objective", r.report.objective},
-                   {"annealing_steps", r.annealing_steps},
-                   {"dropped_candidates", r.dropped_candidates},
-                   {"refine_steps", r.refine_steps},
-                   {"given_up_steps", r.given_up_steps},
-                   {"swap_tries", r.swap_tries},
-                   {"swaps", r.swaps},
-                   {"double_swaps", r.double_swaps},
-                   {"given_up_swaps", r.given_up_swaps},
-                   {"repair_steps", r.repair_steps},
-                   {"widened_polishes", r.widened_polishes},
-                   {"stop", r.stop_reason},
-                   {"local_evaluations", r.local_evaluations},
-                   {"final_penalty", r.final_penalty},
-                   {"deepest_overlap", r.report.deepest_overlap},
-                   {"chains", chains},
-                   {"best_chain", r.best_chain}});
-    }
+    for (const auto& r : *runs) a.push_back(run_json(r));
     j["runs"] = a;
   }
   if (stats)

@@ -8,6 +8,7 @@
 // sense, unit, margin, satisfied}], `mass_properties`, runs and statistics
 // (no times: those go to timing.json, so the file is the same for a seed).
 
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 #include "satlayout/optimize/layout_optimizer.hpp"
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
@@ -23,12 +24,17 @@ inline constexpr const char* kLayoutResultFormat = "satlayout-layout-result-1";
 nlohmann::json footprint_json(const Footprint& f);
 nlohmann::json constraint_json(const ConstraintCheck& c);
 
-// The problem with every component at `pose`, in the input form.
-nlohmann::json layout_spec_json(const LayoutSpec& spec, const Pose& pose);
+// The `optimizer` block: the problem's two entries (circle_accuracy,
+// tolerance) and the settings the runs used.
+nlohmann::json optimizer_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings);
+
+// The problem with every component at `pose`, in the input form, and the
+// settings the runs used.
+nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& pose);
 
 // layout_spec_json + the verification; runs/statistics when given.
-nlohmann::json layout_result_json(const LayoutSpec& spec, const Pose& pose, const VerificationReport& report,
-                                  const std::vector<LayoutRun>* runs = nullptr,
+nlohmann::json layout_result_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& pose,
+                                  const VerificationReport& report, const std::vector<LayoutRun>* runs = nullptr,
                                   const RunStatistics* statistics = nullptr);
 
 

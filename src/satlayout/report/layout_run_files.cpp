@@ -25,7 +25,7 @@ std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v
 
 nlohmann::json layout_run_set_json(const LayoutRunSet& set) {
   const LayoutRun& best = set.best();
-  auto j = layout_result_json(set.spec(), best.pose, best.report, &set.runs, &set.statistics);
+  auto j = layout_result_json(set.spec(), set.settings, best.pose, best.report, &set.runs, &set.statistics);
   j["interrupted"] = set.interrupted;
   j["runs_requested"] = set.requested_runs;
   return j;

@@ -1,0 +1,111 @@
+#include "satlayout/layout/optimizer_settings.hpp"
+
+#include "satlayout/core/validation.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace satlayout::layout {
+namespace {
+
+// The value of a field, or nullptr when it is auto (the given form only).
+template <class T>
+const T* given(const std::optional<T>& v) {
+  return v ? &*v : nullptr;
+}
+template <class T>
+const T* given(const T& v) {
+  return &v;
+}
+
+bool finite_at_least(double x, double lo) { return x >= lo && std::isfinite(x); }
+
+// The rules of the fields that may be auto: each is checked when given.
+template <template <class> class Auto>
+void validate_auto_fields(const OptimizerSettingsOf<Auto>& s, const std::string& at) {
+  if (const int* v = given(s.runs); v && (*v < 1 || *v > 10000))
+    invalid_field(at + "runs", std::to_string(*v), "must lie in [1, 10000] or be auto");
+  if (const int* v = given(s.patience); v && *v < 1)
+    invalid_field(at + "patience", std::to_string(*v), "must be at least 1 or auto");
+  if (const int* v = given(s.local_evaluations); v && *v < 10)
+    invalid_field(at + "local_evaluations", std::to_string(*v), "must be at least 10 or auto");
+  if (const double* v = given(s.anneal_violation_target); v && !(*v > 0 && std::isfinite(*v)))
+    invalid_field(at + "anneal_violation_target", value_text(*v), "must be positive and finite (normalised) or auto");
+  if (const int* v = given(s.screen_moves); v && (*v < 1 || *v > 1000))
+    invalid_field(at + "screen_moves", std::to_string(*v), "must lie in [1, 1000] (1: off) or be auto");
+  if (const int* v = given(s.chains); v && (*v < 1 || *v > 64))
+    invalid_field(at + "chains", std::to_string(*v), "must lie in [1, 64] or be auto");
+  if (const int* v = given(s.candidates); v && (*v < 1 || *v > 64))
+    invalid_field(at + "candidates", std::to_string(*v), "must lie in [1, 64] or be auto");
+  if (const int* v = given(s.stall_window); v && *v < 0)
+    invalid_field(at + "stall_window", std::to_string(*v), "must be at least 0 (0: off) or auto");
+  if (const double* v = given(s.stall_tolerance); v && !(*v >= 0 && *v < 1))
+    invalid_field(at + "stall_tolerance", value_text(*v), "must lie in [0, 1) or be auto");
+  if (const int* v = given(s.refine_evaluations); v && *v < 0)
+    invalid_field(at + "refine_evaluations", std::to_string(*v), "must be at least 0 (0: no refine stage) or auto");
+  if (const double* v = given(s.refine_work); v && !(*v > 0 && std::isfinite(*v)))
+    invalid_field(at + "refine_work", value_text(*v), "must be positive and finite (evaluations x parts) or auto");
+  if (const int* v = given(s.swap_tries); v && *v < 0)
+    invalid_field(at + "swap_tries", std::to_string(*v), "must be at least 0 (0: no swap descent) or auto");
+  if (const double* v = given(s.reject_early); v && !finite_at_least(*v, 0))
+    invalid_field(at + "reject_early", value_text(*v), "must be finite and at least 0 (0: off) or auto");
+  if (const double* v = given(s.swap_doubles); v && !finite_at_least(*v, 0))
+    invalid_field(at + "swap_doubles", value_text(*v),
+                  "must be finite and at least 0 (CoM-box tolerances; 0: off) or auto");
+}
+
+template <template <class> class Auto>
+void validate_settings(const OptimizerSettingsOf<Auto>& s) {
+  const std::string at = "optimizer.";
+  validate_auto_fields(s, at);
+  require_positive(at + "penalty_start", s.penalty_start);
+  if (!(s.penalty_growth > 1) || !std::isfinite(s.penalty_growth))
+    invalid_field(at + "penalty_growth", value_text(s.penalty_growth), "must be greater than 1");
+  require_positive(at + "penalty_max", s.penalty_max);
+  if (s.penalty_max < s.penalty_start)
+    invalid_field(at + "penalty_max", value_text(s.penalty_max), "must not be below penalty_start");
+  require_at_least(at + "iterations", s.iterations, 0);
+  if (!(s.anneal_penalty_span >= 1) || !std::isfinite(s.anneal_penalty_span))
+    invalid_field(at + "anneal_penalty_span", value_text(s.anneal_penalty_span), "must be at least 1");
+  require_at_least(at + "polish_rounds", s.polish_rounds, 1);
+  require_at_least(at + "polish_evaluation_factor", s.polish_evaluation_factor, 1);
+  require_non_negative(at + "polish_margin", s.polish_margin);
+  if (!(s.polish_overlap > 0 && s.polish_overlap <= 1))
+    invalid_field(at + "polish_overlap", value_text(s.polish_overlap), "must lie in (0, 1] (a share of tolerance)");
+  if (!(s.dense_move_share >= 0 && s.dense_move_share <= 1))
+    invalid_field(at + "dense_move_share", value_text(s.dense_move_share), "must lie in [0, 1] (a share of the moves)");
+  if (!(s.similar_area >= 0 && s.similar_area < 1))
+    invalid_field(at + "similar_area", value_text(s.similar_area), "must lie in [0, 1) (a share of the larger area)");
+  require_at_least(at + "repair_iterations", s.repair_iterations, 0);
+  require_at_least(at + "repair_patience", s.repair_patience, 1);
+  require_at_least(at + "repair_relocations", s.repair_relocations, 0);
+  if (s.refine_circles < 1 || s.refine_circles > 16)
+    invalid_field(at + "refine_circles", std::to_string(s.refine_circles), "must lie in [1, 16] (1: off)");
+  require_non_negative(at + "time_limit", s.time_limit, "s");
+  if (s.max_evaluations < 0)
+    invalid_field(at + "max_evaluations", std::to_string(s.max_evaluations), "must not be negative (0: no limit)");
+  if (!(s.refine_cooling > 0 && s.refine_cooling <= 1))
+    invalid_field(at + "refine_cooling", value_text(s.refine_cooling), "must lie in (0, 1]");
+  if (!(s.swap_similar_area >= 0 && s.swap_similar_area < 1))
+    invalid_field(at + "swap_similar_area", value_text(s.swap_similar_area),
+                  "must lie in [0, 1) (a share of the larger area)");
+}
+
+}  // namespace
+
+std::string_view local_solver_name(LocalSolver solver) {
+  for (const auto& [s, name] : kLocalSolverNames)
+    if (s == solver) return name;
+  return "?";
+}
+
+std::optional<LocalSolver> local_solver_named(std::string_view name) {
+  for (const auto& [s, n] : kLocalSolverNames)
+    if (n == name) return s;
+  return std::nullopt;
+}
+
+void validate(const OptimizerSettingsOf<MaybeAuto>& settings) { validate_settings(settings); }
+void validate(const OptimizerSettingsOf<Resolved>& settings) { validate_settings(settings); }
+
+}  // namespace satlayout::layout
