@@ -318,19 +318,13 @@ void LayoutProblem::update_contacts(const Pose& q, Workspace& ws) const {
   update_boundary_list(spec_, domain_frames_, ws.scene, q, bound_radius_, half_extent_, ws.is_drifted, ws.contacts);
 }
 
-double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
-                                    double objective_weight, Workspace& ws, bool reference) const {
-  const std::size_t n = spec_.components.size();
-  const double L = length_ref_, Iref = inertia_ref_;
-  Pose& gq = ws.grad;
-  gq.assign(3 * n, 0.0);
-  ExteriorPenalty penalty(r, margin);
-
-  // Geometric and placement terms, straight on the pose. The overlap and
-  // domain terms over the contact list while it holds (only its circles
-  // placed), over the list updated for the drifted parts when few drifted
-  // (its circles and those of the drifted parts and their partners
-  // placed), else over a new one (every circle placed).
+void LayoutProblem::add_placement_terms(const Pose& q, Workspace& ws, bool reference, ExteriorPenalty& penalty,
+                                        Pose& gq) const {
+  const double L = length_ref_;
+  // The overlap and domain terms over the contact list while it holds (only
+  // its circles placed), over the list updated for the drifted parts when
+  // few drifted (its circles and those of the drifted parts and their
+  // partners placed), else over a new one (every circle placed).
   const bool listed = !reference && contact_list_holds(ws.contacts, id_, q, bound_radius_);
   const bool update = !reference && !listed && few_parts_drifted(q, ws);
   if (!reference) ++(listed ? ws.counts.kept : update ? ws.counts.updated : ws.counts.built);
@@ -362,12 +356,43 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   }
   add_pair_distance_term(spec_, q, L, penalty, gq);
   add_near_wall_term(spec_, q, L, penalty, gq);
+}
+
+void LayoutProblem::add_mass_gradient(const Pose& q, const MassSensitivity& sens, const Eigen::Vector3d& c,
+                                      const std::vector<Eigen::Matrix3d>& own_inertia, Pose& gq) const {
+  // Back through I_C = I_O − M(|c|²E − ccᵀ), c = F/M to every pose.
+  const double M = total_mass_;
+  const Eigen::Matrix3d& G = sens.d_inertia;
+  const Eigen::Vector3d dc = sens.d_com - M * (2 * G.trace() * c - 2 * G * c);
+  const Eigen::Vector3d dF = dc / M;
+  Eigen::Matrix3d Omega = Eigen::Matrix3d::Zero();
+  Omega(0, 1) = -1;
+  Omega(1, 0) = 1;
+  for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    const double m = spec_.components[i].mass;
+    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
+    const Eigen::Vector3d dp = m * dF + m * (2 * G.trace() * p - 2 * G * p);
+    gq[3 * i] += dp.x();
+    gq[3 * i + 1] += dp.y();
+    gq[3 * i + 2] += (G.cwiseProduct(Omega * own_inertia[i] - own_inertia[i] * Omega)).sum();
+  }
+}
+
+double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                                    double objective_weight, Workspace& ws, bool reference) const {
+  const std::size_t n = spec_.components.size();
+  const double L = length_ref_, Iref = inertia_ref_;
+  Pose& gq = ws.grad;
+  gq.assign(3 * n, 0.0);
+  ExteriorPenalty penalty(r, margin);
+  // Geometric and placement terms, straight on the pose.
+  add_placement_terms(q, ws, reference, penalty, gq);
 
   // Mass properties: first moment and inertia about the origin, then about the CoM.
   Eigen::Vector3d F;
   Eigen::Matrix3d IO;
   std::vector<Eigen::Matrix3d>& JB = ws.own_inertia_B;
-  mass_moments(q, scene.turn, JB, F, IO);
+  mass_moments(q, ws.scene.turn, JB, F, IO);
   const double M = total_mass_;
   const Eigen::Vector3d c = F / M;
   const Eigen::Matrix3d IC = IO - point_inertia(M, c);
@@ -387,22 +412,7 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
     *detail = {phi, f.exact, penalty.sum(), penalty.max_violation(), std::max(0.0, penalty.max_overlap()),
                penalty.max_other()};
   if (!grad_q) return phi;
-
-  // Back through I_C = I_O − M(|c|²E − ccᵀ), c = F/M to every pose.
-  const Eigen::Matrix3d& G = sens.d_inertia;
-  const Eigen::Vector3d dc = sens.d_com - M * (2 * G.trace() * c - 2 * G * c);
-  const Eigen::Vector3d dF = dc / M;
-  Eigen::Matrix3d Omega = Eigen::Matrix3d::Zero();
-  Omega(0, 1) = -1;
-  Omega(1, 0) = 1;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = spec_.components[i].mass;
-    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
-    const Eigen::Vector3d dp = m * dF + m * (2 * G.trace() * p - 2 * G * p);
-    gq[3 * i] += dp.x();
-    gq[3 * i + 1] += dp.y();
-    gq[3 * i + 2] += (G.cwiseProduct(Omega * JB[i] - JB[i] * Omega)).sum();
-  }
+  add_mass_gradient(q, sens, c, JB, gq);
   grad_q->assign(gq.begin(), gq.end());
   return phi;
 }

@@ -118,6 +118,12 @@ class LayoutProblem {
   void update_contacts(const Pose& q, Workspace& ws) const;
   double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
                        double objective_weight, Workspace& ws, bool reference) const;
+  // Of evaluate_with: the overlap, domain, pair-distance and near-wall terms
+  // at q (every part pair and circle when `reference`); the gradient of the
+  // mass terms (sens at CoM c) back to every pose entry.
+  void add_placement_terms(const Pose& q, Workspace& ws, bool reference, ExteriorPenalty& penalty, Pose& gq) const;
+  void add_mass_gradient(const Pose& q, const MassSensitivity& sens, const Eigen::Vector3d& c,
+                         const std::vector<Eigen::Matrix3d>& own_inertia, Pose& gq) const;
   // First moment F and inertia IO about the origin (fixed parts included) at
   // pose q, each part turned by turn[i] = (cos, sin); own_inertia[i]: part
   // i's own inertia in body axes.

@@ -25,11 +25,7 @@ void validate_footprint(const std::string& at, const Footprint& f) {
   require_finite(at + ".rotation_deg", r.angle);
 }
 
-}  // namespace
-
-void validate(const LayoutSpec& spec) {
-  if (spec.domains.empty()) invalid_field("domains", "[]", "must list at least one domain");
-  if (spec.components.empty()) invalid_field("components", "[]", "must list at least one component");
+void validate_domains(const LayoutSpec& spec) {
   std::set<std::string> faces;
   for (std::size_t d = 0; d < spec.domains.size(); ++d) {
     const Domain& dom = spec.domains[d];
@@ -43,6 +39,10 @@ void validate(const LayoutSpec& spec) {
     for (std::size_t k = 0; k < dom.keep_outs.size(); ++k)
       validate_footprint(fmt::format("{}.keep_outs[{}]", at, k), dom.keep_outs[k]);
   }
+}
+
+// The components and the fixed parts (no fixed part named like a component).
+void validate_parts(const LayoutSpec& spec) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < spec.components.size(); ++i) {
     const Component& c = spec.components[i];
@@ -67,6 +67,10 @@ void validate(const LayoutSpec& spec) {
     if (names.count(spec.fixed_parts[k].name))
       invalid_field(fmt::format("fixed_parts[{}].name", k), spec.fixed_parts[k].name,
                     fmt::format("fixed part '{}' has the name of a component", spec.fixed_parts[k].name));
+}
+
+// The pair and near-wall rules (`constraints.near`, `far`, `near_wall`).
+void validate_placement_rules(const LayoutSpec& spec) {
   const std::size_t n = spec.components.size();
   auto pairs = [&](const char* kind, const std::vector<PairRule>& rules) {
     for (std::size_t k = 0; k < rules.size(); ++k) {
@@ -91,6 +95,10 @@ void validate(const LayoutSpec& spec) {
                            : "the part's face is a rectangle: its walls are +x, -x, +y, -y (its own axes)");
     require_non_negative(at + ".distance", r.distance, "m");
   }
+}
+
+// The rules of the mass properties and the objective's weights.
+void validate_mass_rules(const LayoutSpec& spec) {
   if (spec.com.enabled) {
     if (!(spec.com.tolerance.minCoeff() >= 0) || !spec.com.tolerance.allFinite())
       invalid_field("constraints.com.tolerance", value_text(spec.com.tolerance), "tolerances must not be negative (m)");
@@ -110,6 +118,17 @@ void validate(const LayoutSpec& spec) {
   if (!(o.w_products + o.w_moments > 0))
     invalid_field("objective", fmt::format("products {}, moments {}", o.w_products, o.w_moments),
                   "at least one weight must be positive");
+}
+
+}  // namespace
+
+void validate(const LayoutSpec& spec) {
+  if (spec.domains.empty()) invalid_field("domains", "[]", "must list at least one domain");
+  if (spec.components.empty()) invalid_field("components", "[]", "must list at least one component");
+  validate_domains(spec);
+  validate_parts(spec);
+  validate_placement_rules(spec);
+  validate_mass_rules(spec);
   require_positive("optimizer.circle_accuracy", spec.circle_accuracy, "m");
   require_non_negative("optimizer.tolerance", spec.tolerance, "m");
 }

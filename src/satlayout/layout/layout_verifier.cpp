@@ -56,8 +56,10 @@ Eigen::Vector3d inertia_angles(const Eigen::Matrix3d& I, double degenerate) {
   return angles;
 }
 
-VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
-  VerificationReport rep;
+namespace {
+
+// The geometric checks of every face: pairs, containment, keep-outs.
+void add_geometric_checks(const LayoutSpec& spec, const Pose& q, VerificationReport& rep) {
   const double tol = spec.tolerance;
   const std::size_t n = spec.components.size();
   std::vector<Footprint> fp(n);
@@ -72,7 +74,6 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
     rep.constraints.push_back(make(std::move(name), separation, -tol, false, "m"));
     rep.constraints.back().components = std::move(which);
   };
-
   for (std::size_t d = 0; d < spec.domains.size(); ++d) {
     const Domain& dom = spec.domains[d];
     std::vector<std::size_t> on;
@@ -107,16 +108,11 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
     }
   }
   rep.deepest_overlap = deepest;
+}
 
-  const auto parts = all_parts(spec, q);
-  rep.mass_properties = compute_mass_properties(parts);
-  // One inertia-angle definition in the results: the verifier's, with the
-  // layout's moment resolution (degenerate moments form one eigenspace).
-  rep.mass_properties.inertia_angles_rad =
-      inertia_angles(rep.mass_properties.inertia_C, moment_resolution(spec, rep.mass_properties.inertia_C));
+// The CoM box, the pair distances and the near-wall rules.
+void add_placement_checks(const LayoutSpec& spec, const Pose& q, VerificationReport& rep) {
   const auto& mp = rep.mass_properties;
-  rep.objective = objective_value(spec.objective, mp);
-
   if (spec.com.enabled) {
     rep.constraints.push_back(make("com x error |x_m - x_e|", std::abs(mp.com_B.x() - spec.com.expected.x()),
                                    spec.com.tolerance.x(), true, "m"));
@@ -137,6 +133,11 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
     rep.constraints.push_back(make(fmt::format("near wall {} {}", spec.components[r.component].name, wall_name(r.wall)),
                                    dist, r.distance, true, "m"));
   }
+}
+
+// The inertia angles and the stability inequalities.
+void add_inertia_checks(const LayoutSpec& spec, VerificationReport& rep) {
+  const auto& mp = rep.mass_properties;
   if (spec.inertia_angle.enabled) {
     const Eigen::Vector3d& ang = mp.inertia_angles_rad;
     const char* axes[3] = {"x", "y", "z"};
@@ -150,6 +151,21 @@ VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
       if (spec.stability.include[k])
         rep.constraints.push_back(make(fmt::format("stability g{}", 7 + k), g[k], 0, true, ""));
   }
+}
+
+}  // namespace
+
+VerificationReport verify_layout(const LayoutSpec& spec, const Pose& q) {
+  VerificationReport rep;
+  add_geometric_checks(spec, q, rep);
+  rep.mass_properties = compute_mass_properties(all_parts(spec, q));
+  // One inertia-angle definition in the results: the verifier's, with the
+  // layout's moment resolution (degenerate moments form one eigenspace).
+  rep.mass_properties.inertia_angles_rad =
+      inertia_angles(rep.mass_properties.inertia_C, moment_resolution(spec, rep.mass_properties.inertia_C));
+  rep.objective = objective_value(spec.objective, rep.mass_properties);
+  add_placement_checks(spec, q, rep);
+  add_inertia_checks(spec, rep);
   rep.feasible = std::all_of(rep.constraints.begin(), rep.constraints.end(),
                              [](const ConstraintCheck& c) { return c.satisfied; });
   return rep;

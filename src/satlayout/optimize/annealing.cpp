@@ -26,107 +26,141 @@ void validate(const AnnealingOptions& o) {
     invalid_field("annealing.candidates", value_text(o.candidates), "must lie in [1, 64]");
 }
 
+namespace {
+
+// An annealing between its rounds.
+struct Walk {
+  std::vector<double> current;
+  double current_merit = 0;
+  double temperature = 0;      // from the options, or calibrated from the first uphill moves
+  std::vector<double> uphill;  // merit rises of the first moves, to set the temperature
+  int since_best = 0;
+  int step = 0;
+  bool stop = false;
+  AnnealingResult out;
+  // Of the round: its candidates, their merits and pre-drawn Metropolis numbers.
+  std::vector<std::vector<double>> candidates;
+  std::vector<double> merits, draws, bounds;
+};
+
+constexpr int kCalibration = 10;  // uphill moves that set the start temperature
+
+double temperature_at(const Walk& w, const AnnealingOptions& o, int step) {
+  const double progress = static_cast<double>(step) / std::max(1, o.iterations);
+  return w.temperature * std::pow(o.final_temperature_ratio, progress);
+}
+
+// One round: k moves from the current point (drawn in order from rng),
+// settled at once. True when their Metropolis numbers were drawn first.
+bool settle_round(Walk& w, std::size_t k_round, const AnnealingHooks& hooks, const AnnealingOptions& o, Rng& rng) {
+  for (std::size_t k = 0; k < k_round; ++k) {
+    w.candidates[k] = w.current;
+    hooks.move(w.candidates[k], rng);
+  }
+  // Early rejection: the round's Metropolis numbers first, in order, so
+  // each settle knows the merit it must end below.
+  const bool predrawn = hooks.settle_below && w.temperature > 0;
+  if (predrawn) {
+    for (std::size_t k = 0; k < k_round; ++k) {
+      w.draws[k] = uniform01(rng);
+      w.bounds[k] = w.current_merit - temperature_at(w, o, w.step + static_cast<int>(k)) * std::log(w.draws[k]);
+    }
+    settle_in_parallel(w.candidates, k_round, w.merits,
+                       [&](std::size_t k, std::vector<double>& x) { return hooks.settle_below(x, w.bounds[k]); });
+  } else {
+    settle_in_parallel(w.candidates, k_round, w.merits, hooks.settle);
+  }
+  return predrawn;
+}
+
+// The Metropolis test of candidate k at the current step; before the
+// temperature is known, an uphill move only calibrates it (rejected).
+bool metropolis(Walk& w, std::size_t k, bool predrawn, const AnnealingOptions& o, Rng& rng) {
+  const double merit = w.merits[k];
+  if (merit == std::numeric_limits<double>::infinity()) ++w.out.given_up;
+  const double delta = merit - w.current_merit;
+  if (delta <= 0) return true;
+  if (w.temperature <= 0) {
+    w.uphill.push_back(delta);
+    if (static_cast<int>(w.uphill.size()) >= kCalibration) {
+      // Accept a median uphill step with probability ½ at the start.
+      std::nth_element(w.uphill.begin(), w.uphill.begin() + w.uphill.size() / 2, w.uphill.end());
+      w.temperature = w.uphill[w.uphill.size() / 2] / std::log(2.0);
+    }
+    return false;
+  }
+  const double u = predrawn ? w.draws[k] : uniform01(rng);
+  return u < std::exp(-delta / temperature_at(w, o, w.step));
+}
+
+// The round's candidates examined in order as consecutive steps, until one
+// is accepted, the merit is rescaled or a stop: the later ones came from the
+// old point (accepted) or were scored with the old merit (rescaled).
+void examine_round(Walk& w, std::size_t k_round, bool predrawn, const AnnealingHooks& hooks,
+                   const AnnealingOptions& o, Rng& rng) {
+  AnnealingResult& out = w.out;
+  for (std::size_t k = 0; k < k_round; ++k, ++w.step) {
+    const bool accept = metropolis(w, k, predrawn, o, rng);
+    if (accept) {
+      w.current = std::move(w.candidates[k]);
+      w.current_merit = w.merits[k];
+      ++out.accepted;
+    }
+    if (w.current_merit < out.best_merit - o.improvement * std::abs(out.best_merit)) {
+      out.best = w.current;
+      out.best_merit = w.current_merit;
+      ++out.improvements;
+      w.since_best = 0;
+    } else {
+      ++w.since_best;
+    }
+    out.steps = w.step + 1;
+    bool rescaled = false;
+    if ((w.step + 1) % o.epoch == 0 && hooks.rescale && hooks.rescale(out.best)) {
+      out.best_merit = hooks.score(out.best);
+      w.current_merit = hooks.score(w.current);
+      if (w.current_merit < out.best_merit) {
+        out.best = w.current;
+        out.best_merit = w.current_merit;
+      }
+      w.since_best = 0;
+      rescaled = true;
+    }
+    if (hooks.progress && !hooks.progress(out.steps, out.best_merit)) w.stop = true;
+    if (w.since_best >= o.patience) w.stop = true;
+    if (w.stop || accept || rescaled) {
+      out.dropped += static_cast<int>(k_round - k - 1);
+      ++w.step;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
 AnnealingResult anneal(std::vector<double> start, const AnnealingHooks& hooks, const AnnealingOptions& options,
                        Rng& rng) {
   if (!hooks.move || !hooks.settle || !hooks.score) throw std::invalid_argument("anneal: move, settle and score are required");
   validate(options);
-
-  AnnealingResult out;
-  std::vector<double> current = std::move(start);
-  double current_merit = hooks.settle(current);
-  out.best = current;
-  out.best_merit = current_merit;
-
-  double temperature = options.initial_temperature;
-  std::vector<double> uphill;  // merit rises of the first moves, to set the temperature
-  const int calibration = 10;
-  int since_best = 0;
+  Walk w;
+  w.current = std::move(start);
+  w.current_merit = hooks.settle(w.current);
+  w.out.best = w.current;
+  w.out.best_merit = w.current_merit;
+  w.temperature = options.initial_temperature;
   const auto k_max = static_cast<std::size_t>(options.candidates);
-  std::vector<std::vector<double>> candidates(k_max);
-  std::vector<double> merits(k_max), draws(k_max), bounds(k_max);
-  int step = 0;
-  bool stop = false;
-  auto temperature_at = [&](int s) {
-    const double progress = static_cast<double>(s) / std::max(1, options.iterations);
-    return temperature * std::pow(options.final_temperature_ratio, progress);
-  };
-  while (step < options.iterations && !stop) {
-    // One round: k moves from the current point (drawn in order from rng),
-    // settled at once; no more than the steps left.
-    const std::size_t k_round = std::min<std::size_t>(k_max, static_cast<std::size_t>(options.iterations - step));
-    for (std::size_t k = 0; k < k_round; ++k) {
-      candidates[k] = current;
-      hooks.move(candidates[k], rng);
-    }
-    // Early rejection: the round's Metropolis numbers first, in order, so
-    // each settle knows the merit it must end below.
-    const bool predrawn = hooks.settle_below && temperature > 0;
-    if (predrawn) {
-      for (std::size_t k = 0; k < k_round; ++k) {
-        draws[k] = uniform01(rng);
-        bounds[k] = current_merit - temperature_at(step + static_cast<int>(k)) * std::log(draws[k]);
-      }
-      settle_in_parallel(candidates, k_round, merits,
-                         [&](std::size_t k, std::vector<double>& x) { return hooks.settle_below(x, bounds[k]); });
-    } else {
-      settle_in_parallel(candidates, k_round, merits, hooks.settle);
-    }
-    for (std::size_t k = 0; k < k_round; ++k, ++step) {
-      const double merit = merits[k];
-      if (merit == std::numeric_limits<double>::infinity()) ++out.given_up;
-      const double delta = merit - current_merit;
-      bool accept = delta <= 0;
-      if (!accept) {
-        if (temperature <= 0) {
-          uphill.push_back(delta);
-          if (static_cast<int>(uphill.size()) >= calibration) {
-            // Accept a median uphill step with probability ½ at the start.
-            std::nth_element(uphill.begin(), uphill.begin() + uphill.size() / 2, uphill.end());
-            temperature = uphill[uphill.size() / 2] / std::log(2.0);
-          }
-        } else {
-          const double u = predrawn ? draws[k] : uniform01(rng);
-          accept = u < std::exp(-delta / temperature_at(step));
-        }
-      }
-      if (accept) {
-        current = std::move(candidates[k]);
-        current_merit = merit;
-        ++out.accepted;
-      }
-      if (current_merit < out.best_merit - options.improvement * std::abs(out.best_merit)) {
-        out.best = current;
-        out.best_merit = current_merit;
-        ++out.improvements;
-        since_best = 0;
-      } else {
-        ++since_best;
-      }
-      out.steps = step + 1;
-      bool rescaled = false;
-      if ((step + 1) % options.epoch == 0 && hooks.rescale && hooks.rescale(out.best)) {
-        out.best_merit = hooks.score(out.best);
-        current_merit = hooks.score(current);
-        if (current_merit < out.best_merit) {
-          out.best = current;
-          out.best_merit = current_merit;
-        }
-        since_best = 0;
-        rescaled = true;
-      }
-      if (hooks.progress && !hooks.progress(out.steps, out.best_merit)) stop = true;
-      if (since_best >= options.patience) stop = true;
-      // The round's later candidates came from the old point (accepted) or
-      // were scored with the old merit (rescaled).
-      if (stop || accept || rescaled) {
-        out.dropped += static_cast<int>(k_round - k - 1);
-        ++step;
-        break;
-      }
-    }
+  w.candidates.resize(k_max);
+  w.merits.resize(k_max);
+  w.draws.resize(k_max);
+  w.bounds.resize(k_max);
+  while (w.step < options.iterations && !w.stop) {
+    // No more candidates than the steps left.
+    const std::size_t k_round = std::min<std::size_t>(k_max, static_cast<std::size_t>(options.iterations - w.step));
+    const bool predrawn = settle_round(w, k_round, hooks, options, rng);
+    examine_round(w, k_round, predrawn, hooks, options, rng);
   }
-  out.temperature = temperature > 0 ? temperature_at(out.steps) : 0;
-  return out;
+  w.out.temperature = w.temperature > 0 ? temperature_at(w, options, w.out.steps) : 0;
+  return std::move(w.out);
 }
 
 void screened_move(std::vector<double>& x, Rng& rng, int count,

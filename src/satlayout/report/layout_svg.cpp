@@ -225,10 +225,8 @@ void draw_legend(SvgDocument& doc, double x, double y, bool circles_shown, bool 
   doc.end_group();
 }
 
-}  // namespace
-
-std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
-  // The scene: everything drawn, padded a little.
+// The map of the plot: everything drawn, padded a little.
+PlanMap plan_map(const FacePlan& plan, bool show_circles) {
   Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   const auto grow = [&](const Footprint& f) {
     const auto [a, b] = layout::bounding_box(f);
@@ -250,8 +248,39 @@ std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
   hi = mid + 0.54 * span;
   span = hi - lo;
   const double scale = std::min(kPlotMaxWidth / span.x(), kPlotMaxHeight / span.y());  // [px/m]
-  const PlanMap map(lo, hi, scale, kLeft, kTop);
+  return PlanMap(lo, hi, scale, kLeft, kTop);
+}
 
+void draw_parts(SvgDocument& doc, const PlanMap& map, const FacePlan& plan) {
+  for (std::size_t i = 0; i < plan.items.size(); ++i) {
+    const PlanItem& item = plan.items[i];
+    const PartStyle style = part_style(item);
+    doc.begin_group(fmt::format("part-{}", i));
+    const Vector2d c = center_of(item.footprint);
+    doc.raw(fmt::format("<title>{} at ({}, {}) mm{}{}</title>", svg_escape(item.label), mm(c.x()), mm(c.y()),
+                        item.fixed ? ", fixed" : "", item.violated ? ", VIOLATED" : ""));
+    draw_footprint(doc, map, item.footprint, style.shape);
+    draw_label(doc, map, item, style, plan.com_xy);
+    doc.end_group();
+  }
+}
+
+void draw_com(SvgDocument& doc, const PlanMap& map, const Vector2d& com) {
+  doc.begin_group("com");
+  const SvgStyle s{kComColor, 1.6, "none", 1.0, ""};
+  const double cx = map.x(com.x()), cy = map.y(com.y());
+  doc.circle(cx, cy, 7, s);
+  doc.line(cx - 12, cy, cx + 12, cy, s);
+  doc.line(cx, cy - 12, cx, cy + 12, s);
+  label_text(doc, cx + 10, cy + 18, fmt::format("CoM ({:.1f}, {:.1f}) mm", com.x() * 1000, com.y() * 1000), 10,
+             kComColor, 0, "start");
+  doc.end_group();
+}
+
+}  // namespace
+
+std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
+  const PlanMap map = plan_map(plan, show_circles);
   const std::size_t n_violated =
       std::count_if(plan.items.begin(), plan.items.end(), [](const PlanItem& i) { return i.violated; });
   const bool circles_shown =
@@ -273,18 +302,7 @@ std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
   for (const auto& k : plan.domain.keep_outs) draw_footprint(doc, map, k, kKeepOutStyle);
   doc.end_group();
 
-  for (std::size_t i = 0; i < plan.items.size(); ++i) {
-    const PlanItem& item = plan.items[i];
-    const PartStyle style = part_style(item);
-    doc.begin_group(fmt::format("part-{}", i));
-    const Vector2d c = center_of(item.footprint);
-    doc.raw(fmt::format("<title>{} at ({}, {}) mm{}{}</title>", svg_escape(item.label), mm(c.x()), mm(c.y()),
-                        item.fixed ? ", fixed" : "", item.violated ? ", VIOLATED" : ""));
-    draw_footprint(doc, map, item.footprint, style.shape);
-    draw_label(doc, map, item, style, plan.com_xy);
-    doc.end_group();
-  }
-
+  draw_parts(doc, map, plan);
   if (circles_shown) {
     doc.begin_group("finite-circles");
     for (const auto& item : plan.items) {
@@ -292,19 +310,7 @@ std::string layout_plan_svg(const FacePlan& plan, bool show_circles) {
     }
     doc.end_group();
   }
-
-  if (plan.com_xy) {
-    doc.begin_group("com");
-    const SvgStyle s{kComColor, 1.6, "none", 1.0, ""};
-    const double cx = map.x(plan.com_xy->x()), cy = map.y(plan.com_xy->y());
-    doc.circle(cx, cy, 7, s);
-    doc.line(cx - 12, cy, cx + 12, cy, s);
-    doc.line(cx, cy - 12, cx, cy + 12, s);
-    label_text(doc, cx + 10, cy + 18,
-               fmt::format("CoM ({:.1f}, {:.1f}) mm", plan.com_xy->x() * 1000, plan.com_xy->y() * 1000), 10, kComColor,
-               0, "start");
-    doc.end_group();
-  }
+  if (plan.com_xy) draw_com(doc, map, *plan.com_xy);
 
   draw_scale_and_axes(doc, map);
   draw_legend(doc, kLeft + map.width() + 24, kTop + 10, circles_shown, plan.com_xy.has_value());
