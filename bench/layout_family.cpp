@@ -272,7 +272,7 @@ int family_main(int argc, char** argv) {
           s.swap_tries = static_cast<int>(std::lround(s.swap_tries * budget_scale));
           if (swap_similar_area >= 0) s.swap_similar_area = swap_similar_area;
           if (reject_early >= 0) s.reject_early = reject_early;
-          if (const auto solver = layout::local_solver_named(local_solver)) s.local_solver = *solver;  // auto: as resolved
+          if (const auto solver = find_enum<layout::LocalSolver>(local_solver)) s.local_solver = *solver;  // auto: as resolved
           FamilyOutcome o;
           o.name = inst.name;
           o.shape = shape;
@@ -299,7 +299,7 @@ int family_main(int argc, char** argv) {
           o.feasible = best.report.feasible;
           o.objective = best.report.objective;
           o.most_violated = most_violated(best.report);
-          o.stop = std::string(layout::stop_reason_name(best.stop_reason));
+          o.stop = std::string(enum_name(best.stop_reason));
           fmt::print(stderr, "{:28s} {:10s} f {:.6g} (known {:.6g}) {:.2f} s wall {:.2f} s cpu {}\n", o.name,
                      o.feasible ? "feasible" : "INFEASIBLE", o.objective, o.known_objective, o.wall, o.cpu,
                      o.most_violated);

@@ -147,10 +147,27 @@ TEST(OptimizerSettings, TheReaderReportsASettingsRuleAtItsLine) {
 }
 
 TEST(OptimizerSettings, LocalSolverNamesAreOneTable) {
-  for (const auto& [solver, name] : kLocalSolverNames) {
-    EXPECT_EQ(local_solver_name(solver), name);
-    EXPECT_EQ(local_solver_named(name), solver);
+  for (const auto& [solver, name] : kLocalSolverNames.names) {
+    EXPECT_EQ(enum_name(solver), name);
+    EXPECT_EQ(find_enum<LocalSolver>(name), solver);
   }
-  EXPECT_FALSE(local_solver_named("auto"));
-  EXPECT_FALSE(local_solver_named("bfgs"));
+  EXPECT_FALSE(find_enum<LocalSolver>("auto"));  // a word of the files, no solver
+  EXPECT_FALSE(find_enum<LocalSolver>("bfgs"));
+}
+
+// Every broken rule at once, one issue each (core/validation's Violations).
+TEST(OptimizerSettings, EveryBrokenRuleIsReportedAtOnce) {
+  OptimizerSettings s;
+  s.runs = 0;
+  s.polish_overlap = 2;
+  s.refine_circles = 0;
+  try {
+    validate(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(e.issues()[0].where.key, "optimizer.runs");
+    EXPECT_EQ(e.issues()[1].where.key, "optimizer.polish_overlap");
+    EXPECT_EQ(e.issues()[2].where.key, "optimizer.refine_circles");
+  }
 }

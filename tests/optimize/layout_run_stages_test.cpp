@@ -260,9 +260,9 @@ TEST(LayoutRunStages, AskedStopsAreTheCallersAndTheBudgets) {
   budget.run.local_evaluations = 10;
   EXPECT_EQ(asked_stop(budget, nullptr, 1, 0.5), StopReason::evaluation_limit);
   for (StopReason r : {StopReason::stopped, StopReason::evaluation_limit, StopReason::time_limit})
-    EXPECT_TRUE(asked_for(r)) << stop_reason_name(r);
+    EXPECT_TRUE(asked_for(r)) << enum_name(r);
   for (StopReason r : {StopReason::iterations, StopReason::patience, StopReason::stall, StopReason::refine_work})
-    EXPECT_FALSE(asked_for(r)) << stop_reason_name(r);
+    EXPECT_FALSE(asked_for(r)) << enum_name(r);
 }
 
 // optimize_layout_run is the stages in order, nothing else.
@@ -290,6 +290,6 @@ TEST(LayoutRunStages, TheRunIsTheStagesInOrder) {
 }
 
 TEST(LayoutRunStages, StopReasonNamesAreOneTable) {
-  for (const auto& [reason, name] : kStopReasonNames) EXPECT_EQ(stop_reason_name(reason), name);
-  EXPECT_EQ(stop_reason_name(StopReason::evaluation_limit), "evaluation_limit");
+  for (const auto& [reason, name] : kStopReasonNames.names) EXPECT_EQ(enum_name(reason), name);
+  EXPECT_EQ(enum_name(StopReason::evaluation_limit), "evaluation_limit");
 }

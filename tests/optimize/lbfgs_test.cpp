@@ -258,7 +258,6 @@ TEST(Lbfgs, GivesUpOnlyWhenItPlainlyWillNotEndBelowTheBound) {
 }
 
 TEST(Lbfgs, StatusNamesAreOneTable) {
-  for (const auto& [status, name] : satlayout::optimize::kLbfgsStatusNames)
-    EXPECT_EQ(satlayout::optimize::lbfgs_status_name(status), name);
-  EXPECT_EQ(satlayout::optimize::lbfgs_status_name(satlayout::optimize::LbfgsStatus::gave_up), "gave up");
+  for (const auto& [status, name] : satlayout::optimize::kLbfgsStatusNames.names) EXPECT_EQ(enum_name(status), name);
+  EXPECT_EQ(enum_name(satlayout::optimize::LbfgsStatus::gave_up), "gave up");
 }

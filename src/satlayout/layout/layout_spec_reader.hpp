@@ -17,6 +17,13 @@ namespace satlayout::layout {
 
 enum class SpecForm { input, result };
 
+// The field definitions (io/spec_fields.hpp) of a layout input and of a
+// layout result (what `layout check` reads of it).
+const MapDef& layout_file_fields();
+const MapDef& layout_result_fields();
+// A centre-distance rule {a, b, distance} (the bus design's too).
+const MapDef& pair_rule_fields();
+
 // A layout file: the problem, and the settings of the algorithm that solves
 // it (the `optimizer:` block but its circle_accuracy and tolerance, which
 // are the problem's). Both checked by their validate() at the source.

@@ -16,11 +16,10 @@
 // the layout problem sees neither form; the driver (optimize/layout_optimizer)
 // runs on the second.
 
-#include <array>
+#include "satlayout/core/enum_names.hpp"
+
 #include <cstdint>
 #include <optional>
-#include <string_view>
-#include <utility>
 
 namespace satlayout::layout {
 
@@ -28,11 +27,10 @@ namespace satlayout::layout {
 // NLopt's bounded LD_LBFGS, or LBFGSpp's unbounded one (cheaper an
 // evaluation, the outlines held by the domain term only).
 enum class LocalSolver { nlopt, lbfgspp };
-// Its names in files and results (the one table).
-inline constexpr std::array<std::pair<LocalSolver, std::string_view>, 2> kLocalSolverNames{
-    {{LocalSolver::nlopt, "nlopt"}, {LocalSolver::lbfgspp, "lbfgspp"}}};
-std::string_view local_solver_name(LocalSolver solver);
-std::optional<LocalSolver> local_solver_named(std::string_view name);
+// Its names in files and results (core/enum_names); a file may also say `auto`.
+inline constexpr EnumNames<LocalSolver, 2> kLocalSolverNames{
+    "local solver", {{{LocalSolver::nlopt, "nlopt"}, {LocalSolver::lbfgspp, "lbfgspp"}}}};
+constexpr const auto& enum_names(LocalSolver) { return kLocalSolverNames; }
 
 // A field's type in the given form (empty: auto) and in the resolved form.
 template <class T>
@@ -140,9 +138,9 @@ struct OptimizerSettingsOf : OptimizerFixedSettings {
 // As written: empty optionals are `auto`.
 using OptimizerSettings = OptimizerSettingsOf<MaybeAuto>;
 
-// Every field in range, an auto one (empty) passing (InputError naming
-// "optimizer.<field>", the value and the rule). The readers call it at the
-// source; the driver calls the resolved form's.
+// Every field in range, an auto one (empty) passing: one InputError with
+// an issue for each broken rule ("optimizer.<field>", the value, the rule).
+// The readers call it at the source; the driver calls the resolved form's.
 void validate(const OptimizerSettingsOf<MaybeAuto>& settings);
 void validate(const OptimizerSettingsOf<Resolved>& settings);
 

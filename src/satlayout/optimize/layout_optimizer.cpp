@@ -17,12 +17,6 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-std::string_view stop_reason_name(StopReason reason) {
-  for (const auto& [r, name] : kStopReasonNames)
-    if (r == reason) return name;
-  return "?";
-}
-
 bool asked_for(StopReason reason) {
   return reason == StopReason::stopped || reason == StopReason::evaluation_limit || reason == StopReason::time_limit;
 }

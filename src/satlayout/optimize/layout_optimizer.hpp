@@ -11,11 +11,10 @@
 #include "satlayout/layout/layout_verifier.hpp"
 #include "satlayout/optimize/layout_algorithm_settings.hpp"
 
-#include <array>
+#include "satlayout/core/enum_names.hpp"
+
 #include <cstdint>
 #include <functional>
-#include <string_view>
-#include <utility>
 #include <vector>
 
 namespace satlayout::layout {
@@ -32,17 +31,16 @@ enum class StopReason {
   time_limit,        // settings.time_limit (the only machine-dependent one)
   stopped,           // the caller's progress returned false
 };
-// Their names in result.json ("stop"): the one table.
-inline constexpr std::array<std::pair<StopReason, std::string_view>, 7> kStopReasonNames{{
-    {StopReason::iterations, "iterations"},
-    {StopReason::patience, "patience"},
-    {StopReason::stall, "stall"},
-    {StopReason::refine_work, "refine_work"},
-    {StopReason::evaluation_limit, "evaluation_limit"},
-    {StopReason::time_limit, "time_limit"},
-    {StopReason::stopped, "stopped"},
-}};
-std::string_view stop_reason_name(StopReason reason);
+// Their names in result.json ("stop"; core/enum_names).
+inline constexpr EnumNames<StopReason, 7> kStopReasonNames{"stop reason",
+                                                           {{{StopReason::iterations, "iterations"},
+                                                             {StopReason::patience, "patience"},
+                                                             {StopReason::stall, "stall"},
+                                                             {StopReason::refine_work, "refine_work"},
+                                                             {StopReason::evaluation_limit, "evaluation_limit"},
+                                                             {StopReason::time_limit, "time_limit"},
+                                                             {StopReason::stopped, "stopped"}}}};
+constexpr const auto& enum_names(StopReason) { return kStopReasonNames; }
 // A stop the caller or a budget asked for (not the annealing's own end).
 bool asked_for(StopReason reason);
 

@@ -93,12 +93,6 @@ struct GaveUp {};
 
 }  // namespace
 
-std::string_view lbfgs_status_name(LbfgsStatus status) {
-  for (const auto& [s, name] : kLbfgsStatusNames)
-    if (s == status) return name;
-  return "?";
-}
-
 void validate(const LbfgsOptions& o) {
   require_at_least("lbfgs.max_evaluations", o.max_evaluations, 1);
   require_at_least("lbfgs.memory", o.memory, 1);

@@ -6,11 +6,10 @@
 // failure when a penalised function is stiff; the best point seen is
 // returned in every case, so a failure only means "no further progress".
 
-#include <array>
+#include "satlayout/core/enum_names.hpp"
+
 #include <functional>
 #include <limits>
-#include <string_view>
-#include <utility>
 #include <vector>
 
 namespace satlayout::optimize {
@@ -53,21 +52,20 @@ enum class LbfgsStatus {
   gave_up,           // the give-up rule (value still above give_up_above)
   no_variables,      // nothing to minimise: f evaluated once
 };
-// Their names (the one table).
-inline constexpr std::array<std::pair<LbfgsStatus, std::string_view>, 11> kLbfgsStatusNames{{
-    {LbfgsStatus::success, "success"},
-    {LbfgsStatus::stopval_reached, "stopval reached"},
-    {LbfgsStatus::maxtime_reached, "maxtime reached"},
-    {LbfgsStatus::ftol_reached, "ftol reached"},
-    {LbfgsStatus::xtol_reached, "xtol reached"},
-    {LbfgsStatus::maxeval_reached, "maxeval reached"},
-    {LbfgsStatus::roundoff_limited, "roundoff limited"},
-    {LbfgsStatus::forced_stop, "forced stop"},
-    {LbfgsStatus::failure, "failure"},
-    {LbfgsStatus::gave_up, "gave up"},
-    {LbfgsStatus::no_variables, "no variables"},
-}};
-std::string_view lbfgs_status_name(LbfgsStatus status);
+// Their names (core/enum_names).
+inline constexpr EnumNames<LbfgsStatus, 11> kLbfgsStatusNames{"L-BFGS status",
+                                                              {{{LbfgsStatus::success, "success"},
+                                                                {LbfgsStatus::stopval_reached, "stopval reached"},
+                                                                {LbfgsStatus::maxtime_reached, "maxtime reached"},
+                                                                {LbfgsStatus::ftol_reached, "ftol reached"},
+                                                                {LbfgsStatus::xtol_reached, "xtol reached"},
+                                                                {LbfgsStatus::maxeval_reached, "maxeval reached"},
+                                                                {LbfgsStatus::roundoff_limited, "roundoff limited"},
+                                                                {LbfgsStatus::forced_stop, "forced stop"},
+                                                                {LbfgsStatus::failure, "failure"},
+                                                                {LbfgsStatus::gave_up, "gave up"},
+                                                                {LbfgsStatus::no_variables, "no variables"}}}};
+constexpr const auto& enum_names(LbfgsStatus) { return kLbfgsStatusNames; }
 
 struct LbfgsResult {
   double value = 0;     // f at the returned x

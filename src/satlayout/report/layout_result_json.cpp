@@ -69,7 +69,7 @@ nlohmann::json components_json(const LayoutSpec& spec, const Pose& q) {
     cj["face"] = spec.domains[c.domain].face;
     cj["position"] = {q[3 * i], q[3 * i + 1], component_z(spec, i)};
     cj["rotation_deg"] = degrees(q[3 * i + 2]);
-    cj["rotation"] = rotation_name(c.rotation);
+    cj["rotation"] = enum_name(c.rotation);
     cj["fixed"] = c.position_fixed;
     comps.push_back(cj);
   }
@@ -91,7 +91,7 @@ nlohmann::json requirements_json(const LayoutSpec& spec) {
   if (!spec.near_wall.empty()) {
     auto a = nlohmann::json::array();
     for (const auto& r : spec.near_wall)
-      a.push_back({{"part", spec.components[r.component].name}, {"wall", wall_name(r.wall)}, {"distance", r.distance}});
+      a.push_back({{"part", spec.components[r.component].name}, {"wall", enum_name(r.wall)}, {"distance", r.distance}});
     req["near_wall"] = a;
   }
   if (spec.inertia_angle.enabled) req["inertia_angle"] = {{"max", spec.inertia_angle.max_rad}};
@@ -120,7 +120,7 @@ nlohmann::json run_json(const LayoutRun& r) {
           {"given_up_swaps", r.given_up_swaps},
           {"repair_steps", r.repair_steps},
           {"widened_polishes", r.widened_polishes},
-          {"stop", std::string(stop_reason_name(r.stop_reason))},
+          {"stop", std::string(enum_name(r.stop_reason))},
           {"local_evaluations", r.local_evaluations},
           {"final_penalty", r.final_penalty},
           {"deepest_overlap", r.report.deepest_overlap},
@@ -167,7 +167,7 @@ nlohmann::json optimizer_json(const LayoutSpec& spec, const LayoutAlgorithmSetti
           {"refine_circles", s.refine_circles},
           {"candidates", s.candidates},
           {"chains", s.chains},
-          {"local_solver", std::string(local_solver_name(s.local_solver))}};
+          {"local_solver", std::string(enum_name(s.local_solver))}};
 }
 
 nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& q) {
