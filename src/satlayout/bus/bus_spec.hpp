@@ -118,6 +118,13 @@ inline constexpr EnumNames<AssignmentMethod, 2> kAssignmentMethodNames{
     "assignment method", {{{AssignmentMethod::milp, "milp"}, {AssignmentMethod::pso, "pso"}}}};
 constexpr const auto& enum_names(AssignmentMethod) { return kAssignmentMethodNames; }
 
+// A published study the input reproduces (`reference:` in the bus design
+// file): its values are printed beside the design's only when it is named.
+enum class ReferenceStudy { none, study_l };
+inline constexpr EnumNames<ReferenceStudy, 2> kReferenceStudyNames{
+    "reference study", {{{ReferenceStudy::none, "none"}, {ReferenceStudy::study_l, "study_l"}}}};
+constexpr const auto& enum_names(ReferenceStudy) { return kReferenceStudyNames; }
+
 struct PrimaryLayoutRules {
   double expected_com_z = 0;  //!< [m] z_e of eq. 2 (launch condition)
   double gamma0 = 0;          // γ0 of eq. 7: admission S_j <= γ S_floor, γ in [γ0, γ0 + 0.2]
@@ -132,6 +139,7 @@ struct PrimaryLayoutRules {
 struct BusSpec {
   std::string source;
   std::string description;
+  ReferenceStudy reference = ReferenceStudy::none;
   Launcher launcher;
   std::vector<Tank> tanks;
   std::vector<Equipment> equipment;
