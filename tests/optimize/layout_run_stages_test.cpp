@@ -39,6 +39,13 @@ Pose heavy_outside() {
   return q;
 }
 
+// The annealing stages, up to the chain the run goes on from.
+void anneal_to_the_best_chain(RunState& s) {
+  start_chains(s);
+  anneal_chains(s);
+  pick_best_chain(s);
+}
+
 }  // namespace
 
 TEST(LayoutRunStages, ChainsAnnealFromTheirOwnStartsAndTheBestGoesOn) {
@@ -83,9 +90,7 @@ TEST(LayoutRunStages, RefineGoesOnFromAStallOnly) {
   file.settings.refine_work = 1e9;
   const ProblemAndSettings setup(file);
   RunState s(setup.problem, setup.settings, 1);
-  start_chains(s);
-  anneal_chains(s);
-  pick_best_chain(s);
+  anneal_to_the_best_chain(s);
   ASSERT_EQ(s.chain().stop, StopReason::stall);
   const int first = s.run.annealing_steps;
   const double before = setup.problem.evaluate(s.pose, s.chain().r, nullptr);
@@ -102,9 +107,7 @@ TEST(LayoutRunStages, RefineGoesOnFromAStallOnly) {
   file.settings.iterations = 200;
   const ProblemAndSettings budget(file);
   RunState b(budget.problem, budget.settings, 1);
-  start_chains(b);
-  anneal_chains(b);
-  pick_best_chain(b);
+  anneal_to_the_best_chain(b);
   refine(b);
   EXPECT_EQ(b.run.refine_steps, 0);
   end_annealing(b);
@@ -271,9 +274,7 @@ TEST(LayoutRunStages, TheRunIsTheStagesInOrder) {
   file.settings.iterations = 40;
   const ProblemAndSettings setup(file);
   RunState s(setup.problem, setup.settings, 4);
-  start_chains(s);
-  anneal_chains(s);
-  pick_best_chain(s);
+  anneal_to_the_best_chain(s);
   refine(s);
   end_annealing(s);
   swap_descent(s);
