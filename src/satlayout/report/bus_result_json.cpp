@@ -4,10 +4,41 @@
 #include "satlayout/report/layout_result_json.hpp"
 #include "satlayout/report/mass_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace satlayout::bus {
 namespace {
+
+nlohmann::json modal_json(const ModalResult& m) {
+  return {{"frequency", m.frequency_hz}, {"required", m.required_hz}, {"satisfied", m.satisfied}, {"unit", "Hz"}};
+}
+
+}  // namespace
+
+nlohmann::json input_json(const std::string& text) {
+  constexpr std::size_t kPiece = 4000;  // below the YAML reader's 4096-byte values
+  auto lines = nlohmann::json::array();
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t line_end = std::min(text.find('\n', start), text.size() - 1) + 1;
+    std::size_t end = std::min(line_end, start + kPiece);
+    while (end < line_end && end > start + 1 && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) --end;
+    lines.push_back(text.substr(start, end - start));
+    start = end;
+  }
+  return lines;
+}
+
+std::optional<std::string> input_text(const nlohmann::json& j) {
+  if (!j.is_array()) return std::nullopt;
+  std::string text;
+  for (const auto& line : j) {
+    if (!line.is_string()) return std::nullopt;
+    text += line.get<std::string>();
+  }
+  return text;
+}
 
 nlohmann::json assignment_json(const AssignmentProblem& p, const Assignment& a) {
   nlohmann::json j;
@@ -36,10 +67,6 @@ nlohmann::json assignment_json(const AssignmentProblem& p, const Assignment& a) 
                       {"fill", s[f] / p.floors[f].area}});
   j["floors"] = floors;
   return j;
-}
-
-nlohmann::json modal_json(const ModalResult& m) {
-  return {{"frequency", m.frequency_hz}, {"required", m.required_hz}, {"satisfied", m.satisfied}, {"unit", "Hz"}};
 }
 
 nlohmann::json configuration_json(const BusConfiguration& c) {
@@ -83,6 +110,16 @@ nlohmann::json mass_budget_json(const MassBudget& m) {
           {"satisfied", m.margin >= m.required_margin}};
 }
 
+nlohmann::json modal_estimate_json(const Conditions& k) {
+  return {{"lateral", modal_json(k.lateral)},
+          {"axial", modal_json(k.axial)},
+          {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
+                    "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
+                    "deflection (docs/bus-design.md)"}};
+}
+
+namespace {
+
 nlohmann::json attempts_json(const BusDesign& d) {
   auto attempts = nlohmann::json::array();
   for (const auto& a : d.attempts) {
@@ -109,6 +146,8 @@ nlohmann::json detail_runs_json(const BusDesign& d) {
   return runs;
 }
 
+}  // namespace
+
 // Study L's value beside each term only for study L's satellite.
 nlohmann::json conditions_json(const Conditions& k, bool with_study_l) {
   auto stab = nlohmann::json::array();
@@ -128,18 +167,15 @@ nlohmann::json conditions_json(const Conditions& k, bool with_study_l) {
           {"stability_region", "B (study L eq. 17, docs/layout.md)"}};
 }
 
-}  // namespace
-
 nlohmann::json bus_design_json(const BusSpec& spec, const BusDesign& d) {
   nlohmann::json j;
   j["format"] = kBusDesignFormat;
+  // The input the design was made from: `layout check` recomputes every
+  // claim of this section from it (report/layout_result_check).
+  j["input"] = input_json(spec.input_text);
   j["configuration"] = configuration_json(d.config);
   j["mass_budget"] = mass_budget_json(d.config.budget);
-  j["modal_estimate"] = {{"lateral", modal_json(d.conditions.lateral)},
-                         {"axial", modal_json(d.conditions.axial)},
-                         {"model", "central cylinder as a thin-walled cantilever clamped at z = 0, launch-condition "
-                                   "masses lumped at their CoM heights, Rayleigh quotient with the 1 g static "
-                                   "deflection (docs/bus-design.md)"}};
+  j["modal_estimate"] = modal_estimate_json(d.conditions);
   nlohmann::json primary = assignment_json(d.problem, d.assignment);
   primary["expected_com_z"] = spec.primary.expected_com_z;
   primary["gamma0"] = spec.primary.gamma0;

@@ -170,7 +170,7 @@ nlohmann::json optimizer_json(const LayoutSpec& spec, const LayoutAlgorithmSetti
           {"local_solver", std::string(enum_name(s.local_solver))}};
 }
 
-nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& q) {
+nlohmann::json layout_problem_json(const LayoutSpec& spec, const Pose& q) {
   nlohmann::json j;
   if (!spec.description.empty()) j["description"] = spec.description;
   j["domains"] = domains_json(spec);
@@ -180,6 +180,11 @@ nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSet
   if (!fixed.empty()) j["fixed_parts"] = fixed;
   j["requirements"] = requirements_json(spec);
   j["objective_terms"] = {{"products", spec.objective.w_products}, {"moments", spec.objective.w_moments}};
+  return j;
+}
+
+nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& q) {
+  nlohmann::json j = layout_problem_json(spec, q);
   j["optimizer"] = optimizer_json(spec, settings);
   return j;
 }

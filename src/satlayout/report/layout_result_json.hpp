@@ -28,8 +28,10 @@ nlohmann::json constraint_json(const ConstraintCheck& c);
 // tolerance) and the settings the runs used.
 nlohmann::json optimizer_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings);
 
-// The problem with every component at `pose`, in the input form, and the
-// settings the runs used.
+// The problem with every component at `pose`, in the input form (no
+// `optimizer` block: what a layout is judged by).
+nlohmann::json layout_problem_json(const LayoutSpec& spec, const Pose& pose);
+// That and the `optimizer` block of the settings the runs used.
 nlohmann::json layout_spec_json(const LayoutSpec& spec, const LayoutAlgorithmSettings& settings, const Pose& pose);
 
 // layout_spec_json + the verification; runs/statistics when given.
