@@ -145,6 +145,17 @@ TEST(ConfigurationDesign, DetailLayoutEvaluationsAndPatienceAreAutoOrACount) {
   EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 0}"), "x.yaml")), InputError);
 }
 
+// A bus file without `runs` makes one detail-layout run an attempt (its
+// runs are never auto: they are counted before the floors are assigned).
+TEST(ConfigurationDesign, DetailLayoutRunsAreOneUnlessTheFileSaysOtherwise) {
+  const std::string opt = "{seed: 1, runs: 1, circle_accuracy: 5 mm, iterations: 1000, patience: 150}";
+  ASSERT_NE(example_text().find(opt), std::string::npos);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "{seed: 1, iterations: 1000}"), "x.yaml")).settings.runs, 1);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "{seed: 1, runs: 3}"), "x.yaml")).settings.runs, 3);
+  EXPECT_EQ(BusSpec{}.settings.runs, 1);
+  EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "{runs: auto}"), "x.yaml")), InputError);
+}
+
 TEST(BusLayout, AllFloorsInOneSpecWithTheCylinderKeptOut) {
   const BusSpec spec = example();
   const BusConfiguration c = design_configuration(spec);

@@ -158,7 +158,14 @@ struct BusSpec {
   Eigen::Vector2d com_tolerance = Eigen::Vector2d::Zero();  //!< [m] δx, δy
   layout::StabilityRule stability;                           // g7-g11 as constraints (optional)
   double circle_accuracy = layout::LayoutSpec{}.circle_accuracy;  //!< [m] of the detail layout (LayoutSpec's)
-  layout::OptimizerSettings settings;                              // of the detail layout's algorithm
+  // Of the detail layout's algorithm. Its `runs` is never auto here (the
+  // runs of an attempt are counted before the floors are assigned): 1
+  // unless the file or --runs says otherwise.
+  layout::OptimizerSettings settings = [] {
+    layout::OptimizerSettings s;
+    s.runs = 1;
+    return s;
+  }();
 };
 
 // The floor a unit is pinned to (its own `floor`, else its subsystem's pin),

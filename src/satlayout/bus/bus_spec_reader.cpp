@@ -173,7 +173,7 @@ const MapDef& bus_optimizer_fields() {
   static const MapDef def{
       "bus_layout_optimizer",
       "the detail layout's optimiser settings",
-      {opt("seed", integer_in(0, 2000000000), "first run's seed"), opt("runs", integer_in(1, 10000), "runs"),
+      {opt("seed", integer_in(0, 2000000000), "first run's seed"), opt("runs", integer_in(1, 10000), "runs per attempt; default 1"),
        opt("circle_accuracy", length().positive(), "largest bulge of the circles beyond a box [m]"),
        opt("iterations", integer_in(0, 100000000), "annealing iterations"),
        opt("patience", fields::integer_or_auto(1, 100000000, "must lie in [1, 100000000] or be auto"), "patience"),
