@@ -4,7 +4,6 @@
 #include "satlayout/api/layout_optimize.hpp"
 #include "satlayout/core/interrupt.hpp"
 #include "satlayout/io/output_folder.hpp"
-#include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/report/layout_run_files.hpp"
 
 #include <fmt/format.h>
@@ -17,9 +16,7 @@ namespace satlayout::cli {
 namespace {
 
 api::LayoutOptimizeRequest layout_request(const LayoutOptimizeOptions& options) {
-  api::LayoutOptimizeRequest req;
-  req.spec = layout::read_layout_spec_file(options.spec_file);
-  req.spec_file = options.spec_file;
+  api::LayoutOptimizeRequest req = api::read_layout_optimize_request(options.spec_file);
   req.seed = options.seed;
   req.runs = options.runs;
   req.time_limit = options.time_limit;

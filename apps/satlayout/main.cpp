@@ -23,6 +23,7 @@
 #include "thrusters_simulate_command.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/io/atomic_file.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 
 namespace {
 
@@ -77,20 +78,22 @@ void add_layout_optimize(CLI::App* layout, const bool& quiet, std::vector<std::s
   cmd->add_option("SPEC", o.spec_file, "Layout input file (YAML)")->required();
   optional_option<std::uint64_t, long long>(cmd, "--seed", o.seed, "Random seed (run k uses seed + k)")
       ->check(CLI::Range(0LL, kMaxSeed));
+  using satlayout::layout::describe_default;  // the defaults as the code has them
   optional_option(cmd, "--runs", o.runs,
-                  "Independent runs; the best is written (default: the file's; its auto is 2 from 20 to 39 movable "
-                  "parts on a moments objective, else 1)")
+                  "Independent runs; the best is written (default: the file's; " + describe_default("runs") + ")")
       ->check(CLI::Range(1, 10000));
   optional_option(cmd, "--time-limit", o.time_limit,
-                  "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent)");
+                  "Wall-time budget of each run's annealing [s] (0: none; makes runs machine-dependent; default: the "
+                  "file's, else " + describe_default("time_limit") + ")");
   optional_option(cmd, "--max-evaluations", o.max_evaluations,
-                  "L-BFGS evaluation budget of each run's annealing (0: none)");
+                  "L-BFGS evaluation budget of each run's annealing (0: none; default: the file's, else " +
+                      describe_default("max_evaluations") + ")");
   optional_option(cmd, "--stall-window", o.stall_window,
                   "Stop a run when the best merit has not fallen by --stall-tolerance over this many steps (0: off; "
-                  "default: max(100, movable parts))");
+                  "default: the file's, else " + describe_default("stall_window") + ")");
   optional_option(cmd, "--stall-tolerance", o.stall_tolerance,
-                  "Relative fall of the best merit that counts as progress (default 1e-3; from 80 movable parts, "
-                  "parts x 1.25e-4, x 2.5e-4 at the loose annealing target of a moments objective)");
+                  "Relative fall of the best merit that counts as progress (default: the file's, else " +
+                      describe_default("stall_tolerance") + ")");
   cmd->add_option("--threads", o.threads, "Worker threads for the runs (0: all; same results)");
   cmd->add_option("--out", o.out_dir, "Output folder (default: current folder)");
   cmd->add_flag("--circles", o.circles, "Draw the finite circles in the SVG plans");

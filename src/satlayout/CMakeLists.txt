@@ -37,4 +37,4 @@ add_library(satlayout::satlayout ALIAS satlayout)
 target_link_libraries(satlayout INTERFACE satlayout_design satlayout_propulsion)
 install(TARGETS satlayout EXPORT satlayoutTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/satlayout
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE)  # internal/: not the interface (docs/architecture.md)

@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 namespace {
 fs::path written_result() {
   api::LayoutOptimizeRequest req;
-  req.spec = satlayout::testing::three_mixed_parts();
+  auto [spec, settings] = satlayout::testing::three_mixed_parts();
+  req.spec = std::move(spec);
+  req.settings = std::move(settings);
   req.runs = 1;
   const auto r = api::run_layout_optimize(req);
   const auto dir = satlayout::testing::temp_dir("api-check") / "out";

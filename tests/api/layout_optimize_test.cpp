@@ -17,7 +17,9 @@ using satlayout::testing::rejected_field;
 namespace {
 api::LayoutOptimizeRequest small() {
   api::LayoutOptimizeRequest req;
-  req.spec = satlayout::testing::three_mixed_parts();
+  auto [spec, settings] = satlayout::testing::three_mixed_parts();
+  req.spec = std::move(spec);
+  req.settings = std::move(settings);
   req.spec_file = "three.yaml";
   req.runs = 3;
   req.seed = 4;

@@ -11,6 +11,7 @@
 
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 using namespace satlayout;
@@ -126,22 +127,33 @@ TEST(ConfigurationDesign, ABusSpecNamesEveryRuleItBreaksAtOnce) {
 }
 
 TEST(ConfigurationDesign, DetailLayoutEvaluationsAndPatienceAreAutoOrACount) {
-  EXPECT_EQ(example().settings.local_evaluations, 0);  // auto
+  EXPECT_FALSE(example().settings.local_evaluations);  // auto
   const std::string opt = "iterations: 1000, patience: 150}";
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 250}"), "x.yaml"))
                 .settings.local_evaluations,
             250);
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: auto}"), "x.yaml"))
                 .settings.local_evaluations,
-            0);
+            std::nullopt);
   EXPECT_THROW(
       read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 150, local_evaluations: 5}"), "x.yaml")),
       InputError);
-  // Patience too: the example sets 150; auto is resolved by the layout problem.
+  // Patience too: the example sets 150; auto is resolved for the layout problem (resolve()).
   EXPECT_EQ(example().settings.patience, 150);
   EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: auto}"), "x.yaml")).settings.patience,
-            -1);
+            std::nullopt);
   EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "iterations: 1000, patience: 0}"), "x.yaml")), InputError);
+}
+
+// A bus file without `runs` makes one detail-layout run an attempt (its
+// runs are never auto: they are counted before the floors are assigned).
+TEST(ConfigurationDesign, DetailLayoutRunsAreOneUnlessTheFileSaysOtherwise) {
+  const std::string opt = "{seed: 1, runs: 1, circle_accuracy: 5 mm, iterations: 1000, patience: 150}";
+  ASSERT_NE(example_text().find(opt), std::string::npos);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "{seed: 1, iterations: 1000}"), "x.yaml")).settings.runs, 1);
+  EXPECT_EQ(read_bus_spec(load_spec_text(edited(opt, "{seed: 1, runs: 3}"), "x.yaml")).settings.runs, 3);
+  EXPECT_EQ(BusSpec{}.settings.runs, 1);
+  EXPECT_THROW(read_bus_spec(load_spec_text(edited(opt, "{runs: auto}"), "x.yaml")), InputError);
 }
 
 TEST(BusLayout, AllFloorsInOneSpecWithTheCylinderKeptOut) {

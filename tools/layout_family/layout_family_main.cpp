@@ -43,6 +43,7 @@
 
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/layout_verifier.hpp"
+#include "satlayout/optimize/layout_algorithm_settings.hpp"
 #include "satlayout/optimize/layout_runs.hpp"
 
 #include <fmt/format.h>
@@ -54,6 +55,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -218,41 +220,38 @@ void print_gap(const Options& o, const std::map<std::string, double>& best_known
   }
 }
 
-// The instance's settings with the budget scale and the overrides applied.
-layout::LayoutSpec tuned_spec(const FamilyInstance& inst, const Options& o) {
-  layout::LayoutSpec spec = inst.spec;
+// The settings the runs of `problem` would use (auto resolved), with the
+// budget scale and the overrides applied.
+layout::LayoutAlgorithmSettings tuned_settings(const layout::LayoutProblem& problem, const Options& o) {
   const double budget_scale = o.budget_scale;
-  spec.settings.runs = o.runs;
-  if (o.optimizer_seed > 0) spec.settings.seed = static_cast<std::uint64_t>(o.optimizer_seed);
-  spec.settings.iterations = static_cast<int>(std::lround(spec.settings.iterations * budget_scale));
-  // The budget scales the settings the problem would use (auto resolved).
-  spec.settings = layout::LayoutProblem(spec).spec().settings;
-  spec.settings.patience = static_cast<int>(std::lround(spec.settings.patience * budget_scale));
-  spec.settings.stall_window = static_cast<int>(std::lround(spec.settings.stall_window * budget_scale));
-  if (o.stall_window >= 0) spec.settings.stall_window = o.stall_window;
-  if (o.stall_tolerance >= 0) spec.settings.stall_tolerance = o.stall_tolerance;
-  if (o.dense_move_share >= 0) spec.settings.dense_move_share = o.dense_move_share;
-  if (o.repair_iterations >= 0) spec.settings.repair_iterations = o.repair_iterations;
-  if (o.screen_moves >= 0) spec.settings.screen_moves = o.screen_moves;
-  if (o.local_evaluations >= 0) spec.settings.local_evaluations = o.local_evaluations;
-  if (o.refine_evaluations >= 0) spec.settings.refine_evaluations = o.refine_evaluations;
-  if (o.refine_work > 0) spec.settings.refine_work = o.refine_work;
-  spec.settings.refine_work *= budget_scale;  // budgets like the others
-  if (o.refine_cooling > 0) spec.settings.refine_cooling = o.refine_cooling;
-  if (o.swap_tries >= 0) spec.settings.swap_tries = o.swap_tries;
-  spec.settings.swap_tries = static_cast<int>(std::lround(spec.settings.swap_tries * budget_scale));
-  if (o.swap_similar_area >= 0) spec.settings.swap_similar_area = o.swap_similar_area;
-  if (o.reject_early >= 0) spec.settings.reject_early = o.reject_early;
-  if (!o.local_solver.empty())
-    spec.settings.local_solver = o.local_solver == "lbfgspp" ? layout::LocalSolver::lbfgspp
-                                 : o.local_solver == "nlopt" ? layout::LocalSolver::nlopt
-                                                             : layout::LocalSolver::automatic;
-  return spec;
+  layout::OptimizerSettings given;
+  if (o.runs > 0) given.runs = o.runs;  // 0: auto
+  if (o.optimizer_seed > 0) given.seed = static_cast<std::uint64_t>(o.optimizer_seed);
+  given.iterations = static_cast<int>(std::lround(given.iterations * budget_scale));
+  layout::LayoutAlgorithmSettings s = layout::resolve(given, problem);
+  s.patience = static_cast<int>(std::lround(s.patience * budget_scale));
+  s.stall_window = static_cast<int>(std::lround(s.stall_window * budget_scale));
+  if (o.stall_window >= 0) s.stall_window = o.stall_window;
+  if (o.stall_tolerance >= 0) s.stall_tolerance = o.stall_tolerance;
+  if (o.dense_move_share >= 0) s.dense_move_share = o.dense_move_share;
+  if (o.repair_iterations >= 0) s.repair_iterations = o.repair_iterations;
+  if (o.screen_moves > 0) s.screen_moves = o.screen_moves;  // 0: auto, as resolved
+  if (o.local_evaluations > 0) s.local_evaluations = o.local_evaluations;
+  if (o.refine_evaluations >= 0) s.refine_evaluations = o.refine_evaluations;
+  if (o.refine_work > 0) s.refine_work = o.refine_work;
+  s.refine_work *= budget_scale;  // budgets like the others
+  if (o.refine_cooling > 0) s.refine_cooling = o.refine_cooling;
+  if (o.swap_tries >= 0) s.swap_tries = o.swap_tries;
+  s.swap_tries = static_cast<int>(std::lround(s.swap_tries * budget_scale));
+  if (o.swap_similar_area >= 0) s.swap_similar_area = o.swap_similar_area;
+  if (o.reject_early >= 0) s.reject_early = o.reject_early;
+  if (const auto solver = find_enum<layout::LocalSolver>(o.local_solver)) s.local_solver = *solver;  // auto: as resolved
+  return s;
 }
 
 // One instance solved as `satlayout layout optimize` does by default: every
 // hardware thread (a run settles its annealing candidates in parallel).
-FamilyOutcome solve(const FamilyInstance& inst, const layout::LayoutSpec& spec) {
+FamilyOutcome solve(const FamilyInstance& inst, const Options& opts) {
   FamilyOutcome o;
   o.name = inst.name;
   o.shape = inst.shape;
@@ -263,14 +262,15 @@ FamilyOutcome solve(const FamilyInstance& inst, const layout::LayoutSpec& spec) 
   const std::clock_t c0 = std::clock();
   layout::LayoutRunOptions options;
   options.threads = 0;
-  const layout::LayoutRunSet set = layout::run_layouts(spec, options);
+  const auto problem = std::make_shared<const layout::LayoutProblem>(inst.spec);
+  const layout::LayoutRunSet set = layout::run_layouts(problem, tuned_settings(*problem, opts), options);
   o.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& best = set.best();
   o.feasible = best.report.feasible;
   o.objective = best.report.objective;
   o.most_violated = most_violated(best.report);
-  o.stop = best.stop_reason;
+  o.stop = std::string(enum_name(best.stop_reason));
   return o;
 }
 
@@ -306,7 +306,7 @@ int over_the_grid(const Options& o, const std::map<std::string, double>& best_kn
           }
           FamilyOutcome out;
           try {
-            out = solve(inst, tuned_spec(inst, o));
+            out = solve(inst, o);
           } catch (const std::exception& e) {
             fmt::print(stderr, "{}: {}\n", inst.name, e.what());
             return 1;

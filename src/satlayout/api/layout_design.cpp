@@ -13,10 +13,12 @@
 
 namespace satlayout::api {
 
+int BusDesignRequest::resolved_runs() const { return runs.value_or(spec.settings.runs.value_or(1)); }
+
 void BusDesignRequest::validate() const {
   Violations v;
   v.absorb([&] { bus::validate(spec); });
-  const int n = runs.value_or(spec.settings.runs);
+  const int n = resolved_runs();
   if (n < 1 || n > 10000) v.add("detail_layout.optimizer.runs", std::to_string(n), "must lie in [1, 10000]");
   v.throw_if_any();
 }
@@ -27,7 +29,7 @@ BusDesignResult run_bus_design(const BusDesignRequest& request, const RunHooks& 
   r.spec = request.spec;
   bus::BusDesignOptions opt;
   opt.seed = request.seed.value_or(r.spec.settings.seed);
-  opt.runs = request.runs.value_or(r.spec.settings.runs);
+  opt.runs = request.resolved_runs();
   const std::size_t per_run = static_cast<std::size_t>(std::max(1, r.spec.settings.iterations));
   const std::string stage = file_stage("design", request.spec_file);
   opt.progress = [&](int attempt, int run, int step, double merit) {

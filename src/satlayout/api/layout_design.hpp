@@ -31,6 +31,7 @@ struct BusDesignRequest {
   std::string spec_file;  //!< names the progress stage; may be empty
   std::optional<std::uint64_t> seed;  //!< overrides detail_layout.optimizer.seed; run k uses seed + k
   std::optional<int> runs;            //!< overrides detail_layout.optimizer.runs, [1, 10000]
+  int resolved_runs() const;          //!< runs per attempt: the override, else the file's (1 when it has none)
   void validate() const;
 };
 

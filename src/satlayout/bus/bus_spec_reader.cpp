@@ -173,7 +173,7 @@ const MapDef& bus_optimizer_fields() {
   static const MapDef def{
       "bus_layout_optimizer",
       "the detail layout's optimiser settings",
-      {opt("seed", integer_in(0, 2000000000), "first run's seed"), opt("runs", integer_in(1, 10000), "runs"),
+      {opt("seed", integer_in(0, 2000000000), "first run's seed"), opt("runs", integer_in(1, 10000), "runs per attempt; default 1"),
        opt("circle_accuracy", length().positive(), "largest bulge of the circles beyond a box [m]"),
        opt("iterations", integer_in(0, 100000000), "annealing iterations"),
        opt("patience", fields::integer_or_auto(1, 100000000, "must lie in [1, 100000000] or be auto"), "patience"),
@@ -331,9 +331,9 @@ void read_detail_layout(const SpecNode& n, BusSpec& spec) {
     auto& st = spec.settings;
     if (const auto v = o->find("seed")) st.seed = static_cast<std::uint64_t>(v->integer());
     if (const auto v = o->find("runs")) st.runs = static_cast<int>(v->integer());
-    if (const auto v = o->find("circle_accuracy")) st.circle_accuracy = v->quantity(dim::length);
+    if (const auto v = o->find("circle_accuracy")) spec.circle_accuracy = v->quantity(dim::length);
     if (const auto v = o->find("iterations")) st.iterations = static_cast<int>(v->integer());
-    st.patience = layout::read_count_or_auto(*o, "patience", st.patience, 1, 100000000, -1);
+    st.patience = layout::read_count_or_auto(*o, "patience", st.patience, 1, 100000000);
     st.local_evaluations = layout::read_count_or_auto(*o, "local_evaluations", st.local_evaluations, 10, 100000000);
   }
 }

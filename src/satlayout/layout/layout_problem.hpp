@@ -70,11 +70,6 @@ class LayoutProblem {
   // thread (layout_problem.cpp), and results do not depend on them.
   double evaluate(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
                   double margin = 0, double objective_weight = 1) const;
-  // The same φ computed the straightforward way (every part pair of a face,
-  // every circle against every boundary, fresh buffers): what the pruned
-  // evaluate is tested and benchmarked against.
-  double evaluate_reference(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail = nullptr,
-                            double margin = 0, double objective_weight = 1) const;
   // φ over the continuous variables, the rest of the pose taken from `base`.
   double merit(const std::vector<double>& x, const Pose& base, double penalty, std::vector<double>* grad,
                double margin = 0, double objective_weight = 1) const;
@@ -101,20 +96,14 @@ class LayoutProblem {
   // or jitter one (positions and, where allowed, rotations).
   void random_move(Pose& q, Rng& rng) const;
   bool has_moves() const { return !movable_.empty(); }
-  // Parts whose position or angle is free (what resolve_auto sizes by).
+  // Parts whose position or angle is free (what the auto settings of the
+  // algorithm are chosen by: optimize/layout_algorithm_settings.hpp).
   std::size_t movable_parts() const { return movable_.size(); }
 
-  // Number of part pairs the broad phase passed on to the circle test at q.
-  std::size_t candidate_pairs(const Pose& q) const;
-  // How the evaluations on the calling thread (not the reference ones) came
-  // by their contact lists: kept, updated for a few drifted parts, built
-  // whole; counted over every problem since the thread started.
-  struct ContactListCounts {
-    std::uint64_t kept = 0, updated = 0, built = 0;
-  };
-  static ContactListCounts thread_contact_list_counts();
-
  private:
+  // The straightforward evaluation and the counters that tests and
+  // benchmarks compare the pruned one with (layout/internal/layout_problem_probe.hpp).
+  friend struct LayoutProblemProbe;
   void random_place(std::size_t i, Pose& q, Rng& rng) const;
   struct Workspace;                       // per-thread scratch of evaluate (layout_problem.cpp)
   static Workspace& thread_workspace();
@@ -129,6 +118,12 @@ class LayoutProblem {
   void update_contacts(const Pose& q, Workspace& ws) const;
   double evaluate_with(const Pose& q, double penalty, Pose* grad_q, Evaluation* detail, double margin,
                        double objective_weight, Workspace& ws, bool reference) const;
+  // Of evaluate_with: the overlap, domain, pair-distance and near-wall terms
+  // at q (every part pair and circle when `reference`); the gradient of the
+  // mass terms (sens at CoM c) back to every pose entry.
+  void add_placement_terms(const Pose& q, Workspace& ws, bool reference, ExteriorPenalty& penalty, Pose& gq) const;
+  void add_mass_gradient(const Pose& q, const MassSensitivity& sens, const Eigen::Vector3d& c,
+                         const std::vector<Eigen::Matrix3d>& own_inertia, Pose& gq) const;
   // First moment F and inertia IO about the origin (fixed parts included) at
   // pose q, each part turned by turn[i] = (cos, sin); own_inertia[i]: part
   // i's own inertia in body axes.

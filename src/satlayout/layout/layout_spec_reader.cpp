@@ -1,6 +1,7 @@
 #include "satlayout/layout/layout_spec_reader.hpp"
 
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/validation.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/mass/parts_reader.hpp"
 
@@ -146,6 +147,16 @@ FieldType objective_type() {
 
 FieldType number_or_auto(FieldType number) { return fields::one_of({std::move(number), fields::choice({"auto"})}); }
 
+// The words of optimizer.local_solver: auto or a solver's name.
+const std::vector<std::string_view>& local_solver_words() {
+  static const std::vector<std::string_view> words = [] {
+    std::vector<std::string_view> w{"auto"};
+    for (const auto& name : enum_choices<LocalSolver>()) w.push_back(name);
+    return w;
+  }();
+  return words;
+}
+
 const MapDef& optimizer_fields() {
   using fields::integer;
   using fields::integer_or_auto;
@@ -180,7 +191,7 @@ const MapDef& optimizer_fields() {
        opt("refine_circles", integer().in(1, 16, "must lie in [1, 16]"), "circles per box in the refine stage"),
        opt("candidates", integer_or_auto(1, 64, "must lie in [1, 64] or be auto"), "candidates per step"),
        opt("chains", integer_or_auto(1, 64, "must lie in [1, 64] or be auto"), "annealing chains"),
-       opt("local_solver", fields::choice({"auto", "nlopt", "lbfgspp"}), "the L-BFGS of the local solves"),
+       opt("local_solver", fields::choice(local_solver_words()), "the L-BFGS of the local solves"),
        opt("time_limit", fields::quantity(dim::time).at_least(0, "must not be negative (s; 0: no limit)"),
            "wall-time limit [s]; 0: none"),
        opt("max_evaluations", integer().at_least(0, "must not be negative (0: no limit)"), "evaluation limit; 0: none"),
@@ -447,21 +458,21 @@ double read_positive_number(const SpecNode& n, std::string_view key, double fall
 }
 
 // The number at `key` of n, which must pass `ok` (else the error says
-// `rule`), or `auto` (-1, resolve_auto); fallback when absent.
-double read_number_or_auto(const SpecNode& n, std::string_view key, double fallback, bool (*ok)(double),
-                           std::string_view rule) {
+// `rule`), or `auto` (empty); fallback when absent.
+std::optional<double> read_number_or_auto(const SpecNode& n, std::string_view key, std::optional<double> fallback,
+                                          bool (*ok)(double), std::string_view rule) {
   const auto v = n.find(key);
   if (!v) return fallback;
-  if (v->is_scalar() && v->text() == "auto") return -1;
+  if (v->is_scalar() && v->text() == "auto") return std::nullopt;
   const double x = v->number();
   if (!ok(x)) v->fail(std::string(rule) + " or auto");
   return x;
 }
 
-OptimizerSettings read_settings(const SpecNode& n) {
+// The `optimizer:` block: its problem entries into spec, the rest into s.
+void read_optimizer(const SpecNode& n, LayoutSpec& spec, OptimizerSettings& s) {
   if (!n.is_map()) n.fail("must be a map");
   n.allow_keys(optimizer_fields());
-  OptimizerSettings s;
   if (const auto v = n.find("seed")) {
     const long long k = v->integer();
     if (k < 0) v->fail("must not be negative");
@@ -469,18 +480,18 @@ OptimizerSettings read_settings(const SpecNode& n) {
   }
   s.runs = read_count_or_auto(n, "runs", s.runs, 1, 10000);
   if (const auto v = n.find("circle_accuracy")) {
-    s.circle_accuracy = v->quantity(dim::length);
-    if (!(s.circle_accuracy > 0)) v->fail("must be positive (m)");
+    spec.circle_accuracy = v->quantity(dim::length);
+    if (!(spec.circle_accuracy > 0)) v->fail("must be positive (m)");
   }
   if (const auto v = n.find("tolerance")) {
-    s.tolerance = v->quantity(dim::length);
-    if (!(s.tolerance >= 0)) v->fail("must not be negative (m)");
+    spec.tolerance = v->quantity(dim::length);
+    if (!(spec.tolerance >= 0)) v->fail("must not be negative (m)");
   }
   s.penalty_start = read_positive_number(n, "penalty_start", s.penalty_start, 0);
   s.penalty_growth = read_positive_number(n, "penalty_growth", s.penalty_growth, 1);
   s.penalty_max = read_positive_number(n, "penalty_max", s.penalty_max, 0);
   s.iterations = read_count(n, "iterations", s.iterations, 0, 100000000);
-  s.patience = read_count_or_auto(n, "patience", s.patience, 1, 100000000, -1);
+  s.patience = read_count_or_auto(n, "patience", s.patience, 1, 100000000);
   s.local_evaluations = read_count_or_auto(n, "local_evaluations", s.local_evaluations, 10, 100000000);
   s.anneal_violation_target = read_number_or_auto(n, "anneal_violation_target", s.anneal_violation_target,
                                                   [](double x) { return x > 0; }, "must be positive (normalised)");
@@ -498,12 +509,7 @@ OptimizerSettings read_settings(const SpecNode& n) {
   s.candidates = read_count_or_auto(n, "candidates", s.candidates, 1, 64);
   s.chains = read_count_or_auto(n, "chains", s.chains, 1, 64);
   s.refine_circles = read_count(n, "refine_circles", s.refine_circles, 1, 16);
-  if (const auto v = n.find("local_solver")) {
-    const std::string solver = v->choice({"auto", "nlopt", "lbfgspp"});
-    s.local_solver = solver == "lbfgspp" ? LocalSolver::lbfgspp
-                     : solver == "nlopt" ? LocalSolver::nlopt
-                                         : LocalSolver::automatic;
-  }
+  if (const auto v = n.find("local_solver")) s.local_solver = find_enum<LocalSolver>(v->choice(local_solver_words()));
   if (const auto v = n.find("time_limit")) {
     s.time_limit = v->quantity(dim::time);
     if (!(s.time_limit >= 0)) v->fail("must not be negative (s; 0: no limit)");
@@ -512,29 +518,28 @@ OptimizerSettings read_settings(const SpecNode& n) {
     s.max_evaluations = v->integer();
     if (s.max_evaluations < 0) v->fail("must not be negative (0: no limit)");
   }
-  s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000, -1);
+  s.stall_window = read_count_or_auto(n, "stall_window", s.stall_window, 0, 100000000);
   s.stall_tolerance = read_number_or_auto(n, "stall_tolerance", s.stall_tolerance,
                                           [](double x) { return x >= 0 && x < 1; }, "must lie in [0, 1)");
-  s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000, -1);
+  s.refine_evaluations = read_count_or_auto(n, "refine_evaluations", s.refine_evaluations, 0, 100000000);
   if (const auto v = n.find("refine_cooling")) s.refine_cooling = v->number();
   s.refine_work = read_number_or_auto(n, "refine_work", s.refine_work, [](double x) { return x > 0; },
                                       "must be positive (evaluations x parts)");
-  s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000, -1);
+  s.swap_tries = read_count_or_auto(n, "swap_tries", s.swap_tries, 0, 100000000);
   if (const auto v = n.find("swap_similar_area")) s.swap_similar_area = v->number();
   s.swap_doubles = read_number_or_auto(n, "swap_doubles", s.swap_doubles, [](double x) { return x >= 0; },
                                        "must be at least 0 (CoM-box tolerances; 0: off)");
   s.reject_early = read_number_or_auto(n, "reject_early", s.reject_early, [](double x) { return x >= 0; },
                                        "must be at least 0 (0: off)");
-  return s;
 }
 
 }  // namespace
 
-int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, long long lo, long long hi,
-                       int auto_value) {
+std::optional<int> read_count_or_auto(const SpecNode& n, std::string_view key, std::optional<int> fallback,
+                                      long long lo, long long hi) {
   const auto v = n.find(key);
   if (!v) return fallback;
-  if (v->is_scalar() && v->text() == "auto") return auto_value;
+  if (v->is_scalar() && v->text() == "auto") return std::nullopt;
   check_declared_range(*v, static_cast<double>(lo), static_cast<double>(hi));
   const std::string rule = fmt::format("must lie in [{}, {}] or be auto", lo, hi);
   long long k = 0;
@@ -547,12 +552,13 @@ int read_count_or_auto(const SpecNode& n, std::string_view key, int fallback, lo
   return static_cast<int>(k);
 }
 
-LayoutSpec read_layout_spec(const SpecNode& file_root, SpecForm form) {
+LayoutFile read_layout_file(const SpecNode& file_root, SpecForm form) {
   const MapDef& def = form == SpecForm::input ? layout_file_fields() : layout_result_fields();
   const SpecNode root = file_root.typed(def);
   if (!root.is_map()) root.fail("a layout file must be a map");
   root.allow_keys(def);
-  LayoutSpec spec;
+  LayoutFile file;
+  LayoutSpec& spec = file.spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");
 
@@ -580,17 +586,26 @@ LayoutSpec read_layout_spec(const SpecNode& file_root, SpecForm form) {
   else
     root.fail(form == SpecForm::input ? "missing key 'objective' (products, moments or weights)"
                                       : "missing key 'objective_terms'");
-  if (const auto s = root.find("optimizer")) spec.settings = read_settings(*s);
+  if (const auto s = root.find("optimizer")) read_optimizer(*s, spec, file.settings);
   // The model's rules, reported at the line of the offending key (the
   // result form names two sections differently).
-  check_at_source(root, [&] { validate(spec); }, [form](const std::string& key) {
+  check_at_source(root, [&] {
+    Violations v;
+    v.absorb([&] { validate(spec); });
+    v.absorb([&] { validate(file.settings); });
+    v.throw_if_any();
+  }, [form](const std::string& key) {
     if (form == SpecForm::input) return key;
     if (key.rfind("constraints", 0) == 0) return "requirements" + key.substr(11);
     if (key.rfind("objective", 0) == 0) return "objective_terms" + key.substr(9);
     return key;
   });
-  return spec;
+  return file;
 }
+
+LayoutFile read_layout_file(const std::string& path, SpecForm form) { return read_layout_file(load_spec_file(path), form); }
+
+LayoutSpec read_layout_spec(const SpecNode& root, SpecForm form) { return read_layout_file(root, form).spec; }
 
 LayoutSpec read_layout_spec_file(const std::string& path, SpecForm form) {
   return read_layout_spec(load_spec_file(path), form);

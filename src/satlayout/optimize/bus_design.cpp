@@ -33,8 +33,8 @@ std::set<int> failed_floors(const layout::LayoutSpec& ls, const layout::LayoutRu
 
 // The detail-layout runs of one attempt, run k with seed + k. A stop ends
 // them: the run it cut is dropped, the finished ones are kept.
-std::vector<layout::LayoutRun> detail_runs(const layout::LayoutProblem& lp, int attempt, const BusDesignOptions& options,
-                                           bool& interrupted) {
+std::vector<layout::LayoutRun> detail_runs(const layout::LayoutProblem& lp, const layout::LayoutAlgorithmSettings& settings,
+                                           int attempt, const BusDesignOptions& options, bool& interrupted) {
   std::vector<layout::LayoutRun> runs;
   const auto stopped = [&] { return interrupted = interrupted || (options.stop && options.stop()); };
   for (int k = 0; k < options.runs && !stopped(); ++k) {
@@ -42,7 +42,7 @@ std::vector<layout::LayoutRun> detail_runs(const layout::LayoutProblem& lp, int 
       if (options.progress) options.progress(attempt, k, step, merit);
       return !stopped();
     };
-    layout::LayoutRun run = layout::optimize_layout_run(lp, options.seed + static_cast<std::uint64_t>(k), progress);
+    layout::LayoutRun run = layout::optimize_layout_run(lp, settings, options.seed + static_cast<std::uint64_t>(k), progress);
     if (!interrupted) runs.push_back(std::move(run));
   }
   return runs;
@@ -85,12 +85,13 @@ BusDesign design_bus(const BusSpec& spec, const BusDesignOptions& options) {
     d.primary_seconds += seconds_since(t0);
 
     d.layout = detail_layout_spec(spec, d.config, at.assignment);
-    d.layout.settings.seed = options.seed;
-    d.layout.settings.runs = options.runs;
+    layout::OptimizerSettings settings = spec.settings;
+    settings.seed = options.seed;
+    settings.runs = options.runs;
     const layout::LayoutProblem lp(d.layout);
-    d.layout.settings = lp.spec().settings;  // the "auto" settings as the runs use them
+    d.layout_settings = layout::resolve(settings, lp);
     t0 = std::chrono::steady_clock::now();
-    d.runs = detail_runs(lp, attempt, options, d.interrupted);
+    d.runs = detail_runs(lp, d.layout_settings, attempt, options, d.interrupted);
     d.detail_seconds += seconds_since(t0);
     d.statistics = layout::run_statistics(d.runs);
     at.feasible_runs = d.statistics.feasible;

@@ -103,7 +103,7 @@ void compare_layout(const nlohmann::json& file, const LayoutSpec& implied, const
                               pose.size() / 3, implied.components.size()));
     return;
   }
-  const nlohmann::json truth = layout_spec_json(implied, pose);
+  const nlohmann::json truth = layout_problem_json(implied, pose);
   for (const char* key : {"domains", "components", "fixed_parts", "requirements", "objective_terms"})
     if (truth.contains(key) || file.contains(key)) {
       if (!file.contains(key))
