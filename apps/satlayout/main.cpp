@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   thr_allocate_cmd->add_option("--lp-solver", thr_allocate.lp_solver, "Solver for --method lp")
       ->check(CLI::IsMember({"fast", "clp"}));
   thr_allocate_cmd->add_option("--min-on-time", thr_allocate.policy, "Minimum-on-time policy")
-      ->check(CLI::IsMember({"drop", "round_up", "carry"}));
+      ->check(CLI::IsMember({"drop", "round_up", "carry", "reallocate"}));
   thr_allocate_cmd->add_option("--com", thr_allocate.com_index, "Index of the CoM in the file (0 = nominal)");
   thr_allocate_cmd->add_option("-o,--out", thr_allocate.out, "Output file (default: stdout), written atomically");
 

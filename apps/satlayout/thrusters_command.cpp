@@ -81,10 +81,10 @@ int run_thrusters_allocate(const ThrustersAllocateOptions& options) {
   ao.lp_solver = options.lp_solver == "clp" ? thrusters::LpSolver::clp : thrusters::LpSolver::fast;
   const auto allocator =
       thrusters::make_allocator(method, thrusters::torque_matrix(config, com), thrusters::max_thrusts(config), ao);
-  const auto result = allocator->allocate(demand);
   thrusters::Firing firing(config, com, policy);
-  const auto fired = firing.fire(result.thrust);
-  auto j = thrusters::allocation_to_json(config, method, com, demand, result, policy, fired);
+  thrusters::FiredDemand result;
+  thrusters::allocate_and_fire(*allocator, firing, demand, result);
+  auto j = thrusters::allocation_to_json(config, method, com, demand, policy, result);
   j["config_file"] = options.config_file;
   write_output(options.out, dump_checked_json(j, "the allocation"));
   return 0;

@@ -154,9 +154,10 @@ int run_thrusters_optimize(const ThrustersOptimizeOptions& options) {
     return kExitInterrupted;
   }
   if (!options.quiet) {
-    fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
+    fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, fired error {:.3g} N*m "
+               "(commanded {:.3g}); {} evaluations\n",
                to_string(spec.objective), run.best.objectives.front(), run.best.total_on_time, run.best.e_min,
-               run.best.error, run.evaluations);
+               run.best.error, run.best.commanded_error, run.evaluations);
     if (ref_eval)
       fmt::print("reference {}: total on-time {:.6g} s -> {:.1f} % less\n", spec.reference_file, ref_eval->total_on_time,
                  100 * (1 - run.best.total_on_time / ref_eval->total_on_time));
@@ -269,8 +270,9 @@ int run_thrusters_compare(const ThrustersCompareOptions& options) {
   out.add("compare.json", json_text(j, "the on-time comparison"));
   out.commit();
   for (std::size_t k = 0; k < cmp.labels.size(); ++k)
-    fmt::print("{}: total on-time {:.6g} s, error {:.3g} N*m\n", cmp.labels[k],
-               cmp.evaluations[k].per_com.front().total_on_time, cmp.evaluations[k].per_com.front().error);
+    fmt::print("{}: total on-time {:.6g} s, fired error {:.3g} N*m (commanded {:.3g})\n", cmp.labels[k],
+               cmp.evaluations[k].per_com.front().total_on_time, cmp.evaluations[k].per_com.front().error,
+               cmp.evaluations[k].per_com.front().commanded_error);
   return 0;
 }
 

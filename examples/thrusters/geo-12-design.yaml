@@ -5,6 +5,8 @@
 # east/west (+-X) walls and the Earth/anti-Earth (+-Z) decks, 10 cm from
 # every edge, exhaust within 60 deg of the face normal, plume cones (15 deg)
 # clear of the north/south (+-Y) solar arrays. Seeded with geo-12.yaml.
+# Every demand is judged on the pulses fired (min_on_time: reallocate: a
+# command below t_min is not fired, the demand is allocated again without it).
 name: geo-12-design
 source: "satlayout example (issue 8)"
 body:
@@ -40,5 +42,5 @@ design:
     single_failure_tolerant: true
   com_aggregate: worst
   allocation: redistributed
-  min_on_time: drop
+  min_on_time: reallocate
   optimizer: {algorithm: de, population: 50, generations: 200, seed: 1, threads: 1}

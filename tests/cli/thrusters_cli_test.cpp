@@ -87,23 +87,24 @@ TEST(ThrustersCli, AllocateEveryMethodMatchesTheLibrary) {
                                  method);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    for (const char* key : {"method", "demand", "thrust", "achieved", "error", "on_time", "fuel", "status"})
+    for (const char* key : {"method", "demand", "thrust", "commanded_achieved", "fired_achieved", "commanded_error",
+                            "fired_error", "commanded_on_time", "fired_on_time", "fuel", "status"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["method"], method);
     EXPECT_EQ(j["thrust"].size(), 12u);
-    EXPECT_EQ(j["on_time"].size(), 12u);
+    EXPECT_EQ(j["fired_on_time"].size(), 12u);
     double sum = 0, on = 0;
     for (std::size_t i = 0; i < 12; ++i) {
       const double f = j["thrust"][i].get<double>();
       EXPECT_GE(f, 0);
       EXPECT_LE(f, 10);
       sum += f;
-      on += j["on_time"][i].get<double>();
+      on += j["fired_on_time"][i].get<double>();
     }
     EXPECT_NEAR(j["fuel"].get<double>(), 3.5e-3 * on, 1e-15);
     if (std::string(method) != "pinv") {
       EXPECT_EQ(j["status"], "exact");
-      EXPECT_LE(j["error"].get<double>(), 1e-9);
+      EXPECT_LE(j["commanded_error"].get<double>(), 1e-9);
     }
     if (std::string(method) == "lp") {
       EXPECT_NEAR(sum, expected.thrust.sum(), 1e-12);
@@ -115,12 +116,54 @@ TEST(ThrustersCli, AllocateEveryMethodMatchesTheLibrary) {
   EXPECT_NEAR(nlohmann::json::parse(clp.out)["thrust_sum"].get<double>(), expected.thrust.sum(), 1e-9);
 }
 
+TEST(ThrustersCli, AllocateShowsCommandedAndFiredSideBySide) {
+  // Reference set, (5, 0.1, 0) N*m: T2 = T4 = 2.5 N (50 ms), T5 = 0.1 N (2 ms < t_min = 3 ms).
+  struct Case {
+    const char* policy;
+    double fired_error, fired_on_time, t5;
+  };
+  for (const Case& k : {Case{"drop", 0.1, 0.1, 0}, Case{"round_up", 0.05, 0.103, 0.003}, Case{"carry", 0.1, 0.1, 0},
+                        Case{"reallocate", 0.1, 0.1, 0}}) {
+    const auto r = run_satlayout("thrusters allocate " + example("reference-6.yaml") +
+                                 " --torque 5,0.1,0 --method redistributed --min-on-time " + k.policy);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["min_on_time_policy"], k.policy);
+    EXPECT_EQ(j["status"], "exact");
+    EXPECT_LE(j["commanded_error"].get<double>(), 1e-12) << k.policy;
+    EXPECT_NEAR(j["commanded_on_time"][4].get<double>(), 0.002, 1e-15) << k.policy;
+    EXPECT_NEAR(j["commanded_total_on_time"].get<double>(), 0.102, 1e-14) << k.policy;
+    EXPECT_NEAR(j["fired_on_time"][4].get<double>(), k.t5, 1e-15) << k.policy;
+    EXPECT_NEAR(j["fired_error"].get<double>(), k.fired_error, 1e-12) << k.policy;
+    EXPECT_NEAR(j["fired_total_on_time"].get<double>(), k.fired_on_time, 1e-14) << k.policy;
+    EXPECT_NEAR(j["fuel"].get<double>(), 3.5e-3 * k.fired_on_time, 1e-15) << k.policy;
+  }
+}
+
+TEST(ThrustersCli, AllocateReallocateNamesTheThrustersItSwitchedOff) {
+  // The design that gamed the commanded error (tests/thruster_design/data): +X is commanded
+  // T1 2.4 ms and T3 2.99999 ms, both dropped, missing 0.33 N*m; reallocate switches T1 off.
+  const std::string file = "'" + source_path("tests/thruster_design/data/gamed-study-t.yaml") + "'";
+  const auto drop = nlohmann::json::parse(run_satlayout("thrusters allocate " + file + " --torque 5,0,0").out);
+  const auto re =
+      nlohmann::json::parse(run_satlayout("thrusters allocate " + file + " --torque 5,0,0 --min-on-time reallocate").out);
+  EXPECT_NEAR(drop["fired_error"].get<double>(), 0.3291, 1e-4);
+  EXPECT_EQ(drop["reallocations"], 0);
+  EXPECT_EQ(re["reallocations"], 1);
+  EXPECT_EQ(re["switched_off"], nlohmann::json::array({"T1"}));
+  EXPECT_EQ(re["thrust"][0].get<double>(), 0.0);
+  EXPECT_LT(re["fired_error"].get<double>(), drop["fired_error"].get<double>());
+  // Every pulse of the kept round is fired as commanded.
+  EXPECT_EQ(re["fired_on_time"], re["commanded_on_time"]);
+  EXPECT_NEAR(re["fired_error"].get<double>(), re["commanded_error"].get<double>(), 1e-12);
+}
+
 TEST(ThrustersCli, UnattainableDemandIsReportedNotFailed) {
   const auto r = run_satlayout("thrusters allocate " + example("reference-6.yaml") + " --torque 0,30,0 --method lp");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "unattainable");
-  EXPECT_NEAR(j["error"].get<double>(), 20, 1e-9);
+  EXPECT_NEAR(j["commanded_error"].get<double>(), 20, 1e-9);
 }
 
 TEST(ThrustersCli, BadTorqueAndOptionsAreUsageErrors) {

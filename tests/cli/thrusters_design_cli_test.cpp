@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "../support/fired_demands.hpp"
 #include "../support/run_command.hpp"
 
 using namespace satlayout::testing;
@@ -169,7 +170,49 @@ TEST(ThrustersDesignCli, StudyAndCompare) {
   ASSERT_EQ(c.exit_code, 0) << c.err;
   const auto k = nlohmann::json::parse(read_text(cmp / "compare.json"));
   ASSERT_EQ(k["configurations"].size(), 2u);
-  EXPECT_EQ(k["configurations"][0]["on_time"], k["configurations"][1]["on_time"]);
+  EXPECT_EQ(k["configurations"][0]["fired_on_time"], k["configurations"][1]["fired_on_time"]);
   EXPECT_NEAR(k["on_time_saving_second_vs_first"].get<double>(), 0, 1e-15);
   EXPECT_NE(read_text(cmp / "fig5-on-time.svg").find("<svg"), std::string::npos);
+}
+
+namespace {
+// Optimises `design` with `args` and checks the written best.yaml from
+// outside: every demand of the file (axes_and_diagonals of `magnitude`) at
+// every CoM through `thrusters allocate` with the file's allocation and
+// minimum-on-time policy, fired error <= the tolerance.
+void expect_written_design_meets_every_demand_after_firing(const std::string& design, const std::string& args,
+                                                           double magnitude, int coms, const std::string& tag) {
+  const auto out = temp_dir("thr-fired-" + tag) / "o";
+  fs::remove_all(out);
+  const auto r = run_satlayout("thrusters optimize " + example(design) + " " + args + " --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = read_text(source_path("examples/thrusters/" + design));
+  const std::string method = design_choice(text, "allocation", "redistributed");
+  const std::string policy = design_choice(text, "min_on_time", "drop");
+  const double tolerance = 1e-6;  // the files' demand_tolerance (the default where not given)
+  const auto j = nlohmann::json::parse(read_text(out / "result.json"));
+  EXPECT_EQ(j["allocation"], method);
+  EXPECT_EQ(j["min_on_time"], policy);
+  EXPECT_EQ(j["demand_tolerance"].get<double>(), tolerance);
+  const auto check = check_fired_demands(out / "best.yaml", axes_and_diagonals(magnitude), method, policy, coms, tolerance);
+  EXPECT_EQ(check.calls, 14 * coms);
+  EXPECT_EQ(check.missed, 0) << design << " " << args << ": worst " << check.worst << "\n" << check.failures;
+  // The result says the same about its own demands: every one attained after firing.
+  for (const auto& com : j["best"]["per_com"]) {
+    EXPECT_EQ(com["demands_attained"].get<int>(), 14) << tag;
+    for (const auto& d : com["demands"]) EXPECT_LE(d["fired_error"].get<double>(), tolerance) << tag << d.dump();
+  }
+}
+}  // namespace
+
+TEST(ThrustersDesignCli, StudyTDesignMeetsEveryDemandAfterFiringByAllocate) {
+  // The shipped settings (DE 50 x 400 + polish, seed 1), another seed, and a small budget.
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "", 5, 1, "st1");
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "--seed 2", 5, 1, "st2");
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "--seed 3 --population 16 --generations 20", 5, 1,
+                                                        "st3");
+}
+
+TEST(ThrustersDesignCli, Geo12DesignMeetsEveryDemandAfterFiringAtBothComsByAllocate) {
+  expect_written_design_meets_every_demand_after_firing("geo-12-design.yaml", "--generations 10", 5, 2, "g12");
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 
+#include "../support/fired_demands.hpp"
 #include "../support/headless_browser.hpp"
 #include "../support/run_command.hpp"
 #include "../support/small_mission.hpp"
@@ -113,6 +114,32 @@ TEST_F(DesignPipeline, WrittenFilesAloneConfirmLayoutAndCapabilityAtBothCoMEnds)
   }
 }
 
+TEST_F(DesignPipeline, ThrusterStageMeetsEveryDemandAfterFiringAtEveryCoMByAllocate) {
+  // The written stages/thrusters/best.yaml, every demand of the mission
+  // (axes_and_diagonals: 2 N*m) at every CoM of the path, through `thrusters
+  // allocate` with the stage's allocation and minimum-on-time policy.
+  const auto out = root_ / "a";
+  const auto d = json::parse(read_text(out / "design.json"));
+  const std::string input = read_text(out / "stages/thrusters/input.yaml");
+  const int coms = static_cast<int>(d["bus"]["path"].size());
+  ASSERT_TRUE(d["thrusters"]["feasible"].get<bool>()) << d["thrusters"].dump();
+  const auto check = check_fired_demands(out / "stages/thrusters/best.yaml", axes_and_diagonals(2),
+                                         design_choice(input, "allocation", "redistributed"),
+                                         design_choice(input, "min_on_time", "drop"), coms, 1e-6);
+  EXPECT_EQ(check.calls, 14 * coms);
+  EXPECT_EQ(check.missed, 0) << "worst " << check.worst << "\n" << check.failures;
+  // The requirement table judges the same fired error, demand by demand.
+  int judged = 0;
+  for (const auto& r : d["requirements"]) {
+    int k = 0, com = 0;
+    if (std::sscanf(r["name"].get<std::string>().c_str(), "demand %d attained (fired error) (CoM %d", &k, &com) != 2) continue;
+    ++judged;
+    EXPECT_NEAR(r["value"].get<double>(), check.fired_error[static_cast<std::size_t>(com * 14 + k - 1)], 1e-12) << r.dump();
+    EXPECT_EQ(r["verdict"], "pass") << r.dump();
+  }
+  EXPECT_EQ(judged, 14 * coms);
+}
+
 TEST_F(DesignPipeline, CoMPathFollowsThePropellantBudget) {
   const auto d = json::parse(read_text(root_ / "a" / "design.json"));
   const auto& path = d["bus"]["path"];
@@ -169,7 +196,9 @@ TEST_F(DesignPipeline, SecondRunReusesEveryStageAndAChangedStageRecomputesItAndL
   design(changed, root_ / "d");
   const auto x = files_of(out), y = files_of(root_ / "d");
   for (const auto& [name, text] : y)
-    if (name != "report.html") EXPECT_TRUE(x.count(name) && x.at(name) == text) << name;
+    if (name != "report.html") {
+      EXPECT_TRUE(x.count(name) && x.at(name) == text) << name;
+    }
 }
 
 TEST_F(DesignPipeline, AFailedRequirementIsAResultNotACrash) {

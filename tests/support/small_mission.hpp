@@ -1,6 +1,8 @@
 #pragma once
 // A small mission for the design tests: study L's bus with a short
-// annealing budget, 8 thrusters optimised briefly, one manoeuvre.
+// annealing budget, 8 thrusters optimised briefly (judged on the fired
+// pulses, re-allocated without those below t_min, as examples/geo-comsat.yaml),
+// one manoeuvre.
 #include <string>
 
 #include "run_command.hpp"
@@ -25,6 +27,7 @@ inline std::string small_mission_text(const std::string& name, int bus_iteration
          "    max_exhaust_angle: 60 deg\n"
          "    demands: {axes_and_diagonals: 2 N*m}\n"
          "    objective: fuel\n"
+         "    min_on_time: reallocate\n"
          "    constraints: {demand_tolerance: 1e-6 N*m, positive_spanning: true}\n"
          "    optimizer: {algorithm: de, population: 12, generations: " + std::to_string(generations) + "}\n"
          "maneuvers:\n"

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "design_test_support.hpp"
 #include "satlayout/thruster_design/design_evaluation.hpp"
 #include "satlayout/thruster_design/design_problem.hpp"
+#include "satlayout/thrusters/thruster_reader.hpp"
 
 using namespace satlayout;
 using namespace satlayout::thruster_design;
@@ -21,6 +25,31 @@ const double kReferenceOnTime = (6 * kM + 8 * 2 * kM / std::sqrt(3.0)) * kTs / k
 const double kReferenceEmin = kFmax * std::sqrt(2.0) * 0.003 / (kTs * 600);
 
 thrusters::ThrusterConfig reference(const DesignSpec& spec) { return in_design_context(spec, spec.reference); }
+
+using thrusters::MinOnTimePolicy;
+
+// The hand case: the reference and the one demand (5, m_y, 0) N*m. Its
+// minimum-norm allocation is T2 = T4 = 2.5 N (+X, 50 ms each) and T5 = m_y N
+// (+Y, m_y t_s / F_max: 2 ms for m_y = 0.1, below t_min = 3 ms); T5 is the
+// only thruster with a +Y torque.
+DesignSpec hand_case(Objective o, MinOnTimePolicy p, double m_y = 0.1) {
+  auto spec = satlayout::testing::study_t_spec();
+  spec.demands = {Eigen::Vector3d(5, m_y, 0)};
+  spec.objective = o;
+  spec.min_on_time = p;
+  return spec;
+}
+
+thrusters::ThrusterConfig with_min_on_time(thrusters::ThrusterConfig c, double t_min) {
+  for (auto& t : c.thrusters) t.min_on_time = t_min;
+  return c;
+}
+
+const ConstraintCheck* find_constraint(const DesignEvaluation& e, const std::string& name) {
+  for (const auto& c : e.constraints)
+    if (c.name == name) return &c;
+  return nullptr;
+}
 }  // namespace
 
 TEST(DesignEvaluation, ReferenceTermsMatchHandDerivation) {
@@ -114,4 +143,89 @@ TEST(DesignProblem, SeedsEvaluateToTheReference) {
   const auto f = p.fitness(p.seeds()[0].x);
   const auto direct = evaluate_design(p.spec(), reference(p.spec()), false);
   EXPECT_NEAR(f[0], direct.objectives[0], 1e-9);
+}
+
+TEST(DesignEvaluation, FiguresOfMeritAreThoseOfTheFiredPulses) {
+  // Fired error, on-time and fuel of the hand case, per policy, by hand: drop and
+  // carry (nothing owed at the start) fire T2 and T4 only and miss 0.1 N*m of +Y;
+  // round_up fires T5 for 3 ms, 0.15 N*m, 0.05 too much; reallocate finds no
+  // other +Y thruster and fires what drop fires.
+  struct Case {
+    MinOnTimePolicy policy;
+    double error, on_time;
+  };
+  for (const Case& k : {Case{MinOnTimePolicy::drop, 0.1, 0.1}, Case{MinOnTimePolicy::round_up, 0.05, 0.103},
+                        Case{MinOnTimePolicy::carry, 0.1, 0.1}, Case{MinOnTimePolicy::reallocate, 0.1, 0.1}}) {
+    const std::string policy(thrusters::to_string(k.policy));
+    auto spec = hand_case(Objective::fuel, k.policy);
+    const auto e = evaluate_design(spec, reference(spec), true);
+    EXPECT_NEAR(e.error, k.error, 1e-12) << policy;
+    EXPECT_NEAR(e.per_com[0].demand_error[0], k.error, 1e-12) << policy;
+    EXPECT_NEAR(e.total_on_time, k.on_time, 1e-14) << policy;
+    EXPECT_NEAR(e.fuel, 3.5e-3 * k.on_time, 1e-15) << policy;
+    // The allocation itself is exact; its on-time is 50 + 50 + 2 ms.
+    EXPECT_LE(e.commanded_error, 1e-12) << policy;
+    EXPECT_NEAR(e.commanded_on_time, 0.102, 1e-14) << policy;
+    // The demand constraint judges the fired error and shows the commanded one beside it.
+    const auto* c = find_constraint(e, "demand 1 attained (fired error)");
+    ASSERT_NE(c, nullptr) << policy;
+    EXPECT_NEAR(c->value, k.error, 1e-12) << policy;
+    EXPECT_LE(c->commanded_value, 1e-12) << policy;
+    EXPECT_FALSE(c->satisfied) << policy;
+    EXPECT_FALSE(e.feasible) << policy;
+    EXPECT_DOUBLE_EQ(e.objectives[0], e.total_on_time + infeasible_offset(spec) + e.violation) << policy;
+    // Study T's fitness on the same fired terms.
+    spec.objective = Objective::study;
+    const auto s = evaluate_design(spec, reference(spec), true);
+    EXPECT_NEAR(s.study_fitness, 100 * k.error - 99 * kReferenceEmin + 12 * k.on_time, 1e-10) << policy;
+  }
+}
+
+TEST(DesignEvaluation, PulsesJustBelowTheMinimumNeverScoreBetterThanTheSamePulsesFired) {
+  // T5's commanded pulse is 3 ms (m_y = 0.15 N*m). "below": every t_min is
+  // 3 ms (1 + eta), so the pulse sits just below it; "fired": 3 ms (1 - eta),
+  // the same design with that pulse fired as commanded.
+  for (double eta : {1e-9, 1e-6, 1e-3, 0.1})
+    for (auto p : {MinOnTimePolicy::drop, MinOnTimePolicy::round_up, MinOnTimePolicy::carry, MinOnTimePolicy::reallocate})
+      for (auto o : {Objective::study, Objective::fuel, Objective::pareto}) {
+        const auto spec = hand_case(o, p, 0.15);
+        const auto below = evaluate_design(spec, with_min_on_time(reference(spec), 0.003 * (1 + eta)), true);
+        const auto fired = evaluate_design(spec, with_min_on_time(reference(spec), 0.003 * (1 - eta)), true);
+        const std::string what = fmt::format("eta {} {} {}", eta, thrusters::to_string(p), to_string(o));
+        EXPECT_LE(fired.error, 1e-12) << what;
+        ASSERT_EQ(below.objectives.size(), fired.objectives.size());
+        for (std::size_t k = 0; k < below.objectives.size(); ++k)
+          EXPECT_GE(below.objectives[k], fired.objectives[k]) << what << " objective " << k;
+        if (p != MinOnTimePolicy::round_up) {
+          EXPECT_NEAR(below.error, 0.15, 1e-12) << what;  // the dropped pulse is missed whole
+          EXPECT_GT(below.objectives[0], fired.objectives[0]) << what;
+        }
+      }
+}
+
+TEST(DesignEvaluation, TheDesignThatGamedTheCommandedErrorScoresWorseThanItsPulsesFired) {
+  auto spec = satlayout::testing::study_t_spec();
+  spec.min_on_time = MinOnTimePolicy::drop;  // the policy it was optimised under
+  const auto gamed = in_design_context(
+      spec, thrusters::read_thruster_config_file(std::string(SATLAYOUT_SOURCE_DIR) +
+                                                 "/tests/thruster_design/data/gamed-study-t.yaml"));
+  const auto g = evaluate_design(spec, gamed, true);
+  const auto f = evaluate_design(spec, with_min_on_time(gamed, 0), true);  // every commanded pulse fired
+  // The exploit: the allocation is exact and the dropped pulses save on-time, so the
+  // former figure (commanded error, fired on-time) rated it better than firing them.
+  EXPECT_LE(g.commanded_error, 1e-12);
+  EXPECT_LT(g.total_on_time, f.total_on_time);
+  const double former = 100 * g.commanded_error - 99 * g.e_min + 12 * g.total_on_time;
+  EXPECT_LT(former, f.study_fitness);
+  // The fired figure: 13 of the 14 demands missed, +X by 0.33 N*m.
+  int missed = 0;
+  for (double err : g.per_com[0].demand_error) missed += err > spec.constraints.demand_tolerance ? 1 : 0;
+  EXPECT_EQ(missed, 13);
+  EXPECT_NEAR(g.per_com[0].demand_error[0], 0.3291, 1e-4);
+  EXPECT_LE(f.error, 1e-9);
+  EXPECT_GT(g.objectives[0], f.objectives[0] + 100 * 0.3);
+  auto fuel = spec;
+  fuel.objective = Objective::fuel;
+  EXPECT_FALSE(evaluate_design(fuel, gamed, false).feasible);
+  EXPECT_TRUE(evaluate_design(fuel, with_min_on_time(gamed, 0), false).feasible);
 }

@@ -73,7 +73,7 @@ void read_controller(const SpecNode& n, ControllerSpec& c) {
   if (const auto a = n.find("allocation"))
     c.allocation = thrusters::parse_allocation_method(a->choice({"pinv", "redistributed", "lp"}));
   if (const auto p = n.find("min_on_time"))
-    c.min_on_time_policy = thrusters::parse_min_on_time_policy(p->choice({"drop", "round_up", "carry"}));
+    c.min_on_time_policy = thrusters::parse_min_on_time_policy(p->choice({"drop", "round_up", "carry", "reallocate"}));
   if (n.has("period")) c.period = n.positive("period", dim::time);
 }
 

@@ -154,8 +154,9 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
   };
   if (options.record_timeseries) record(error_angle(target, quaternion_of(x)));
 
-  thrusters::AllocationResult alloc;
-  thrusters::FiringResult fired;
+  thrusters::FiredDemand step;  // allocation and firing of one period (thrusters::allocate_and_fire)
+  const thrusters::AllocationResult& alloc = step.commanded;
+  thrusters::FiringResult& fired = step.fired;
   fired.on_time.setZero(n);
   long p_global = 0;
 
@@ -195,9 +196,8 @@ SimulationResult simulate(const thrusters::ThrusterConfig& config, const Maneuve
             demand[k] = -gains.kp[k] * excess;
           }
         }
-        allocator->allocate(demand, alloc);
+        thrusters::allocate_and_fire(*allocator, firing, demand, step);
         if (alloc.status == thrusters::AllocationStatus::unattainable) ++r.unattainable_periods;
-        firing.fire(alloc.thrust, fired);
         pulses = fired.pulses;
       } else {
         fired.on_time.setZero();

@@ -89,6 +89,8 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
         s.e_min = r.best.e_min;
         s.total_on_time = r.best.total_on_time;
         s.fuel = r.best.fuel;
+        s.error = r.best.error;
+        s.commanded_error = r.best.commanded_error;
         s.feasible = r.best.feasible;
         s.evaluations = r.evaluations;
         s.best_x = r.best_x;

@@ -17,6 +17,8 @@ struct StudyRun {
   double e_min = 0;          //!< [rad]
   double total_on_time = 0;  //!< [s]
   double fuel = 0;           //!< [kg]
+  double error = 0;          //!< [N*m] summed fired error of the demands (aggregated over the CoMs)
+  double commanded_error = 0;  //!< [N*m] the same for the commanded thrusts, beside it
   bool feasible = false;
   long long evaluations = 0;
   std::vector<double> best_x;

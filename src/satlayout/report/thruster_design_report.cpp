@@ -16,10 +16,13 @@ json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json constraint_json(const td::ConstraintCheck& c) {
-  return json{{"name", c.name},        {"com", c.com < 0 ? json(nullptr) : json(c.com)},
-              {"relation", c.relation}, {"value", number(c.value)},
-              {"limit", number(c.limit)}, {"margin", number(c.margin)},
-              {"unit", c.unit},         {"satisfied", c.satisfied}};
+  json j{{"name", c.name},        {"com", c.com < 0 ? json(nullptr) : json(c.com)},
+         {"relation", c.relation}, {"value", number(c.value)},
+         {"limit", number(c.limit)}, {"margin", number(c.margin)},
+         {"unit", c.unit},         {"satisfied", c.satisfied}};
+  // A demand's error: the fired one is judged (`value`), the commanded one shown beside it.
+  if (std::isfinite(c.commanded_value)) j["commanded_value"] = c.commanded_value;
+  return j;
 }
 
 json thrusters_json(const thrusters::ThrusterConfig& c) {
@@ -30,11 +33,58 @@ json thrusters_json(const thrusters::ThrusterConfig& c) {
 }
 
 json terms_json(const td::DesignEvaluation& e) {
-  return {{"error", e.error},
+  return {{"fired_error", e.error},
+          {"commanded_error", e.commanded_error},
           {"e_min", e.e_min},
           {"total_on_time", e.total_on_time},
+          {"commanded_total_on_time", e.commanded_on_time},
           {"fuel", e.fuel},
           {"study_fitness", e.study_fitness}};
+}
+
+// Every demand at one CoM: commanded and fired side by side, judged on the fired error.
+json demands_json(const td::DesignSpec& spec, const td::ComTerms& t) {
+  json a = json::array();
+  for (std::size_t k = 0; k < spec.demands.size(); ++k) {
+    json d{{"torque", vec(spec.demands[k])},
+           {"commanded_error", t.demand_commanded_error[k]},
+           {"fired_error", t.demand_error[k]},
+           {"attained", t.demand_error[k] <= spec.constraints.demand_tolerance}};
+    if (k < t.demand_on_time.size()) {
+      d["commanded_on_time"] = t.demand_commanded_on_time[k];
+      d["fired_on_time"] = t.demand_on_time[k];
+    }
+    a.push_back(d);
+  }
+  return a;
+}
+
+json com_terms_json(const td::DesignSpec& spec, const td::ComTerms& t) {
+  int attained = 0;
+  for (double e : t.demand_error) attained += e <= spec.constraints.demand_tolerance ? 1 : 0;
+  return {{"com", vec(t.com_B)},
+          {"fired_error", t.error},
+          {"fired_error_max", t.error_max},
+          {"commanded_error", t.commanded_error},
+          {"e_min", t.e_min},
+          {"total_on_time", t.total_on_time},
+          {"commanded_total_on_time", t.commanded_on_time},
+          {"fuel", t.fuel},
+          {"study_fitness", t.study_fitness},
+          {"positive_spanning", t.positive_spanning},
+          {"failures_breaking_spanning", t.failures_breaking_spanning},
+          {"demands_attained", attained},
+          {"demand_tolerance", spec.constraints.demand_tolerance},
+          {"demands", demands_json(spec, t)},
+          {"fired_on_time", t.on_time},
+          {"commanded_on_time", t.thruster_commanded_on_time}};
+}
+
+// How every demand is allocated and fired, and the error it may leave after firing.
+void firing_json(const td::DesignSpec& spec, json& j) {
+  j["allocation"] = std::string(to_string(spec.allocation));
+  j["min_on_time"] = std::string(to_string(spec.min_on_time));
+  j["demand_tolerance"] = spec.constraints.demand_tolerance;
 }
 
 double median(std::vector<double> v) {
@@ -54,19 +104,7 @@ json design_evaluation_json(const td::DesignSpec& spec, const thrusters::Thruste
   j["terms"] = terms_json(e);
   j["com_aggregate"] = std::string(to_string(spec.com_aggregate));
   json per = json::array();
-  for (const auto& t : e.per_com) {
-    per.push_back({{"com", vec(t.com_B)},
-                   {"error", t.error},
-                   {"error_max", t.error_max},
-                   {"e_min", t.e_min},
-                   {"total_on_time", t.total_on_time},
-                   {"fuel", t.fuel},
-                   {"study_fitness", t.study_fitness},
-                   {"positive_spanning", t.positive_spanning},
-                   {"failures_breaking_spanning", t.failures_breaking_spanning},
-                   {"demand_error", t.demand_error},
-                   {"on_time", t.on_time}});
-  }
+  for (const auto& t : e.per_com) per.push_back(com_terms_json(spec, t));
   j["per_com"] = per;
   json cs = json::array();
   for (const auto& c : e.constraints) cs.push_back(constraint_json(c));
@@ -86,6 +124,7 @@ json optimization_result_json(const td::DesignSpec& spec, const td::ThrusterDesi
   j["objective"] = std::string(to_string(spec.objective));
   if (spec.objective == td::Objective::study)
     j["study_weights"] = {{"k1", spec.weights.k1}, {"k2", spec.weights.k2}, {"k3", spec.weights.k3}};
+  firing_json(spec, j);
   j["algorithm"] = run.algorithm;
   j["seed"] = run.seed;
   j["population"] = run.population;
@@ -146,6 +185,7 @@ json study_json(const td::DesignSpec& spec, const optimize::StudyOptions& option
   json j;
   j["design_file"] = spec.file;
   j["objective"] = std::string(to_string(spec.objective));
+  firing_json(spec, j);
   j["counts"] = options.counts;
   j["algorithms"] = options.algorithms;
   j["runs"] = options.runs;
@@ -165,14 +205,16 @@ json study_json(const td::DesignSpec& spec, const optimize::StudyOptions& option
     json runs = json::array();
     for (const auto& r : c.runs)
       runs.push_back({{"seed", r.seed}, {"fitness", r.fitness}, {"e_min", r.e_min}, {"total_on_time", r.total_on_time},
-                      {"fuel", r.fuel}, {"feasible", r.feasible}, {"evaluations", r.evaluations}});
+                      {"fuel", r.fuel}, {"fired_error", r.error}, {"commanded_error", r.commanded_error},
+                      {"feasible", r.feasible}, {"evaluations", r.evaluations}});
     rows.push_back({{"count", c.count},
                     {"algorithm", c.algorithm},
                     {"best", c.best},
                     {"median", c.median},
                     {"worst", c.worst},
                     {"feasible_runs", feasible},
-                    {"best_run", {{"seed", b.seed}, {"e_min", b.e_min}, {"total_on_time", b.total_on_time}, {"fuel", b.fuel}}},
+                    {"best_run", {{"seed", b.seed}, {"e_min", b.e_min}, {"total_on_time", b.total_on_time}, {"fuel", b.fuel},
+                                  {"fired_error", b.error}, {"commanded_error", b.commanded_error}}},
                     {"median_e_min", median(e)},
                     {"median_total_on_time", median(t)},
                     {"runs", runs}});
@@ -189,14 +231,16 @@ std::string study_markdown(const td::DesignSpec& spec, const optimize::StudyOpti
                    to_string(spec.objective), options.runs, spec.optimizer.seed,
                    spec.optimizer.seed + static_cast<std::uint64_t>(options.runs) - 1, spec.optimizer.population,
                    spec.optimizer.generations);
-  s += "| thrusters | algorithm | best | median | worst | feasible runs | e_min of best [rad] | on-time of best [s] | fuel of best [kg] |\n";
-  s += "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  s += "| thrusters | algorithm | best | median | worst | feasible runs | e_min of best [rad] | on-time of best [s] | "
+       "fuel of best [kg] | fired error of best [N*m] |\n";
+  s += "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& c : cells) {
     const auto& b = c.runs[c.best_run];
     int feasible = 0;
     for (const auto& r : c.runs) feasible += r.feasible ? 1 : 0;
-    s += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:.4f} | {}/{} | {:.3e} | {:.4f} | {:.3e} |\n", c.count, c.algorithm,
-                     c.best, c.median, c.worst, feasible, c.runs.size(), b.e_min, b.total_on_time, b.fuel);
+    s += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:.4f} | {}/{} | {:.3e} | {:.4f} | {:.3e} | {:.2e} |\n", c.count,
+                     c.algorithm, c.best, c.median, c.worst, feasible, c.runs.size(), b.e_min, b.total_on_time, b.fuel,
+                     b.error);
   }
   return s;
 }
@@ -206,6 +250,7 @@ json on_time_comparison_json(const td::DesignSpec& spec, const OnTimeComparison&
   json demands = json::array();
   for (const auto& d : spec.demands) demands.push_back(vec(d));
   j["demands"] = demands;
+  firing_json(spec, j);
   j["com"] = vec(spec.base.com_B.front());
   json cfgs = json::array();
   for (std::size_t k = 0; k < c.labels.size(); ++k) {
@@ -213,10 +258,14 @@ json on_time_comparison_json(const td::DesignSpec& spec, const OnTimeComparison&
     const auto& nominal = e.per_com.front();
     cfgs.push_back({{"label", c.labels[k]},
                     {"thrusters", c.thrusters[k]},
-                    {"on_time", nominal.on_time},
+                    {"fired_on_time", nominal.on_time},
+                    {"commanded_on_time", nominal.thruster_commanded_on_time},
                     {"total_on_time", nominal.total_on_time},
+                    {"commanded_total_on_time", nominal.commanded_on_time},
                     {"fuel", nominal.fuel},
-                    {"error", nominal.error},
+                    {"fired_error", nominal.error},
+                    {"commanded_error", nominal.commanded_error},
+                    {"demands", demands_json(spec, nominal)},
                     {"e_min", nominal.e_min}});
   }
   j["configurations"] = cfgs;

@@ -89,7 +89,7 @@ std::string study_time_svg(const std::vector<optimize::StudyCell>& cells) {
 }
 
 std::string on_time_comparison_svg(const OnTimeComparison& c) {
-  BarChart chart{"Study T Fig. 5: on-time of each thruster over the demands", "on-time [s]", {}, {}};
+  BarChart chart{"Study T Fig. 5: fired on-time of each thruster over the demands", "fired on-time [s]", {}, {}};
   std::size_t n = 0;
   for (const auto& names : c.thrusters) n = std::max(n, names.size());
   for (std::size_t i = 0; i < n; ++i) chart.categories.push_back(fmt::format("#{}", i + 1));

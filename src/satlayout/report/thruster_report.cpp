@@ -1,7 +1,5 @@
 #include "satlayout/report/thruster_report.hpp"
 
-#include "satlayout/core/vector_math.hpp"
-
 #include "satlayout/io/text_table.hpp"
 
 #include <fmt/format.h>
@@ -139,26 +137,35 @@ std::string analysis_table(const ThrusterConfig& config, const std::vector<ComAn
 }
 
 json allocation_to_json(const ThrusterConfig& config, AllocationMethod method, const Eigen::Vector3d& com_B,
-                        const Eigen::Vector3d& demand, const AllocationResult& allocation, MinOnTimePolicy policy,
-                        const FiringResult& firing) {
-  json names = json::array();
-  for (const auto& t : config.thrusters) names.push_back(t.name);
+                        const Eigen::Vector3d& demand, MinOnTimePolicy policy, const FiredDemand& result) {
+  json names = json::array(), off = json::array();
+  for (std::size_t i = 0; i < config.thrusters.size(); ++i) {
+    names.push_back(config.thrusters[i].name);
+    if (result.switched_off >> i & 1u) off.push_back(config.thrusters[i].name);
+  }
+  const auto& cmd = result.commanded;
+  const auto& fired = result.fired;
   return {{"name", config.name},
           {"method", to_string(method)},
           {"com", vec(com_B)},
           {"demand", vec(demand)},
           {"thrusters", names},
-          {"thrust", list(allocation.thrust)},
-          {"achieved", vec(allocation.achieved)},
-          {"error", allocation.error},
-          {"status", to_string(allocation.status)},
-          {"thrust_sum", allocation.thrust.sum()},
+          {"thrust", list(cmd.thrust)},
+          {"thrust_sum", cmd.thrust.sum()},
+          {"status", to_string(cmd.status)},
           {"min_on_time_policy", to_string(policy)},
-          {"commanded_on_time", list(firing.commanded_on_time)},
-          {"on_time", list(firing.on_time)},
-          {"fired_achieved", vec(firing.achieved)},
-          {"fired_error", safe_norm(firing.achieved - demand)},
-          {"fuel", firing.fuel},
+          {"reallocations", result.reallocations},
+          {"switched_off", off},
+          {"commanded_on_time", list(fired.commanded_on_time)},
+          {"fired_on_time", list(fired.on_time)},
+          {"commanded_total_on_time", fired.commanded_on_time.sum()},
+          {"fired_total_on_time", fired.total_on_time},
+          {"commanded_achieved", vec(cmd.achieved)},
+          {"fired_achieved", vec(fired.achieved)},
+          {"commanded_error", cmd.error},
+          {"fired_error", result.fired_error},
+          {"pulses", fired.pulses},
+          {"fuel", fired.fuel},
           {"control_period", config.control_period},
           {"units", "SI: N, N*m (body axes, about the CoM), s, kg"}};
 }

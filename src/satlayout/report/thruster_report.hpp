@@ -19,8 +19,9 @@ namespace satlayout::thrusters {
 nlohmann::json analysis_to_json(const ThrusterConfig& config, const std::vector<ComAnalysis>& analyses);
 std::string analysis_table(const ThrusterConfig& config, const std::vector<ComAnalysis>& analyses);
 
+// One demand allocated and fired (thrusters::allocate_and_fire): the
+// commanded and the fired thrusts, on-times, torques and errors side by side.
 nlohmann::json allocation_to_json(const ThrusterConfig& config, AllocationMethod method, const Eigen::Vector3d& com_B,
-                                  const Eigen::Vector3d& demand, const AllocationResult& allocation,
-                                  MinOnTimePolicy policy, const FiringResult& firing);
+                                  const Eigen::Vector3d& demand, MinOnTimePolicy policy, const FiredDemand& result);
 
 }  // namespace satlayout::thrusters

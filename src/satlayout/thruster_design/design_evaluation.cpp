@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace satlayout::thruster_design {
 namespace {
@@ -20,7 +21,7 @@ class ConstraintSink {
  public:
   ConstraintSink(bool detailed, DesignEvaluation& out) : detailed_(detailed), out_(out) {}
   void add(std::string_view name, int com, std::string_view relation, double value, double limit, std::string_view unit,
-           bool satisfied, double violation) {
+           bool satisfied, double violation, double commanded_value = std::numeric_limits<double>::quiet_NaN()) {
     if (!satisfied) {
       out_.violation += violation;
       out_.feasible = false;
@@ -28,7 +29,8 @@ class ConstraintSink {
     if (!detailed_) return;
     const double margin = relation == "<=" ? limit - value : value - limit;
     out_.constraints.push_back(ConstraintCheck{std::string(name), com, std::string(relation), value, limit, margin,
-                                               std::string(unit), satisfied, satisfied ? 0.0 : violation});
+                                               commanded_value, std::string(unit), satisfied,
+                                               satisfied ? 0.0 : violation});
   }
   bool detailed() const { return detailed_; }
 
@@ -97,6 +99,118 @@ double aggregate(const std::vector<ComTerms>& terms, ComAggregate how, double Co
   return how == ComAggregate::worst ? worst : sum / static_cast<double>(terms.size());
 }
 
+// Every demand allocated by the spec's method and fired under its policy, as
+// a separate manoeuvre (thrusters::allocate_and_fire, what `thrusters
+// allocate` and the closed-loop simulation run): the fired terms are the
+// figures of merit, the commanded ones are kept beside them. The allocator starts cold for every demand (no
+// warm start), so that each answer is the one a single `thrusters allocate`
+// call gives.
+void fire_demands(const DesignSpec& spec, const thrusters::ThrusterConfig& config, const Eigen::Matrix3Xd& A,
+                  const Eigen::VectorXd& f_max, bool detailed, ComTerms& terms) {
+  thrusters::AllocatorOptions cold;
+  cold.warm_start = false;
+  const auto allocator = thrusters::make_allocator(spec.allocation, A, f_max, cold);
+  thrusters::Firing firing(config, terms.com_B, spec.min_on_time);
+  thrusters::FiredDemand d;
+  const auto n = static_cast<Eigen::Index>(config.thrusters.size());
+  if (detailed) {
+    terms.on_time.assign(static_cast<std::size_t>(n), 0.0);
+    terms.thruster_commanded_on_time.assign(static_cast<std::size_t>(n), 0.0);
+  }
+  terms.demand_error.reserve(spec.demands.size());
+  terms.demand_commanded_error.reserve(spec.demands.size());
+  for (const auto& demand : spec.demands) {
+    firing.reset();  // demands are separate manoeuvres: nothing carried in
+    thrusters::allocate_and_fire(*allocator, firing, demand, d);
+    const double commanded_on_time = d.fired.commanded_on_time.sum();
+    terms.error += d.fired_error;
+    terms.error_max = std::max(terms.error_max, d.fired_error);
+    terms.total_on_time += d.fired.total_on_time;
+    terms.fuel += d.fired.fuel;
+    terms.demand_error.push_back(d.fired_error);
+    terms.commanded_error += d.commanded.error;
+    terms.commanded_on_time += commanded_on_time;
+    terms.demand_commanded_error.push_back(d.commanded.error);
+    if (!detailed) continue;
+    terms.demand_on_time.push_back(d.fired.total_on_time);
+    terms.demand_commanded_on_time.push_back(commanded_on_time);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      terms.on_time[static_cast<std::size_t>(i)] += d.fired.on_time[i];
+      terms.thruster_commanded_on_time[static_cast<std::size_t>(i)] += d.fired.commanded_on_time[i];
+    }
+  }
+}
+
+// e_min (eq. 16, the function `thrusters analyze` uses), positive spanning
+// and the single failures that break it, each only when asked for.
+void capability_terms(const thrusters::ThrusterConfig& config, const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max,
+                      bool need_spanning, bool need_failures, ComTerms& terms) {
+  const auto n = static_cast<Eigen::Index>(config.thrusters.size());
+  for (Eigen::Index i = 0; i < n; ++i)
+    terms.e_min = std::max(terms.e_min, thrusters::minimum_attitude_error(config.thrusters[static_cast<std::size_t>(i)],
+                                                                         A.col(i).norm(), config.control_period,
+                                                                         config.gain));
+  if (need_spanning) terms.positive_spanning = thrusters::positively_spans(A, f_max);
+  if (!need_failures) return;
+  Eigen::VectorXd failed = f_max;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    failed[i] = 0;
+    if (!thrusters::positively_spans(A, failed)) ++terms.failures_breaking_spanning;
+    failed[i] = f_max[i];
+  }
+}
+
+// The `fuel`/`pareto` constraints at one CoM; a demand is judged on its fired error.
+void check_com_constraints(const DesignSpec& spec, const ComTerms& terms, int com, ConstraintSink& sink) {
+  const double tol = spec.constraints.demand_tolerance;
+  for (std::size_t k = 0; k < spec.demands.size(); ++k) {
+    const double err = terms.demand_error[k];
+    sink.add(sink.detailed() ? fmt::format("demand {} attained (fired error)", k + 1) : std::string(), com, "<=", err,
+             tol, "N*m", err <= tol, (err - tol) / spec.demands[k].norm(), terms.demand_commanded_error[k]);
+  }
+  if (std::isfinite(spec.constraints.pointing_budget)) {
+    const double b = spec.constraints.pointing_budget;
+    sink.add("e_min within the pointing budget", com, "<=", terms.e_min, b, "rad", terms.e_min <= b,
+             (terms.e_min - b) / b);
+  }
+  if (spec.constraints.positive_spanning)
+    sink.add("positive spanning", com, ">=", terms.positive_spanning ? 1 : 0, 1, "", terms.positive_spanning, 1);
+  if (spec.constraints.single_failure_tolerant)
+    sink.add("single failures breaking positive spanning", com, "<=", terms.failures_breaking_spanning, 0, "",
+             terms.failures_breaking_spanning == 0, terms.failures_breaking_spanning);
+}
+
+void aggregate_over_coms(const DesignSpec& spec, DesignEvaluation& out) {
+  const auto how = spec.com_aggregate;
+  out.error = aggregate(out.per_com, how, &ComTerms::error);
+  out.e_min = aggregate(out.per_com, how, &ComTerms::e_min);
+  out.total_on_time = aggregate(out.per_com, how, &ComTerms::total_on_time);
+  out.fuel = aggregate(out.per_com, how, &ComTerms::fuel);
+  out.study_fitness = aggregate(out.per_com, how, &ComTerms::study_fitness);
+  out.commanded_error = aggregate(out.per_com, how, &ComTerms::commanded_error);
+  out.commanded_on_time = aggregate(out.per_com, how, &ComTerms::commanded_on_time);
+}
+
+void set_objectives(const DesignSpec& spec, DesignEvaluation& out) {
+  const double penalty = out.feasible ? 0.0 : infeasible_offset(spec) + out.violation;
+  switch (spec.objective) {
+    case Objective::study: out.objectives = {out.study_fitness + penalty}; break;
+    case Objective::fuel: out.objectives = {out.total_on_time + penalty}; break;
+    case Objective::pareto: out.objectives = {out.total_on_time + penalty, out.e_min + penalty}; break;
+  }
+}
+
+int most_violated(const std::vector<ConstraintCheck>& constraints) {
+  int index = -1;
+  double worst = 0;
+  for (std::size_t k = 0; k < constraints.size(); ++k)
+    if (!constraints[k].satisfied && constraints[k].violation > worst) {
+      worst = constraints[k].violation;
+      index = static_cast<int>(k);
+    }
+  return index;
+}
+
 }  // namespace
 
 double infeasible_offset(const DesignSpec& spec) {
@@ -129,89 +243,20 @@ DesignEvaluation evaluate_design(const DesignSpec& spec, const thrusters::Thrust
   const bool need_spanning = detailed || (constrained && spec.constraints.positive_spanning);
   const bool need_failures = detailed || (constrained && spec.constraints.single_failure_tolerant);
   const Eigen::VectorXd f_max = thrusters::max_thrusts(config);
-  const std::size_t n = config.thrusters.size();
-
   for (std::size_t c = 0; c < config.com_B.size(); ++c) {
-    const Eigen::Vector3d& com = config.com_B[c];
     ComTerms terms;
-    terms.com_B = com;
-    const Eigen::Matrix3Xd A = thrusters::torque_matrix(config, com);
-    const auto allocator = thrusters::make_allocator(spec.allocation, A, f_max);
-    thrusters::Firing firing(config, com, spec.min_on_time);
-    thrusters::AllocationResult alloc;
-    thrusters::FiringResult fired;
-    if (detailed) terms.on_time.assign(n, 0.0);
-    terms.demand_error.reserve(spec.demands.size());
-    for (const auto& demand : spec.demands) {
-      allocator->allocate(demand, alloc);
-      firing.reset();  // demands are separate manoeuvres
-      firing.fire(alloc.thrust, fired);
-      terms.error += alloc.error;
-      terms.error_max = std::max(terms.error_max, alloc.error);
-      terms.total_on_time += fired.total_on_time;
-      terms.fuel += fired.fuel;
-      terms.demand_error.push_back(alloc.error);
-      if (detailed) {
-        for (std::size_t i = 0; i < n; ++i) terms.on_time[i] += fired.on_time[static_cast<Eigen::Index>(i)];
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      terms.e_min = std::max(terms.e_min, thrusters::minimum_attitude_error(config.thrusters[i],
-                                                                           A.col(static_cast<Eigen::Index>(i)).norm(),
-                                                                           config.control_period, config.gain));
-    if (need_spanning) terms.positive_spanning = thrusters::positively_spans(A, f_max);
-    if (need_failures) {
-      Eigen::VectorXd failed = f_max;
-      for (std::size_t i = 0; i < n; ++i) {
-        failed[static_cast<Eigen::Index>(i)] = 0;
-        if (!thrusters::positively_spans(A, failed)) ++terms.failures_breaking_spanning;
-        failed[static_cast<Eigen::Index>(i)] = f_max[static_cast<Eigen::Index>(i)];
-      }
-    }
-    terms.study_fitness = spec.weights.k1 * terms.error + spec.weights.k2 * terms.e_min + spec.weights.k3 * terms.total_on_time;
-
-    if (constrained) {
-      const int ci = static_cast<int>(c);
-      const double tol = spec.constraints.demand_tolerance;
-      for (std::size_t k = 0; k < spec.demands.size(); ++k) {
-        const double err = terms.demand_error[k];
-        sink.add(detailed ? fmt::format("demand {} attained (error)", k + 1) : std::string(), ci, "<=", err, tol,
-                 "N*m", err <= tol, (err - tol) / spec.demands[k].norm());
-      }
-      if (std::isfinite(spec.constraints.pointing_budget)) {
-        const double b = spec.constraints.pointing_budget;
-        sink.add("e_min within the pointing budget", ci, "<=", terms.e_min, b, "rad", terms.e_min <= b,
-                 (terms.e_min - b) / b);
-      }
-      if (spec.constraints.positive_spanning)
-        sink.add("positive spanning", ci, ">=", terms.positive_spanning ? 1 : 0, 1, "", terms.positive_spanning, 1);
-      if (spec.constraints.single_failure_tolerant)
-        sink.add("single failures breaking positive spanning", ci, "<=", terms.failures_breaking_spanning, 0, "",
-                 terms.failures_breaking_spanning == 0, terms.failures_breaking_spanning);
-    }
+    terms.com_B = config.com_B[c];
+    const Eigen::Matrix3Xd A = thrusters::torque_matrix(config, terms.com_B);
+    fire_demands(spec, config, A, f_max, detailed, terms);
+    capability_terms(config, A, f_max, need_spanning, need_failures, terms);
+    terms.study_fitness =
+        spec.weights.k1 * terms.error + spec.weights.k2 * terms.e_min + spec.weights.k3 * terms.total_on_time;
+    if (constrained) check_com_constraints(spec, terms, static_cast<int>(c), sink);
     out.per_com.push_back(std::move(terms));
   }
-
-  out.error = aggregate(out.per_com, spec.com_aggregate, &ComTerms::error);
-  out.e_min = aggregate(out.per_com, spec.com_aggregate, &ComTerms::e_min);
-  out.total_on_time = aggregate(out.per_com, spec.com_aggregate, &ComTerms::total_on_time);
-  out.fuel = aggregate(out.per_com, spec.com_aggregate, &ComTerms::fuel);
-  out.study_fitness = aggregate(out.per_com, spec.com_aggregate, &ComTerms::study_fitness);
-
-  const double penalty = out.feasible ? 0.0 : infeasible_offset(spec) + out.violation;
-  switch (spec.objective) {
-    case Objective::study: out.objectives = {out.study_fitness + penalty}; break;
-    case Objective::fuel: out.objectives = {out.total_on_time + penalty}; break;
-    case Objective::pareto: out.objectives = {out.total_on_time + penalty, out.e_min + penalty}; break;
-  }
-  if (detailed) {
-    double worst = 0;
-    for (std::size_t k = 0; k < out.constraints.size(); ++k)
-      if (!out.constraints[k].satisfied && out.constraints[k].violation > worst) {
-        worst = out.constraints[k].violation;
-        out.most_violated = static_cast<int>(k);
-      }
-  }
+  aggregate_over_coms(spec, out);
+  set_objectives(spec, out);
+  if (detailed) out.most_violated = most_violated(out.constraints);
   return out;
 }
 

@@ -170,7 +170,7 @@ DesignSpec read_design_spec(const SpecNode& root) {
   if (const auto a = d.find("allocation"))
     s.allocation = thrusters::parse_allocation_method(a->choice({"pinv", "redistributed", "lp"}));
   if (const auto p = d.find("min_on_time"))
-    s.min_on_time = thrusters::parse_min_on_time_policy(p->choice({"drop", "round_up", "carry"}));
+    s.min_on_time = thrusters::parse_min_on_time_policy(p->choice({"drop", "round_up", "carry", "reallocate"}));
   if (const auto o = d.find("optimizer")) read_optimizer(*o, s.optimizer);
   const auto opt = d.find("optimizer");
   const bool algorithm_given = opt && opt->has("algorithm");

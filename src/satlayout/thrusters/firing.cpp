@@ -1,5 +1,7 @@
 #include "satlayout/thrusters/firing.hpp"
 
+#include "satlayout/core/vector_math.hpp"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -11,6 +13,7 @@ std::string_view to_string(MinOnTimePolicy p) {
     case MinOnTimePolicy::drop: return "drop";
     case MinOnTimePolicy::round_up: return "round_up";
     case MinOnTimePolicy::carry: return "carry";
+    case MinOnTimePolicy::reallocate: return "reallocate";
   }
   return "?";
 }
@@ -19,7 +22,9 @@ MinOnTimePolicy parse_min_on_time_policy(std::string_view text) {
   if (text == "drop") return MinOnTimePolicy::drop;
   if (text == "round_up") return MinOnTimePolicy::round_up;
   if (text == "carry") return MinOnTimePolicy::carry;
-  throw std::invalid_argument(fmt::format("unknown minimum-on-time policy '{}' (drop, round_up, carry)", text));
+  if (text == "reallocate") return MinOnTimePolicy::reallocate;
+  throw std::invalid_argument(
+      fmt::format("unknown minimum-on-time policy '{}' (drop, round_up, carry, reallocate)", text));
 }
 
 Firing::Firing(const Eigen::Matrix3Xd& A, const Eigen::VectorXd& f_max, const Eigen::VectorXd& mass_flow,
@@ -60,14 +65,14 @@ void Firing::fire(const ThrustVector& thrust, FiringResult& out) {
   out.fuel = 0;
   out.total_on_time = 0;
   out.pulses = 0;
-  // Commands below this are round-off, not pulses.
-  const double negligible = 1e-12 * period_;
+  const double negligible = negligible_command();
   for (Eigen::Index i = 0; i < n; ++i) {
     const double cmd = f_max_[i] > 0 ? std::clamp(thrust[i] * period_ / f_max_[i], 0.0, period_) : 0.0;
     out.commanded_on_time[i] = cmd;
     double fired = 0;
     switch (policy_) {
       case MinOnTimePolicy::drop:
+      case MinOnTimePolicy::reallocate:  // the re-allocation is allocate_and_fire's
         fired = (cmd > negligible && cmd >= t_min_[i]) ? cmd : 0.0;
         break;
       case MinOnTimePolicy::round_up:
@@ -92,6 +97,67 @@ void Firing::fire(const ThrustVector& thrust, FiringResult& out) {
       out.achieved += (f_max_[i] * fired / period_) * A_.col(i);
     }
   }
+}
+
+double fired_error(const FiringResult& fired, const Eigen::Vector3d& demand) {
+  return safe_norm(fired.achieved - demand);
+}
+
+bool Firing::dropped(const FiringResult& out, Eigen::Index i) const {
+  return out.commanded_on_time[i] > negligible_command() && out.on_time[i] == 0;
+}
+
+namespace {
+
+// `reallocate`: the dropped command of `round` with the shortest on-time
+// (ties: the lowest index), -1 when nothing was dropped.
+Eigen::Index shortest_dropped(const Firing& firing, const FiringResult& round, const Eigen::VectorXd& f_max) {
+  Eigen::Index pick = -1;
+  for (Eigen::Index i = 0; i < f_max.size(); ++i)
+    if (f_max[i] > 0 && firing.dropped(round, i) &&
+        (pick < 0 || round.commanded_on_time[i] < round.commanded_on_time[pick]))
+      pick = i;
+  return pick;
+}
+
+// `reallocate`: from the first round in `out`, switch off the shortest
+// dropped command and allocate again on the rest, one thruster per round;
+// keep the round that fires closest to the demand.
+void reallocate_dropped(const Allocator& allocator, Firing& firing, const Eigen::Vector3d& demand, FiredDemand& out) {
+  Eigen::VectorXd f_max = allocator.max_thrust();
+  AllocatorOptions cold;
+  cold.warm_start = false;
+  FiredDemand round = out;
+  const double tie = allocator.tolerance();
+  for (int k = 0; k < allocator.size(); ++k) {
+    const Eigen::Index off = shortest_dropped(firing, round.fired, f_max);
+    if (off < 0) break;
+    f_max[off] = 0;
+    round.switched_off |= std::uint32_t{1} << off;
+    if (!(f_max.maxCoeff() > 0)) break;
+    const auto again = make_allocator(allocator.method(), allocator.torque_matrix(), f_max, cold);
+    again->allocate(demand, round.commanded);
+    firing.fire(round.commanded.thrust, round.fired);
+    round.fired_error = fired_error(round.fired, demand);
+    round.reallocations = k + 1;
+    const bool closer = round.fired_error < out.fired_error - tie;
+    const bool as_close = round.fired_error <= out.fired_error + tie;
+    if (closer || (as_close && round.fired.total_on_time < out.fired.total_on_time))
+      out = round;
+    else
+      out.reallocations = round.reallocations;  // rounds run, whichever was kept
+  }
+}
+
+}  // namespace
+
+void allocate_and_fire(Allocator& allocator, Firing& firing, const Eigen::Vector3d& demand, FiredDemand& out) {
+  allocator.allocate(demand, out.commanded);
+  firing.fire(out.commanded.thrust, out.fired);
+  out.fired_error = fired_error(out.fired, demand);
+  out.reallocations = 0;
+  out.switched_off = 0;
+  if (firing.policy() == MinOnTimePolicy::reallocate) reallocate_dropped(allocator, firing, demand, out);
 }
 
 }  // namespace satlayout::thrusters
