@@ -141,6 +141,176 @@ double polish_objective(const std::vector<double>& y, std::vector<double>& /*gra
   return d->problem->fitness(d->full).front();
 }
 
+// The population size as run; throws std::invalid_argument for an unknown
+// algorithm, one that does not fit the problem, or too small a population.
+int checked_population(const ThrusterDesignProblem& problem, const ThrusterOptimizerOptions& options,
+                       const std::vector<std::string>& names) {
+  if (std::find(names.begin(), names.end(), options.algorithm) == names.end())
+    throw std::invalid_argument(fmt::format("unknown algorithm '{}' (de, ga, sade, pso, cmaes, nsga2)", options.algorithm));
+  const bool multi = problem.objectives() > 1;
+  if (multi != (options.algorithm == "nsga2"))
+    throw std::invalid_argument(multi ? "the pareto objective needs nsga2"
+                                      : fmt::format("{} is for two objectives; use it with the pareto objective", options.algorithm));
+  int pop_size = options.population;
+  if (options.algorithm == "nsga2") pop_size = (pop_size + 3) / 4 * 4;  // nsga2 needs a multiple of 4
+  if (pop_size < smallest_population(options.algorithm))
+    throw std::invalid_argument(fmt::format("{} needs a population of at least {} (got {})", options.algorithm,
+                                            smallest_population(options.algorithm), pop_size));
+  if (options.generations < 1) throw std::invalid_argument("generations must be >= 1");
+  return pop_size;
+}
+
+// The generations of one run: the population, its convergence record and,
+// for one objective, the best individual ever seen (pagmo's champion does
+// not survive algorithms that replace the whole population: sga, cmaes).
+class Evolution {
+ public:
+  Evolution(const ThrusterDesignProblem& problem, const ThrusterOptimizerOptions& options, int pop_size,
+            ThrusterOptimization& run)
+      : options_(options),
+        run_(run),
+        multi_(problem.objectives() > 1),
+        bfe_(ThreadedBatchEvaluator{options.threads}),
+        pop_(initial_population(problem, pop_size)),
+        algo_(make_algorithm(options.algorithm, pagmo_seed(options.seed), bfe_)) {
+    record(0);
+    remember_best();
+  }
+
+  // Evolves until the generation budget is spent or `stop` answers true.
+  void run_generations() {
+    for (int g = 1; g <= options_.generations; ++g) {
+      if (options_.stop && options_.stop()) {
+        run_.interrupted = true;
+        break;
+      }
+      pop_ = algo_.evolve(pop_);
+      remember_best();
+      record(g);
+    }
+    run_.generations_completed = run_.history.back().generation;
+    run_.evaluations = static_cast<long long>(pop_.get_problem().get_fevals());
+  }
+
+  const pagmo::population& population() const { return pop_; }
+  const std::vector<double>& best_x() const { return best_x_; }
+  double best_f() const { return best_f_; }
+
+ private:
+  // Seeds first (clamped into the design space), then random individuals.
+  pagmo::population initial_population(const ThrusterDesignProblem& problem, int pop_size) const {
+    const auto& seeds = problem.seeds();
+    const std::size_t n_seeds = std::min(seeds.size(), static_cast<std::size_t>(pop_size));
+    pagmo::population pop(pagmo::problem{PagmoDesignProblem{&problem}}, bfe_,
+                          static_cast<pagmo::population::size_type>(pop_size - static_cast<int>(n_seeds)),
+                          pagmo_seed(options_.seed));
+    for (std::size_t k = 0; k < n_seeds; ++k) pop.push_back(seeds[k].x);
+    return pop;
+  }
+
+  void record(int gen) {
+    GenerationRecord r;
+    r.generation = gen;
+    const auto& f = pop_.get_f();
+    std::vector<double> first(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) first[k] = f[k][0];
+    const double current_best = *std::min_element(first.begin(), first.end());
+    r.best = run_.history.empty() ? current_best : std::min(run_.history.back().best, current_best);
+    r.median = median_of(first);
+    r.evaluations = static_cast<long long>(pop_.get_problem().get_fevals());
+    run_.history.push_back(r);
+    if (options_.on_generation) options_.on_generation(gen, r.best);
+  }
+
+  void remember_best() {
+    if (multi_) return;
+    const auto& f = pop_.get_f();
+    const auto& x = pop_.get_x();
+    for (std::size_t k = 0; k < f.size(); ++k)
+      if (f[k][0] < best_f_) {
+        best_f_ = f[k][0];
+        best_x_ = x[k];
+      }
+  }
+
+  const ThrusterOptimizerOptions& options_;
+  ThrusterOptimization& run_;
+  bool multi_;
+  pagmo::bfe bfe_;
+  pagmo::population pop_;
+  pagmo::algorithm algo_;
+  std::vector<double> best_x_;
+  double best_f_ = INFINITY;
+};
+
+// pareto: the first non-dominated front of the final population, by on-time,
+// into run.front; returns the written design, the feasible front point of
+// least on-time (the fuel end of the front).
+std::vector<double> pareto_front(const ThrusterDesignProblem& problem, const pagmo::population& pop,
+                                 ThrusterOptimization& run) {
+  const auto& f = pop.get_f();
+  const auto& x = pop.get_x();
+  const auto fronts = pagmo::fast_non_dominated_sorting(f);
+  for (auto idx : std::get<0>(fronts).front()) {
+    FrontPoint p;
+    p.x = x[idx];
+    const auto e = problem.evaluate(p.x, false);
+    p.total_on_time = e.total_on_time;
+    p.e_min = e.e_min;
+    p.feasible = e.feasible;
+    run.front.push_back(std::move(p));
+  }
+  std::sort(run.front.begin(), run.front.end(), [](const FrontPoint& a, const FrontPoint& b) {
+    return a.total_on_time != b.total_on_time ? a.total_on_time < b.total_on_time : a.e_min < b.e_min;
+  });
+  run.front.erase(std::unique(run.front.begin(), run.front.end(),
+                              [](const FrontPoint& a, const FrontPoint& b) { return a.x == b.x; }),
+                  run.front.end());
+  for (const auto& p : run.front)
+    if (p.feasible) return p.x;
+  return run.front.front().x;
+}
+
+// --polish: NLopt Sbplx on the continuous genes of best_x (faces held);
+// best_x is replaced only when the polished point is better than best_f.
+void polish_best(const ThrusterDesignProblem& problem, const ThrusterOptimizerOptions& options, double best_f,
+                 std::vector<double>& best_x, ThrusterOptimization& run) {
+  PolishData data{&problem, best_x, {}, 0, &options.stop};
+  const auto& face_genes = problem.encoding().face_genes();
+  for (int k = 0; k < problem.encoding().dimension(); ++k)
+    if (std::find(face_genes.begin(), face_genes.end(), k) == face_genes.end()) data.free_index.push_back(k);
+  std::vector<double> y, lo, hi;
+  for (int k : data.free_index) {
+    y.push_back(best_x[static_cast<std::size_t>(k)]);
+    lo.push_back(problem.encoding().lower()[static_cast<std::size_t>(k)]);
+    hi.push_back(problem.encoding().upper()[static_cast<std::size_t>(k)]);
+  }
+  if (y.empty()) return;
+  nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(y.size()));
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_min_objective(polish_objective, &data);
+  opt.set_maxeval(options.polish_evaluations);
+  opt.set_xtol_rel(1e-10);
+  double value = best_f;
+  try {
+    opt.optimize(y, value);
+  } catch (const std::exception&) {
+    // NLopt's round-off stops: the best point seen is in y.
+  }
+  for (std::size_t k = 0; k < y.size(); ++k) data.full[static_cast<std::size_t>(data.free_index[k])] = y[k];
+  const double polished = problem.fitness(data.full).front();
+  ++data.evaluations;
+  run.polished = true;
+  run.interrupted = data.stopped;
+  run.polish_evaluations = data.evaluations;
+  run.evaluations += data.evaluations;
+  if (polished < best_f) {
+    run.polish_gain = best_f - polished;
+    best_x = data.full;
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& thruster_algorithms() {
@@ -161,20 +331,7 @@ ThrusterOptimizerOptions optimizer_options_from(const thruster_design::DesignSpe
 }
 
 ThrusterOptimization optimize_thrusters(const ThrusterDesignProblem& problem, const ThrusterOptimizerOptions& options) {
-  const auto& names = thruster_algorithms();
-  if (std::find(names.begin(), names.end(), options.algorithm) == names.end())
-    throw std::invalid_argument(fmt::format("unknown algorithm '{}' (de, ga, sade, pso, cmaes, nsga2)", options.algorithm));
-  const bool multi = problem.objectives() > 1;
-  if (multi != (options.algorithm == "nsga2"))
-    throw std::invalid_argument(multi ? "the pareto objective needs nsga2"
-                                      : fmt::format("{} is for two objectives; use it with the pareto objective", options.algorithm));
-  int pop_size = options.population;
-  if (options.algorithm == "nsga2") pop_size = (pop_size + 3) / 4 * 4;  // nsga2 needs a multiple of 4
-  if (pop_size < smallest_population(options.algorithm))
-    throw std::invalid_argument(fmt::format("{} needs a population of at least {} (got {})", options.algorithm,
-                                            smallest_population(options.algorithm), pop_size));
-  if (options.generations < 1) throw std::invalid_argument("generations must be >= 1");
-
+  const int pop_size = checked_population(problem, options, thruster_algorithms());
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_now();
   ThrusterOptimization run;
@@ -183,124 +340,11 @@ ThrusterOptimization optimize_thrusters(const ThrusterDesignProblem& problem, co
   run.population = pop_size;
   run.generations = options.generations;
 
-  const unsigned seed = pagmo_seed(options.seed);
-  const pagmo::bfe bfe{ThreadedBatchEvaluator{options.threads}};
-  pagmo::problem prob{PagmoDesignProblem{&problem}};
-  // Seeds first (clamped into the design space), then random individuals.
-  const auto& seeds = problem.seeds();
-  const std::size_t n_seeds = std::min(seeds.size(), static_cast<std::size_t>(pop_size));
-  pagmo::population pop(prob, bfe, static_cast<pagmo::population::size_type>(pop_size - static_cast<int>(n_seeds)), seed);
-  for (std::size_t k = 0; k < n_seeds; ++k) pop.push_back(seeds[k].x);
-
-  pagmo::algorithm algo = make_algorithm(options.algorithm, seed, bfe);
-  auto record = [&](int gen) {
-    GenerationRecord r;
-    r.generation = gen;
-    const auto& f = pop.get_f();
-    std::vector<double> first(f.size());
-    for (std::size_t k = 0; k < f.size(); ++k) first[k] = f[k][0];
-    const double current_best = *std::min_element(first.begin(), first.end());
-    r.best = run.history.empty() ? current_best : std::min(run.history.back().best, current_best);
-    r.median = median_of(first);
-    r.evaluations = static_cast<long long>(pop.get_problem().get_fevals());
-    run.history.push_back(r);
-    if (options.on_generation) options.on_generation(gen, r.best);
-  };
-  record(0);
-  // Best individual ever seen (single objective): pagmo's champion survives
-  // algorithms that replace the whole population (sga, cmaes).
-  std::vector<double> best_x;
-  double best_f = INFINITY;
-  auto remember_best = [&] {
-    if (multi) return;
-    const auto& f = pop.get_f();
-    const auto& x = pop.get_x();
-    for (std::size_t k = 0; k < f.size(); ++k)
-      if (f[k][0] < best_f) {
-        best_f = f[k][0];
-        best_x = x[k];
-      }
-  };
-  remember_best();
-  for (int g = 1; g <= options.generations; ++g) {
-    if (options.stop && options.stop()) {
-      run.interrupted = true;
-      break;
-    }
-    pop = algo.evolve(pop);
-    remember_best();
-    record(g);
-  }
-  run.generations_completed = run.history.back().generation;
-  run.evaluations = static_cast<long long>(pop.get_problem().get_fevals());
-
-  if (multi) {
-    const auto& f = pop.get_f();
-    const auto& x = pop.get_x();
-    const auto fronts = pagmo::fast_non_dominated_sorting(f);
-    const auto& first = std::get<0>(fronts).front();
-    for (auto idx : first) {
-      FrontPoint p;
-      p.x = x[idx];
-      const auto e = problem.evaluate(p.x, false);
-      p.total_on_time = e.total_on_time;
-      p.e_min = e.e_min;
-      p.feasible = e.feasible;
-      run.front.push_back(std::move(p));
-    }
-    std::sort(run.front.begin(), run.front.end(), [](const FrontPoint& a, const FrontPoint& b) {
-      return a.total_on_time != b.total_on_time ? a.total_on_time < b.total_on_time : a.e_min < b.e_min;
-    });
-    run.front.erase(std::unique(run.front.begin(), run.front.end(),
-                                [](const FrontPoint& a, const FrontPoint& b) { return a.x == b.x; }),
-                    run.front.end());
-    // The written design: the feasible front point of least on-time (the fuel end of the front).
-    const FrontPoint* pick = &run.front.front();
-    for (const auto& p : run.front)
-      if (p.feasible) {
-        pick = &p;
-        break;
-      }
-    best_x = pick->x;
-  }
-
-  if (options.polish && !multi && !run.interrupted) {
-    PolishData data{&problem, best_x, {}, 0, &options.stop};
-    const auto& face_genes = problem.encoding().face_genes();
-    for (int k = 0; k < problem.encoding().dimension(); ++k)
-      if (std::find(face_genes.begin(), face_genes.end(), k) == face_genes.end()) data.free_index.push_back(k);
-    std::vector<double> y, lo, hi;
-    for (int k : data.free_index) {
-      y.push_back(best_x[static_cast<std::size_t>(k)]);
-      lo.push_back(problem.encoding().lower()[static_cast<std::size_t>(k)]);
-      hi.push_back(problem.encoding().upper()[static_cast<std::size_t>(k)]);
-    }
-    if (!y.empty()) {
-      nlopt::opt opt(nlopt::LN_SBPLX, static_cast<unsigned>(y.size()));
-      opt.set_lower_bounds(lo);
-      opt.set_upper_bounds(hi);
-      opt.set_min_objective(polish_objective, &data);
-      opt.set_maxeval(options.polish_evaluations);
-      opt.set_xtol_rel(1e-10);
-      double value = best_f;
-      try {
-        opt.optimize(y, value);
-      } catch (const std::exception&) {
-        // NLopt's round-off stops: the best point seen is in y.
-      }
-      for (std::size_t k = 0; k < y.size(); ++k) data.full[static_cast<std::size_t>(data.free_index[k])] = y[k];
-      const double polished = problem.fitness(data.full).front();
-      ++data.evaluations;
-      run.polished = true;
-      run.interrupted = data.stopped;
-      run.polish_evaluations = data.evaluations;
-      run.evaluations += data.evaluations;
-      if (polished < best_f) {
-        run.polish_gain = best_f - polished;
-        best_x = data.full;
-      }
-    }
-  }
+  Evolution evolution(problem, options, pop_size, run);
+  evolution.run_generations();
+  const bool multi = problem.objectives() > 1;
+  std::vector<double> best_x = multi ? pareto_front(problem, evolution.population(), run) : evolution.best_x();
+  if (options.polish && !multi && !run.interrupted) polish_best(problem, options, evolution.best_f(), best_x, run);
 
   run.best_x = best_x;
   run.best = problem.evaluate(best_x, true);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -35,36 +36,72 @@ thruster_design::DesignSpec spec_for_count(const thruster_design::DesignSpec& sp
   return s;
 }
 
-std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spec, const StudyOptions& options) {
-  if (options.runs < 1) throw std::invalid_argument("runs must be >= 1");
+namespace {
+
+struct StudyJob {
+  std::size_t cell, run, problem;
+};
+
+// One problem per count; one cell per count and algorithm, `runs` empty runs each; one job per run.
+struct StudyPlan {
   std::vector<std::unique_ptr<thruster_design::ThrusterDesignProblem>> problems;
   std::vector<StudyCell> cells;
+  std::vector<StudyJob> jobs;
+};
+
+StudyPlan plan_study(const thruster_design::DesignSpec& spec, const StudyOptions& options) {
+  StudyPlan plan;
   for (int count : options.counts) {
-    problems.push_back(std::make_unique<thruster_design::ThrusterDesignProblem>(spec_for_count(spec, count)));
+    plan.problems.push_back(std::make_unique<thruster_design::ThrusterDesignProblem>(spec_for_count(spec, count)));
     for (const auto& a : options.algorithms) {
       StudyCell c;
       c.count = count;
       c.algorithm = a;
       c.runs.resize(static_cast<std::size_t>(options.runs));
-      cells.push_back(std::move(c));
+      plan.cells.push_back(std::move(c));
     }
   }
-  struct Job {
-    std::size_t cell, run, problem;
-  };
-  std::vector<Job> jobs;
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    for (int r = 0; r < options.runs; ++r) jobs.push_back({c, static_cast<std::size_t>(r), c / options.algorithms.size()});
+  for (std::size_t c = 0; c < plan.cells.size(); ++c)
+    for (int r = 0; r < options.runs; ++r)
+      plan.jobs.push_back({c, static_cast<std::size_t>(r), c / options.algorithms.size()});
+  return plan;
+}
 
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
+// Run `job` single-threaded (seed + run index) into its cell; false if it was interrupted.
+bool run_job(StudyPlan& plan, const StudyJob& job, const std::function<bool()>& stop) {
+  const auto& problem = *plan.problems[job.problem];
+  ThrusterOptimizerOptions o = optimizer_options_from(problem.spec());
+  o.algorithm = plan.cells[job.cell].algorithm;
+  o.seed = problem.spec().optimizer.seed + job.run;
+  o.threads = 1;
+  o.stop = stop;
+  const auto r = optimize_thrusters(problem, o);
+  StudyRun& s = plan.cells[job.cell].runs[job.run];
+  s.seed = o.seed;
+  s.fitness = r.best.objectives.front();
+  s.e_min = r.best.e_min;
+  s.total_on_time = r.best.total_on_time;
+  s.fuel = r.best.fuel;
+  s.error = r.best.error;
+  s.commanded_error = r.best.commanded_error;
+  s.feasible = r.best.feasible;
+  s.evaluations = r.evaluations;
+  s.best_x = r.best_x;
+  s.cpu_seconds = r.cpu_seconds;
+  return !r.interrupted;
+}
+
+// The jobs on `threads` workers, each taking the next job; progress from the
+// calling thread. Returns per job whether it finished; rethrows a worker's error.
+std::vector<char> run_jobs(StudyPlan& plan, const StudyOptions& options, bool& stopped_out) {
+  std::atomic<std::size_t> next{0}, done{0};
   std::mutex m;
   std::condition_variable cv;
   std::exception_ptr error;
-  std::vector<char> finished(jobs.size(), 0);  // by job; written by its worker only
+  std::vector<char> finished(plan.jobs.size(), 0);  // by job; written by its worker only
   std::atomic<bool> stopped{false};
   // Called from the workers: a stop seen once holds for all of them.
-  const auto stop_requested = [&] {
+  const std::function<bool()> stop_requested = [&] {
     if (!stopped.load() && options.stop && options.stop()) stopped = true;
     return stopped.load();
   };
@@ -72,29 +109,9 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
     for (;;) {
       if (stop_requested()) break;
       const std::size_t j = next.fetch_add(1);
-      if (j >= jobs.size()) break;
+      if (j >= plan.jobs.size()) break;
       try {
-        const Job& job = jobs[j];
-        const auto& problem = *problems[job.problem];
-        ThrusterOptimizerOptions o = optimizer_options_from(problem.spec());
-        o.algorithm = cells[job.cell].algorithm;
-        o.seed = problem.spec().optimizer.seed + job.run;
-        o.threads = 1;
-        if (options.stop) o.stop = stop_requested;
-        const auto r = optimize_thrusters(problem, o);
-        finished[j] = r.interrupted ? 0 : 1;
-        StudyRun& s = cells[job.cell].runs[job.run];
-        s.seed = o.seed;
-        s.fitness = r.best.objectives.front();
-        s.e_min = r.best.e_min;
-        s.total_on_time = r.best.total_on_time;
-        s.fuel = r.best.fuel;
-        s.error = r.best.error;
-        s.commanded_error = r.best.commanded_error;
-        s.feasible = r.best.feasible;
-        s.evaluations = r.evaluations;
-        s.best_x = r.best_x;
-        s.cpu_seconds = r.cpu_seconds;
+        finished[j] = run_job(plan, plan.jobs[j], options.stop ? stop_requested : std::function<bool()>()) ? 1 : 0;
       } catch (...) {
         std::lock_guard<std::mutex> lock(m);
         if (!error) error = std::current_exception();
@@ -103,50 +120,68 @@ std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spe
       cv.notify_one();
     }
   };
-  const int t = std::max(1, std::min<int>(options.threads, static_cast<int>(jobs.size())));
+  const int t = std::max(1, std::min<int>(options.threads, static_cast<int>(plan.jobs.size())));
   std::vector<std::thread> pool;
   for (int i = 0; i < t; ++i) pool.emplace_back(worker);
   {
     std::unique_lock<std::mutex> lock(m);
     for (;;) {
       const std::size_t d = done.load();
-      if (options.on_run) options.on_run(d, jobs.size());
-      if (d >= jobs.size() || (stopped.load() && d >= next.load())) break;
+      if (options.on_run) options.on_run(d, plan.jobs.size());
+      if (d >= plan.jobs.size() || (stopped.load() && d >= next.load())) break;
       cv.wait_for(lock, std::chrono::milliseconds(200));
     }
   }
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
-  if (stopped.load()) {
-    // Keep the finished runs only; a cell without any is left out.
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      std::vector<StudyRun> kept;
-      for (std::size_t j = 0; j < jobs.size(); ++j)
-        if (jobs[j].cell == c && finished[j]) kept.push_back(cells[c].runs[jobs[j].run]);
-      cells[c].runs = std::move(kept);
-    }
-    cells.erase(std::remove_if(cells.begin(), cells.end(), [](const StudyCell& c) { return c.runs.empty(); }),
-                cells.end());
-  }
+  stopped_out = stopped.load();
+  return finished;
+}
 
-  for (auto& c : cells) {
-    std::vector<double> f, cpu;
-    for (const auto& r : c.runs) {
-      f.push_back(r.fitness);
-      cpu.push_back(r.cpu_seconds);
-      c.cpu_seconds_total += r.cpu_seconds;
-    }
-    c.best_run = static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
-    std::vector<double> sorted = f;
-    std::sort(sorted.begin(), sorted.end());
-    std::sort(cpu.begin(), cpu.end());
-    const std::size_t mid = sorted.size() / 2;
-    c.best = sorted.front();
-    c.worst = sorted.back();
-    c.median = sorted.size() % 2 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
-    c.cpu_seconds_median = cpu.size() % 2 ? cpu[mid] : 0.5 * (cpu[mid - 1] + cpu[mid]);
+// After a stop: keep the finished runs only; a cell without any is left out.
+void keep_finished_runs(StudyPlan& plan, const std::vector<char>& finished) {
+  for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+    std::vector<StudyRun> kept;
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+      if (plan.jobs[j].cell == c && finished[j]) kept.push_back(plan.cells[c].runs[plan.jobs[j].run]);
+    plan.cells[c].runs = std::move(kept);
   }
-  return cells;
+  auto& cells = plan.cells;
+  cells.erase(std::remove_if(cells.begin(), cells.end(), [](const StudyCell& c) { return c.runs.empty(); }), cells.end());
+}
+
+double median_of_sorted(const std::vector<double>& v) {
+  const std::size_t mid = v.size() / 2;
+  return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+}
+
+// Best, median, worst objective and the best run; CPU time median and total.
+void summarise(StudyCell& c) {
+  std::vector<double> f, cpu;
+  for (const auto& r : c.runs) {
+    f.push_back(r.fitness);
+    cpu.push_back(r.cpu_seconds);
+    c.cpu_seconds_total += r.cpu_seconds;
+  }
+  c.best_run = static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+  std::sort(f.begin(), f.end());
+  std::sort(cpu.begin(), cpu.end());
+  c.best = f.front();
+  c.worst = f.back();
+  c.median = median_of_sorted(f);
+  c.cpu_seconds_median = median_of_sorted(cpu);
+}
+
+}  // namespace
+
+std::vector<StudyCell> run_thruster_study(const thruster_design::DesignSpec& spec, const StudyOptions& options) {
+  if (options.runs < 1) throw std::invalid_argument("runs must be >= 1");
+  StudyPlan plan = plan_study(spec, options);
+  bool stopped = false;
+  const auto finished = run_jobs(plan, options, stopped);
+  if (stopped) keep_finished_runs(plan, finished);
+  for (auto& c : plan.cells) summarise(c);
+  return std::move(plan.cells);
 }
 
 }  // namespace satlayout::optimize
