@@ -67,7 +67,7 @@ TEST(DesignEvaluation, ReferenceTermsMatchHandDerivation) {
   double sum = 0;
   for (double t : e.per_com[0].on_time) sum += t;
   EXPECT_NEAR(sum, e.total_on_time, 1e-12);
-  EXPECT_TRUE(e.feasible);  // study objective: only geometry (and plumes: none here)
+  EXPECT_TRUE(e.feasible);  // study objective: every demand attained, geometry (and plumes: none here)
   ASSERT_EQ(e.objectives.size(), 1u);
   EXPECT_EQ(e.objectives[0], e.study_fitness);
 }
@@ -174,10 +174,12 @@ TEST(DesignEvaluation, FiguresOfMeritAreThoseOfTheFiredPulses) {
     EXPECT_FALSE(c->satisfied) << policy;
     EXPECT_FALSE(e.feasible) << policy;
     EXPECT_DOUBLE_EQ(e.objectives[0], e.total_on_time + infeasible_offset(spec) + e.violation) << policy;
-    // Study T's fitness on the same fired terms.
+    // Study T's fitness on the same fired terms; a missed demand makes it infeasible there too.
     spec.objective = Objective::study;
     const auto s = evaluate_design(spec, reference(spec), true);
     EXPECT_NEAR(s.study_fitness, 100 * k.error - 99 * kReferenceEmin + 12 * k.on_time, 1e-10) << policy;
+    EXPECT_FALSE(s.feasible) << policy;
+    EXPECT_DOUBLE_EQ(s.objectives[0], s.study_fitness + infeasible_offset(spec) + s.violation) << policy;
   }
 }
 

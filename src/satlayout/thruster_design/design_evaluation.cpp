@@ -160,14 +160,18 @@ void capability_terms(const thrusters::ThrusterConfig& config, const Eigen::Matr
   }
 }
 
-// The `fuel`/`pareto` constraints at one CoM; a demand is judged on its fired error.
-void check_com_constraints(const DesignSpec& spec, const ComTerms& terms, int com, ConstraintSink& sink) {
+// Every objective's constraint at one CoM: each demand attained, judged on its fired error.
+void check_demands(const DesignSpec& spec, const ComTerms& terms, int com, ConstraintSink& sink) {
   const double tol = spec.constraints.demand_tolerance;
   for (std::size_t k = 0; k < spec.demands.size(); ++k) {
     const double err = terms.demand_error[k];
     sink.add(sink.detailed() ? fmt::format("demand {} attained (fired error)", k + 1) : std::string(), com, "<=", err,
              tol, "N*m", err <= tol, (err - tol) / spec.demands[k].norm(), terms.demand_commanded_error[k]);
   }
+}
+
+// The further `fuel`/`pareto` constraints at one CoM.
+void check_com_constraints(const DesignSpec& spec, const ComTerms& terms, int com, ConstraintSink& sink) {
   if (std::isfinite(spec.constraints.pointing_budget)) {
     const double b = spec.constraints.pointing_budget;
     sink.add("e_min within the pointing budget", com, "<=", terms.e_min, b, "rad", terms.e_min <= b,
@@ -251,6 +255,7 @@ DesignEvaluation evaluate_design(const DesignSpec& spec, const thrusters::Thrust
     capability_terms(config, A, f_max, need_spanning, need_failures, terms);
     terms.study_fitness =
         spec.weights.k1 * terms.error + spec.weights.k2 * terms.e_min + spec.weights.k3 * terms.total_on_time;
+    check_demands(spec, terms, static_cast<int>(c), sink);
     if (constrained) check_com_constraints(spec, terms, static_cast<int>(c), sink);
     out.per_com.push_back(std::move(terms));
   }

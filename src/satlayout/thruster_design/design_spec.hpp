@@ -47,9 +47,10 @@ struct StudyWeights {
   double k3 = 12;   //!< per s of total on-time
 };
 
-// Constraints of the `fuel` and `pareto` objectives.
+// Constraints of the `fuel` and `pareto` objectives; the demand tolerance
+// holds for every objective (`study` too).
 struct FuelConstraints {
-  double demand_tolerance = 1e-6;                                     //!< [N*m] |M - A F| per demand
+  double demand_tolerance = 1e-6;                                     //!< [N*m] fired |M - A F_fired| per demand
   double pointing_budget = std::numeric_limits<double>::infinity();  //!< [rad] worst e_min
   bool positive_spanning = true;
   bool single_failure_tolerant = false;  //!< positive spanning with any one thruster failed
