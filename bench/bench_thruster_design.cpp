@@ -25,7 +25,7 @@ thruster_design::DesignSpec spec_12(std::int64_t policy) {
 }
 
 std::string policy_label(const thruster_design::DesignSpec& spec) {
-  return std::string(thrusters::to_string(spec.min_on_time));
+  return std::string(enum_name(spec.min_on_time));
 }
 
 double cpu_now() {

@@ -3,6 +3,7 @@ add_executable(satlayout_cli
   main.cpp
   design_command.cpp
   massprops_command.cpp
+  schema_command.cpp
   layout_command.cpp
   layout_design_command.cpp
   thrusters_command.cpp
@@ -11,3 +12,4 @@ add_executable(satlayout_cli
 )
 set_target_properties(satlayout_cli PROPERTIES OUTPUT_NAME satlayout)
 target_link_libraries(satlayout_cli PRIVATE satlayout satlayout_flags CLI11::CLI11)
+install(TARGETS satlayout_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

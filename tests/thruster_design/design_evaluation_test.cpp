@@ -156,7 +156,7 @@ TEST(DesignEvaluation, FiguresOfMeritAreThoseOfTheFiredPulses) {
   };
   for (const Case& k : {Case{MinOnTimePolicy::drop, 0.1, 0.1}, Case{MinOnTimePolicy::round_up, 0.05, 0.103},
                         Case{MinOnTimePolicy::carry, 0.1, 0.1}, Case{MinOnTimePolicy::reallocate, 0.1, 0.1}}) {
-    const std::string policy(thrusters::to_string(k.policy));
+    const std::string policy(enum_name(k.policy));
     auto spec = hand_case(Objective::fuel, k.policy);
     const auto e = evaluate_design(spec, reference(spec), true);
     EXPECT_NEAR(e.error, k.error, 1e-12) << policy;
@@ -193,7 +193,7 @@ TEST(DesignEvaluation, PulsesJustBelowTheMinimumNeverScoreBetterThanTheSamePulse
         const auto spec = hand_case(o, p, 0.15);
         const auto below = evaluate_design(spec, with_min_on_time(reference(spec), 0.003 * (1 + eta)), true);
         const auto fired = evaluate_design(spec, with_min_on_time(reference(spec), 0.003 * (1 - eta)), true);
-        const std::string what = fmt::format("eta {} {} {}", eta, thrusters::to_string(p), to_string(o));
+        const std::string what = fmt::format("eta {} {} {}", eta, enum_name(p), enum_name(o));
         EXPECT_LE(fired.error, 1e-12) << what;
         ASSERT_EQ(below.objectives.size(), fired.objectives.size());
         for (std::size_t k = 0; k < below.objectives.size(); ++k)

@@ -112,7 +112,11 @@ TEST(ThrusterReader, BadInputIsAnInputErrorWithLineAndRule) {
   expect_error(t + "}\n  - {name: a, position: [-1, 0, 0], direction: [0, 1, 0]}\n", "case.yaml:6:", "duplicate");
   expect_error("thrusters:\n  - {name: a, position: [1.02, 0, 0], direction: [0, 1, 0]}\n", "case.yaml:5:",
                "outside");
-  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "");  // wrong dimension
+  // A time where a force belongs: the message names the key, the unit's dimension and the one expected.
+  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "max_thrust");
+  expect_error(t + ", max_thrust: 10 s}\n", "case.yaml:5:", "unit 's' has dimension s, expected N (m*kg*s^-2)");
+  expect_error("thrusters:\n  - {name: a, position: [1 m, 0 N, 0], direction: [0, 1, 0]}\n", "case.yaml:5:",
+               "unit 'N' has dimension m*kg*s^-2, expected m");
   expect_error(t + ", alpha: 10 deg}\n", "case.yaml:5:", "not both");
   expect_error("thrusters:\n  - {name: a, position: [1, 0, 0], alpha: 10 deg}\n", "case.yaml:5:", "together");
   expect_error(t + ", mass_flow: 3 g/s, isp: 2000}\n", "case.yaml:5:", "not both");
@@ -135,4 +139,27 @@ TEST(ThrusterReader, TooManyThrustersIsAnError) {
   for (int i = 0; i <= kMaxThrusters; ++i)
     yaml += "  - {name: t" + std::to_string(i) + ", position: [1, 0, 0], direction: [0, 1, 0]}\n";
   expect_error(yaml, "case.yaml:5:", "at most");
+}
+
+TEST(ThrusterReader, EveryModelRuleBrokenIsReportedAtItsOwnLine) {
+  const std::string yaml =
+      "thrusters:\n"
+      "  - {name: T1, position: [5, 0, 0], direction: [1, 0, 0]}\n"
+      "  - {name: T1, position: [0, 0, 1], direction: [0, 1, 0]}\n"
+      "  - {name: T3, position: [0, 0, -9], direction: [0, 0, 1]}\n"
+      "appendages: [{name: A, center: [0, 3, 0], half_edge_u: [0, 0, 0], half_edge_v: [0, 0, 1]}]\n";
+  try {
+    read_text(yaml);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    ASSERT_EQ(e.issues().size(), 4u) << what;
+    EXPECT_EQ(what,
+              "case.yaml:5:26: thrusters[0].position = [5, 0, 0]: the thruster lies outside the 2 x 2 x 2 m body box "
+              "by more than 0.01 m\n"
+              "case.yaml:6:12: thrusters[1].name = T1: duplicate thruster name\n"
+              "case.yaml:7:26: thrusters[2].position = [0, 0, -9]: the thruster lies outside the 2 x 2 x 2 m body box "
+              "by more than 0.01 m\n"
+              "case.yaml:8:56: appendages[0].half_edge_u = [0, 0, 0]: must not be a zero-length vector");
+  }
 }

@@ -6,6 +6,7 @@
 // the rules of the primary and detail layouts. Plain structs filled by
 // bus_spec_reader; validate() checks what any builder must respect.
 
+#include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/layout/layout_spec.hpp"
 #include "satlayout/mass/part.hpp"
@@ -54,6 +55,8 @@ struct Tank {
 };
 
 enum class Mount { floor, wall };
+inline constexpr EnumNames<Mount, 2> kMountNames{"mount", {{{Mount::floor, "floor"}, {Mount::wall, "wall"}}}};
+constexpr const auto& enum_names(Mount) { return kMountNames; }
 
 // One unit of the equipment list (counts already expanded: PWB -> PWB1, PWB2).
 struct Equipment {
@@ -110,6 +113,16 @@ struct Pin {
 };
 
 enum class AssignmentMethod { milp, pso };
+inline constexpr EnumNames<AssignmentMethod, 2> kAssignmentMethodNames{
+    "assignment method", {{{AssignmentMethod::milp, "milp"}, {AssignmentMethod::pso, "pso"}}}};
+constexpr const auto& enum_names(AssignmentMethod) { return kAssignmentMethodNames; }
+
+// A published study the input reproduces (`reference:` in the bus design
+// file): its values are printed beside the design's only when it is named.
+enum class ReferenceStudy { none, study_l };
+inline constexpr EnumNames<ReferenceStudy, 2> kReferenceStudyNames{
+    "reference study", {{{ReferenceStudy::none, "none"}, {ReferenceStudy::study_l, "study_l"}}}};
+constexpr const auto& enum_names(ReferenceStudy) { return kReferenceStudyNames; }
 
 struct PrimaryLayoutRules {
   double expected_com_z = 0;  //!< [m] z_e of eq. 2 (launch condition)
@@ -125,6 +138,7 @@ struct PrimaryLayoutRules {
 struct BusSpec {
   std::string source;
   std::string description;
+  ReferenceStudy reference = ReferenceStudy::none;
   Launcher launcher;
   std::vector<Tank> tanks;
   std::vector<Equipment> equipment;

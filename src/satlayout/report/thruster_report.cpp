@@ -146,14 +146,14 @@ json allocation_to_json(const ThrusterConfig& config, AllocationMethod method, c
   const auto& cmd = result.commanded;
   const auto& fired = result.fired;
   return {{"name", config.name},
-          {"method", to_string(method)},
+          {"method", enum_name(method)},
           {"com", vec(com_B)},
           {"demand", vec(demand)},
           {"thrusters", names},
           {"thrust", list(cmd.thrust)},
           {"thrust_sum", cmd.thrust.sum()},
-          {"status", to_string(cmd.status)},
-          {"min_on_time_policy", to_string(policy)},
+          {"status", enum_name(cmd.status)},
+          {"min_on_time_policy", enum_name(policy)},
           {"reallocations", result.reallocations},
           {"switched_off", off},
           {"commanded_on_time", list(fired.commanded_on_time)},

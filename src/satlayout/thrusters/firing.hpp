@@ -10,6 +10,8 @@
 
 #include "satlayout/thrusters/allocation.hpp"
 
+#include "satlayout/core/enum_names.hpp"
+
 #include <cstdint>
 #include <string_view>
 
@@ -22,9 +24,13 @@ enum class MinOnTimePolicy {
   reallocate,  //!< as drop, and the demand is allocated again without the dropped thrusters (allocate_and_fire)
 };
 
-std::string_view to_string(MinOnTimePolicy p);
-// "drop" | "round_up" | "carry" | "reallocate"; throws std::invalid_argument otherwise.
-MinOnTimePolicy parse_min_on_time_policy(std::string_view text);
+inline constexpr EnumNames<MinOnTimePolicy, 4> kMinOnTimePolicyNames{
+    "minimum-on-time policy",
+    {{{MinOnTimePolicy::drop, "drop"},
+      {MinOnTimePolicy::round_up, "round_up"},
+      {MinOnTimePolicy::carry, "carry"},
+      {MinOnTimePolicy::reallocate, "reallocate"}}}};
+constexpr const auto& enum_names(MinOnTimePolicy) { return kMinOnTimePolicyNames; }
 
 struct FiringResult {
   ThrustVector commanded_on_time;                      //!< [s] F t_s / F_max, capped at t_s
