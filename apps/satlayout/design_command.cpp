@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace satlayout::cli {
@@ -47,7 +48,8 @@ int run_design(const DesignOptions& options) {
                reused, outcome.stages.size());
     for (const auto& r : outcome.requirements)
       if (!r.satisfied)
-        fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit);
+        fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}{}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit,
+                   std::isfinite(r.commanded) ? fmt::format(" (commanded {:.6g})", r.commanded) : "");
   }
   fmt::print("report: {}\n", outcome.report_file);
   return outcome.failed == 0 ? 0 : kExitRequirementFailed;

@@ -136,8 +136,15 @@ TEST_F(DesignPipeline, ThrusterStageMeetsEveryDemandAfterFiringAtEveryCoMByAlloc
     ++judged;
     EXPECT_NEAR(r["value"].get<double>(), check.fired_error[static_cast<std::size_t>(com * 14 + k - 1)], 1e-12) << r.dump();
     EXPECT_EQ(r["verdict"], "pass") << r.dump();
+    // The commanded error beside it: an exact allocation's.
+    ASSERT_TRUE(r.contains("commanded_value")) << r.dump();
+    EXPECT_LE(r["commanded_value"].get<double>(), 1e-9) << r.dump();
   }
   EXPECT_EQ(judged, 14 * coms);
+  // The report's requirement table shows it too.
+  const std::string report = read_text(out / "report.html");
+  EXPECT_NE(report.find("demand 1 attained (fired error)"), std::string::npos);
+  EXPECT_NE(report.find(" (commanded "), std::string::npos);
 }
 
 TEST_F(DesignPipeline, CoMPathFollowsThePropellantBudget) {

@@ -2,14 +2,18 @@
 // reference configuration, and the penalty ordering.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "../support/fired_demands.hpp"
 #include "design_test_support.hpp"
 #include "satlayout/thruster_design/design_evaluation.hpp"
 #include "satlayout/thruster_design/design_problem.hpp"
+#include "satlayout/thruster_design/design_reader.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
 
 using namespace satlayout;
@@ -230,4 +234,50 @@ TEST(DesignEvaluation, TheDesignThatGamedTheCommandedErrorScoresWorseThanItsPuls
   fuel.objective = Objective::fuel;
   EXPECT_FALSE(evaluate_design(fuel, gamed, false).feasible);
   EXPECT_TRUE(evaluate_design(fuel, with_min_on_time(gamed, 0), false).feasible);
+}
+
+// The 12-thruster design of `satlayout design examples/geo-comsat.yaml`
+// before issue 35 (tests/thruster_design/data/gamed-geo-comsat-12*.yaml, the
+// written best.yaml and the stage input it was optimised on): its
+// requirement table said every demand "attained" on the commanded error.
+// Judged now on the fired pulses, each demand's row has the fired error that
+// `thrusters allocate` reports from the file (an independent path), fails
+// where that misses (5 of 14 at each of the 5 CoMs, by up to 0.22 N*m), and
+// carries the commanded error (exact) beside it.
+TEST(DesignEvaluation, TheFormerGeoComsatDesignFailsTheDemandsItMissesAfterFiring) {
+  const std::string data = std::string(SATLAYOUT_SOURCE_DIR) + "/tests/thruster_design/data/";
+  const auto spec = read_design_spec_file(data + "gamed-geo-comsat-12-design.yaml");
+  ASSERT_EQ(spec.min_on_time, MinOnTimePolicy::drop);
+  ASSERT_EQ(spec.demands.size(), 14u);
+  const auto e = evaluate_design(spec, thrusters::read_thruster_config_file(data + "gamed-geo-comsat-12.yaml"), true);
+  const int coms = static_cast<int>(e.per_com.size());
+  ASSERT_EQ(coms, 5);
+  const auto cli = satlayout::testing::check_fired_demands(data + "gamed-geo-comsat-12.yaml",
+                                                           satlayout::testing::axes_and_diagonals(5), "redistributed",
+                                                           "drop", coms, spec.constraints.demand_tolerance);
+  EXPECT_EQ(cli.missed, 5 * coms) << cli.failures;
+  EXPECT_NEAR(cli.worst, 0.218, 0.001);
+  int rows = 0, failed = 0;
+  for (const auto& c : e.constraints) {
+    int k = 0;
+    if (std::sscanf(c.name.c_str(), "demand %d attained (fired error)", &k) != 1) continue;
+    ++rows;
+    const double fired = cli.fired_error[static_cast<std::size_t>(c.com * 14 + k - 1)];
+    EXPECT_NEAR(c.value, fired, 1e-9) << c.name << " CoM " << c.com;
+    EXPECT_EQ(c.satisfied, fired <= spec.constraints.demand_tolerance) << c.name << " CoM " << c.com;
+    EXPECT_LE(c.commanded_value, 1e-12) << c.name << " CoM " << c.com;  // the allocation itself is exact
+    failed += c.satisfied ? 0 : 1;
+  }
+  EXPECT_EQ(rows, 14 * coms);
+  EXPECT_EQ(failed, 5 * coms);
+  EXPECT_FALSE(e.feasible);
+  EXPECT_LE(e.commanded_error, 1e-12);
+  // The design's error: the worst CoM's sum over its demands of the fired error.
+  double worst_sum = 0;
+  for (int com = 0; com < coms; ++com) {
+    double sum = 0;
+    for (int k = 0; k < 14; ++k) sum += cli.fired_error[static_cast<std::size_t>(com * 14 + k)];
+    worst_sum = std::max(worst_sum, sum);
+  }
+  EXPECT_NEAR(e.error, worst_sum, 1e-9);
 }

@@ -59,12 +59,15 @@ std::string design_report_html(const json& d, const std::vector<bool>& reused, c
   HtmlTable rt{{"stage", "requirement", "value", "limit", "margin", "unit", "verdict"}, {}, {}};
   for (const auto& r : req) {
     const bool pass = r["verdict"] == "pass";
-    rt.rows.push_back({r["stage"], r["name"], r["value"].is_string() ? r["value"].get<std::string>() : g(r["value"]),
+    std::string value = r["value"].is_string() ? r["value"].get<std::string>() : g(r["value"]);
+    if (r.contains("commanded_value")) value += " (commanded " + g(r["commanded_value"]) + ")";
+    rt.rows.push_back({r["stage"], r["name"], value,
                        r["relation"].get<std::string>() + " " + g(r["limit"]),
                        r["margin"].is_null() ? "-" : g(r["margin"]), r["unit"], pass ? "pass" : "fail"});
     rt.verdicts.push_back(pass ? Verdict::pass : Verdict::fail);
   }
-  doc.table(rt, "Every requirement with its value, limit, margin (positive = met with room) and verdict.");
+  doc.table(rt, "Every requirement with its value, limit, margin (positive = met with room) and verdict; a thruster "
+                "demand's value is the error of the pulses fired, the commanded (allocated) error beside it.");
   doc.end_section();
 
   doc.begin_section("stages", "Stages and the cache");

@@ -370,7 +370,7 @@ class Pipeline {
                                              "the thruster design result"));
     set.add("convergence.svg", convergence_svg(run));
     json constraints = json::array();
-    for (const auto& c : check.constraints)
+    for (const auto& c : check.constraints) {
       constraints.push_back({{"name", c.name},
                              {"com", c.com},
                              {"relation", c.relation},
@@ -378,6 +378,8 @@ class Pipeline {
                              {"limit", c.limit},
                              {"unit", c.unit},
                              {"satisfied", c.satisfied}});
+      if (std::isfinite(c.commanded_value)) constraints.back()["commanded_value"] = c.commanded_value;  // beside a fired error
+    }
     double max_demand = 0;
     for (const auto& m : spec.demands) max_demand = std::max(max_demand, m.norm());
     json data{{"thrusters", best.thrusters.size()},
@@ -564,6 +566,7 @@ class Pipeline {
       std::string name = c["name"];
       if (com >= 0) name += fmt::format(" (CoM {}: {})", com, labels[static_cast<std::size_t>(com)]["label"].get<std::string>());
       q.push_back(requirement("thrusters", name, c["value"], c["relation"], c["limit"], c["unit"]));
+      if (c.contains("commanded_value")) q.back().commanded = c["commanded_value"];
     }
     for (const auto& e : analyze_["ends"]) {
       const std::string at = e["label"];
@@ -586,7 +589,7 @@ class Pipeline {
     // The requirements span every stage: judged only when all ran.
     if (!outcome_.interrupted) collect_requirements();
     json req = json::array();
-    for (const auto& r : outcome_.requirements)
+    for (const auto& r : outcome_.requirements) {
       req.push_back({{"stage", r.stage},
                      {"name", r.name},
                      {"value", std::isfinite(r.value) ? json(r.value) : json("never settled")},
@@ -595,6 +598,8 @@ class Pipeline {
                      {"margin", std::isfinite(r.margin) ? json(r.margin) : json()},
                      {"unit", r.unit},
                      {"verdict", r.satisfied ? "pass" : "fail"}});
+      if (std::isfinite(r.commanded)) req.back()["commanded_value"] = r.commanded;
+    }
     json stages = json::array();
     for (const auto& s : outcome_.stages)
       stages.push_back({{"name", s.name}, {"key", s.key}, {"input", s.input}, {"command", s.command}});

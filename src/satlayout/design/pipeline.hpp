@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,9 @@ struct Requirement {
   double value = 0, limit = 0, margin = 0;  //!< margin > 0 (or = 0 for >=/<=) holds
   std::string relation, unit;
   bool satisfied = false;
+  //! Beside a value of the fired pulses (a thruster demand's error), the
+  //! commanded one it came from; shown, never judged. NaN: none.
+  double commanded = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct DesignOutcome {
