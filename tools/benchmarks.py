@@ -279,10 +279,12 @@ def render_layout_eval(r):
 
 def render_thruster_design(r):
     rows = by_name(r["bench"]["rows"])
-    body = [[name.replace("BM_", ""), duration(cpu_seconds(b)[0]), duration(cpu_seconds(b)[1])] for name, b in rows.items()]
+    body = [[name.replace("BM_", ""), b.get("label", ""), duration(cpu_seconds(b)[0]), duration(cpu_seconds(b)[1])]
+            for name, b in rows.items()]
     s = r["study"]
-    return ("Google Benchmark `bench_thruster_design` (processor and wall time per iteration):\n\n"
-            + table(["benchmark", "cpu", "wall"], body)
+    return ("Google Benchmark `bench_thruster_design` (processor and wall time per iteration; every figure of merit on "
+            "the fired pulses, under the shipped `reallocate` and under `drop`):\n\n"
+            + table(["benchmark", "algorithm, minimum-on-time policy", "cpu", "wall"], body)
             + f"\n\n`satlayout {s['command']}` (80 runs, 2 threads): {s['wall']:.1f} s wall, {s['cpu']:.1f} s "
               f"processor (target: under 2 minutes).")
 
@@ -400,8 +402,7 @@ SECTIONS = {  # name: (title, measure, render), in the page's order
     "suite": ("The test suite", measure_suite, render_suite),
 }
 # Filled from elsewhere, or re-measured on purpose only: rendered as a marked gap until measured.
-PENDING = {"thruster_design": "the thruster-design figures are being re-measured with the change that computes "
-                              "their figures of merit on the fired pulses"}
+PENDING = {}
 
 
 # ---------------------------------------------------------------- the page
