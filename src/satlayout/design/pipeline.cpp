@@ -114,6 +114,11 @@ class Pipeline {
       : mission_(m), options_(o), out_(o.out_dir), seed_(o.seed.value_or(m.seed)) {}
 
   DesignOutcome run() {
+    // One run per folder (a second one fails at once), held to the end; the
+    // stage folders are reached from it without following links (io/output_folder).
+    const OutputFolder folder(out_);
+    for (const char* stage : {"bus", "thrusters", "analyze", "simulate"})
+      folder.remove_leftovers(std::string("stages/") + stage);  // of a killed run, also where this one reuses the stage
     make_dir(out_ / "stages");
     try {
       for (const auto& stage : {&Pipeline::bus_stage, &Pipeline::thruster_stage, &Pipeline::analyze_stage,
@@ -237,7 +242,7 @@ class Pipeline {
 
   std::pair<std::vector<std::string>, json> compute_bus(const std::string& text, const fs::path& input, OutputSet& set) {
     // Named by its path in the out folder: the outputs quote it, and must not depend on where the out folder is.
-    const bus::BusSpec spec = bus::read_bus_spec(load_spec_text(text, rel(input)));
+    const bus::BusSpec spec = bus::read_bus_spec_text(text, rel(input));
     bus::BusDesignOptions opt;
     opt.seed = spec.settings.seed;
     opt.runs = spec.settings.runs;
