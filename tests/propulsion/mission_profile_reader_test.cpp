@@ -129,4 +129,10 @@ TEST(MissionProfileReader, BadInputNamesFileLineKeyAndRule) {
   EXPECT_NE(error_of(base + "unloading: {momentum_per_day: 1 N*m*s, lever_arm: auto}\n").find("axis"), std::string::npos);
   EXPECT_NE(error_of(base + "maneuvers: [{name: m, delta_v: 1 m/s, direction: up, at: 1 yr}]\n").find("east"),
             std::string::npos);
+  // `reallocate` re-allocates a torque demand; the burns' 6-row allocation has no such step.
+  const std::string policy = error_of(base + "burns: {min_on_time: reallocate}\n");
+  EXPECT_NE(policy.find("p.yaml:6"), std::string::npos) << policy;
+  EXPECT_NE(policy.find("min_on_time"), std::string::npos) << policy;
+  EXPECT_NE(policy.find("drop, round_up, carry"), std::string::npos) << policy;
+  EXPECT_EQ(parse(base + "burns: {min_on_time: carry}\n").min_on_time, thrusters::MinOnTimePolicy::carry);
 }
