@@ -44,7 +44,7 @@ parts = example("parts/geo-bus.yaml")
 MP = "massprops FILE"
 P_MASS = "mass: 970 kg"
 for v, frag in [("1e308", "must not exceed"), ("1e7", "must not exceed"), ("-1", "must be positive"),
-                ("0", "must be positive"), (".nan", "not a number"), (".inf", "not a number"), ("1e400", "not finite"),
+                ("0", "must be positive"), (".nan", "not a number"), (".inf", "not a number"), ("1e400", "finite"),
                 ("abc", "unit"), ("5 m", "dimension"), ("2e6 kg", "must not exceed"), ("1e-320", "ok"),
                 ("'970 kg kg'", "unit"), ("[1, 2]", "single value"), ("{a: 1}", "single value"), ("''", "number")]:
     if frag == "ok":
@@ -110,7 +110,7 @@ for label, raw in [("latin1", b"oxid\xe9ser"), ("lone-continuation", b"\x80abc")
                    ("surrogate", b"\xed\xa0\x80x"), ("truncated", b"ab\xe2\x82"), ("too-big", b"\xf5\x80\x80\x80"),
                    ("ff", b"\xff\xfe")]:
     add("parts", "name-utf8-" + label, sub1(parts, b"name: oxidiser", b"name: " + raw), 2, "UTF-8", MP)
-add("parts", "name-utf8-valid", sub1(parts, "name: oxidiser", "name: oxydant-é-中"), 0, "mass", MP)
+add("parts", "name-utf8-valid", sub1(parts, "name: oxidiser", "name: oxydant-é-中"), 2, "only letters", MP)
 add("parts", "name-64-chars", sub1(parts, "name: oxidiser", "name: " + "z" * 64), 0, "mass", MP)
 # structure
 for label, text, frag in [
@@ -312,8 +312,8 @@ OPT = "layout optimize FILE --out {tmp}/opt --quiet --runs 1"
 for old, v, frag in [
         ("face: deck\n", "face: " + "f" * 300 + "\n", "longer than"),
         ("face: deck\n", 'face: "de\\0ck"\n', "NUL"),
-        ("face: deck\n", "face: de/ck\n", "slashes"),
-        ("face: deck\n", "face: 'de ck'\n", "without spaces"),
+        ("face: deck\n", "face: de/ck\n", "only letters"),
+        ("face: deck\n", "face: 'de ck'\n", "only letters"),
         ("face: deck\n", 'face: "de\\tck"\n', "control"),
         ("face: deck\n", "face: ''\n", "empty"),
         ("position: [0, 0, 0.3]", "position: [-1e308, 0, 0.3]", "must not exceed"),
@@ -523,7 +523,7 @@ for old, new, frag in [
         ("expected_com_z: 1346 mm", "expected_com_z: 1346 deg", "dimension"),
         ("tanks:", "tanks: []\nold_tanks:", "unknown key"),
         ("{name: PLR, subsystem: payload,", "{name: PLT, subsystem: payload,", "duplicate unit name"),
-        ("{name: PLR, subsystem: payload,", "{name: P LR, subsystem: payload,", "without spaces")]:
+        ("{name: PLR, subsystem: payload,", "{name: P LR, subsystem: payload,", "only letters")]:
     add("bus", re.sub(r"\W", "_", new)[:40], sub1(bus_file, old, new), 2, frag, BUS)
 
 mission = sub1(sub1(example("geo-comsat.yaml"), "bus: layout/geo-comsat.yaml", "bus: ../../../examples/layout/geo-comsat.yaml"),
@@ -540,6 +540,37 @@ for old, new, frag in [
         ("  name: geo-comsat-12\n", "  name: geo-comsat-12\n  body: {size: [2, 2, 2], frame_origin: body_centre}\n",
          "comes from the bus")]:
     add("mission", re.sub(r"\W", "_", new)[:40], sub1(mission, old, new), 2, frag, MIS)
+
+# ---------------------------------------------------------------- names are names (issue 39 item 7)
+# (appended: earlier ids stay stable). Names become file and folder names.
+for label, new, frag in [("slash", "name: a/b", "only letters"), ("dotdot", "name: ..", "only dots"),
+                         ("space", "name: slew five", "only letters"), ("backslash", 'name: "a\\\\b"', "only letters")]:
+    add("maneuver", "name-" + label, sub1(slew, "name: slew-5deg", new), 2, frag, SIM)
+add("maneuver", "thruster-error-twice",
+    sub1(slew, "settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {thruster_errors: "
+         "[{name: T1, thrust_error: 0.1}, {name: T1, thrust_error: -0.1}]}"), 2, "a second error", SIM)
+add("maneuver", "thruster-error-name-slash",
+    sub1(slew, "settling_band: 0.1 deg", "settling_band: 0.1 deg\ndisturbances: {thruster_errors: [{name: T/1}]}"),
+    2, "only letters", SIM)
+for old, new, frag in [
+        ("{name: PRO, volume: 749 L,", "{name: PRF, volume: 749 L,", "duplicate tank name"),
+        ("{name: PRO, volume: 749 L,", "{name: ../PRO, volume: 749 L,", "only letters"),
+        ("{name: PLR, subsystem: payload,", "{name: PLR/2, subsystem: payload,", "only letters"),
+        ("{name: PLR, subsystem: payload,", "{name: " + "Q" * 65 + ", subsystem: payload,", "longer than 64"),
+        ("{name: PWB, count: 2,", "{name: " + "W" * 64 + ", count: 2,", "of count 2"),
+        ("{subsystem: payload, floor:", "{subsystem: paylod, floor:", "belongs to this subsystem"),
+        ("capacity: 2600 kg", "capacity: 0x10", "not a number"),
+        ("floors: 3", "floors: 0x3", "number")]:
+    add("bus", "name-" + re.sub(r"\W", "_", new)[:36], sub1(bus_file, old, new), 2, frag, BUS)
+for old, new, frag in [
+        ("  - ../../../examples/maneuvers/slew-5deg.yaml", "  - {name: a/b, controller: none, sequence: [{type: coast, duration: 1 s}]}",
+         "only letters"),
+        ("  - ../../../examples/maneuvers/slew-5deg.yaml",
+         "  - ../../../examples/maneuvers/slew-5deg.yaml\n  - ../../../examples/maneuvers/slew-5deg.yaml", "a second manoeuvre"),
+        ("seed: 1\n", "seed: 0x1\n", "number")]:
+    add("mission", "name-" + re.sub(r"\W", "_", new)[:36], sub1(mission, old, new), 2, frag, MIS)
+add("parts", "description-map", sub1(parts, "description: GEO bus mass-properties example (illustrative values)", "description: {a: 1}"), 2, "single value (text)", MP)
+add("parts", "mass-hex", sub1(parts, P_MASS, "mass: 0x10"), 2, "number", MP)
 
 with open(os.path.join(HERE, "manifest.tsv"), "w") as f:
     f.write("# id\texit\tfragment\targuments\tnote  (generated by generate.py)\n")

@@ -72,7 +72,7 @@ const MapDef& thruster_error_fields() {
   static const MapDef def{
       "thruster_error",
       "a thruster's misalignment and thrust error",
-      {req("name", fields::text(), "the thruster"),
+      {req("name", fields::name(), "the thruster"),
        opt("tilt", fields::vec3(dim::angle), "rotation vector of the misalignment [rad]"),
        opt("thrust_error", fields::number().above(-1, "must be above -1 (relative thrust error)"),
            "relative thrust error")}};
@@ -195,7 +195,9 @@ void read_disturbances(const SpecNode& n, DisturbanceSpec& d) {
     for (const auto& e : list->items()) {
       e.allow_keys(thruster_error_fields());
       ThrusterError te;
-      te.name = e.at("name").string();
+      te.name = e.at("name").name();
+      for (const auto& other : d.thruster_errors)
+        if (other.name == te.name) e.at("name").fail("a second error for this thruster (give one entry per thruster)");
       if (const auto tilt = e.find("tilt")) te.tilt = tilt->vec3(dim::angle);
       if (const auto f = e.find("thrust_error")) te.thrust_error = f->number();
       d.thruster_errors.push_back(std::move(te));
@@ -224,7 +226,7 @@ const MapDef& maneuver_file_fields() {
   static const MapDef def{
       "maneuver_file",
       "a manoeuvre (satlayout thrusters simulate)",
-      {opt("name", fields::text(), "name of the manoeuvre"),
+      {opt("name", fields::name(), "name of the manoeuvre (A-Z a-z 0-9 _ . -: it names its outputs)"),
        opt("initial", fields::map(initial_fields()), "state at t = 0"),
        req("controller", fields::one_of({fields::choice({"none"}), fields::map(controller_fields())}),
            "the PD controller, or none (every segment a coast)"),
@@ -246,7 +248,7 @@ Maneuver read_maneuver(const SpecNode& file_root) {
   Maneuver m;
   m.file = root.file();
   m.source = root;  // validate() reports at the file's lines
-  m.name = root.string_or("name", "");
+  if (const auto name = root.find("name")) m.name = name->name();
   if (const auto init = root.find("initial")) {
     init->allow_keys(initial_fields());
     if (const auto a = init->find("attitude")) m.initial_attitude = read_attitude(*a);

@@ -1,5 +1,6 @@
 #include "satlayout/bus/bus_spec_reader.hpp"
 
+#include "satlayout/core/name_rule.hpp"
 #include "satlayout/core/input_file.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
@@ -7,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 namespace satlayout::bus {
@@ -82,7 +84,7 @@ const MapDef& tank_fields() {
   static const MapDef def{
       "tank",
       "a propellant tank on the central axis",
-      {req("name", fields::text(), "name of the tank"),
+      {req("name", fields::name(), "name of the tank (A-Z a-z 0-9 _ . -)"),
        req("volume", fields::quantity(dim::volume).positive(), "volume [m^3; \"749 L\"]"),
        opt("propellant_mass", fields::quantity(dim::mass).non_negative(), "propellant [kg]; or density"),
        opt("density", fields::quantity(dim::density).positive(), "propellant density [kg/m^3]; or propellant_mass"),
@@ -96,7 +98,7 @@ const MapDef& equipment_fields() {
   static const MapDef def{
       "equipment",
       "a unit of the equipment list (count > 1 gives name1, name2, ...)",
-      {req("name", fields::text(), "name without spaces"), opt("subsystem", fields::text(), "subsystem"),
+      {req("name", fields::name(), "name of the unit (A-Z a-z 0-9 _ . -)"), opt("subsystem", fields::text(), "subsystem"),
        opt("count", integer_in(1, 1000), "number of such units; default 1"),
        req("shape", fields::choice({"box", "cylinder", "point"}), "box, cylinder or point (a wall unit only)"),
        opt("size", fields::vec3(dim::length).above(0, "every side must be positive (m)"), "box [a, b, h] [m]"),
@@ -220,7 +222,7 @@ Launcher read_launcher(const SpecNode& n) {
 Tank read_tank(const SpecNode& n) {
   n.allow_keys(tank_fields());
   Tank t;
-  t.name = n.at("name").string();
+  t.name = n.at("name").name();
   t.volume = n.positive("volume", dim::volume);
   if (n.has("propellant_mass") == n.has("density")) n.fail("give exactly one of propellant_mass and density");
   t.propellant_mass = n.has("density") ? n.positive("density", dim::density) * t.volume
@@ -234,8 +236,7 @@ Tank read_tank(const SpecNode& n) {
 std::vector<Equipment> read_equipment(const SpecNode& n) {
   n.allow_keys(equipment_fields());
   Equipment e;
-  const std::string name = n.at("name").string();
-  if (name.empty() || name.find_first_of(" /\\") != std::string::npos) n.at("name").fail("must be a name without spaces");
+  const std::string name = n.at("name").name();
   e.subsystem = n.string_or("subsystem", "");
   const int count = n.find("count") ? static_cast<int>(n.at("count").integer()) : 1;
   e.mount = n.find("mount") ? n.at("mount").choice_of<Mount>() : Mount::floor;
@@ -273,6 +274,7 @@ std::vector<Equipment> read_equipment(const SpecNode& n) {
   for (int k = 0; k < count; ++k) {
     Equipment u = e;
     u.name = count == 1 ? name : name + std::to_string(k + 1);
+    if (const auto rule = broken_name_rule(u.name)) n.at("name").fail(fmt::format("{} (the unit {} of count {})", *rule, k + 1, count));
     if (e.mount == Mount::wall) u.position_B = positions[static_cast<std::size_t>(k)];
     units.push_back(u);
   }
@@ -352,7 +354,11 @@ void read_primary(const SpecNode& p, BusSpec& spec) {
       const auto floor = item.at("floor");
       const int f = static_cast<int>(floor.integer());  // in [1, 8]: the declared bound; then the bus's
       if (f > spec.sizing.floors) floor.fail(fmt::format("must be an integer in [1, {}]", spec.sizing.floors));
-      pr.pins.push_back({item.at("subsystem").string(), f});
+      const std::string subsystem = item.at("subsystem").string();
+      if (std::none_of(spec.equipment.begin(), spec.equipment.end(),
+                       [&](const Equipment& e) { return e.subsystem == subsystem; }))
+        item.at("subsystem").fail("no unit of the equipment list belongs to this subsystem");
+      pr.pins.push_back({subsystem, f});
     }
   if (const auto v = p.find("pso")) {
     v->allow_keys(pso_fields());
@@ -418,7 +424,11 @@ BusSpec read_bus_spec(const SpecNode& file_root) {
 
   const auto tn = root.at("tanks");
   if (!tn.is_sequence() || tn.size() == 0) tn.fail("must list at least one tank");
-  for (const auto& t : tn.items()) spec.tanks.push_back(read_tank(t));
+  for (const auto& t : tn.items()) {
+    spec.tanks.push_back(read_tank(t));
+    for (std::size_t k = 0; k + 1 < spec.tanks.size(); ++k)
+      if (spec.tanks[k].name == spec.tanks.back().name) t.at("name").fail("duplicate tank name");
+  }
 
   const auto en = root.at("equipment");
   if (!en.is_sequence() || en.size() == 0) en.fail("must list the equipment");

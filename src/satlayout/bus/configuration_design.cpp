@@ -218,10 +218,10 @@ void check_heights(const BusSpec& spec, const BusConfiguration& c) {
 void build_the_structure(const BusSpec& spec, BusConfiguration& c) {
   const auto& st = spec.structure;
   const double H = c.size.z(), a = c.size.x(), b = c.size.y();
-  c.structure_parts.push_back(wall_panel("wall+x", b, H, st.wall_areal_mass, {0.5 * a, 0, 0.5 * H}, true));
-  c.structure_parts.push_back(wall_panel("wall-x", b, H, st.wall_areal_mass, {-0.5 * a, 0, 0.5 * H}, true));
-  c.structure_parts.push_back(wall_panel("wall+y", a, H, st.wall_areal_mass, {0, 0.5 * b, 0.5 * H}, false));
-  c.structure_parts.push_back(wall_panel("wall-y", a, H, st.wall_areal_mass, {0, -0.5 * b, 0.5 * H}, false));
+  c.structure_parts.push_back(wall_panel("wall_plus_x", b, H, st.wall_areal_mass, {0.5 * a, 0, 0.5 * H}, true));
+  c.structure_parts.push_back(wall_panel("wall_minus_x", b, H, st.wall_areal_mass, {-0.5 * a, 0, 0.5 * H}, true));
+  c.structure_parts.push_back(wall_panel("wall_plus_y", a, H, st.wall_areal_mass, {0, 0.5 * b, 0.5 * H}, false));
+  c.structure_parts.push_back(wall_panel("wall_minus_y", a, H, st.wall_areal_mass, {0, -0.5 * b, 0.5 * H}, false));
   for (const auto& f : c.floors)
     c.structure_parts.push_back(plate_with_hole(fmt::format("floor{}-plate", f.number), c.floor_outline.x(),
                                                 c.floor_outline.y(), c.cylinder_radius, st.floor_areal_mass,
@@ -312,7 +312,7 @@ std::vector<Part> array_parts(const BusSpec& spec, const BusConfiguration& confi
   std::vector<Part> parts;
   for (int side : {+1, -1}) {
     Part p;
-    p.name = fmt::format("array{}-{}", side > 0 ? "+y" : "-y", deployed ? "deployed" : "stowed");
+    p.name = fmt::format("array{}-{}", side > 0 ? "_plus_y" : "_minus_y", deployed ? "deployed" : "stowed");
     p.shape = SolidBox{w.size};
     p.mass = 0.5 * spec.arrays.mass;
     p.position_B = Eigen::Vector3d(0, side * (0.5 * config.size.y() + w.offset), w.center_z);

@@ -158,19 +158,30 @@ UnitValue parse_unit(std::string_view text) {
   return total;
 }
 
+std::size_t parse_decimal_prefix(std::string_view text, double& value) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const char* start = first != last && *first == '+' ? first + 1 : first;  // from_chars takes no '+'
+  const char* digits = start != last && *start == '-' ? start + 1 : start;
+  if (digits == last || !(std::isdigit(static_cast<unsigned char>(*digits)) || *digits == '.')) return 0;
+  if (last - digits > 1 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) return 0;
+  const auto [end, ec] = std::from_chars(start, last, value, std::chars_format::general);
+  if (ec == std::errc::invalid_argument) return 0;
+  if (ec == std::errc::result_out_of_range)  // strtod says which way: +-inf, 0 or a subnormal
+    value = std::strtod(std::string(start, end).c_str(), nullptr);
+  return static_cast<std::size_t>(end - first);
+}
+
 double parse_quantity(std::string_view text, const Dimension& expected) {
   const std::string_view s = trim(text);
-  // The number is the longest prefix that parses as a double.
-  const std::string owned(s);
-  const char* begin = owned.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double number = std::strtod(begin, &end);
-  if (end == begin)
+  // The number is the longest prefix in decimal notation.
+  double number = 0;
+  const std::size_t used = parse_decimal_prefix(s, number);
+  if (used == 0)
     throw std::invalid_argument(fmt::format("'{}' is not a number with an optional unit (expected {})",
                                             s, si_unit_name(expected)));
   if (!std::isfinite(number)) throw std::invalid_argument(fmt::format("'{}' is not finite", s));
-  const std::string_view unit_text(end);
+  const std::string_view unit_text = s.substr(used);
   if (trim(unit_text).empty()) return number;
   UnitValue unit;
   try {

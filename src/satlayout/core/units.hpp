@@ -79,6 +79,12 @@ struct UnitValue {
 // with a readable reason for an unknown unit or a malformed expression.
 UnitValue parse_unit(std::string_view text);
 
+// Reads the longest prefix of `text` in decimal notation ([+-]digits[.digits]
+// [e[+-]digits]) into `value` and returns its length, 0 when there is none:
+// no hexadecimal, no "inf" or "nan" (what strtod would also take). A value
+// beyond the double range reads as +-inf, for the caller's "finite" rule.
+std::size_t parse_decimal_prefix(std::string_view text, double& value);
+
 // Parses "<number> [unit]" to SI, requiring the expected dimension. An empty
 // unit means SI of that dimension. Throws std::invalid_argument whose message
 // states the expected dimension and what was found.

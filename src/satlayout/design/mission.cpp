@@ -3,6 +3,7 @@
 #include "satlayout/attitude/maneuver_reader.hpp"
 #include "satlayout/bus/bus_spec_reader.hpp"
 #include "satlayout/core/error.hpp"
+#include "satlayout/core/name_rule.hpp"
 #include "satlayout/core/validation.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/io/spec_node.hpp"
@@ -133,8 +134,15 @@ Mission read_mission_file(const std::string& path) {
   for (std::size_t k = 0; k < items.size(); ++k) {
     ManeuverSource ms;
     ms.source = stage_source(items[k], raw["maneuvers"][k], path);
-    ms.name = items[k].is_scalar() ? fs::path(items[k].string()).stem().string()
-                                   : items[k].string_or("name", fmt::format("maneuver-{}", k + 1));
+    // The name becomes the manoeuvre's run folder: a file's stem must be a name too.
+    if (items[k].is_scalar()) {
+      ms.name = fs::path(items[k].string()).stem().string();
+      if (const auto rule = broken_name_rule(ms.name))
+        items[k].fail(fmt::format("the file's stem '{}' names the manoeuvre's outputs: {}", ms.name, *rule));
+    } else {
+      const auto name = items[k].find("name");
+      ms.name = name ? name->name() : fmt::format("maneuver-{}", k + 1);
+    }
     for (const auto& other : m.maneuvers)
       if (other.name == ms.name) items[k].fail(fmt::format("a second manoeuvre named {}", ms.name));
     m.maneuvers.push_back(ms);

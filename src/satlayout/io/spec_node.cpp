@@ -2,6 +2,7 @@
 
 #include "satlayout/core/input_file.hpp"
 #include "satlayout/core/physical_limits.hpp"
+#include "satlayout/core/units.hpp"
 #include "satlayout/io/yaml_subset.hpp"
 
 #include <fmt/format.h>
@@ -23,15 +24,9 @@ std::string child_path(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
 }
 
+// Decimal notation only (core/units): std::stod would also read 0x10 as 16.
 bool parse_plain_number(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stod(s, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == s.size();
+  return !s.empty() && parse_decimal_prefix(s, out) == s.size();
 }
 
 // Non-finite values and values beyond the physical bound of their dimension
@@ -167,6 +162,15 @@ void SpecNode::allow_keys(const MapDef& def) const {
     throw std::logic_error(fmt::format("field definitions: {} is read as map {} but declared as {}", key_path_, def.id,
                                        type_->describe()));
   check_keys(def.keys());
+  check_free_text(def);
+}
+
+// Free text no reader may ever read (a note, a description) is text all the same.
+void SpecNode::check_free_text(const MapDef& def) const {
+  for (const auto& kv : *node_) {
+    const Field* f = def.find(kv.first.Scalar());
+    if (f && f->type.kind == FieldKind::text && !kv.second.IsScalar()) at(kv.first.Scalar()).fail("must be a single value (text)");
+  }
 }
 
 std::string SpecNode::allow_variant_keys(const MapDef& def) const {
@@ -182,6 +186,7 @@ std::string SpecNode::allow_variant_keys(const MapDef& def) const {
     at(def.discriminator).fail(fmt::format("must be one of: {}", fmt::join(words, ", ")));
   }
   check_keys(v->keys);
+  check_free_text(def);
   return word;
 }
 
@@ -300,10 +305,7 @@ double SpecNode::angle_deg() const {
 std::string SpecNode::name() const {
   declared(FieldKind::name, nullptr, "a name");
   const std::string s = raw_text();
-  if (s.empty()) fail("must not be empty");
-  if (s.size() > kMaxNameBytes) fail(fmt::format("a name must not be longer than {} bytes", kMaxNameBytes));
-  for (const unsigned char c : s)
-    if (c < 0x20 || c == 0x7f) fail("a name must not contain control characters");
+  if (const auto rule = broken_name_rule(s)) fail(*rule);
   return s;
 }
 

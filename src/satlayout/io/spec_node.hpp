@@ -7,6 +7,7 @@
 // field: each accessor checks that the field was declared with that kind (a
 // std::logic_error, a bug, otherwise) and enforces the declared bounds.
 
+#include "satlayout/core/name_rule.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/core/units.hpp"
 #include "satlayout/io/spec_fields.hpp"
@@ -25,7 +26,6 @@ class Node;
 
 namespace satlayout {
 
-inline constexpr std::size_t kMaxNameBytes = 64;
 
 class SpecNode {
  public:
@@ -73,8 +73,8 @@ class SpecNode {
   // Scalars.
   std::string text() const;  // the scalar as written
   std::string string() const;
-  // A non-empty name (of a part, thruster, face...): at most kMaxNameBytes,
-  // no control characters (the YAML reader already ensures valid UTF-8).
+  // A name (of a part, thruster, face, manoeuvre...) by core/name_rule:
+  // [A-Za-z0-9_.-], 1 to 64 bytes, not only dots.
   std::string name() const;
   double number() const;  // a plain finite number, no unit
   long long integer() const;
@@ -116,6 +116,7 @@ class SpecNode {
   const FieldType* declared(FieldKind kind, const Dimension* d, std::string_view what) const;
   const Field& declared_key(std::string_view key) const;
   void check_keys(const std::vector<std::string_view>& allowed) const;
+  void check_free_text(const MapDef& def) const;
   void check_bounds(const FieldType* t, double v) const;
   std::string raw_text() const;
   double raw_number() const;

@@ -145,11 +145,10 @@ Json SchemaBuilder::type(const FieldType& t) {
       break;
     case FieldKind::name:
       j = shared("name", [] {
-        return Json{{"description", fmt::format("a name: at most {} characters, no control characters", kMaxNameBytes)},
+        return Json{{"description", fmt::format("a name: 1 to {} of A-Z a-z 0-9 _ . - (it names output files), not only dots",
+                                                kMaxNameBytes)},
                     {"type", Json::array({"string", "number", "boolean"})},
-                    {"minLength", 1},
-                    {"maxLength", kMaxNameBytes},
-                    {"pattern", R"(^[^\u0000-\u001f\u007f]*$)"}};
+                    {"pattern", std::string(kNamePattern)}};
       });
       break;
     case FieldKind::text:

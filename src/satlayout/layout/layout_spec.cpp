@@ -1,5 +1,7 @@
 #include "satlayout/layout/layout_spec.hpp"
 
+#include "satlayout/core/name_rule.hpp"
+
 #include "satlayout/core/validation.hpp"
 
 #include <fmt/format.h>
@@ -31,8 +33,7 @@ void validate_domains(const LayoutSpec& spec, Violations& v) {
   for (std::size_t d = 0; d < spec.domains.size(); ++d) {
     const Domain& dom = spec.domains[d];
     const std::string at = fmt::format("domains[{}]", d);
-    if (dom.face.empty() || dom.face.find_first_of("/\\ ") != std::string::npos)
-      v.add(at + ".face", "'" + dom.face + "'", "must be a non-empty name without spaces or slashes (it names the SVG file)");
+    if (const auto rule = broken_name_rule(dom.face)) v.add(at + ".face", "'" + dom.face + "'", *rule + " (it names the SVG file)");
     if (!faces.insert(dom.face).second) v.add(at + ".face", dom.face, "duplicate face name");
     v.require_finite(at + ".z", dom.z_B);
     validate_footprint(at + ".outline", dom.outline, v);

@@ -36,7 +36,7 @@ const MapDef& domain_fields() {
   static const MapDef def{
       "domain",
       "one face (floor side) where components stand",
-      {req("face", fields::name(), "name of the face, no spaces or slashes (it names the SVG file)"),
+      {req("face", fields::name(), "name of the face (it names the SVG file)"),
        req("z", fields::quantity(dim::length), "height of the face plane along body Z [m]"),
        req("side", fields::choice({"above", "below"}), "which side of the plane the parts stand on"),
        req("outline", fields::map(footprint_fields()), "the usable area"),
@@ -287,8 +287,6 @@ Domain read_domain(const SpecNode& n) {
   n.allow_keys(domain_fields());
   Domain d;
   d.face = n.at("face").name();
-  if (d.face.empty() || d.face.find_first_of("/\\ ") != std::string::npos)
-    n.at("face").fail("must be a non-empty name without spaces or slashes (it names the SVG file)");
   d.z_B = n.quantity("z", dim::length);
   d.normal_sign = n.at("side").choice({"above", "below"}) == "above" ? +1 : -1;
   d.outline = read_footprint(n.at("outline"));

@@ -9,6 +9,7 @@
 # -Y south (the solar-array walls), +X east, -X west (the antenna walls).
 # Every value the study does not give is ASSUMED and marked so beside it.
 description: "study L GEO comsat (Table 4), 3 floors"
+reference: study_l                      # print study L's published values (SPEC §3.5) beside the design's
 launcher:
   name: "study L's launcher (2600 kg to GTO)"
   capacity: 2600 kg                     # SPEC §3.1
