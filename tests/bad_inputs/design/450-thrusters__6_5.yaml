@@ -10,9 +10,11 @@
 # normal (tangential firing allowed, as the reference does), no edge margin
 # (study T's eq. 20: -1 <= r <= 1 m), mirror pairs about the z = 0 plane
 # (the reference is symmetric so), the reference seeded into the
-# population, and an NLopt polish of the best individual. Study T gives no
-# solar-array geometry, so no plume keep-out here. What each of these
-# choices is worth: docs/thruster-design.md.
+# population, and an NLopt polish of the best individual. Every demand is
+# judged on the pulses fired: a command below t_min is not fired and the
+# demand is allocated again without that thruster (min_on_time:
+# reallocate). Study T gives no solar-array geometry, so no plume keep-out
+# here. What each of these choices is worth: docs/thruster-design.md.
 name: study-t
 source: "study T (SPEC 2.6); demands chosen for satlayout"
 body:
@@ -40,5 +42,5 @@ design:
   objective: study
   study_weights: {k1: 100, k2: -99, k3: 12}
   allocation: redistributed
-  min_on_time: drop
+  min_on_time: reallocate
   optimizer: {algorithm: de, population: 50, generations: 400, seed: 1, threads: 1, polish: true}

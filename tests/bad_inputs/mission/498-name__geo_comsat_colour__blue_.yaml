@@ -45,7 +45,7 @@ thrusters:                              # a thruster design file without body an
       single_failure_tolerant: true
     com_aggregate: worst
     allocation: redistributed
-    min_on_time: drop
+    min_on_time: reallocate             # a pulse below t_min is not fired; the demand is allocated again without it (docs/thruster-design.md)
     optimizer: {algorithm: de, population: 50, generations: 300, threads: 1}
 maneuvers:                              # simulated at launch and at end of life
   - ../../../examples/maneuvers/slew-5deg.yaml
