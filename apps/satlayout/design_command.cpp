@@ -19,7 +19,8 @@ void print_summary(const design::DesignOutcome& outcome) {
              reused, outcome.stages.size());
   for (const auto& r : outcome.requirements)
     if (!r.satisfied)
-      fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit);
+      fmt::print("  not met: [{}] {}: {:.6g} {} {} {:.6g}{}\n", r.stage, r.name, r.value, r.unit, r.relation, r.limit,
+                 r.commanded ? fmt::format(" (commanded {:.6g})", *r.commanded) : "");
 }
 
 }  // namespace

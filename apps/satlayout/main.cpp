@@ -153,7 +153,7 @@ void add_thrusters_analysis(CLI::App* thrusters, std::vector<std::shared_ptr<voi
   allocate->add_option("--method", l.method, "Allocation method")->check(CLI::IsMember({"pinv", "redistributed", "lp"}));
   allocate->add_option("--lp-solver", l.lp_solver, "Solver for --method lp")->check(CLI::IsMember({"fast", "clp"}));
   allocate->add_option("--min-on-time", l.policy, "Minimum-on-time policy")
-      ->check(CLI::IsMember({"drop", "round_up", "carry"}));
+      ->check(CLI::IsMember({"drop", "round_up", "carry", "reallocate"}));
   allocate->add_option("--com", l.com_index, "Index of the CoM in the file (0 = nominal)");
   allocate->add_option("-o,--out", l.out, "Output file (default: stdout), written atomically");
   commands.push_back({allocate, [&l] { return cli::run_thrusters_allocate(l); }});

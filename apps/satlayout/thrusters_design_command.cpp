@@ -58,9 +58,10 @@ std::string describe(const td::ConstraintCheck& c) {
 
 void print_optimize_summary(const api::ThrusterOptimizeResult& r) {
   const auto& best = r.run.best;
-  fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, error {:.3g} N*m; {} evaluations\n",
+  fmt::print("objective {} = {:.6g}; total on-time {:.6g} s, e_min {:.4g} rad, fired error {:.3g} N*m "
+             "(commanded {:.3g}); {} evaluations\n",
              enum_name(r.spec.objective), best.objectives.front(), best.total_on_time, best.e_min, best.error,
-             r.run.evaluations);
+             best.commanded_error, r.run.evaluations);
   if (r.reference_evaluation)
     fmt::print("reference {}: total on-time {:.6g} s -> {:.1f} % less\n", r.spec.reference_file,
                r.reference_evaluation->total_on_time, 100 * (1 - best.total_on_time / r.reference_evaluation->total_on_time));
@@ -155,8 +156,9 @@ int run_thrusters_compare(const ThrustersCompareOptions& options) {
   out.commit();
   const auto& c = r.comparison;
   for (std::size_t k = 0; k < c.labels.size(); ++k)
-    fmt::print("{}: total on-time {:.6g} s, error {:.3g} N*m\n", c.labels[k],
-               c.evaluations[k].per_com.front().total_on_time, c.evaluations[k].per_com.front().error);
+    fmt::print("{}: total on-time {:.6g} s, fired error {:.3g} N*m (commanded {:.3g})\n", c.labels[k],
+               c.evaluations[k].per_com.front().total_on_time, c.evaluations[k].per_com.front().error,
+               c.evaluations[k].per_com.front().commanded_error);
   return kExitOk;
 }
 

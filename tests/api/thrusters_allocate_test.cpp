@@ -31,12 +31,13 @@ TEST(ThrusterAllocationApi, AchievedTorqueIsThatOfTheFiredPulses) {
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < req.config.thrusters.size(); ++i) {
     const auto& t = req.config.thrusters[i];
-    torque += r.firing.on_time[static_cast<Eigen::Index>(i)] / req.config.control_period * t.max_thrust *
+    torque += r.period.fired.on_time[static_cast<Eigen::Index>(i)] / req.config.control_period * t.max_thrust *
               (t.position_B - r.com_B).cross(t.direction_B);
   }
-  EXPECT_LT((torque - r.firing.achieved).norm(), 1e-9);
+  EXPECT_LT((torque - r.period.fired.achieved).norm(), 1e-9);
+  EXPECT_NEAR(r.period.fired_error, (req.torque - torque).norm(), 1e-9);  // the miss is the fired pulses'
   // Commanded and achieved side by side: the commanded thrusts meet the demand.
-  EXPECT_LT((r.allocation.achieved - req.torque).norm(), 1e-6);
+  EXPECT_LT((r.period.commanded.achieved - req.torque).norm(), 1e-6);
   const auto j = nlohmann::json::parse(api::thruster_allocation_json_text(r));
   EXPECT_EQ(j["config_file"], "reference-6.yaml");
 }

@@ -37,15 +37,14 @@ ThrusterAllocationResult run_thruster_allocation(const ThrusterAllocationRequest
   ao.lp_solver = request.lp_solver;
   const auto allocator = thrusters::make_allocator(request.method, thrusters::torque_matrix(r.config, r.com_B),
                                                    thrusters::max_thrusts(r.config), ao);
-  r.allocation = allocator->allocate(r.demand);
   thrusters::Firing firing(r.config, r.com_B, r.policy);
-  r.firing = firing.fire(r.allocation.thrust);
+  thrusters::allocate_and_fire(*allocator, firing, r.demand, r.period);
   return r;
 }
 
 std::string thruster_allocation_json_text(const ThrusterAllocationResult& result) {
-  auto j = thrusters::allocation_to_json(result.config, result.method, result.com_B, result.demand, result.allocation,
-                                         result.policy, result.firing);
+  auto j = thrusters::allocation_to_json(result.config, result.method, result.com_B, result.demand, result.policy,
+                                         result.period);
   j["config_file"] = result.source;
   return dump_checked_json(j, "the allocation");
 }

@@ -7,7 +7,7 @@
 //   req.torque = {5, 0, -3};                                   // [N*m], body axes
 //   req.method = thrusters::AllocationMethod::lp;
 //   const auto r = api::run_thruster_allocation(req);
-//   r.firing.achieved;                                         // [N*m] what the fired pulses give
+//   r.period.fired.achieved;                                   // [N*m] what the fired pulses give
 
 #include "satlayout/api/run_hooks.hpp"
 #include "satlayout/thrusters/allocation.hpp"
@@ -40,8 +40,10 @@ struct ThrusterAllocationResult {
   thrusters::MinOnTimePolicy policy = thrusters::MinOnTimePolicy::drop;
   Eigen::Vector3d com_B = Eigen::Vector3d::Zero();   //!< [m] the CoM used
   Eigen::Vector3d demand = Eigen::Vector3d::Zero();  //!< [N*m]
-  thrusters::AllocationResult allocation;  //!< commanded thrusts and the torque they give
-  thrusters::FiringResult firing;          //!< the pulses fired (after the minimum on-time) and what they give
+  // One control period: `commanded` (the allocation whose pulses were fired:
+  // thrusts, the torque they give) and `fired` (the pulses after the minimum
+  // on-time, what they give) side by side; fired_error = |demand - fired|.
+  thrusters::FiredDemand period;
 };
 
 ThrusterAllocationResult run_thruster_allocation(const ThrusterAllocationRequest& request, const RunHooks& hooks = {});

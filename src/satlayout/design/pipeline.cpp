@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -316,7 +317,8 @@ class Pipeline {
     t.algorithm = r.run.algorithm;
     for (const auto& m : r.spec.demands) t.max_demand = std::max(t.max_demand, m.norm());
     for (const auto& c : check.constraints)
-      t.constraints.push_back({c.name, c.com, c.relation, c.value, c.limit, c.unit, c.satisfied});
+      t.constraints.push_back({c.name, c.com, c.relation, c.value, c.limit, c.unit, c.satisfied,
+                               std::isfinite(c.commanded_value) ? std::optional(c.commanded_value) : std::nullopt});
     return t;
   }
 

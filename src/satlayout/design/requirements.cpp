@@ -29,6 +29,7 @@ std::vector<Requirement> collect_requirements(const BusStageData& b, const Thrus
     if (c.com >= 0 && static_cast<std::size_t>(c.com) < b.path.size())
       name += fmt::format(" (CoM {}: {})", c.com, b.path[static_cast<std::size_t>(c.com)].label);
     q.push_back(requirement("thrusters", name, c.value, c.relation, c.limit, c.unit));
+    q.back().commanded = c.commanded_value;
   }
   for (const auto& e : a.ends) {
     q.push_back(requirement("analyze", "positive spanning (" + e.label + ")", e.positive_spanning ? 1 : 0, ">=", 1,
@@ -46,7 +47,7 @@ std::vector<Requirement> collect_requirements(const BusStageData& b, const Thrus
 
 nlohmann::json requirements_json(const std::vector<Requirement>& requirements) {
   nlohmann::json req = nlohmann::json::array();
-  for (const auto& r : requirements)
+  for (const auto& r : requirements) {
     req.push_back({{"stage", r.stage},
                    {"name", r.name},
                    {"value", std::isfinite(r.value) ? nlohmann::json(r.value) : nlohmann::json("never settled")},
@@ -55,6 +56,8 @@ nlohmann::json requirements_json(const std::vector<Requirement>& requirements) {
                    {"margin", std::isfinite(r.margin) ? nlohmann::json(r.margin) : nlohmann::json()},
                    {"unit", r.unit},
                    {"verdict", r.satisfied ? "pass" : "fail"}});
+    if (r.commanded) req.back()["commanded_value"] = *r.commanded;
+  }
   return req;
 }
 

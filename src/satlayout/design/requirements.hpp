@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct Requirement {
   double value = 0, limit = 0, margin = 0;  //!< margin > 0 (or = 0 for >=/<=) holds
   std::string relation, unit;
   bool satisfied = false;
+  // Beside a value of the fired pulses (a thruster demand's error), the
+  // commanded one it came from; shown, never judged.
+  std::optional<double> commanded;
 };
 
 // margin = value - limit for >= and >, limit - value for <= and <.

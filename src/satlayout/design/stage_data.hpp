@@ -58,6 +58,7 @@ struct ThrusterRequirement {
   double value = 0, limit = 0;
   std::string unit;
   bool satisfied = false;
+  std::optional<double> commanded_value;  //!< beside a fired error: the commanded (allocated) one; shown, never judged
 };
 
 // Stage 2: the designed thrusters, judged from the written best.yaml.
@@ -126,7 +127,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StabilityRow, name, value, limit)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BusStageData, size, floors, wet_mass, capacity, margin, required_margin, lateral_hz,
                                    lateral_min_hz, axial_hz, axial_min_hz, feasible, feasible_runs, runs,
                                    assignment_method, stability, plans, path)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ThrusterRequirement, name, com, relation, value, limit, unit, satisfied)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ThrusterRequirement, name, com, relation, value, limit, unit, satisfied,
+                                   commanded_value)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ThrusterStageData, thrusters, objective, total_on_time, e_min, feasible, evaluations,
                                    generations, population, algorithm, max_demand, constraints)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CapabilityEnd, label, com, positive_spanning, capability_radius, max_torque,
