@@ -156,8 +156,8 @@ Fd lock_folder(int dir_fd, const fs::path& shown) {
       if (errno != EWOULDBLOCK) unusable(shown, fmt::format("cannot lock it ({})", std::strerror(errno)));
       const std::string pid = lock_holder(lock.get());
       throw OutputPathError(fmt::format(
-          "--out: the folder '{}' is in use by another satlayout run{} (it holds {}); wait for it to finish or choose "
-          "another --out",
+          "the output folder '{}' is in use by another satlayout run{} (it holds {}); wait for it to finish or "
+          "choose another folder",
           shown.string(), pid.empty() ? "" : " (process " + pid + ")", kLockName));
     }
     struct stat held {}, named {};
