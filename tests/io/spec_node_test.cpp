@@ -166,3 +166,26 @@ TEST(SpecNode, NamesHaveALengthLimitAndNoControlCharacters) {
   EXPECT_NE(error_of([&] { root.at("c").name(); }).find("control characters"), std::string::npos);
   EXPECT_NE(error_of([&] { root.at("d").name(); }).find("must not be empty"), std::string::npos);
 }
+
+// A text file given for a YAML one is one scalar: the message names the file
+// and the rule and echoes none of its text; a long value is cut.
+TEST(SpecNode, AnErrorNeverEchoesAFilesContent) {
+  const auto root = load_spec_text("root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:secret\n", "/etc/passwd");
+  const std::string msg = error_of([&] { root.fail("the file must hold a YAML map at its top level"); });
+  EXPECT_EQ(msg, "/etc/passwd:1:1: the file must hold a YAML map at its top level");
+  const auto long_value = load_spec_text("a: " + std::string(500, 'w') + "\n", "t.yaml");
+  const std::string cut = error_of([&] { long_value.at("a").fail("is wrong"); });
+  EXPECT_NE(cut.find(std::string(60, 'w') + "... (500 bytes)"), std::string::npos) << cut;
+  EXPECT_EQ(cut.find(std::string(61, 'w')), std::string::npos) << cut;
+}
+
+// Decimal notation only: what strtod would also read is not a number here.
+TEST(SpecNode, NumbersAreDecimal) {
+  const auto root = load_spec_text("a: 0x10\nb: inf\nc: 1e400\nd: +2.5e-3\ne: -.5\n", "t.yaml");
+  EXPECT_NE(error_of([&] { root.at("a").number(); }).find("must be a number"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.at("b").number(); }).find("must be a number"), std::string::npos);
+  EXPECT_NE(error_of([&] { root.at("c").number(); }).find("must be finite"), std::string::npos);
+  EXPECT_EQ(root.at("d").number(), 2.5e-3);
+  EXPECT_EQ(root.at("e").number(), -0.5);
+  EXPECT_NE(error_of([&] { root.at("a").quantity(dim::length); }).find("not a number"), std::string::npos);
+}

@@ -104,7 +104,17 @@ bool SpecNode::is_scalar() const { return node_->IsScalar(); }
 bool SpecNode::is_null() const { return !node_->IsDefined() || node_->IsNull(); }
 
 std::string SpecNode::value_for_message() const {
-  if (node_->IsScalar()) return node_->Scalar();
+  constexpr std::size_t kShown = 60;
+  if (node_->IsScalar()) {
+    // A file that is one scalar is not data (a text file given for a YAML
+    // one): an error never echoes a file's content.
+    if (key_path_.empty()) return "";
+    const std::string& s = node_->Scalar();
+    if (s.size() <= kShown + 20) return s;
+    std::size_t cut = kShown;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80) --cut;  // a whole UTF-8 character
+    return fmt::format("{}... ({} bytes)", s.substr(0, cut), s.size());
+  }
   if (node_->IsMap()) return "{...}";
   if (node_->IsSequence()) {
     if (node_->size() <= 6) {

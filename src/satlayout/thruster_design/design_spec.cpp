@@ -34,6 +34,7 @@ std::vector<Eigen::Vector3d> axes_and_diagonals(double m) {
 
 void validate(const DesignSpec& s) {
   Violations v(s.file);
+  thrusters::validate_shared_blocks(s.base, v);  // at the user's line, not in a written best.yaml
   if (s.count < 1 || s.count > thrusters::kMaxThrusters)
     v.add("design.thrusters", std::to_string(s.count), fmt::format("must be in 1..{}", thrusters::kMaxThrusters));
   if (s.symmetry != Symmetry::none && s.count % 2 != 0)

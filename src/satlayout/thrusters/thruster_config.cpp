@@ -57,10 +57,7 @@ void validate_appendages(const ThrusterConfig& c, Violations& v) {
   }
 }
 
-}  // namespace
-
-void validate(const ThrusterConfig& c) {
-  Violations v;
+void validate_body_and_control(const ThrusterConfig& c, Violations& v) {
   const bool finite_body = v.require_finite("body.size", c.body_size);
   if (finite_body && !(c.body_size.minCoeff() > 0))
     v.add("body.size", value_text(c.body_size), "every edge of the body box must be positive (m)");
@@ -77,6 +74,18 @@ void validate(const ThrusterConfig& c) {
           fmt::format("must be at least {} s: no thruster control loop runs faster than 1 kHz", kMinControlPeriod));
   if (v.require_positive("control.gain", c.gain, "N*m/rad") && !(c.gain >= kMinGain && c.gain <= kMaxGain))
     v.add("control.gain", value_text(c.gain) + " N*m/rad", fmt::format("must lie in [{:g}, {:g}] N*m/rad", kMinGain, kMaxGain));
+}
+
+}  // namespace
+
+void validate_shared_blocks(const ThrusterConfig& c, Violations& v) {
+  validate_body_and_control(c, v);
+  validate_appendages(c, v);
+}
+
+void validate(const ThrusterConfig& c) {
+  Violations v;
+  validate_body_and_control(c, v);  // in the file's order: the blocks, the thrusters, the appendages
   validate_thrusters(c, v);
   validate_appendages(c, v);
   v.throw_if_any();

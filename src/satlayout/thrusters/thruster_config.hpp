@@ -4,6 +4,7 @@
 // miss, and the control loop's period and gain.
 
 #include "satlayout/core/enum_names.hpp"
+#include "satlayout/core/validation.hpp"
 #include "satlayout/mass/mass_properties.hpp"
 
 #include <Eigen/Dense>
@@ -86,6 +87,11 @@ inline constexpr double kBoxTolerance = 0.01;
 // appendages with unique names and two non-parallel, non-zero half edges.
 // The reader calls it; so must code that builds a configuration.
 void validate(const ThrusterConfig& config);
+// The rules on everything but the thruster list (body, CoM, plume, control,
+// appendages): what a thruster design file checks up front, before any
+// thruster exists.
+void validate_shared_blocks(const ThrusterConfig& config, Violations& v);
+
 
 // How far a CoM may lie outside the body box [m]: the bus carries most of
 // the mass, so a CoM beyond this is an input mistake (a unit slip, a wrong
