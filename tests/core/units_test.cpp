@@ -60,7 +60,39 @@ TEST(Units, UnknownUnitAndMalformedText) {
   EXPECT_THROW(parse_quantity("inf", dim::length), std::invalid_argument);
 }
 
+// degC is an absolute scale: its offset is added, and it cannot enter a
+// product, a quotient or a power (where only differences make sense: K).
+TEST(Units, CelsiusIsAnAbsoluteTemperature) {
+  EXPECT_DOUBLE_EQ(parse_quantity("20 degC", dim::temperature), 293.15);
+  EXPECT_DOUBLE_EQ(parse_quantity("-273.15 degC", dim::temperature), 0.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("-10 degC", dim::temperature), 263.15);
+  EXPECT_DOUBLE_EQ(parse_quantity("0 degC", dim::temperature), 273.15);
+  EXPECT_DOUBLE_EQ(parse_quantity("300 K", dim::temperature), 300.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("300", dim::temperature), 300.0);  // bare number: kelvin
+  EXPECT_DOUBLE_EQ(parse_quantity("1500 mK", dim::temperature), 1.5);
+  EXPECT_DOUBLE_EQ(parse_quantity("5 W/K", dim::thermal_conductance), 5.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("2.5 kW/m^2", dim::heat_flux), 2500.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("120 W", dim::power), 120.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("35 g/m", dim::linear_density), 0.035);
+  for (const char* bad : {"5 W/degC", "1 degC*m", "1 degC^2", "1 m*degC"}) {
+    try {
+      parse_quantity(bad, dim::thermal_conductance);
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("must stand alone"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(parse_quantity("20 degC", dim::length), std::invalid_argument);
+  EXPECT_THROW(parse_quantity("20 kdegC", dim::temperature), std::invalid_argument);  // takes no prefix
+}
+
 TEST(Units, SiNames) {
+  EXPECT_EQ(si_unit_name(dim::temperature), "K");
+  EXPECT_EQ(si_unit_name(dim::power), "W");
+  EXPECT_EQ(si_unit_name(dim::heat_flux), "W/m^2");
+  EXPECT_EQ(si_unit_name(dim::thermal_conductance), "W/K");
+  EXPECT_EQ(si_unit_name(dim::linear_density), "kg/m");
+  EXPECT_EQ(to_string(dim::thermal_conductance), "m^2*kg*s^-3*K^-1");
   EXPECT_EQ(si_unit_name(dim::torque_per_angle), "N*m/rad");
   EXPECT_EQ(si_unit_name(dim::inertia), "kg*m^2");
   EXPECT_EQ(to_string(Dimension{1, 0, -2, 0}), "m*s^-2");

@@ -166,3 +166,38 @@ TEST(SpecNode, NamesHaveALengthLimitAndNoControlCharacters) {
   EXPECT_NE(error_of([&] { root.at("c").name(); }).find("control characters"), std::string::npos);
   EXPECT_NE(error_of([&] { root.at("d").name(); }).find("must not be empty"), std::string::npos);
 }
+
+// A dictionary: names of the user's choosing, each value read as the
+// declared value type (bounds, dimension) at key path "map.key".
+TEST(SpecNode, ADictionaryReadsItsEntriesInFileOrderAsTheValueType) {
+  static const MapDef def{"with_modes",
+                          "with modes",
+                          {req("modes", fields::dictionary(fields::quantity(dim::power).non_negative())
+                                            .items(1, std::nullopt, "must give at least one mode"),
+                               "per mode")}};
+  const auto root = load_spec_text("modes: {nominal: 120 W, safe: 0.015 kW}\n", "t.yaml").typed(def);
+  root.allow_keys(def);
+  const auto entries = root.at("modes").entries();
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[0].first, "nominal");
+  EXPECT_EQ(entries[1].first, "safe");
+  EXPECT_DOUBLE_EQ(entries[0].second.quantity(dim::power), 120.0);
+  EXPECT_DOUBLE_EQ(entries[1].second.quantity(dim::power), 15.0);
+  EXPECT_EQ(entries[1].second.key_path(), "modes.safe");
+  EXPECT_TRUE(root.at("modes").has("safe"));  // any name is a member
+  EXPECT_DOUBLE_EQ(root.at("modes").at("nominal").quantity(dim::power), 120.0);
+  const auto value_of = [&](const std::string& text) {
+    return error_of([&] {
+      const auto r = load_spec_text(text, "t.yaml").typed(def);
+      for (const auto& e : r.at("modes").entries()) e.second.quantity(dim::power);
+    });
+  };
+  EXPECT_EQ(value_of("modes: {nominal: -1 W}\n"), "t.yaml:1:18: modes.nominal = -1 W: must not be negative (W)");
+  EXPECT_EQ(value_of("modes: {nominal: 3 kg}\n"),
+            "t.yaml:1:18: modes.nominal = 3 kg: unit 'kg' has dimension kg, expected W (m^2*kg*s^-3)");
+  EXPECT_NE(value_of("modes: {a: 1 W, a: 2 W}\n").find("modes.a: duplicate key"), std::string::npos);
+  EXPECT_EQ(value_of("modes: {}\n"), "t.yaml:1:8: modes = {...}: must give at least one mode");
+  EXPECT_NE(value_of("modes: 5 W\n").find("must be a map of names to values"), std::string::npos);
+  EXPECT_NE(value_of("modes: {" + std::string(70, 'x') + ": 1 W}\n").find("not be longer than 64"), std::string::npos);
+  EXPECT_THROW(root.at("modes").allow_keys(def), std::logic_error);  // a dictionary is no defined map
+}

@@ -88,3 +88,22 @@ TEST(SpecSchema, NestedMapsAreDefinedOnceAndTheTextIsStable) {
   static const MapDef both{"both", "both", {req("a", fields::map(part_like()), "a"), req("b", fields::map(clash), "b")}};
   EXPECT_THROW(json_schema(both, "both"), std::logic_error);
 }
+
+TEST(SpecSchema, ADictionaryIsAnObjectOfNamedValuesAndCelsiusStandsAlone) {
+  static const MapDef def{"modes_root", "modes",
+                          {req("modes", fields::dictionary(fields::quantity(dim::power).non_negative()).items(1, std::nullopt, "r"),
+                               "per mode")}};
+  const auto j = json_schema(def, "modes");
+  const auto& m = j["properties"]["modes"];
+  EXPECT_EQ(m["type"], "object");
+  EXPECT_EQ(m["minProperties"], 1);
+  EXPECT_EQ(m["additionalProperties"]["$ref"], "#/$defs/quantity_W");
+  EXPECT_EQ(m["additionalProperties"]["minimum"], 0);
+  EXPECT_EQ(m["propertyNames"]["maxLength"], 64);
+  const std::string t = quantity_pattern(dim::temperature);
+  for (const char* ok : {"300", "300 K", "-10 degC", "20degC", "1500 mK"}) EXPECT_TRUE(matches(t, ok)) << ok;
+  for (const char* bad : {"10 degC^2", "10 m", "10 kdegC"}) EXPECT_FALSE(matches(t, bad)) << bad;
+  const std::string g = quantity_pattern(dim::thermal_conductance);
+  EXPECT_TRUE(matches(g, "5 W/K"));
+  EXPECT_FALSE(matches(g, "5 W/degC"));  // the reader refuses it too
+}

@@ -11,6 +11,7 @@ std::optional<double> magnitude_limit(const Dimension& d) {
   if (d == dim::force) return kMaxForce;
   if (d == dim::torque) return kMaxTorque;
   if (d == dim::inertia) return kMaxInertia;
+  if (d == dim::temperature) return kMaxTemperature;
   if (d == dim::area) return kMaxLength * kMaxLength;
   if (d == dim::volume) return kMaxLength * kMaxLength * kMaxLength;
   return kMaxOtherQuantity;

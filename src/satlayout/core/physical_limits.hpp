@@ -18,6 +18,7 @@ inline constexpr double kMaxAngle = 3600 * 0.017453292519943295;  //!< [rad] ten
 inline constexpr double kMaxForce = 1e6;              //!< [N]
 inline constexpr double kMaxTorque = kMaxForce * kMaxLength;  //!< [N*m]
 inline constexpr double kMaxInertia = kMaxMass * kMaxLength * kMaxLength;  //!< [kg*m^2]
+inline constexpr double kMaxTemperature = 1e4;         //!< [K] (T^4 terms stay far from overflow)
 // Any other dimensioned quantity (rates, gains, densities, Isp, ...).
 inline constexpr double kMaxOtherQuantity = 1e12;
 

@@ -37,12 +37,14 @@ constexpr std::array kUnits{
     NamedUnit{"rev", 2.0 * std::numbers::pi, dim::angle, false},
     NamedUnit{"N", 1.0, dim::force, true},
     NamedUnit{"J", 1.0, dim::torque, true},
-    NamedUnit{"W", 1.0, Dimension{2, 1, -3, 0}, true},
+    NamedUnit{"W", 1.0, dim::power, true},
     NamedUnit{"Pa", 1.0, dim::pressure, true},
     NamedUnit{"bar", 1e5, dim::pressure, false},
     NamedUnit{"Hz", 1.0, dim::frequency, true},
     NamedUnit{"L", 1e-3, dim::volume, true},
     NamedUnit{"l", 1e-3, dim::volume, true},
+    NamedUnit{"K", 1.0, dim::temperature, true},
+    NamedUnit{"degC", 1.0, dim::temperature, false, 273.15},
 };
 
 struct Prefix {
@@ -57,12 +59,12 @@ constexpr std::array kPrefixes{
 
 std::optional<UnitValue> lookup(std::string_view name) {
   for (const auto& u : kUnits)
-    if (u.name == name) return UnitValue{u.factor, u.dimension};
+    if (u.name == name) return UnitValue{u.factor, u.dimension, u.offset};
   for (const auto& p : kPrefixes) {
     if (name.size() <= p.symbol.size() || name.substr(0, p.symbol.size()) != p.symbol) continue;
     const auto rest = name.substr(p.symbol.size());
     for (const auto& u : kUnits)
-      if (u.takes_prefix && u.name == rest) return UnitValue{p.factor * u.factor, u.dimension};
+      if (u.takes_prefix && u.name == rest) return UnitValue{p.factor * u.factor, u.dimension, u.offset};
   }
   return std::nullopt;
 }
@@ -96,6 +98,7 @@ std::string to_string(const Dimension& d) {
   add("kg", d.mass);
   add("s", d.time);
   add("rad", d.angle);
+  add("K", d.temperature);
   return out.empty() ? "1" : out;
 }
 
@@ -114,7 +117,9 @@ std::string si_unit_name(const Dimension& d) {
       Named{dim::inertia, "kg*m^2"},     Named{dim::angular_rate, "rad/s"},
       Named{dim::frequency, "Hz"},       Named{dim::density, "kg/m^3"},
       Named{dim::pressure, "Pa"},        Named{dim::torque_per_angle, "N*m/rad"},
-      Named{dim::torque_per_rate, "N*m*s/rad"},
+      Named{dim::torque_per_rate, "N*m*s/rad"}, Named{dim::temperature, "K"},
+      Named{dim::power, "W"},            Named{dim::heat_flux, "W/m^2"},
+      Named{dim::thermal_conductance, "W/K"}, Named{dim::linear_density, "kg/m"},
   };
   for (const auto& n : kNames)
     if (n.d == d) return std::string(n.name);
@@ -143,6 +148,12 @@ UnitValue parse_unit(std::string_view text) {
     }
     const auto unit = lookup(term);
     if (!unit) throw std::invalid_argument(fmt::format("unknown unit '{}'", term));
+    if (unit->offset != 0 && (power != 1 || end != std::string_view::npos || total.dimension != dim::none))
+      throw std::invalid_argument(fmt::format(
+          "'{}' is a scale with an offset and must stand alone (a temperature such as \"20 {}\"); "
+          "in a product, a quotient or a power write K",
+          term, term));
+    total.offset = unit->offset;
     total.factor *= std::pow(unit->factor, sign * power);
     total.dimension = total.dimension * unit->dimension.pow(sign * power);
     if (end == std::string_view::npos) break;
@@ -177,7 +188,7 @@ double parse_quantity(std::string_view text, const Dimension& expected) {
     throw std::invalid_argument(fmt::format("unit '{}' has dimension {}, expected {} ({})", trim(unit_text),
                                             to_string(unit.dimension), si_unit_name(expected),
                                             to_string(expected)));
-  return number * unit.factor;
+  return number * unit.factor + unit.offset;
 }
 
 }  // namespace satlayout

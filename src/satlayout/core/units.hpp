@@ -3,6 +3,10 @@
 // "1700 mm", "3.5 g/s", "600 N*m/rad" is converted to SI after checking its
 // dimension against the one the key expects. Angle is kept as its own base
 // dimension so that "90 deg" cannot be given where a length is expected.
+// Temperature is a base dimension too; "20 degC" is an absolute temperature
+// (293.15 K): a unit with an offset stands alone, never in a product or a
+// quotient ("W/degC" is refused; write "W/K", a kelvin being a degree Celsius
+// as a difference).
 
 #include <span>
 #include <string>
@@ -15,15 +19,16 @@ struct Dimension {
   int mass = 0;
   int time = 0;
   int angle = 0;
+  int temperature = 0;
 
   friend bool operator==(const Dimension&, const Dimension&) = default;
   Dimension operator*(const Dimension& o) const {
-    return {length + o.length, mass + o.mass, time + o.time, angle + o.angle};
+    return {length + o.length, mass + o.mass, time + o.time, angle + o.angle, temperature + o.temperature};
   }
   Dimension operator/(const Dimension& o) const {
-    return {length - o.length, mass - o.mass, time - o.time, angle - o.angle};
+    return {length - o.length, mass - o.mass, time - o.time, angle - o.angle, temperature - o.temperature};
   }
-  Dimension pow(int e) const { return {length * e, mass * e, time * e, angle * e}; }
+  Dimension pow(int e) const { return {length * e, mass * e, time * e, angle * e, temperature * e}; }
 };
 
 namespace dim {
@@ -46,6 +51,11 @@ inline constexpr Dimension density{-3, 1, 0, 0};
 inline constexpr Dimension pressure{-1, 1, -2, 0};
 inline constexpr Dimension torque_per_angle{2, 1, -2, -1};       // N*m/rad
 inline constexpr Dimension torque_per_rate{2, 1, -1, -1};        // N*m*s/rad
+inline constexpr Dimension temperature{0, 0, 0, 0, 1};            // K
+inline constexpr Dimension power{2, 1, -3, 0};                    // W
+inline constexpr Dimension heat_flux{0, 1, -3, 0};                // W/m^2
+inline constexpr Dimension thermal_conductance{2, 1, -3, 0, -1};  // W/K
+inline constexpr Dimension linear_density{-1, 1, 0, 0};           // kg/m
 }  // namespace dim
 
 // "m^2*kg/s^2"-style text for a dimension; "1" for a pure number.
@@ -63,6 +73,7 @@ struct KnownUnit {
   double factor;  //!< SI value of one of this unit
   Dimension dimension;
   bool takes_prefix;
+  double offset = 0;  //!< SI value of zero of this unit (degC: 273.15 K); such a unit stands alone
 };
 std::span<const KnownUnit> known_units();
 std::span<const std::string_view> unit_prefixes();
@@ -70,15 +81,17 @@ std::span<const std::string_view> unit_prefixes();
 struct UnitValue {
   double factor = 1.0;  // SI value of one of this unit
   Dimension dimension;
+  double offset = 0;    // SI value of zero of this unit (only a lone unit has one)
 };
 
 // Parses a unit expression: names joined by '*' and '/', each with an optional
 // integer power ("N*s/kg", "kg*m^2", "m/s^2"). Throws std::invalid_argument
-// with a readable reason for an unknown unit or a malformed expression.
+// with a readable reason for an unknown unit, a malformed expression or a
+// unit with an offset (degC) that does not stand alone.
 UnitValue parse_unit(std::string_view text);
 
-// Parses "<number> [unit]" to SI, requiring the expected dimension. An empty
-// unit means SI of that dimension. Throws std::invalid_argument whose message
+// Parses "<number> [unit]" to SI (number * factor + offset), requiring the
+// expected dimension. An empty unit means SI of that dimension. Throws std::invalid_argument whose message
 // states the expected dimension and what was found.
 double parse_quantity(std::string_view text, const Dimension& expected);
 

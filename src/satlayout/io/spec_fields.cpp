@@ -67,6 +67,7 @@ std::string FieldType::describe() const {
     case FieldKind::mat3: return fmt::format("mat3 ({})", si_unit_name(dimension));
     case FieldKind::list: return "list of " + item().describe();
     case FieldKind::map: return fmt::format("map {}", map->id);
+    case FieldKind::dictionary: return "map of name to " + item().describe();
     case FieldKind::one_of: {
       std::vector<std::string> names;
       for (const auto& p : parts) names.push_back(p.describe());
@@ -110,6 +111,11 @@ FieldType list(FieldType item) {
 FieldType map(const MapDef& def) {
   FieldType t = of(FieldKind::map);
   t.map = &def;
+  return t;
+}
+FieldType dictionary(FieldType value) {
+  FieldType t = of(FieldKind::dictionary);
+  t.parts.push_back(std::move(value));
   return t;
 }
 FieldType one_of(std::vector<FieldType> alternatives) {

@@ -43,6 +43,7 @@ enum class FieldKind {
   mat3,       //!< 3 rows of 3 quantities
   list,       //!< a list of items of one type
   map,        //!< a map defined by a MapDef
+  dictionary, //!< a map from names (free keys) to values of one type (`dissipation: {nominal: 120 W}`)
   one_of,     //!< one of several types (the reader tells them apart)
   any,        //!< accepted and not read (keys a result file carries)
 };
@@ -67,10 +68,10 @@ class FieldType {
   Dimension dimension;                      //!< quantity, angle_deg (angle), vectors' elements
   Bounds bounds;                            //!< number, integer, quantity, vectors' elements
   std::vector<std::string_view> choices;    //!< choice
-  std::vector<FieldType> parts;             //!< list: its item; one_of: the alternatives
+  std::vector<FieldType> parts;             //!< list, dictionary: its item (value); one_of: the alternatives
   const MapDef* map = nullptr;              //!< map
-  std::optional<std::size_t> min_items, max_items;  //!< list
-  std::string items_rule;                   //!< list: the message when min/max_items is broken
+  std::optional<std::size_t> min_items, max_items;  //!< list (items), dictionary (entries)
+  std::string items_rule;                   //!< list, dictionary: the message when min/max_items is broken
 
   // Modifiers, chainable: fields::quantity(dim::mass).positive().
   FieldType positive() const;      //!< > 0, "must be positive (unit)"
@@ -104,6 +105,8 @@ FieldType vec3(const Dimension& d);
 FieldType mat3(const Dimension& d);
 FieldType list(FieldType item);
 FieldType map(const MapDef& def);
+// A map whose keys are names of the user's choosing, each value of type `value`.
+FieldType dictionary(FieldType value);
 FieldType one_of(std::vector<FieldType> alternatives);
 FieldType any();
 // An integer in [lo, hi] or the word `auto`; `rule` for both ("must lie in [1, 64] or be auto").

@@ -43,6 +43,14 @@ void check_magnitude(const SpecNode& n, double v, const Dimension& d) {
                        si_unit_name(d)));
 }
 
+// The rules of a name (SpecNode::name, a dictionary's keys).
+void check_name_text(const SpecNode& at, const std::string& s) {
+  if (s.empty()) at.fail("must not be empty");
+  if (s.size() > kMaxNameBytes) at.fail(fmt::format("a name must not be longer than {} bytes", kMaxNameBytes));
+  for (const unsigned char c : s)
+    if (c < 0x20 || c == 0x7f) at.fail("a name must not contain control characters");
+}
+
 }  // namespace
 
 SpecNode::SpecNode(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string key_path,
@@ -87,6 +95,16 @@ const Field& SpecNode::declared_key(std::string_view key) const {
   return *f;
 }
 
+const FieldType* SpecNode::member_type(std::string_view key) const {
+  if (!type_) return nullptr;
+  const auto is_dictionary = [](const FieldType& t) { return t.kind == FieldKind::dictionary; };
+  if (is_dictionary(*type_)) return &type_->item();
+  if (type_->kind == FieldKind::one_of)
+    for (const auto& alternative : type_->parts)
+      if (is_dictionary(alternative)) return &alternative.item();
+  return &declared_key(key).type;
+}
+
 void SpecNode::check_bounds(const FieldType* t, double v) const {
   if (t && !t->bounds.empty() && !t->bounds.holds(v)) fail(t->bounds.rule);
 }
@@ -125,20 +143,20 @@ std::string SpecNode::value_for_message() const {
 void SpecNode::fail(const std::string& rule) const { throw InputError(location(), value_for_message(), rule); }
 
 bool SpecNode::declares(std::string_view key) const {
-  if (!type_) return true;
+  if (!type_ || type_->kind == FieldKind::dictionary) return true;
   const FieldType* m = declared(FieldKind::map, nullptr, "a map");
   return m->map->find(key) != nullptr;
 }
 
 bool SpecNode::has(std::string_view key) const {
-  if (type_) declared_key(key);
+  member_type(key);
   if (!node_->IsMap()) return false;
   const auto child = (*node_)[std::string(key)];
   return child.IsDefined() && !child.IsNull();
 }
 
 SpecNode SpecNode::at(std::string_view key) const {
-  const FieldType* child_type = type_ ? &declared_key(key).type : nullptr;
+  const FieldType* child_type = member_type(key);
   if (!node_->IsMap()) fail(fmt::format("must be a map with the key '{}'", key));
   const auto child = (*node_)[std::string(key)];
   if (!child.IsDefined() || child.IsNull()) {
@@ -158,6 +176,24 @@ std::vector<std::string> SpecNode::keys() const {
   std::vector<std::string> out;
   if (!node_->IsMap()) return out;
   for (const auto& kv : *node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+std::vector<std::pair<std::string, SpecNode>> SpecNode::entries() const {
+  const FieldType* t = declared(FieldKind::dictionary, nullptr, "a map of names to values");
+  if (!node_->IsMap()) fail("must be a map of names to values");
+  std::vector<std::pair<std::string, SpecNode>> out;
+  std::set<std::string> seen;
+  for (const auto& kv : *node_) {
+    const SpecNode key_node(kv.first, file_, key_path_, nullptr);
+    const std::string key = key_node.raw_text();
+    const SpecNode key_at(kv.first, file_, child_path(key_path_, key));
+    if (!seen.insert(key).second) throw InputError(key_at.location(), "", "duplicate key");
+    check_name_text(key_at, key);
+    out.emplace_back(key, SpecNode(kv.second, file_, child_path(key_path_, key), t ? &t->item() : nullptr));
+  }
+  if (t && ((t->min_items && out.size() < *t->min_items) || (t->max_items && out.size() > *t->max_items)))
+    fail(t->items_rule);
   return out;
 }
 
@@ -300,10 +336,7 @@ double SpecNode::angle_deg() const {
 std::string SpecNode::name() const {
   declared(FieldKind::name, nullptr, "a name");
   const std::string s = raw_text();
-  if (s.empty()) fail("must not be empty");
-  if (s.size() > kMaxNameBytes) fail(fmt::format("a name must not be longer than {} bytes", kMaxNameBytes));
-  for (const unsigned char c : s)
-    if (c < 0x20 || c == 0x7f) fail("a name must not contain control characters");
+  check_name_text(*this, s);
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace YAML {
@@ -65,6 +66,10 @@ class SpecNode {
   // variant and returns the word.
   std::string allow_variant_keys(const MapDef& def) const;
   std::vector<std::string> keys() const;
+  // A dictionary (fields::dictionary): its entries in file order, each key
+  // checked as a name (duplicates are errors) and each value a node of the
+  // declared value type, at key path "map.key".
+  std::vector<std::pair<std::string, SpecNode>> entries() const;
 
   // Sequence access.
   std::vector<SpecNode> items() const;
@@ -115,6 +120,8 @@ class SpecNode {
   // definitions; std::logic_error when the definitions say otherwise.
   const FieldType* declared(FieldKind kind, const Dimension* d, std::string_view what) const;
   const Field& declared_key(std::string_view key) const;
+  // The declared type of the member `key`: a map's field or a dictionary's value.
+  const FieldType* member_type(std::string_view key) const;
   void check_keys(const std::vector<std::string_view>& allowed) const;
   void check_bounds(const FieldType* t, double v) const;
   std::string raw_text() const;

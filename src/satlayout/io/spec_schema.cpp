@@ -28,10 +28,12 @@ std::string names_of(const KnownUnit& u) {
   return fmt::format("{}", fmt::join(names, "|"));
 }
 
-// Any known unit term with an optional power.
+// Any known unit term with an optional power (of a product or quotient:
+// a unit with an offset, degC, stands alone and is not one).
 std::string any_term() {
   std::vector<std::string> names;
-  for (const auto& u : known_units()) names.push_back(names_of(u));
+  for (const auto& u : known_units())
+    if (u.offset == 0) names.push_back(names_of(u));
   return fmt::format("(?:{}){}", fmt::join(names, "|"), kExponent);
 }
 
@@ -40,7 +42,7 @@ std::vector<std::string> single_terms(const Dimension& d) {
   std::vector<std::string> out;
   for (const auto& u : known_units())
     for (int k = -3; k <= 3; ++k) {
-      if (k == 0 || !(u.dimension.pow(k) == d)) continue;
+      if (k == 0 || !(u.dimension.pow(k) == d) || (u.offset != 0 && k != 1)) continue;
       const std::string power = k == 1 ? R"((?:\s*\^\s*\+?1)?)" : fmt::format(R"(\s*\^\s*{})", k > 0 ? fmt::format(R"(\+?{})", k) : std::to_string(k));
       out.push_back(fmt::format("(?:{}){}", names_of(u), power));
     }
@@ -167,6 +169,14 @@ Json SchemaBuilder::type(const FieldType& t) {
       if (const auto [it, added] = maps_.emplace(id, t.map); !added && it->second != t.map)
         throw std::logic_error(fmt::format("field definitions: two maps named {}", id));
       return shared(id, [&] { return map_schema(*t.map); });
+    }
+    case FieldKind::dictionary: {
+      Json d{{"type", "object"},
+             {"additionalProperties", type(t.item())},
+             {"propertyNames", Json{{"minLength", 1}, {"maxLength", kMaxNameBytes}, {"pattern", R"(^[^\u0000-\u001f\u007f]*$)"}}}};
+      if (t.min_items) d["minProperties"] = *t.min_items;
+      if (t.max_items) d["maxProperties"] = *t.max_items;
+      return d;
     }
     case FieldKind::one_of: {
       Json any = Json::array();
