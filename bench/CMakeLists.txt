@@ -12,6 +12,7 @@ satlayout_add_bench(bench_capability bench_capability.cpp)
 satlayout_add_bench(bench_thruster_design bench_thruster_design.cpp)
 target_compile_definitions(bench_thruster_design PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 satlayout_add_bench(bench_attitude bench_attitude.cpp)
+satlayout_add_bench(bench_thermal_harness bench_thermal_harness.cpp)
 target_compile_definitions(bench_attitude PRIVATE SATLAYOUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The layout benchmark family (issue 13): generator + runner.

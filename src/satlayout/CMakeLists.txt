@@ -1,5 +1,5 @@
 # One static library per folder, linked as a DAG in the order below:
-#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus}
+#   core -> io -> mass -> {thrusters, layout} -> {attitude, thruster_design, bus, thermal, harness}
 #        -> optimize -> report -> design (the pipeline) -> (apps)
 # A folder may link only the folders before it, so an #include that points
 # back up the chain fails to link; tests/architecture checks the include graph.
@@ -23,6 +23,8 @@ add_subdirectory(layout)
 add_subdirectory(thruster_design)
 add_subdirectory(attitude)
 add_subdirectory(bus)
+add_subdirectory(thermal)
+add_subdirectory(harness)
 add_subdirectory(optimize)
 add_subdirectory(report)
 add_subdirectory(design)

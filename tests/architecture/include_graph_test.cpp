@@ -17,12 +17,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Lower number = lower layer. Folders of equal rank must not include each other.
-// Models of one rank (thrusters, layout; attitude, thruster_design, bus) are
+// Models of one rank (thrusters, layout; attitude, thruster_design, bus,
+// thermal, harness) are
 // independent of each other; the pipeline (design) sits above the writers.
 const std::map<std::string, int> kLayer = {
     {"core", 0},      {"io", 1},     {"mass", 2},
     {"thrusters", 3}, {"layout", 3},
-    {"attitude", 4},  {"thruster_design", 4}, {"bus", 4},
+    {"attitude", 4},  {"thruster_design", 4}, {"bus", 4}, {"thermal", 4}, {"harness", 4},
     {"optimize", 5},  {"report", 6}, {"design", 7},
 };
 

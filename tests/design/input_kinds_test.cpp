@@ -22,7 +22,7 @@ TEST(InputKinds, EveryInputKindIsListedOnce) {
     EXPECT_EQ(design::find_input_kind(k.name), &k);
   }
   for (const char* kind : {"parts", "thrusters", "thruster-design", "maneuver", "layout", "layout-result", "bus-design",
-                           "mission"})
+                           "mission", "thermal", "harness"})
     EXPECT_TRUE(names.count(kind)) << kind;
   EXPECT_EQ(design::find_input_kind("nothing"), nullptr);
 }

@@ -7,5 +7,8 @@ satlayout_add_layer(design
     pipeline.cpp
     design_report.cpp
     input_kinds.cpp
-  DEPS satlayout_report
+  DEPS
+    satlayout_report
+    satlayout_thermal
+    satlayout_harness
   PRIVATE_DEPS yaml-cpp)

@@ -3,9 +3,11 @@
 #include "satlayout/attitude/maneuver_reader.hpp"
 #include "satlayout/bus/bus_spec_reader.hpp"
 #include "satlayout/design/mission.hpp"
+#include "satlayout/harness/harness_reader.hpp"
 #include "satlayout/io/spec_schema.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/mass/parts_reader.hpp"
+#include "satlayout/thermal/thermal_spec_reader.hpp"
 #include "satlayout/thruster_design/design_reader.hpp"
 #include "satlayout/thrusters/thruster_reader.hpp"
 
@@ -27,6 +29,10 @@ const std::array kKinds{
               layout::layout_result_fields},
     InputKind{"bus-design", "satlayout bus design file", "layout design; the mission's `bus`", bus::bus_file_fields},
     InputKind{"mission", "satlayout mission file", "design", mission_file_fields},
+    InputKind{"thermal", "satlayout thermal model", "no command yet (the bus design's thermal block, alone)",
+              thermal::thermal_file_fields},
+    InputKind{"harness", "satlayout harness connection list", "no command yet (the bus design's harness block, alone)",
+              harness::harness_fields},
 };
 
 }  // namespace

@@ -1,0 +1,4 @@
+satlayout_add_test(harness_geometry_test harness_geometry_test.cpp)
+satlayout_add_test(harness_routing_test harness_routing_test.cpp)
+satlayout_add_test(harness_test harness_test.cpp)
+satlayout_add_test(harness_reader_test harness_reader_test.cpp)

@@ -1,0 +1,8 @@
+satlayout_add_test(solar_input_test solar_input_test.cpp)
+satlayout_add_test(radiator_test radiator_test.cpp)
+satlayout_add_test(flux_density_test flux_density_test.cpp)
+satlayout_add_test(smooth_flux_test smooth_flux_test.cpp)
+satlayout_add_test(thermal_network_test thermal_network_test.cpp)
+satlayout_add_test(thermal_model_test thermal_model_test.cpp)
+satlayout_add_test(thermal_check_test thermal_check_test.cpp)
+satlayout_add_test(thermal_spec_reader_test thermal_spec_reader_test.cpp)
