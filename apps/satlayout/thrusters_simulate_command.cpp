@@ -79,6 +79,7 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
   {
     const auto c = thrusters::read_thruster_config_file(options.config_file);
     maneuver.validate(c);
+    if (options.monte_carlo > 0) check_monte_carlo_work(c, maneuver, options.monte_carlo);
     nominal_plant(c, maneuver);
     if (!options.compare_file.empty()) {
       const auto o = thrusters::read_thruster_config_file(options.compare_file);
@@ -87,6 +88,7 @@ int run_thrusters_simulate(const ThrustersSimulateOptions& options) {
     }
   }
   const fs::path out = options.out_dir;
+  const OutputFolder held(out);  // made and locked for the run: a second one fails at once
   std::vector<std::pair<std::string, std::string>> files;
   nlohmann::json timing;
 

@@ -1,5 +1,6 @@
 #include "satlayout/bus/bus_spec_reader.hpp"
 
+#include "satlayout/core/input_file.hpp"
 #include "satlayout/io/spec_locate.hpp"
 #include "satlayout/layout/layout_spec_reader.hpp"
 #include "satlayout/mass/parts_reader.hpp"
@@ -367,6 +368,8 @@ const MapDef& bus_file_fields() {
       "bus_design_file",
       "a bus design file (satlayout layout design)",
       {opt("description", fields::text(), "free text"),
+       opt("reference", fields::choice_of<ReferenceStudy>(),
+           "a published study this input reproduces; its values are printed beside the design's (default none)"),
        req("launcher", fields::map(launcher_fields()), "the launcher"),
        req("bus", fields::map(sizing_fields()), "the bus box and floors"),
        req("structure", fields::map(structure_fields()), "the structure"),
@@ -388,6 +391,7 @@ BusSpec read_bus_spec(const SpecNode& file_root) {
   BusSpec spec;
   spec.source = root.file();
   spec.description = root.string_or("description", "");
+  if (const auto r = root.find("reference")) spec.reference = r->choice_of<ReferenceStudy>();
   spec.launcher = read_launcher(root.at("launcher"));
 
   const auto b = root.at("bus");
@@ -446,6 +450,12 @@ BusSpec read_bus_spec(const SpecNode& file_root) {
   return spec;
 }
 
-BusSpec read_bus_spec_file(const std::string& path) { return read_bus_spec(load_spec_file(path)); }
+BusSpec read_bus_spec_text(const std::string& text, const std::string& file) {
+  BusSpec spec = read_bus_spec(load_spec_text(text, file));
+  spec.input_text = text;
+  return spec;
+}
+
+BusSpec read_bus_spec_file(const std::string& path) { return read_bus_spec_text(read_input_file(path), path); }
 
 }  // namespace satlayout::bus

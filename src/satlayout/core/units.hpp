@@ -51,6 +51,8 @@ inline constexpr Dimension density{-3, 1, 0, 0};
 inline constexpr Dimension pressure{-1, 1, -2, 0};
 inline constexpr Dimension torque_per_angle{2, 1, -2, -1};       // N*m/rad
 inline constexpr Dimension torque_per_rate{2, 1, -1, -1};        // N*m*s/rad
+inline constexpr Dimension angular_momentum{2, 1, -1, 0};        // N*m*s
+inline constexpr Dimension velocity = specific_impulse;           // m/s (= N*s/kg)
 inline constexpr Dimension temperature{0, 0, 0, 0, 1};            // K
 inline constexpr Dimension power{2, 1, -3, 0};                    // W
 inline constexpr Dimension heat_flux{0, 1, -3, 0};                // W/m^2
