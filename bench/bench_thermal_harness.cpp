@@ -2,7 +2,8 @@
 // docs/harness.md): the smooth flux-density penalty with its gradient and
 // the harness mass with its gradient, 40 units; and the checks a verifier
 // runs once: the exact flux maximum, every connection's shortest route and
-// the thermal network of the units.
+// the thermal network of the units. `bench_thermal_harness --table` prints
+// the solar and radiator figures docs/thermal.md quotes.
 #include <benchmark/benchmark.h>
 
 #include "satlayout/core/rng.hpp"
@@ -10,6 +11,9 @@
 #include "satlayout/thermal/smooth_flux.hpp"
 #include "satlayout/thermal/thermal_check.hpp"
 
+#include <fmt/format.h>
+
+#include <cstring>
 #include <numbers>
 
 namespace {
@@ -158,6 +162,40 @@ void BM_ThermalCheck40(benchmark::State& state) {
 }
 BENCHMARK(BM_ThermalCheck40)->Unit(benchmark::kMillisecond);
 
+// The worst solar input of every face (peak and daily average, defaults) and
+// the capacity of the example north panel (2.8 m^2, ε 0.80, α_EOL 0.22, 45 °C).
+void print_table() {
+  thermal::SolarEnvironment peak, average;
+  average.model = thermal::SolarInputModel::orbit_average;
+  fmt::print("| face | worst peak [W/m^2] | day (from J2000.0) | declination [deg] | worst daily average [W/m^2] | "
+             "view factor to the Earth |\n|---|---|---|---|---|---|\n");
+  for (const auto& [face, name] : thermal::kBodyFaceNames.names) {
+    const auto p = thermal::worst_solar_input(face, peak), a = thermal::worst_solar_input(face, average);
+    fmt::print("| {} | {:.1f} | {:.2f} | {:.2f} | {:.1f} | {:.3e} |\n", name, p.flux, p.day, p.declination * 180 / std::numbers::pi,
+               a.flux, thermal::earth_view_factor(face, peak));
+  }
+  thermal::Radiator north;
+  north.name = "north";
+  north.size = {2.0, 1.5};
+  north.area = 2.8;
+  north.surface = {0.80, 0.08, 0.22};
+  north.max_temperature = 318.15;
+  const auto c = thermal::worst_case_capacity(north, peak, 3);
+  fmt::print("\nnorth panel 2.8 m^2, 45 degC, EOL, 3 K sink: emitted {:.1f} W, Sun absorbed {:.1f} W, Earth {:.2f} W "
+             "(infrared {:.3f} W/m^2, albedo {:.3f} W/m^2 incident), capacity {:.1f} W ({:.1f} W/m^2)\n",
+             c.emitted, c.absorbed, c.absorbed_earth, c.external.earth_infrared, c.external.albedo, c.capacity, c.areal);
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 2 && std::strcmp(argv[1], "--table") == 0) {
+    print_table();
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

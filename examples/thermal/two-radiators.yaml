@@ -5,6 +5,7 @@
 # it yet: the bus design file will take the same block as its `thermal` key.
 space_temperature: 3 K
 sun: {solar_constant: 1367 W/m^2, model: peak}
+earth: {infrared: 237 W/m^2, albedo: 0.30}
 cavity: true
 radiators:
   - name: north

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 using namespace satlayout;
 using namespace satlayout::thermal;
@@ -46,15 +48,51 @@ TEST(Radiator, CapacityIsEmissionAtTheMaximumTemperatureLessTheAbsorbedSun) {
   EXPECT_NEAR(c.areal, (emitted - 308.0) / 2.8, 1e-9 * emitted);
   EXPECT_NEAR(radiator_capacity(r, 500, Life::bol).absorbed, 0.08 * 2.8 * 500, 1e-12);
   EXPECT_NEAR(c.emitted, 1301.3, 0.1);  // the same by hand: 4.536e-8 x 2.8 x 1.0245e10
-  // In the worst case of its face, at the end of life.
+  EXPECT_EQ(c.absorbed_earth, 0);  // no external loads given: the flat panel alone
+  // In the worst case of its face, at the end of life, with the Earth's
+  // infrared (ε), its albedo that day (α) and a 3 K sink.
   const SolarEnvironment env;
-  const RadiatorCapacity w = worst_case_capacity(r, env);
-  EXPECT_DOUBLE_EQ(w.solar_flux, worst_solar_input(BodyFace::north, env).flux);
-  EXPECT_NEAR(w.capacity, emitted - 0.22 * 2.8 * w.solar_flux, 1e-9 * emitted);
+  const RadiatorCapacity w = worst_case_capacity(r, env, 3);
+  const WorstSolarInput sun = worst_solar_input(BodyFace::north, env);
+  EXPECT_DOUBLE_EQ(w.solar_flux, sun.flux);
+  const double f = earth_view_factor(BodyFace::north, env);
+  const double earth = 0.80 * 2.8 * f * 237 + 0.22 * 2.8 * f * 0.30 * sun.solar_flux;
+  EXPECT_NEAR(w.absorbed_earth, earth, 1e-12);
+  EXPECT_NEAR(w.emitted, 0.80 * sigma * 2.8 * (std::pow(318.15, 4) - 81), 1e-9 * emitted);
+  EXPECT_NEAR(w.capacity, w.emitted - 0.22 * 2.8 * w.solar_flux - earth, 1e-9 * emitted);
+  EXPECT_LT(earth, 1e-3 * w.capacity);  // a side panel hardly sees the Earth
   // A cold panel under a strong Sun rejects nothing: negative, as computed.
   Radiator cold = r;
   cold.max_temperature = 200;
   EXPECT_LT(radiator_capacity(cold, 1400, Life::eol).capacity, 0);
+}
+
+// The view factors to the Earth's disc against a direct integration of
+// cos θ / π over the directions within the Earth's angular radius of nadir.
+TEST(Radiator, TheEarthViewFactorsMatchAnIntegrationOverTheDisc) {
+  const SolarEnvironment env;
+  const double rho = env.earth_angular_radius();
+  const int n = 400;
+  double side = 0, deck = 0;  // normal perpendicular to nadir; normal on nadir
+  for (int i = 0; i < n; ++i) {
+    const double t = (i + 0.5) * rho / n;
+    for (int j = 0; j < 2 * n; ++j) {
+      const double p = (j + 0.5) * std::numbers::pi / n;
+      const double w = std::sin(t) * (rho / n) * (std::numbers::pi / n) / std::numbers::pi;
+      side += std::max(0.0, std::sin(t) * std::cos(p)) * w;
+      deck += std::cos(t) * w;
+    }
+  }
+  for (const BodyFace f : {BodyFace::north, BodyFace::south, BodyFace::east, BodyFace::west})
+    EXPECT_NEAR(earth_view_factor(f, env), side, 1e-5 * side);  // the midpoint rule to O(1/n²)
+  EXPECT_NEAR(earth_view_factor(BodyFace::earth, env), deck, 1e-5 * deck);
+  EXPECT_NEAR(side, 7.396e-4, 1e-7);
+  EXPECT_NEAR(deck, 0.02288, 1e-5);
+  EXPECT_EQ(earth_view_factor(BodyFace::anti_earth, env), 0);
+  const ExternalLoads e = earth_loads(BodyFace::earth, env, 1400, 3);
+  EXPECT_NEAR(e.earth_infrared, deck * 237, 1e-6);
+  EXPECT_NEAR(e.albedo, deck * 0.30 * 1400, 1e-6);
+  EXPECT_EQ(e.sink_temperature, 3);
 }
 
 // Without heat pipes the limit defaults to the areal capacity; with them

@@ -38,7 +38,7 @@ TEST(ThermalCheck, EveryCaseBalancesAndEveryUnitIsComparedWithItsLimits) {
   ASSERT_EQ(c.cases.size(), 2u);
   for (const auto& r : c.cases) {
     EXPECT_LT(r.balance_error, 1e-9) << r.load_case.name;
-    EXPECT_NEAR(r.solution.total_load, r.dissipation + r.absorbed_sun, 1e-9 * r.solution.total_load);
+    EXPECT_NEAR(r.solution.total_load, r.dissipation + r.absorbed_external, 1e-9 * r.solution.total_load);
     ASSERT_EQ(r.units.size(), 4u);
     for (const auto& u : r.units) {
       EXPECT_DOUBLE_EQ(u.margin_hot, u.operating.max - u.temperature);
@@ -50,8 +50,9 @@ TEST(ThermalCheck, EveryCaseBalancesAndEveryUnitIsComparedWithItsLimits) {
   }
   EXPECT_DOUBLE_EQ(c.cases[0].dissipation, 150 + 150 + 80 + 50);
   EXPECT_DOUBLE_EQ(c.cases[1].dissipation, 10 + 10 + 40 + 30);
-  EXPECT_GT(c.cases[0].absorbed_sun, 0);
-  EXPECT_DOUBLE_EQ(c.cases[1].absorbed_sun, 0);
+  EXPECT_GT(c.cases[0].absorbed_external, 0);
+  // In eclipse only the Earth's infrared: ε A F q_IR on both side panels (5 m² at ε 0.8).
+  EXPECT_NEAR(c.cases[1].absorbed_external, 0.8 * 5.0 * earth_view_factor(BodyFace::north, s.solar) * 237, 1e-12);
   // The hot case is hotter for every unit.
   for (std::size_t i = 0; i < 4; ++i) EXPECT_GT(c.cases[0].units[i].temperature, c.cases[1].units[i].temperature + 5);
 }
@@ -66,13 +67,20 @@ TEST(ThermalCheck, RadiatorLoadsShareTheFloorByAreaAndTheFluxIsTheExactMaximum) 
   EXPECT_NEAR(r[0].cavity_share, 50 * 2.0 / 5.0, 1e-12);
   EXPECT_NEAR(r[1].cavity_share, 50 * 3.0 / 5.0, 1e-12);
   EXPECT_NEAR(r[1].load, 80 + 30, 1e-12);
-  EXPECT_NEAR(r[0].margin, worst_case_capacity(s.radiators[0], s.solar).capacity - 320, 1e-9);
+  EXPECT_NEAR(r[0].margin, worst_case_capacity(s.radiators[0], s.solar, s.space_temperature).capacity - 320, 1e-9);
   std::vector<FluxSource> sources{*s.units[0].footprint, *s.units[1].footprint};
   sources[0].power = sources[1].power = 150;
   EXPECT_NEAR(r[0].flux.density, max_flux_density(FluxPanel{s.radiators[0].size, 0.1}, sources).density, 1e-9);
   EXPECT_NEAR(r[0].flux.density, 2 * 150 / (0.5 * 0.4), 1e-9);  // the two spreads overlap between the units
   EXPECT_DOUBLE_EQ(r[1].flux.density, 0);  // no footprint given on south
   EXPECT_FALSE(r[0].flux_limit.has_value());  // heat pipes and no limit given
+  // North carries 320 W, south 110 W: imbalance 210 / 430.
+  const NorthSouthBalance b = north_south_balance(s, r);
+  EXPECT_NEAR(b.north, 320, 1e-12);
+  EXPECT_NEAR(b.south, 110, 1e-12);
+  EXPECT_NEAR(b.imbalance(), 210.0 / 430.0, 1e-12);
+  EXPECT_NEAR(check_thermal(s).north_south.imbalance(), b.imbalance(), 1e-15);
+  EXPECT_EQ(NorthSouthBalance{}.imbalance(), 0);
 }
 
 // The smeared flux against a given limit (1500 W/m^2 between the two TWTAs)

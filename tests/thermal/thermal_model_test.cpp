@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "thermal_test_spec.hpp"
 
@@ -27,25 +28,29 @@ std::string issues_of(const ThermalSpec& s) {
 
 }  // namespace
 
-// Hot: the largest dissipation and the end-of-life absorbed Sun on the
-// panel; cold: the least dissipation in eclipse. Closed forms of two nodes.
+// Hot: the largest dissipation and the end-of-life absorbed Sun, albedo and
+// Earth infrared on the panel; cold: the least dissipation in eclipse, the
+// Earth's infrared only. Closed forms of two nodes.
 TEST(ThermalModel, OnePanelAndOneUnitInTheHotAndTheColdCase) {
   const ThermalSpec s = one_panel_one_unit();
   const BuiltNetwork b = build_network(s);
   ASSERT_EQ(b.network.nodes.size(), 2u);
-  const double q_sun = worst_solar_input(BodyFace::north, s.solar).flux;
+  const WorstSolarInput sun = worst_solar_input(BodyFace::north, s.solar);
+  const double h = 42164.17 / 6378.137, x = std::sqrt(h * h - 1);
+  const double f = (std::atan(1 / x) - x / (h * h)) / std::numbers::pi;  // a side face's view of the Earth
+  const double ir = 0.8 * 2.0 * f * 237, absorbed = 0.22 * 2.0 * (sun.flux + 0.30 * f * sun.solar_flux) + ir;
   const Eigen::VectorXd hot = case_loads(s, b, s.cases[0]);
   EXPECT_DOUBLE_EQ(hot[b.unit_node[0]], 100);
-  EXPECT_NEAR(hot[b.radiator_cells[0][0]], 0.22 * 2.0 * q_sun, 1e-12);
-  const NetworkSolution h = solve_network(b.network, hot);
-  const double panel = std::pow((100 + 0.22 * 2.0 * q_sun) / (kSigma * 0.8 * 2.0), 0.25);
-  EXPECT_NEAR(h.temperature[b.radiator_cells[0][0]], panel, 1e-10 * panel);
-  EXPECT_NEAR(h.temperature[b.unit_node[0]], panel + 100 / 5.0, 1e-10 * panel);
+  EXPECT_NEAR(hot[b.radiator_cells[0][0]], absorbed, 1e-12);
+  const NetworkSolution hs = solve_network(b.network, hot);
+  const double panel = std::pow((100 + absorbed) / (kSigma * 0.8 * 2.0), 0.25);
+  EXPECT_NEAR(hs.temperature[b.radiator_cells[0][0]], panel, 1e-10 * panel);
+  EXPECT_NEAR(hs.temperature[b.unit_node[0]], panel + 100 / 5.0, 1e-10 * panel);
   const Eigen::VectorXd cold = case_loads(s, b, s.cases[1]);
   EXPECT_DOUBLE_EQ(cold[b.unit_node[0]], 20);
-  EXPECT_DOUBLE_EQ(cold[b.radiator_cells[0][0]], 0);
+  EXPECT_NEAR(cold[b.radiator_cells[0][0]], ir, 1e-12);
   const NetworkSolution c = solve_network(b.network, cold);
-  EXPECT_NEAR(c.temperature[b.radiator_cells[0][0]], std::pow(20 / (kSigma * 1.6), 0.25), 1e-9);
+  EXPECT_NEAR(c.temperature[b.radiator_cells[0][0]], std::pow((20 + ir) / (kSigma * 1.6), 0.25), 1e-9);
   // A named mode.
   EXPECT_DOUBLE_EQ(unit_dissipation(s.units[0], {DissipationChoice::Rule::mode, "safe"}), 20);
   EXPECT_DOUBLE_EQ(unit_dissipation(s.units[0], {DissipationChoice::Rule::mode, "launch"}), 0);
@@ -56,6 +61,7 @@ TEST(ThermalModel, OnePanelAndOneUnitInTheHotAndTheColdCase) {
 TEST(ThermalModel, PlateHeatReachesTheRadiatorThroughTheCavity) {
   ThermalSpec s;
   s.space_temperature = 0;
+  s.solar.earth_infrared = 0;  // the network's closed form alone
   Radiator r = heat_pipe_panel("south", BodyFace::south, 2.5);
   r.inner_emissivity = 0.85;
   s.radiators.push_back(r);
@@ -79,6 +85,7 @@ TEST(ThermalModel, PlateHeatReachesTheRadiatorThroughTheCavity) {
 // one side, the cell under it is the hotter. Energy balances either way.
 TEST(ThermalModel, AUnitOnAPanelOfCellsConductsToTheCellsUnderItsFootprint) {
   ThermalSpec s = one_panel_one_unit();
+  s.solar.earth_infrared = 0;  // the network's closed form alone
   Radiator& r = s.radiators[0];
   r.spreading = Spreading::none;
   r.cells = {2, 1};

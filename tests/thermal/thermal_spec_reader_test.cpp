@@ -71,6 +71,8 @@ TEST(ThermalSpecReader, TheExampleReadsWithItsUnitsAndDefaults) {
   EXPECT_EQ(s.cases[2].dissipation.mode, "safe");
   EXPECT_EQ(s.cases[1].sun, SunCase::none);
   EXPECT_DOUBLE_EQ(s.space_temperature, 3);
+  EXPECT_DOUBLE_EQ(s.solar.earth_infrared, 237);
+  EXPECT_DOUBLE_EQ(s.solar.albedo, 0.30);
   // And it solves, every case balanced.
   const ThermalCheck c = check_thermal(s);
   for (const auto& r : c.cases) EXPECT_LT(r.balance_error, 1e-9) << r.load_case.name;
@@ -84,6 +86,8 @@ TEST(ThermalSpecReader, DefaultsOfAMinimalFile) {
   EXPECT_EQ(s.radiators[0].spreading, Spreading::heat_pipes);
   EXPECT_DOUBLE_EQ(s.radiators[0].spreading_radius, 0);
   EXPECT_DOUBLE_EQ(s.solar.solar_constant, 1367);
+  EXPECT_DOUBLE_EQ(s.solar.earth_infrared, 237);
+  EXPECT_DOUBLE_EQ(s.solar.albedo, 0.30);
 }
 
 // Each error names the file, line, column and key, the value and the rule.
@@ -112,4 +116,5 @@ TEST(ThermalSpecReader, BadInputIsNamedAtItsLine) {
   EXPECT_NE(with("    mount: north\n", "    mount: north\n    position: [0, 0]\n").find("position and footprint go together"),
             std::string::npos);
   EXPECT_NE(with("units:", "colour: red\nunits:").find("colour: unknown key"), std::string::npos);
+  EXPECT_EQ(with("units:", "earth: {albedo: 1.3}\nunits:"), "t.yaml:7:17: earth.albedo = 1.3: must lie in [0, 1]");
 }

@@ -40,18 +40,27 @@ void validate(const Radiator& r, const std::string& prefix) {
   v.throw_if_any();
 }
 
-RadiatorCapacity radiator_capacity(const Radiator& r, double solar_flux, Life life) {
+ExternalLoads earth_loads(BodyFace face, const SolarEnvironment& env, double solar_flux, double sink_temperature) {
+  const double f = earth_view_factor(face, env);
+  return {f * env.earth_infrared, f * env.albedo * solar_flux, sink_temperature};
+}
+
+RadiatorCapacity radiator_capacity(const Radiator& r, double solar_flux, Life life, const ExternalLoads& external) {
   RadiatorCapacity c;
   c.solar_flux = solar_flux;
-  c.emitted = r.surface.emissivity * kStefanBoltzmann * r.area * std::pow(r.max_temperature, 4);
-  c.absorbed = r.surface.absorptivity(life) * r.area * solar_flux;
-  c.capacity = c.emitted - c.absorbed;
+  c.external = external;
+  const double eps = r.surface.emissivity, alpha = r.surface.absorptivity(life);
+  c.emitted = eps * kStefanBoltzmann * r.area * (std::pow(r.max_temperature, 4) - std::pow(external.sink_temperature, 4));
+  c.absorbed = alpha * r.area * solar_flux;
+  c.absorbed_earth = eps * r.area * external.earth_infrared + alpha * r.area * external.albedo;
+  c.capacity = c.emitted - c.absorbed - c.absorbed_earth;
   c.areal = c.capacity / r.area;
   return c;
 }
 
-RadiatorCapacity worst_case_capacity(const Radiator& r, const SolarEnvironment& env) {
-  return radiator_capacity(r, worst_solar_input(r.face, env).flux, Life::eol);
+RadiatorCapacity worst_case_capacity(const Radiator& r, const SolarEnvironment& env, double sink_temperature) {
+  const WorstSolarInput sun = worst_solar_input(r.face, env);
+  return radiator_capacity(r, sun.flux, Life::eol, earth_loads(r.face, env, sun.solar_flux, sink_temperature));
 }
 
 std::optional<double> flux_density_limit(const Radiator& r, const RadiatorCapacity& c) {

@@ -1,10 +1,10 @@
 #pragma once
 // A radiator panel and what it can reject (docs/thermal.md, "Radiators"):
-// a flat panel with no view to other surfaces, its outer face at its
-// maximum temperature, rejects Q = ε σ A T⁴ − α A q_solar, with q_solar the
-// worst solar input on its face (solar_input.hpp) and α at the end of life.
-// Earth IR and albedo, below 1 W/m² on the north/south and east/west panels
-// at GEO, are neglected (docs/thermal.md quantifies them).
+// a flat panel with no view to other surfaces but the Earth, its outer face
+// at its maximum temperature, rejects
+// Q = ε σ A (T⁴ − T_sink⁴) − α A (q_solar + q_albedo) − ε A q_IR, with
+// q_solar the worst solar input on its face (solar_input.hpp), the Earth's
+// infrared and albedo through the face's view factor, α at the end of life.
 
 #include "satlayout/core/enum_names.hpp"
 #include "satlayout/thermal/solar_input.hpp"
@@ -55,17 +55,32 @@ struct Radiator {
 // Every broken rule at "<prefix>.<field>" (prefix "radiators[2]").
 void validate(const Radiator& r, const std::string& prefix);
 
-// The rejection of a radiator at its maximum temperature under a solar flux.
+// What else the outer face receives and sees besides the Sun: the Earth's
+// infrared and the sunlight it reflects (incident on the face, before ε and
+// α), and the sink it radiates to.
+struct ExternalLoads {
+  double earth_infrared = 0;    //!< [W/m^2] F q_IR
+  double albedo = 0;            //!< [W/m^2] F a S (full phase: the worst)
+  double sink_temperature = 0;  //!< [K]
+};
+// On a face in the normal attitude on a day of solar flux `solar_flux`.
+ExternalLoads earth_loads(BodyFace face, const SolarEnvironment& env, double solar_flux, double sink_temperature);
+
+// The rejection of a radiator at its maximum temperature under a solar flux:
+// Q = ε σ A (T_max⁴ − T_sink⁴) − α A (q_solar + q_albedo) − ε A q_IR.
 struct RadiatorCapacity {
   double solar_flux = 0;   //!< [W/m^2] q_solar on its face (before α)
-  double emitted = 0;      //!< [W] ε σ A T_max⁴
+  ExternalLoads external;  //!< Earth infrared, albedo, sink
+  double emitted = 0;      //!< [W] ε σ A (T_max⁴ − T_sink⁴)
   double absorbed = 0;     //!< [W] α A q_solar
-  double capacity = 0;     //!< [W] emitted − absorbed: the dissipation it can take (negative: none)
+  double absorbed_earth = 0;  //!< [W] ε A q_IR + α A q_albedo
+  double capacity = 0;     //!< [W] emitted − absorbed − absorbed_earth: the dissipation it can take (negative: none)
   double areal = 0;        //!< [W/m^2] capacity / A
 };
-RadiatorCapacity radiator_capacity(const Radiator& r, double solar_flux, Life life);
-// At the worst solar input on its face over the year (end of life).
-RadiatorCapacity worst_case_capacity(const Radiator& r, const SolarEnvironment& env);
+RadiatorCapacity radiator_capacity(const Radiator& r, double solar_flux, Life life, const ExternalLoads& external = {});
+// At the worst solar input on its face over the year (end of life), with
+// the Earth's infrared and albedo on that day and the sink.
+RadiatorCapacity worst_case_capacity(const Radiator& r, const SolarEnvironment& env, double sink_temperature = 0);
 
 // The limit of the smeared heat-flux density [W/m^2]: the radiator's own
 // (max_flux_density); else, without heat pipes, the areal capacity (what a

@@ -54,6 +54,15 @@ Eigen::Vector3d outward_normal_B(BodyFace face) {
 
 double SolarEnvironment::earth_angular_radius() const { return std::asin(earth_radius / orbit_radius); }
 
+double earth_view_factor(BodyFace face, const SolarEnvironment& env) {
+  const double h = env.orbit_radius / env.earth_radius, x = std::sqrt(h * h - 1);
+  switch (face) {
+    case BodyFace::earth: return 1 / (h * h);  // sin²ρ
+    case BodyFace::anti_earth: return 0;
+    default: return (std::atan(1 / x) - x / (h * h)) / std::numbers::pi;
+  }
+}
+
 SunOfDay sun_of_day(double day, const SolarEnvironment& env) {
   const double mean_longitude = (280.460 + 0.9856474 * day) * kDeg;
   const double mean_anomaly = (357.528 + 0.9856003 * day) * kDeg;

@@ -46,8 +46,17 @@ struct SolarEnvironment {
   double earth_radius = 6378.137e3;                 //!< [m]
   double orbit_radius = 42164.17e3;                 //!< [m] GEO
   SolarInputModel model = SolarInputModel::peak;
+  double earth_infrared = 237;  //!< [W/m^2] the Earth's outgoing infrared at the top of its atmosphere
+  double albedo = 0.30;         //!< the Earth's mean albedo (sunlight it reflects)
   double earth_angular_radius() const;  //!< [rad] the Earth's disc seen from the orbit (8.70 deg at GEO)
 };
+
+// The view factor from a flat face to the Earth's disc in the normal
+// attitude: sin²ρ for the Earth deck (the whole disc on its normal); for a
+// face whose normal is perpendicular to nadir (north, south, east, west)
+// (1/π)(atan(1/X) − X/H²) with H = orbit radius / Earth radius and
+// X = √(H² − 1) (half the disc in view); 0 for the anti-Earth face.
+double earth_view_factor(BodyFace face, const SolarEnvironment& env);
 
 // The Sun on day `day` (days from J2000.0, 1 January 2000 12:00): its
 // declination [rad] and its flux at the Earth's distance [W/m^2].

@@ -23,10 +23,10 @@ CaseResult solve_case(const ThermalSpec& s, const BuiltNetwork& b, const LoadCas
     for (const int node : b.radiator_cells[i]) {
       r.temperature = std::max(r.temperature, t[node]);
       r.to_space += out.solution.to_space[node];
-      r.absorbed_sun += load[node];  // a cell's load is its absorbed Sun
+      r.absorbed_external += load[node];  // a cell's load is what it absorbs from outside
     }
-    r.from_bus = r.to_space - r.absorbed_sun;
-    out.absorbed_sun += r.absorbed_sun;
+    r.from_bus = r.to_space - r.absorbed_external;
+    out.absorbed_external += r.absorbed_external;
     out.radiators.push_back(r);
   }
   const double total = out.solution.total_load;
@@ -47,7 +47,7 @@ std::vector<RadiatorCheck> radiator_checks(const ThermalSpec& s) {
   for (const auto& r : s.radiators) {
     RadiatorCheck c;
     c.name = r.name;
-    c.capacity = worst_case_capacity(r, s.solar);
+    c.capacity = worst_case_capacity(r, s.solar, s.space_temperature);
     std::vector<FluxSource> sources;
     for (const auto& u : s.units) {
       if (u.mount != r.name) continue;
@@ -66,11 +66,23 @@ std::vector<RadiatorCheck> radiator_checks(const ThermalSpec& s) {
   return out;
 }
 
+double NorthSouthBalance::imbalance() const { return north + south > 0 ? std::abs(north - south) / (north + south) : 0; }
+
+NorthSouthBalance north_south_balance(const ThermalSpec& s, const std::vector<RadiatorCheck>& checks) {
+  NorthSouthBalance b;
+  for (std::size_t i = 0; i < s.radiators.size() && i < checks.size(); ++i) {
+    if (s.radiators[i].face == BodyFace::north) b.north += checks[i].load;
+    if (s.radiators[i].face == BodyFace::south) b.south += checks[i].load;
+  }
+  return b;
+}
+
 ThermalCheck check_thermal(const ThermalSpec& s, const SolveOptions& options) {
   ThermalCheck out;
   const BuiltNetwork b = build_network(s);
   for (const auto& c : s.cases) out.cases.push_back(solve_case(s, b, c, options));
   out.radiators = radiator_checks(s);
+  out.north_south = north_south_balance(s, out.radiators);
   return out;
 }
 

@@ -26,9 +26,9 @@ struct RadiatorState {
   std::string name;
   double temperature = 0;      //!< [K] the hottest cell
   double max_temperature = 0;  //!< [K]
-  double absorbed_sun = 0;     //!< [W]
+  double absorbed_external = 0;     //!< [W] Sun, albedo and Earth infrared absorbed on its outer face
   double to_space = 0;         //!< [W]
-  double from_bus = 0;         //!< [W] to_space − absorbed_sun: the heat the bus gives it
+  double from_bus = 0;         //!< [W] to_space − absorbed_external: the heat the bus gives it
   bool within() const { return temperature <= max_temperature; }
 };
 
@@ -38,7 +38,7 @@ struct CaseResult {
   std::vector<UnitTemperature> units;
   std::vector<RadiatorState> radiators;
   double dissipation = 0;   //!< [W] Σ units
-  double absorbed_sun = 0;  //!< [W] Σ radiators
+  double absorbed_external = 0;  //!< [W] Σ radiators (Sun, albedo, Earth infrared)
   double balance_error = 0; //!< |Σ loads − Σ to space| / Σ loads
 };
 
@@ -58,9 +58,20 @@ struct RadiatorCheck {
   bool within() const { return margin >= 0 && (!flux_limit || flux.density <= *flux_limit); }
 };
 
+// The direct loads of the north and the south radiators (RadiatorCheck.load
+// summed per face): the layout keeps their imbalance |N − S| / (N + S)
+// within a tolerance, so that neither panel runs hot while the other has
+// capacity left (docs/thermal.md, "North/south balance").
+struct NorthSouthBalance {
+  double north = 0, south = 0;  //!< [W]
+  double imbalance() const;     //!< |N − S| / (N + S); 0 when both are 0
+};
+NorthSouthBalance north_south_balance(const ThermalSpec& s, const std::vector<RadiatorCheck>& checks);
+
 struct ThermalCheck {
   std::vector<CaseResult> cases;
   std::vector<RadiatorCheck> radiators;
+  NorthSouthBalance north_south;
   //! Every unit within its limits and every radiator below its maximum in
   //! every case, every radiator's load within its capacity and its flux limit.
   bool within() const;

@@ -237,10 +237,13 @@ double unit_dissipation(const ThermalUnit& u, const DissipationChoice& choice) {
 Eigen::VectorXd case_loads(const ThermalSpec& s, const BuiltNetwork& b, const LoadCase& c) {
   Eigen::VectorXd load = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(b.network.nodes.size()));
   for (std::size_t i = 0; i < s.units.size(); ++i) load[b.unit_node[i]] = unit_dissipation(s.units[i], c.dissipation);
-  if (c.sun == SunCase::none) return load;
   for (std::size_t i = 0; i < s.radiators.size(); ++i) {
     const Radiator& r = s.radiators[i];
-    const double absorbed = r.surface.absorptivity(c.life) * r.area * worst_solar_input(r.face, s.solar).flux;
+    // The Earth shines in infrared in eclipse too; its albedo and the Sun only in sunlight.
+    const WorstSolarInput sun = worst_solar_input(r.face, s.solar);
+    const ExternalLoads earth = earth_loads(r.face, s.solar, sun.solar_flux, s.space_temperature);
+    double absorbed = r.surface.emissivity * r.area * earth.earth_infrared;
+    if (c.sun == SunCase::worst) absorbed += r.surface.absorptivity(c.life) * r.area * (sun.flux + earth.albedo);
     for (const int node : b.radiator_cells[i]) load[node] += absorbed / b.radiator_cells[i].size();
   }
   return load;

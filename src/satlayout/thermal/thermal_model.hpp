@@ -102,8 +102,10 @@ struct BuiltNetwork {
 BuiltNetwork build_network(const ThermalSpec& s);
 
 // The heat load of every node in a case [W]: the units' dissipations, the
-// radiators' absorbed Sun (α of the case's life × area × the worst input on
-// their face, shared by the cells in proportion to their area).
+// radiators' absorbed external loads, shared by their cells in proportion
+// to their area: the Earth's infrared (ε A q_IR, in every case) and, with
+// the Sun, α of the case's life × A × (the worst input on their face + the
+// Earth's albedo that day).
 Eigen::VectorXd case_loads(const ThermalSpec& s, const BuiltNetwork& b, const LoadCase& c);
 double unit_dissipation(const ThermalUnit& u, const DissipationChoice& choice);
 

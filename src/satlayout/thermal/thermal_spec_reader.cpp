@@ -97,6 +97,16 @@ const MapDef& sun_fields() {
   return def;
 }
 
+const MapDef& earth_fields() {
+  static const MapDef def{"earth",
+                          "the Earth seen from GEO",
+                          {opt("infrared", fields::quantity(dim::heat_flux).non_negative(),
+                               "its outgoing infrared at the top of the atmosphere [W/m^2]; default 237"),
+                           opt("albedo", fraction(), "the share of sunlight it reflects; default 0.30"),
+                           note_field()}};
+  return def;
+}
+
 std::vector<Field> block_field_list() {
   return {req("radiators", fields::list(fields::map(radiator_fields())).items(1, std::nullopt, "must name at least one radiator"),
               "the radiator panels"),
@@ -105,6 +115,7 @@ std::vector<Field> block_field_list() {
           opt("cavity", fields::boolean(), "a cavity node every inner surface radiates to; default true"),
           opt("space_temperature", fields::quantity(dim::temperature).non_negative(), "the sink [K]; default 3 K"),
           opt("sun", fields::map(sun_fields()), "the Sun"),
+          opt("earth", fields::map(earth_fields()), "the Earth's infrared and albedo on the radiators"),
           opt("cases", fields::list(fields::map(load_case_fields())).items(1, std::nullopt, "must hold a load case"),
               "load cases; default hot (max, eol, worst) and cold (min, bol, none)")};
 }
@@ -252,6 +263,11 @@ void read_thermal_block(const SpecNode& n, ThermalSpec& s) {
     sun->allow_keys(sun_fields());
     if (sun->has("solar_constant")) s.solar.solar_constant = sun->positive("solar_constant", dim::heat_flux);
     if (const auto m = sun->find("model")) s.solar.model = m->choice_of<SolarInputModel>();
+  }
+  if (const auto earth = n.find("earth")) {
+    earth->allow_keys(earth_fields());
+    if (earth->has("infrared")) s.solar.earth_infrared = earth->non_negative("infrared", dim::heat_flux);
+    if (const auto a = earth->find("albedo")) s.solar.albedo = a->number();
   }
   if (const auto list = n.find("cases")) {
     s.cases.clear();
