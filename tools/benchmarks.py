@@ -8,7 +8,8 @@ Runs the Google Benchmark programs of BUILD/bench and a few end-to-end
 commands of BUILD/apps/satlayout/satlayout, keeps each section's raw result
 in BUILD/benchmarks/SECTION.json (with the date, commit and load average it
 was measured at) and renders the page from every section found there, so one
-section can be measured again alone (--only) and the rest of the page stays.
+section can be measured again alone (--only) and the rest of the page stays
+(a section with no stored result keeps its text from the page as it is).
 A section never measured is rendered as a marked gap naming the command that
 fills it. Sections: {sections}.
 
@@ -20,6 +21,7 @@ import datetime
 import json
 import os
 import platform
+import re
 import resource
 import statistics
 import subprocess
@@ -183,6 +185,12 @@ def measure_design(build, exe, tmp):
     return {"command": "design examples/geo-comsat.yaml --quiet --out DIR", "wall": wall, "cpu": cpu, "exit": code,
             "again": {"wall": again_wall, "cpu": again_cpu, "exit": again_code},
             "requirements": len(d.get("requirements", [])), "failed": d.get("failed_requirements"), "timing": timing}
+
+
+def measure_thermal_harness(build, exe, tmp):
+    terms = gbench(build, "bench_thermal_harness", REPS)
+    layout = gbench(build, "bench_layout", ["--benchmark_filter=BM_FamilyEvaluation(Dense|Random)/1/40$", *REPS])
+    return {"terms": terms, "layout": layout}
 
 
 def measure_suite(build, exe, tmp):
@@ -382,6 +390,37 @@ def render_design(r):
             + f"\n\nA second run into the same folder reuses every stage: {r['again']['wall']:.2f} s wall.")
 
 
+def render_thermal_harness(r):
+    rows = by_name(r["terms"]["rows"])
+    us = lambda name: cpu_seconds(rows[name])[0] * 1e6
+    flux = [[f"{step} mm", "free" if turned else "0°/90°", f"{rows[f'BM_SmoothFluxPenalty40/{step}/{turned}']['samples_per_panel']:.0f}",
+             f"{us(f'BM_SmoothFluxPenalty40/{step}/{turned}'):.1f}"] for step in (20, 40) for turned in (0, 1)]
+    once = [["exact flux maximum, 20 units on a panel, 0°/90°", duration(us("BM_ExactFluxMaximum20/0") * 1e-6)],
+            ["exact flux maximum, 20 units, free rotations", duration(us("BM_ExactFluxMaximum20/1") * 1e-6)],
+            ["harness: plan 60 connections (shortest sequence of portals)", duration(us("BM_HarnessPlan40") * 1e-6)],
+            ["thermal check, 40 units, 49 nodes, 2 cases", duration(us("BM_ThermalCheck40") * 1e-6)]]
+    harness = [["exact (a.e. gradient)", f"{us('BM_HarnessMass40/0'):.1f}"],
+               ["smooth, δ = 10 mm", f"{us('BM_HarnessMass40/10'):.1f}"]]
+    lay = by_name(r["layout"]["rows"])
+    added = us("BM_SmoothFluxPenalty40/20/1") + us("BM_HarnessMass40/10")
+    ratio = []
+    for start, name in (("dense", "BM_FamilyEvaluationDense/1/40"), ("random start", "BM_FamilyEvaluationRandom/1/40")):
+        base = cpu_seconds(lay[name])[0] * 1e6
+        ratio.append([start, f"{base:.1f}", f"{added:.1f}", f"{(base + added) / base:.2f}×"])
+    return ("`bench/bench_thermal_harness.cpp`, processor time per call (median of 3). The terms a layout "
+            "optimiser evaluates at every step, 40 units: the smooth flux-density penalty with its gradient on two "
+            "2.0 m × 3.0 m radiator panels of 20 units each (edge width twice the grid step; docs/thermal.md), "
+            "and the harness mass with its gradient, 60 connections between 40 units on four walls and two floors "
+            "(docs/harness.md).\n\n"
+            + table(["grid step", "rotations", "samples per panel", "flux penalty, 2 panels [µs]"], flux) + "\n\n"
+            + table(["harness mass term, 60 connections", "cpu [µs]"], harness) + "\n\n"
+            "Against one evaluation of today's layout objective at N = 40 (the deck of the layout family, "
+            "`bench_layout`), with the flux penalty at a 20 mm grid and free rotations plus the smooth harness term "
+            "(target: within 1.5×):\n\n"
+            + table(["layout at N = 40", "layout [µs]", "+ heat and harness [µs]", "ratio"], ratio) + "\n\n"
+            "What a verifier runs once per result:\n\n" + table(["check", "cpu"], once))
+
+
 def render_suite(r):
     return (f"`{r['command']}`: {r['summary'] or 'exit ' + str(r['exit'])}, {r['wall'] / 60:.1f} min wall "
             f"(limit: 15 minutes on 2 cores).")
@@ -397,6 +436,7 @@ SECTIONS = {  # name: (title, measure, render), in the page's order
     "allocation": ("Control allocation", measure_allocation, render_allocation),
     "capability": ("Thruster capability", measure_capability, render_capability),
     "mass": ("Mass properties", measure_mass, render_mass),
+    "thermal_harness": ("Heat and harness terms", measure_thermal_harness, render_thermal_harness),
     "suite": ("The test suite", measure_suite, render_suite),
 }
 # Filled from elsewhere, or re-measured on purpose only: rendered as a marked gap until measured.
@@ -452,11 +492,45 @@ Each section names the commit it was measured at. (Google Benchmark's banner
 """
 
 
-def render_page(results, build):
-    parts = [header(results, build)]
+FOOTER = re.compile(r"^\*(\d{4}-\d\d-\d\d \d\d:\d\d) UTC, commit .*, load average ([\d.]+)–([\d.]+)\.\*$", re.M)
+
+
+def page_sections(path):
+    """The measured sections of the page now written, by title (a section never measured, or a page that does
+    not exist yet, gives none): what a section without a stored result keeps, so that measuring one section in
+    another build directory leaves the others as they were measured."""
+    if not os.path.exists(path):
+        return {}
+    sections, title = {}, None
+    for line in open(path, encoding="utf-8").read().split("\n"):
+        if line.startswith("## "):
+            title = line[3:].strip()
+            sections[title] = []
+        elif title is not None:
+            sections[title].append(line)
+    kept = {}
+    for t, lines in sections.items():
+        body = "\n".join(lines).strip("\n")
+        m = FOOTER.search(body)
+        if m and not body.startswith("**To be filled**"):
+            kept[t] = (body + "\n", {"measured": m.group(1), "load_before": float(m.group(2)),
+                                      "load_after": float(m.group(3))})
+    return kept
+
+
+def render_page(results, build, kept=None):
+    kept = kept or {}
+    stamps = dict(results)
+    for name, (title, _, _) in SECTIONS.items():
+        if name not in results and title in kept:
+            stamps[name] = kept[title][1]
+    parts = [header(stamps, build)]
     for name, (title, _, render) in SECTIONS.items():
         parts.append(f"## {title}\n")
         r = results.get(name)
+        if r is None and title in kept:
+            parts.append(kept[title][0])
+            continue
         if r is None:
             why = PENDING.get(name, "not measured yet")
             parts.append(f"**To be filled**: {why}. `nice -n 10 tools/benchmarks.py --only {name}` measures it and "
@@ -503,7 +577,7 @@ def main():
         path = os.path.join(store, s + ".json")
         if os.path.exists(path):
             results[s] = read_json(path)
-    page = render_page(results, build)  # whole, or the old page stays
+    page = render_page(results, build, page_sections(args.page))  # whole, or the old page stays
     with open(args.page + ".tmp", "w") as f:
         f.write(page)
     os.replace(args.page + ".tmp", args.page)
