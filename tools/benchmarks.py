@@ -406,7 +406,8 @@ def render_thermal_harness(r):
     ratio = []
     for start, name in (("dense", "BM_FamilyEvaluationDense/1/40"), ("random start", "BM_FamilyEvaluationRandom/1/40")):
         base = cpu_seconds(lay[name])[0] * 1e6
-        ratio.append([start, f"{base:.1f}", f"{added:.1f}", f"{(base + added) / base:.2f}×"])
+        ratio.append([start, f"{base:.1f}", f"{added:.1f}", f"{(base + added) / base:.1f}×",
+                      "met" if (base + added) / base <= 1.5 else "**not met**"])
     return ("`bench/bench_thermal_harness.cpp`, processor time per call (median of 3). The terms a layout "
             "optimiser evaluates at every step, 40 units: the smooth flux-density penalty with its gradient on two "
             "2.0 m × 3.0 m radiator panels of 20 units each (edge width twice the grid step; docs/thermal.md), "
@@ -417,7 +418,10 @@ def render_thermal_harness(r):
             "Against one evaluation of today's layout objective at N = 40 (the deck of the layout family, "
             "`bench_layout`), with the flux penalty at a 20 mm grid and free rotations plus the smooth harness term "
             "(target: within 1.5×):\n\n"
-            + table(["layout at N = 40", "layout [µs]", "+ heat and harness [µs]", "ratio"], ratio) + "\n\n"
+            + table(["layout at N = 40", "layout [µs]", "+ heat and harness [µs]", "ratio", "1.5× target"], ratio)
+            + "\n\nThe grid penalty costs per sample under each unit's support and the smooth harness term per "
+              "coordinate-descent sweep: both are far above a layout evaluation that touches only candidate pairs "
+              "(docs/thermal.md, \"Cost\").\n\n"
             "What a verifier runs once per result:\n\n" + table(["check", "cpu"], once))
 
 
