@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "../support/fired_demands.hpp"
 #include "../support/run_command.hpp"
 #include "../support/svg_reading.hpp"
 
@@ -307,12 +308,16 @@ thrusters:
   for (int n = 0; n < 2; ++n) {
     const auto& cfg = k["configurations"][n];
     const double scale = n == 0 ? 1.0 : 0.5;
-    ASSERT_EQ(cfg["on_time"].size(), 6u);
-    for (std::size_t i = 0; i < 6; ++i)
-      EXPECT_NEAR(cfg["on_time"][i].get<double>(), scale * reference[i], 1e-12) << cfg["label"] << " T" << i + 1;
+    ASSERT_EQ(cfg["fired_on_time"].size(), 6u);
+    for (std::size_t i = 0; i < 6; ++i) {
+      EXPECT_NEAR(cfg["fired_on_time"][i].get<double>(), scale * reference[i], 1e-12) << cfg["label"] << " T" << i + 1;
+      // Every command is above t_min = 3 ms: fired as commanded.
+      EXPECT_EQ(cfg["commanded_on_time"][i], cfg["fired_on_time"][i]) << cfg["label"] << " T" << i + 1;
+    }
     EXPECT_NEAR(cfg["total_on_time"].get<double>(), scale * total, 1e-12);
     EXPECT_NEAR(cfg["fuel"].get<double>(), 3.5e-3 * scale * total, 1e-14);  // mass flow times on-time
-    EXPECT_NEAR(cfg["error"].get<double>(), 0, 1e-12);  // every demand attained
+    EXPECT_NEAR(cfg["fired_error"].get<double>(), 0, 1e-12);  // every demand attained after firing
+    EXPECT_NEAR(cfg["commanded_error"].get<double>(), 0, 1e-12);
   }
   EXPECT_EQ(k["configurations"][1]["label"], "reference-6-doubled-arms");
   EXPECT_NEAR(k["on_time_saving_second_vs_first"].get<double>(), 0.5, 1e-12);
@@ -328,4 +333,46 @@ thrusters:
       EXPECT_NEAR(y.value(svg_attr(bar[0], "y")), (n == 0 ? 1.0 : 0.5) * reference[i], 0.02 * y.per_px()) << n << " " << i;
     }
   EXPECT_NE(fig5.find(fmt::format("reference-6-doubled-arms ({:.3f} s)", 0.5 * total)), std::string::npos);
+}
+
+namespace {
+// Optimises `design` with `args` and checks the written best.yaml from
+// outside: every demand of the file (axes_and_diagonals of `magnitude`) at
+// every CoM through `thrusters allocate` with the file's allocation and
+// minimum-on-time policy, fired error <= the tolerance.
+void expect_written_design_meets_every_demand_after_firing(const std::string& design, const std::string& args,
+                                                           double magnitude, int coms, const std::string& tag) {
+  const auto out = temp_dir("thr-fired-" + tag) / "o";
+  fs::remove_all(out);
+  const auto r = run_satlayout("thrusters optimize " + example(design) + " " + args + " --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = read_text(source_path("examples/thrusters/" + design));
+  const std::string method = design_choice(text, "allocation", "redistributed");
+  const std::string policy = design_choice(text, "min_on_time", "drop");
+  const double tolerance = 1e-6;  // the files' demand_tolerance (the default where not given)
+  const auto j = nlohmann::json::parse(read_text(out / "result.json"));
+  EXPECT_EQ(j["allocation"], method);
+  EXPECT_EQ(j["min_on_time"], policy);
+  EXPECT_EQ(j["demand_tolerance"].get<double>(), tolerance);
+  const auto check = check_fired_demands(out / "best.yaml", axes_and_diagonals(magnitude), method, policy, coms, tolerance);
+  EXPECT_EQ(check.calls, 14 * coms);
+  EXPECT_EQ(check.missed, 0) << design << " " << args << ": worst " << check.worst << "\n" << check.failures;
+  // The result says the same about its own demands: every one attained after firing.
+  for (const auto& com : j["best"]["per_com"]) {
+    EXPECT_EQ(com["demands_attained"].get<int>(), 14) << tag;
+    for (const auto& d : com["demands"]) EXPECT_LE(d["fired_error"].get<double>(), tolerance) << tag << d.dump();
+  }
+}
+}  // namespace
+
+TEST(ThrustersDesignCli, StudyTDesignMeetsEveryDemandAfterFiringByAllocate) {
+  // The shipped settings (DE 50 x 400 + polish, seed 1), another seed, and a small budget.
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "", 5, 1, "st1");
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "--seed 2", 5, 1, "st2");
+  expect_written_design_meets_every_demand_after_firing("study-t.yaml", "--seed 3 --population 16 --generations 20", 5, 1,
+                                                        "st3");
+}
+
+TEST(ThrustersDesignCli, Geo12DesignMeetsEveryDemandAfterFiringAtBothComsByAllocate) {
+  expect_written_design_meets_every_demand_after_firing("geo-12-design.yaml", "--generations 10", 5, 2, "g12");
 }

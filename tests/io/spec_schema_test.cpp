@@ -1,5 +1,7 @@
 #include "satlayout/io/spec_schema.hpp"
 
+#include "satlayout/core/name_rule.hpp"
+
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -99,7 +101,7 @@ TEST(SpecSchema, ADictionaryIsAnObjectOfNamedValuesAndCelsiusStandsAlone) {
   EXPECT_EQ(m["minProperties"], 1);
   EXPECT_EQ(m["additionalProperties"]["$ref"], "#/$defs/quantity_W");
   EXPECT_EQ(m["additionalProperties"]["minimum"], 0);
-  EXPECT_EQ(m["propertyNames"]["maxLength"], 64);
+  EXPECT_EQ(m["propertyNames"]["pattern"], std::string(satlayout::kNamePattern));  // a key is a name
   const std::string t = quantity_pattern(dim::temperature);
   for (const char* ok : {"300", "300 K", "-10 degC", "20degC", "1500 mK"}) EXPECT_TRUE(matches(t, ok)) << ok;
   for (const char* bad : {"10 degC^2", "10 m", "10 kdegC"}) EXPECT_FALSE(matches(t, bad)) << bad;

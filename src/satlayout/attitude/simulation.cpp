@@ -82,7 +82,7 @@ class Controller {
                                              thrusters::max_thrusts(config))),
         firing_(make_firing(config, spec, period, mdot_)),
         gains_(pd_gains(spec, config.mass_properties->inertia_C)) {
-    fired_.on_time.setZero(static_cast<Eigen::Index>(config.thrusters.size()));
+    step_.fired.on_time.setZero(static_cast<Eigen::Index>(config.thrusters.size()));
   }
 
   // The on-times of one period from the error θ and rates ω at its start;
@@ -101,14 +101,13 @@ class Controller {
         demand[k] = -gains_.kp[k] * excess;
       }
     }
-    allocator_->allocate(demand, alloc_);
-    if (alloc_.status == thrusters::AllocationStatus::unattainable) ++unattainable;
-    firing_.fire(alloc_.thrust, fired_);
-    return fired_.pulses;
+    thrusters::allocate_and_fire(*allocator_, firing_, demand, step_);
+    if (step_.commanded.status == thrusters::AllocationStatus::unattainable) ++unattainable;
+    return step_.fired.pulses;
   }
-  void idle() { fired_.on_time.setZero(); }
+  void idle() { step_.fired.on_time.setZero(); }
 
-  const thrusters::FiringResult& fired() const { return fired_; }
+  const thrusters::FiringResult& fired() const { return step_.fired; }
   double mass_flow(Eigen::Index i) const { return mdot_[i]; }
 
  private:
@@ -129,8 +128,7 @@ class Controller {
   std::unique_ptr<thrusters::Allocator> allocator_;
   thrusters::Firing firing_;
   PdGains gains_;
-  thrusters::AllocationResult alloc_;
-  thrusters::FiringResult fired_;
+  thrusters::FiredDemand step_;  // allocation and firing of one period (thrusters::allocate_and_fire)
 };
 
 // The true spacecraft: its rigid body, each thruster's true torque at full

@@ -9,6 +9,7 @@
 #include "satlayout/core/enum_names.hpp"
 #include "satlayout/core/error.hpp"
 #include "satlayout/layout/layout_spec.hpp"
+#include "satlayout/layout/optimizer_settings.hpp"
 #include "satlayout/mass/part.hpp"
 
 #include <Eigen/Dense>
@@ -156,7 +157,15 @@ struct BusSpec {
   std::vector<layout::WallRule> near_wall;
   Eigen::Vector2d com_tolerance = Eigen::Vector2d::Zero();  //!< [m] δx, δy
   layout::StabilityRule stability;                           // g7-g11 as constraints (optional)
-  layout::OptimizerSettings settings;
+  double circle_accuracy = layout::LayoutSpec{}.circle_accuracy;  //!< [m] of the detail layout (LayoutSpec's)
+  // Of the detail layout's algorithm. Its `runs` is never auto here (the
+  // runs of an attempt are counted before the floors are assigned): 1
+  // unless the file or --runs says otherwise.
+  layout::OptimizerSettings settings = [] {
+    layout::OptimizerSettings s;
+    s.runs = 1;
+    return s;
+  }();
 };
 
 // The floor a unit is pinned to (its own `floor`, else its subsystem's pin),

@@ -2,6 +2,7 @@
 
 #include "satlayout/core/input_file.hpp"
 #include "satlayout/core/physical_limits.hpp"
+#include "satlayout/core/units.hpp"
 #include "satlayout/io/yaml_subset.hpp"
 
 #include <fmt/format.h>
@@ -23,15 +24,9 @@ std::string child_path(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
 }
 
+// Decimal notation only (core/units): std::stod would also read 0x10 as 16.
 bool parse_plain_number(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stod(s, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == s.size();
+  return !s.empty() && parse_decimal_prefix(s, out) == s.size();
 }
 
 // Non-finite values and values beyond the physical bound of their dimension
@@ -41,14 +36,6 @@ void check_magnitude(const SpecNode& n, double v, const Dimension& d, std::optio
   if (const auto limit = declared_limit ? declared_limit : magnitude_limit(d); limit && !(std::abs(v) <= *limit))
     n.fail(fmt::format("must not exceed {:g} {} in magnitude (the physical bound for this quantity)", *limit,
                        si_unit_name(d)));
-}
-
-// The rules of a name (SpecNode::name, a dictionary's keys).
-void check_name_text(const SpecNode& at, const std::string& s) {
-  if (s.empty()) at.fail("must not be empty");
-  if (s.size() > kMaxNameBytes) at.fail(fmt::format("a name must not be longer than {} bytes", kMaxNameBytes));
-  for (const unsigned char c : s)
-    if (c < 0x20 || c == 0x7f) at.fail("a name must not contain control characters");
 }
 
 }  // namespace
@@ -189,7 +176,7 @@ std::vector<std::pair<std::string, SpecNode>> SpecNode::entries() const {
     const std::string key = key_node.raw_text();
     const SpecNode key_at(kv.first, file_, child_path(key_path_, key));
     if (!seen.insert(key).second) throw InputError(key_at.location(), "", "duplicate key");
-    check_name_text(key_at, key);
+    if (const auto rule = broken_name_rule(key)) key_at.fail(*rule);  // a key is a name (core/name_rule)
     out.emplace_back(key, SpecNode(kv.second, file_, child_path(key_path_, key), t ? &t->item() : nullptr));
   }
   if (t && ((t->min_items && out.size() < *t->min_items) || (t->max_items && out.size() > *t->max_items)))
@@ -203,6 +190,15 @@ void SpecNode::allow_keys(const MapDef& def) const {
     throw std::logic_error(fmt::format("field definitions: {} is read as map {} but declared as {}", key_path_, def.id,
                                        type_->describe()));
   check_keys(def.keys());
+  check_free_text(def);
+}
+
+// Free text no reader may ever read (a note, a description) is text all the same.
+void SpecNode::check_free_text(const MapDef& def) const {
+  for (const auto& kv : *node_) {
+    const Field* f = def.find(kv.first.Scalar());
+    if (f && f->type.kind == FieldKind::text && !kv.second.IsScalar()) at(kv.first.Scalar()).fail("must be a single value (text)");
+  }
 }
 
 std::string SpecNode::allow_variant_keys(const MapDef& def) const {
@@ -218,6 +214,7 @@ std::string SpecNode::allow_variant_keys(const MapDef& def) const {
     at(def.discriminator).fail(fmt::format("must be one of: {}", fmt::join(words, ", ")));
   }
   check_keys(v->keys);
+  check_free_text(def);
   return word;
 }
 
@@ -336,7 +333,7 @@ double SpecNode::angle_deg() const {
 std::string SpecNode::name() const {
   declared(FieldKind::name, nullptr, "a name");
   const std::string s = raw_text();
-  check_name_text(*this, s);
+  if (const auto rule = broken_name_rule(s)) fail(*rule);
   return s;
 }
 

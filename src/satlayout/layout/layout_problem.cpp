@@ -2,6 +2,7 @@
 
 #include "satlayout/core/rotation.hpp"
 #include "satlayout/layout/exact_geometry.hpp"
+#include "satlayout/layout/internal/layout_problem_probe.hpp"
 #include "satlayout/layout/layout_quantities.hpp"
 #include "satlayout/layout/penalty_terms.hpp"
 #include "satlayout/mass/mass_properties.hpp"
@@ -76,7 +77,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   const std::size_t n = spec_.components.size();
   if (n == 0) throw std::invalid_argument("a layout problem needs components");
   length_ref_ = layout::length_scale(spec_);
-  contact_skin_ = kContactSkin * spec_.settings.circle_accuracy;
+  contact_skin_ = kContactSkin * spec_.circle_accuracy;
   by_face_.assign(spec_.domains.size(), {});
   domain_frames_ = domain_frames(spec_);
   circles_.resize(n);
@@ -91,7 +92,7 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
     if (c.shape == ComponentShape::cylinder)
       circles_[i] = {LocalCircle{Eigen::Vector2d::Zero(), c.radius}};
     else
-      circles_[i] = cover_box(c.size.x(), c.size.y(), spec_.settings.circle_accuracy);
+      circles_[i] = cover_box(c.size.x(), c.size.y(), spec_.circle_accuracy);
     bound_radius_[i] = circle_bound_radius(circles_[i]);
     half_extent_[i] = circle_half_extent(circles_[i]);
     own_inertia_P_[i] = own_inertia_P(component_part(spec_, i, 0, 0, 0)).diagonal();
@@ -122,7 +123,6 @@ LayoutProblem::LayoutProblem(LayoutSpec spec) : spec_(std::move(spec)) {
   total_mass_ = placed_mass + fixed_mass_;
   inertia_ref_ = placed_mass * length_ref_ * length_ref_;
   moment_resolution_base_ = layout::moment_resolution_base(spec_);
-  spec_.settings = resolve_auto(spec_.settings, movable_.size(), spec_.objective);
 }
 
 void LayoutProblem::to_variables(const Pose& q, std::vector<double>& x) const {
@@ -175,13 +175,13 @@ void LayoutProblem::for_each_candidate_pair(const Pose& q, Workspace& ws, Visit&
   }
 }
 
-std::size_t LayoutProblem::candidate_pairs(const Pose& q) const {
+std::size_t LayoutProblemProbe::candidate_pairs(const LayoutProblem& p, const Pose& q) {
   std::size_t count = 0;
-  for_each_candidate_pair(q, thread_workspace(), [&](std::size_t, std::size_t) { ++count; });
+  p.for_each_candidate_pair(q, LayoutProblem::thread_workspace(), [&](std::size_t, std::size_t) { ++count; });
   return count;
 }
 
-LayoutProblem::ContactListCounts LayoutProblem::thread_contact_list_counts() { return thread_workspace().counts; }
+ContactListCounts LayoutProblemProbe::thread_contact_list_counts() { return LayoutProblem::thread_workspace().counts; }
 
 std::vector<Circle> LayoutProblem::world_circles(std::size_t i, const Pose& q) const {
   const Eigen::Matrix2d R = rotation_2d(q[3 * i + 2]);
@@ -196,10 +196,10 @@ double LayoutProblem::evaluate(const Pose& q, double r, Pose* grad_q, Evaluation
   return evaluate_with(q, r, grad_q, detail, margin, objective_weight, thread_workspace(), false);
 }
 
-double LayoutProblem::evaluate_reference(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
-                                         double objective_weight) const {
-  Workspace fresh;
-  return evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
+double LayoutProblemProbe::evaluate_reference(const LayoutProblem& p, const Pose& q, double r, Pose* grad_q,
+                                              Evaluation* detail, double margin, double objective_weight) {
+  LayoutProblem::Workspace fresh;
+  return p.evaluate_with(q, r, grad_q, detail, margin, objective_weight, fresh, true);
 }
 
 void LayoutProblem::mass_moments(const Pose& q, const std::vector<Eigen::Vector2d>& turn,
@@ -318,19 +318,13 @@ void LayoutProblem::update_contacts(const Pose& q, Workspace& ws) const {
   update_boundary_list(spec_, domain_frames_, ws.scene, q, bound_radius_, half_extent_, ws.is_drifted, ws.contacts);
 }
 
-double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
-                                    double objective_weight, Workspace& ws, bool reference) const {
-  const std::size_t n = spec_.components.size();
-  const double L = length_ref_, Iref = inertia_ref_;
-  Pose& gq = ws.grad;
-  gq.assign(3 * n, 0.0);
-  ExteriorPenalty penalty(r, margin);
-
-  // Geometric and placement terms, straight on the pose. The overlap and
-  // domain terms over the contact list while it holds (only its circles
-  // placed), over the list updated for the drifted parts when few drifted
-  // (its circles and those of the drifted parts and their partners
-  // placed), else over a new one (every circle placed).
+void LayoutProblem::add_placement_terms(const Pose& q, Workspace& ws, bool reference, ExteriorPenalty& penalty,
+                                        Pose& gq) const {
+  const double L = length_ref_;
+  // The overlap and domain terms over the contact list while it holds (only
+  // its circles placed), over the list updated for the drifted parts when
+  // few drifted (its circles and those of the drifted parts and their
+  // partners placed), else over a new one (every circle placed).
   const bool listed = !reference && contact_list_holds(ws.contacts, id_, q, bound_radius_);
   const bool update = !reference && !listed && few_parts_drifted(q, ws);
   if (!reference) ++(listed ? ws.counts.kept : update ? ws.counts.updated : ws.counts.built);
@@ -362,12 +356,43 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
   }
   add_pair_distance_term(spec_, q, L, penalty, gq);
   add_near_wall_term(spec_, q, L, penalty, gq);
+}
+
+void LayoutProblem::add_mass_gradient(const Pose& q, const MassSensitivity& sens, const Eigen::Vector3d& c,
+                                      const std::vector<Eigen::Matrix3d>& own_inertia, Pose& gq) const {
+  // Back through I_C = I_O − M(|c|²E − ccᵀ), c = F/M to every pose.
+  const double M = total_mass_;
+  const Eigen::Matrix3d& G = sens.d_inertia;
+  const Eigen::Vector3d dc = sens.d_com - M * (2 * G.trace() * c - 2 * G * c);
+  const Eigen::Vector3d dF = dc / M;
+  Eigen::Matrix3d Omega = Eigen::Matrix3d::Zero();
+  Omega(0, 1) = -1;
+  Omega(1, 0) = 1;
+  for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    const double m = spec_.components[i].mass;
+    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
+    const Eigen::Vector3d dp = m * dF + m * (2 * G.trace() * p - 2 * G * p);
+    gq[3 * i] += dp.x();
+    gq[3 * i + 1] += dp.y();
+    gq[3 * i + 2] += (G.cwiseProduct(Omega * own_inertia[i] - own_inertia[i] * Omega)).sum();
+  }
+}
+
+double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evaluation* detail, double margin,
+                                    double objective_weight, Workspace& ws, bool reference) const {
+  const std::size_t n = spec_.components.size();
+  const double L = length_ref_, Iref = inertia_ref_;
+  Pose& gq = ws.grad;
+  gq.assign(3 * n, 0.0);
+  ExteriorPenalty penalty(r, margin);
+  // Geometric and placement terms, straight on the pose.
+  add_placement_terms(q, ws, reference, penalty, gq);
 
   // Mass properties: first moment and inertia about the origin, then about the CoM.
   Eigen::Vector3d F;
   Eigen::Matrix3d IO;
   std::vector<Eigen::Matrix3d>& JB = ws.own_inertia_B;
-  mass_moments(q, scene.turn, JB, F, IO);
+  mass_moments(q, ws.scene.turn, JB, F, IO);
   const double M = total_mass_;
   const Eigen::Vector3d c = F / M;
   const Eigen::Matrix3d IC = IO - point_inertia(M, c);
@@ -387,22 +412,7 @@ double LayoutProblem::evaluate_with(const Pose& q, double r, Pose* grad_q, Evalu
     *detail = {phi, f.exact, penalty.sum(), penalty.max_violation(), std::max(0.0, penalty.max_overlap()),
                penalty.max_other()};
   if (!grad_q) return phi;
-
-  // Back through I_C = I_O − M(|c|²E − ccᵀ), c = F/M to every pose.
-  const Eigen::Matrix3d& G = sens.d_inertia;
-  const Eigen::Vector3d dc = sens.d_com - M * (2 * G.trace() * c - 2 * G * c);
-  const Eigen::Vector3d dF = dc / M;
-  Eigen::Matrix3d Omega = Eigen::Matrix3d::Zero();
-  Omega(0, 1) = -1;
-  Omega(1, 0) = 1;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = spec_.components[i].mass;
-    const Eigen::Vector3d p(q[3 * i], q[3 * i + 1], z_[i]);
-    const Eigen::Vector3d dp = m * dF + m * (2 * G.trace() * p - 2 * G * p);
-    gq[3 * i] += dp.x();
-    gq[3 * i + 1] += dp.y();
-    gq[3 * i + 2] += (G.cwiseProduct(Omega * JB[i] - JB[i] * Omega)).sum();
-  }
+  add_mass_gradient(q, sens, c, JB, gq);
   grad_q->assign(gq.begin(), gq.end());
   return phi;
 }

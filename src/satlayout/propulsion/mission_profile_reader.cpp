@@ -86,11 +86,18 @@ const MapDef& station_keeping_fields() {
   return def;
 }
 
+// The burns' minimum-on-time policies: `reallocate` re-allocates a torque
+// demand (thrusters::allocate_and_fire); the 6-row burn allocation has no such step.
+const std::vector<std::string_view>& burn_policies() {
+  static const std::vector<std::string_view> words{"drop", "round_up", "carry"};
+  return words;
+}
+
 const MapDef& burns_fields() {
   static const MapDef def{
       "burns",
       "how the thrusters fly the burns",
-      {opt("min_on_time", fields::choice_of<thrusters::MinOnTimePolicy>(), "minimum-on-time policy of the off-pulsing"),
+      {opt("min_on_time", fields::choice(burn_policies()), "minimum-on-time policy of the off-pulsing"),
        opt("max_parasitic_ratio", fraction(), "largest force across the burn direction, per unit along it"),
        opt("samples", fields::integer().in(2, 33, "must be 2 to 33 fill samples"),
            "fill samples of the CoM path at which the burns are allocated")}};
@@ -257,7 +264,8 @@ void read_station_keeping(const SpecNode& n, StationKeepingSpec& s) {
 
 void read_burns(const SpecNode& n, MissionProfile& m) {
   n.allow_keys(burns_fields());
-  if (const auto p = n.find("min_on_time")) m.min_on_time = p->choice_of<thrusters::MinOnTimePolicy>();
+  if (const auto p = n.find("min_on_time"))
+    m.min_on_time = parse_enum<thrusters::MinOnTimePolicy>(p->choice(burn_policies()));
   m.max_parasitic_ratio = fraction_or(n, "max_parasitic_ratio", m.max_parasitic_ratio);
   if (const auto s = n.find("samples")) m.allocation_samples = static_cast<int>(s->integer());
 }
