@@ -1,5 +1,7 @@
 #include "satlayout/io/spec_schema.hpp"
 
+#include "satlayout/core/name_rule.hpp"
+
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -87,4 +89,23 @@ TEST(SpecSchema, NestedMapsAreDefinedOnceAndTheTextIsStable) {
   static const MapDef clash{"part_like", "another map of the same name", {opt("x", fields::number(), "x")}};
   static const MapDef both{"both", "both", {req("a", fields::map(part_like()), "a"), req("b", fields::map(clash), "b")}};
   EXPECT_THROW(json_schema(both, "both"), std::logic_error);
+}
+
+TEST(SpecSchema, ADictionaryIsAnObjectOfNamedValuesAndCelsiusStandsAlone) {
+  static const MapDef def{"modes_root", "modes",
+                          {req("modes", fields::dictionary(fields::quantity(dim::power).non_negative()).items(1, std::nullopt, "r"),
+                               "per mode")}};
+  const auto j = json_schema(def, "modes");
+  const auto& m = j["properties"]["modes"];
+  EXPECT_EQ(m["type"], "object");
+  EXPECT_EQ(m["minProperties"], 1);
+  EXPECT_EQ(m["additionalProperties"]["$ref"], "#/$defs/quantity_W");
+  EXPECT_EQ(m["additionalProperties"]["minimum"], 0);
+  EXPECT_EQ(m["propertyNames"]["pattern"], std::string(satlayout::kNamePattern));  // a key is a name
+  const std::string t = quantity_pattern(dim::temperature);
+  for (const char* ok : {"300", "300 K", "-10 degC", "20degC", "1500 mK"}) EXPECT_TRUE(matches(t, ok)) << ok;
+  for (const char* bad : {"10 degC^2", "10 m", "10 kdegC"}) EXPECT_FALSE(matches(t, bad)) << bad;
+  const std::string g = quantity_pattern(dim::thermal_conductance);
+  EXPECT_TRUE(matches(g, "5 W/K"));
+  EXPECT_FALSE(matches(g, "5 W/degC"));  // the reader refuses it too
 }

@@ -11,5 +11,8 @@ satlayout_add_layer(design
     pipeline.cpp
     design_report.cpp
     input_kinds.cpp
-  DEPS satlayout_api
+  DEPS
+    satlayout_api
+    satlayout_thermal
+    satlayout_harness
   PRIVATE_DEPS yaml-cpp)
